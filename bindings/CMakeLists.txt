@@ -1,0 +1,6 @@
+find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(pybind11 CONFIG REQUIRED)
+pybind11_add_module(_core MODULE core_module.cpp)
+target_link_libraries(_core PRIVATE dlsm_core)
+target_compile_definitions(_core PRIVATE DLSM_VERSION="${PROJECT_VERSION}")
+install(TARGETS _core DESTINATION dlsm)

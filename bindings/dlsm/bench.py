@@ -1,0 +1,67 @@
+"""`dlsm bench`: throughput of the engine on a 3D lattice (bond updates per second, bytes per bond)."""
+from __future__ import annotations
+
+import resource
+import statistics
+import time
+
+import numpy as np
+
+from .simulation import build
+
+
+def bench_scene(n_side: int, water: bool) -> dict:
+    """A cube of n_side^3 particles. water=False: the central-force step (nu = 1/4 gives k_s = 0,
+    no water bonds, no failure); water=True: the full drying step (shear, water, failure checks)."""
+    d = 1e-3
+    scene = {
+        "name": "bench-" + ("dlsm" if water else "central"),
+        "geometry": {"model": "3d", "length": n_side * d, "width": n_side * d,
+                     "thickness": n_side * d, "spacing": d},
+        "packing": {"jitter": 0.1},
+        "material": {"E": 1e6, "nu": 0.2 if water else 0.25, "density": 2000.0},
+        "solver": {"steps": 10**6, "damping_ratio": 0.5},
+    }
+    if water:
+        scene["material"].update(air_entry_stress=1e4, tensile_strength=5e3)
+        scene["drying"] = {"law": "exponential", "eps_v_final": 0.145, "w0": 0.319, "w_final": 0.22}
+        scene["heterogeneity"] = {"random_ratio": 0.1, "kappa": 0.5}
+    return scene
+
+
+def measure(scene: dict, steps: int, repeats: int, threads: int | None) -> dict:
+    sim = build(scene, threads=threads)
+    m = sim.model
+    rng = np.random.default_rng(0)
+    for c in range(m.dim):  # a small random strain field, so the springs carry force
+        m.position(c)[:] += 1e-6 * rng.standard_normal(m.n_particles)
+    m.advance(5)  # warm caches
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        m.advance(steps)
+        times.append(time.perf_counter() - t0)
+    med = statistics.median(times)
+    return {"n_particles": m.n_particles, "n_bonds": m.n_bonds, "threads": m.threads,
+            "laws": m.laws, "seconds_per_step": med / steps,
+            "bond_updates_per_s": m.n_bonds * steps / med, "bytes_per_bond": m.bytes() / m.n_bonds,
+            "repeat_times_s": times}
+
+
+def run_bench(n_side: int = 50, steps: int = 100, repeats: int = 5, threads: int | None = None) -> dict:
+    central = measure(bench_scene(n_side, water=False), steps, repeats, threads)
+    full = measure(bench_scene(n_side, water=True), steps, repeats, threads)
+    return {
+        "n_particles": central["n_particles"],
+        "n_bonds": central["n_bonds"],
+        "threads": central["threads"],
+        "steps": steps,
+        "repeats": repeats,
+        "bond_updates_per_s_central": central["bond_updates_per_s"],
+        "bond_updates_per_s_dlsm": full["bond_updates_per_s"],
+        "bytes_per_bond": full["bytes_per_bond"],
+        "bytes_per_bond_central": central["bytes_per_bond"],
+        "laws_central": central["laws"],
+        "laws_dlsm": full["laws"],
+        "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
+    }

@@ -1,0 +1,88 @@
+"""Command line: `dlsm run`, `dlsm bench`, `dlsm check`."""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from ._core import NumericalInstabilityError
+from .errors import SceneError
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="dlsm", description="DLSM desiccation cracking simulator")
+    sub = p.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("run", help="run a scene and write one NetCDF file")
+    r.add_argument("scene", help="scene YAML file")
+    r.add_argument("-o", "--output", required=True, help="output NetCDF file")
+    r.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE",
+                   help="override a scene parameter (repeatable), e.g. --set solver.steps=2000")
+    r.add_argument("--threads", type=int, default=None, help="OpenMP threads (default: all cores)")
+    r.add_argument("--quiet", action="store_true", help="no progress bar")
+    c = sub.add_parser("check", help="validate a scene and print it with its defaults filled in")
+    c.add_argument("scene")
+    c.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE")
+    b = sub.add_parser("bench", help="engine throughput on a 3D lattice")
+    b.add_argument("--json", action="store_true", help="print one JSON object")
+    b.add_argument("--size", type=int, default=50, help="particles per cube side (default 50: 125,000)")
+    b.add_argument("--steps", type=int, default=100)
+    b.add_argument("--repeats", type=int, default=5)
+    b.add_argument("--threads", type=int, default=None)
+    return p
+
+
+def _scene_with_overrides(path: str, sets: list[str]) -> dict:
+    import yaml
+
+    from .scene import parse_assignment, set_path, validate_scene
+
+    p = Path(path)
+    if not p.is_file():
+        raise SceneError(f"scene file {path!r} does not exist")
+    try:
+        raw = yaml.safe_load(p.read_text())
+    except yaml.YAMLError as err:
+        raise SceneError(f"scene file {path!r} is not valid YAML: {err}") from None
+    if not isinstance(raw, dict):
+        raise SceneError(f"scene file {path!r} must hold a mapping of sections")
+    for text in sets:
+        set_path(raw, *parse_assignment(text))
+    return validate_scene(raw)
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        if args.command == "run":
+            from .api import run_scene
+
+            if args.threads is not None and args.threads < 1:
+                raise SceneError(f"--threads = {args.threads} is invalid: allowed >= 1")
+            scene = _scene_with_overrides(args.scene, args.set)
+            run_scene(scene, threads=args.threads, progress=not args.quiet, output=args.output)
+            print(f"wrote {args.output}", file=sys.stderr)
+        elif args.command == "check":
+            import yaml
+
+            print(yaml.safe_dump(_scene_with_overrides(args.scene, args.set), sort_keys=False))
+        elif args.command == "bench":
+            from .bench import run_bench
+
+            res = run_bench(args.size, args.steps, args.repeats, args.threads)
+            if args.json:
+                print(json.dumps(res))
+            else:
+                for k, v in res.items():
+                    print(f"{k:28s} {v}")
+    except (SceneError, ValueError, NumericalInstabilityError) as err:
+        print(f"dlsm: error: {err}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("dlsm: interrupted", file=sys.stderr)
+        return 130
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

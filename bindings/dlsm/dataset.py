@@ -1,0 +1,113 @@
+"""One run as an xarray.Dataset (DESIGN section 6) and its atomic NetCDF file."""
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from .provenance import provenance
+from .simulation import Simulation
+
+SERIES = [
+    ("step", "time step", "1"),
+    ("t", "pseudo-time", "s"),
+    ("w", "water content", "1"),
+    ("eps_s", "prescribed linear shrinkage strain eps_s(t) (eq 5/6)", "1"),
+    ("strain_length", "shrinkage strain along x (positive = shortening)", "1"),
+    ("strain_width", "shrinkage strain along y (positive = shortening)", "1"),
+    ("strain_height", "shrinkage strain along z (positive = shortening; NaN in 2D)", "1"),
+    ("kinetic_energy", "kinetic energy", "J"),
+    ("elastic_energy", "elastic energy of springs, shear springs and restraints", "J"),
+    ("n_broken", "number of broken springs", "1"),
+    ("n_water_failed", "number of failed water bonds", "1"),
+]
+
+
+def flatten(d: dict, prefix: str = "") -> dict:
+    out = {}
+    for k, v in d.items():
+        key = f"{prefix}{k}"
+        if isinstance(v, dict):
+            out.update(flatten(v, key + "."))
+        elif v is not None:
+            out[key] = v if isinstance(v, (int, float, str)) else json.dumps(v)
+    return out
+
+
+def to_dataset(sim: Simulation, result: dict) -> xr.Dataset:
+    m = sim.model
+    dim = m.dim
+    comp = ["x", "y", "z"][:dim]
+    x0 = np.stack([np.asarray(m.reference_position(c)) for c in range(dim)], axis=1)
+    ev = m.events()
+    nb = m.n_bonds
+    spring_fail = np.full(nb, -1, np.int64)
+    water_fail = np.full(nb, -1, np.int64)
+    for step, bond, kind in zip(ev["step"][::-1], ev["bond"][::-1], ev["kind"][::-1]):
+        (water_fail if kind == 1 else spring_fail)[bond] = step
+    state = np.asarray(m.bond_state)
+    series = np.array(result["series"], dtype=float)
+    ds = xr.Dataset(
+        coords={"component": comp},
+        attrs={
+            "title": f"DLSM desiccation run: {sim.scene.get('name', 'scene')}",
+            "Conventions": "CF-1.10",
+            "scene_json": json.dumps(sim.scene, sort_keys=True),
+            **{f"scene.{k}": v for k, v in flatten(sim.scene).items()},
+            "alpha": sim.alpha, "k_n": sim.k_n, "k_s": sim.k_s,
+            "dt": m.dt, "tau": m.parameters.drying.tau if m.parameters.water_bonds else 0.0,
+            "particle_mass": m.particle_mass, "damping": m.parameters.damping,
+            "laws": m.laws, "threads": result["threads"], "wall_time_s": result["wall_time"],
+            "total_steps": result["total_steps"], "n_particles": m.n_particles, "n_bonds": nb,
+            "domain_length": sim.lattice.extent[0], "domain_width": sim.lattice.extent[1],
+            "domain_thickness": sim.lattice.extent[2] if dim == 3 else sim.lattice.thickness,
+            "spacing": sim.lattice.spacing, "dim": dim, "engine_bytes": m.bytes(),
+            **provenance(),
+        },
+    )
+    ds["x0"] = (("particle", "component"), x0, {"long_name": "initial position", "units": "m"})
+    ds["displacement"] = (("particle", "component"), sim.displacement,
+                          {"long_name": "final displacement", "units": "m"})
+    if result["frames"]:
+        ds["frame_displacement"] = (("frame", "particle", "component"), np.stack(result["frames"]),
+                                    {"long_name": "displacement at selected steps", "units": "m"})
+        ds["frame_step"] = (("frame",), np.array(result["frame_steps"], np.int64),
+                            {"long_name": "step of each frame", "units": "1"})
+    ds["bond_i"] = (("bond",), np.asarray(m.bond_i), {"long_name": "first particle of bond"})
+    ds["bond_j"] = (("bond",), np.asarray(m.bond_j), {"long_name": "second particle of bond"})
+    ds["bond_l0"] = (("bond",), np.asarray(m.bond_l0), {"long_name": "rest length", "units": "m"})
+    ds["bond_broken"] = (("bond",), ((state & 1) == 0).astype(np.int8),
+                         {"long_name": "spring broken at the end", "units": "1"})
+    ds["bond_weak"] = (("bond",), ((state & 4) != 0).astype(np.int8),
+                       {"long_name": "weak water bond (random ratio draw)", "units": "1"})
+    ds["spring_fail_step"] = (("bond",), spring_fail, {"long_name": "step of spring failure, -1 = never"})
+    ds["water_fail_step"] = (("bond",), water_fail, {"long_name": "step of water bond failure (air entry), -1 = never"})
+    for k, (name, long, units) in enumerate(SERIES):
+        ds[name] = (("sample",), series[:, k] if len(series) else np.zeros(0),
+                    {"long_name": long, "units": units})
+    ds["event_step"] = (("event",), ev["step"], {"long_name": "step of failure event"})
+    ds["event_t"] = (("event",), ev["t"], {"long_name": "time of failure event", "units": "s"})
+    ds["event_w"] = (("event",), ev["w"], {"long_name": "water content at event", "units": "1"})
+    ds["event_bond"] = (("event",), ev["bond"], {"long_name": "bond of failure event"})
+    ds["event_kind"] = (("event",), ev["kind"], {"long_name": "1 = water bond failure (air entry), 2 = spring failure"})
+    return ds
+
+
+def write_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:
+    """Write to a temporary file beside `path` and rename it only when complete, so an interrupted
+    job never leaves a file that looks finished."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        ds.to_netcdf(tmp, engine="netcdf4")
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path

@@ -1,0 +1,204 @@
+"""Build an engine model from a validated scene and run it, sampling diagnostics as it goes."""
+from __future__ import annotations
+
+import math
+import os
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _core
+from .scene import load_scene
+
+FORMULATION = {
+    "3d": _core.Formulation.three_d,
+    "plane_stress": _core.Formulation.plane_stress,
+    "plane_strain": _core.Formulation.plane_strain,
+}
+
+
+def drying_exponent(scene: dict) -> float:
+    """Exponent a of eq 5: 'exact' = -ln(1 - eps_v^f/3) (eq 14), 'paper' = eps_v^f/3 (the 0.0483
+    the paper prints), or a number."""
+    dry = scene["drying"]
+    if dry["a"] == "exact":
+        return _core.exponent_from_volumetric_strain(dry["eps_v_final"])
+    if dry["a"] == "paper":
+        return dry["eps_v_final"] / 3.0
+    return float(dry["a"])
+
+
+def build_lattice(scene: dict) -> _core.Lattice:
+    g = scene["geometry"]
+    if g["model"] == "2d":
+        lat = _core.hexagonal_lattice(g["length"], g["width"], g["spacing"], g["thickness"])
+    else:
+        lat = _core.cubic_lattice(g["length"], g["width"], g["thickness"], g["spacing"])
+    seed = scene["packing"].get("seed", scene["seed"])
+    _core.jitter(lat, scene["packing"]["jitter"], 2 * int(seed))
+    return lat
+
+
+def restrained_particles(scene: dict, lat: _core.Lattice):
+    """Restraint springs of the base and the mould walls (DESIGN 3.3), per particle."""
+    x0 = lat.x0
+    d, dim = lat.spacing, lat.dim
+    ext = lat.extent
+    cell = lat.volume / lat.n_particles
+    h = lat.thickness if dim == 2 else d
+    area = cell / h  # plan area per particle [m^2]
+    parts, stiff, cap, mask = [], [], [], []
+    base = scene["restraint"].get("base")
+    if base and base["region"] != "none":
+        x = x0[:, 0]
+        if base["region"] == "all":
+            sel = np.ones(len(x), bool)
+        elif base["region"] == "ends":
+            sel = (x < d) | (x > ext[0] - d)
+        else:  # notches: bands of width notch_width every notch_spacing, one at each end
+            sp, wd = base["notch_spacing"], base["notch_width"]
+            centres = np.arange(0.0, ext[0] + 0.5 * sp, sp)
+            centres[-1] = min(centres[-1], ext[0])
+            sel = np.min(np.abs(x[:, None] - centres[None, :]), axis=1) <= 0.5 * wd
+        if dim == 3:
+            sel &= x0[:, 2] < d  # bottom layer only
+        idx = np.flatnonzero(sel)
+        parts.append(idx)
+        stiff.append(np.full(len(idx), base["stiffness"] * area))
+        cap.append(np.full(len(idx), base["strength"] * area))
+        mask.append(np.full(len(idx), 0b011, np.uint8))
+    walls = scene["restraint"].get("walls")
+    if walls:
+        xy = x0[:, :2]
+        side = (xy[:, 0] < d) | (xy[:, 0] > ext[0] - d) | (xy[:, 1] < d) | (xy[:, 1] > ext[1] - d)
+        taken = np.concatenate(parts) if parts else np.zeros(0, int)
+        side[taken] = False
+        idx = np.flatnonzero(side)
+        face_area = d * h  # wall contact area of a particle
+        parts.append(idx)
+        stiff.append(np.full(len(idx), walls["stiffness"] * face_area))
+        cap.append(np.full(len(idx), walls["strength"] * face_area))
+        mask.append(np.full(len(idx), 0b011 if dim == 2 else 0b111, np.uint8))
+    if not parts:
+        return _core.Restraints()
+    return _core.Restraints(
+        np.concatenate(parts).astype(np.int32), np.concatenate(stiff), np.concatenate(cap),
+        np.concatenate(mask),
+    )
+
+
+@dataclass
+class Simulation:
+    """A scene built into an engine model, with its derived constants."""
+
+    scene: dict
+    lattice: _core.Lattice
+    model: _core.Model
+    alpha: float
+    k_n: float
+    k_s: float
+    weak_bonds: np.ndarray
+    info: dict = field(default_factory=dict)
+
+    @property
+    def displacement(self) -> np.ndarray:
+        """(N, dim) displacement from the reference positions [m] (a copy)."""
+        m = self.model
+        return np.stack([m.position(c) - m.reference_position(c) for c in range(m.dim)], axis=1)
+
+    def shrinkage_strains(self) -> np.ndarray:
+        """Least-squares homogeneous strain of the whole body: (length, width, height) shrinkage,
+        positive when the body shortens (NaN for the height of a 2D plan view)."""
+        m = self.model
+        x0 = np.stack([m.reference_position(c) for c in range(m.dim)], axis=1)
+        u = self.displacement
+        A = np.hstack([x0 - x0.mean(0), np.ones((len(x0), 1))])
+        G = np.linalg.lstsq(A, u, rcond=None)[0][: m.dim].T
+        s = -np.diag(G)
+        return np.concatenate([s, [np.nan] * (3 - m.dim)])
+
+
+def build(scene_source, threads: int | None = None) -> Simulation:
+    """Validate a scene and build its lattice, springs, water bonds and restraints."""
+    scene = load_scene(scene_source)
+    lat = build_lattice(scene)
+    mat = scene["material"]
+    alpha = lat.alpha()
+    k = _core.calibrate(mat["E"], mat["nu"], alpha, FORMULATION[mat["formulation"]])
+    p = _core.ModelParameters()
+    p.k_n, p.k_s, p.density = k.k_n, k.k_s, mat["density"]
+    sol = scene["solver"]
+    p.dt_safety = sol["dt_safety"]
+    p.dt = sol["dt"] or 0.0
+    # Mass-proportional damping c = 2 zeta omega_1, with omega_1 = pi c_bar / L of the longest
+    # side: a physical coefficient [1/s], independent of the time step.
+    c_bar = math.sqrt(mat["E"] / mat["density"])
+    omega_1 = math.pi * c_bar / max(lat.extent[: lat.dim])
+    p.damping = 2.0 * sol["damping_ratio"] * omega_1
+    weak = np.zeros(0, np.int32)
+    if scene.get("drying") is not None:
+        dry = scene["drying"]
+        sched = _core.DryingSchedule()
+        sched.law = _core.DryingLaw.exponential if dry["law"] == "exponential" else _core.DryingLaw.linear
+        sched.a = drying_exponent(scene) if dry["law"] == "exponential" else 0.0
+        sched.eps_v_final = dry["eps_v_final"]
+        sched.w0, sched.w_final = dry["w0"], dry["w_final"]
+        p.drying_steps = sol["steps"]  # the engine sets tau = steps x dt once dt is known
+        p.water_bonds = True
+        p.air_entry_strain = mat["air_entry_stress"] / mat["E"]  # eq 12
+        het = scene["heterogeneity"]
+        p.weak_factor = het["kappa"]
+        seed = het.get("seed", scene["seed"])
+        weak = _core.choose_weak_bonds(lat.n_bonds, het["random_ratio"], 2 * int(seed) + 1)
+        p.drying = sched
+    if mat.get("tensile_strength") is not None:
+        p.spring_failure = True
+        p.failure_strain = mat["tensile_strength"] / mat["E"]  # eq 13
+    restraints = restrained_particles(scene, lat)
+    model = _core.Model(lat, p, restraints, weak)
+    if threads or sol.get("threads"):
+        model.set_threads(int(threads or sol["threads"]))
+    return Simulation(scene, lat, model, alpha, k.k_n, k.k_s, weak)
+
+
+def sample_schedule(total_steps: int, samples: int) -> np.ndarray:
+    """Step numbers at which diagnostics are sampled: 0, ..., total_steps, about `samples` of them."""
+    return np.unique(np.linspace(0, total_steps, samples + 1).round().astype(np.int64))
+
+
+def run(sim: Simulation, progress: bool = False) -> dict:
+    """Run the drying (solver.steps) and relaxation (solver.relax_steps); return the raw results."""
+    from tqdm.auto import tqdm
+
+    scene, m = sim.scene, sim.model
+    total = scene["solver"]["steps"] + scene["solver"]["relax_steps"]
+    at = sample_schedule(total, scene["output"]["samples"])
+    nf = scene["output"]["frames"]
+    frame_at = set(np.linspace(0, total, nf).round().astype(np.int64).tolist()) if nf > 1 else {total}
+    sched = m.parameters.drying if m.parameters.water_bonds else None
+    rows, frames, frame_steps = [], [], []
+    t0 = time.perf_counter()
+    bar = tqdm(total=total, disable=not progress, unit="step", desc=scene.get("name", "run"))
+    for target in at:
+        m.advance(int(target - m.step))
+        bar.update(int(target) - bar.n)
+        t = m.time
+        strains = sim.shrinkage_strains()
+        rows.append(
+            (m.step, t, sched.water_content(t) if sched else np.nan,
+             sched.shrinkage_strain(t) if sched else 0.0, *strains,
+             m.kinetic_energy(), m.elastic_energy(), m.count_broken_springs(),
+             m.count_failed_water_bonds())
+        )
+        if int(target) in frame_at:
+            frames.append(sim.displacement.astype(scene["output"]["frame_dtype"]))
+            frame_steps.append(m.step)
+    bar.close()
+    wall = time.perf_counter() - t0
+    return {"series": rows, "frames": frames, "frame_steps": frame_steps, "wall_time": wall,
+            "threads": m.threads, "total_steps": total}
+
+
+def default_threads() -> int:
+    return int(os.environ.get("OMP_NUM_THREADS", os.cpu_count() or 1))

@@ -1,0 +1,27 @@
+# The engine: plain C++17, no Python, no files, no YAML.
+add_library(dlsm_core STATIC
+  src/calibration.cpp
+  src/drying_schedule.cpp
+  src/lattice.cpp
+  src/bond_network.cpp
+  src/local_strain.cpp
+  src/restraint.cpp
+  src/model.cpp
+  src/stable_step.cpp
+)
+target_include_directories(dlsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dlsm_core PUBLIC Eigen3::Eigen)
+target_compile_options(dlsm_core PRIVATE -Wall -Wextra -O3)
+if(DLSM_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native DLSM_HAS_MARCH_NATIVE)
+  if(DLSM_HAS_MARCH_NATIVE)
+    # No -ffast-math: results must not depend on reassociation choices.
+    target_compile_options(dlsm_core PRIVATE -march=native -ffp-contract=off)
+  endif()
+endif()
+if(DLSM_OPENMP)
+  find_package(OpenMP REQUIRED)
+  target_link_libraries(dlsm_core PUBLIC OpenMP::OpenMP_CXX)
+  target_compile_definitions(dlsm_core PUBLIC DLSM_HAVE_OPENMP=1)
+endif()

@@ -1,0 +1,34 @@
+// Least-squares local strain of each particle (the DLSM shear spring's input, DESIGN 3.3).
+#pragma once
+#include <vector>
+
+#include "dlsm/bond_network.hpp"
+
+namespace dlsm {
+
+/// Number of independent components of a symmetric dim x dim tensor, stored as
+/// 2D: (xx, yy, xy); 3D: (xx, yy, zz, xy, xz, yz).
+constexpr int sym_size(int dim) { return dim == 2 ? 3 : 6; }
+
+/// A_i^-1 with A_i = sum_j X_ij X_ij^T over the intact bonds of i (X_ij = x0_j - x0_i).
+/// Cached; recomputed only for particles whose bonds broke. A particle whose intact bonds do
+/// not span the space (fewer than dim independent directions, or condition worse than 1e-8)
+/// gets a zero inverse, hence zero strain: never NaN.
+class LocalStrainOperator {
+ public:
+  LocalStrainOperator() = default;
+  LocalStrainOperator(int dim, const std::vector<double>* x0, const BondNetwork& bonds);
+  void update_particle(int p, const BondNetwork& bonds);
+  /// Strain eps_i = sym(G_i), G_i = (sum_j (u_j - u_i) X_ij^T) A_i^-1, into eps (N x sym_size).
+  void compute(const std::vector<double>* x, const BondNetwork& bonds, std::vector<double>& eps,
+               int threads) const;
+  const std::vector<double>& inverse() const { return a_inv_; }
+  std::size_t degenerate_count() const;
+
+ private:
+  int dim_ = 3;
+  const std::vector<double>* x0_ = nullptr;
+  std::vector<double> a_inv_;  // N x sym_size, symmetric
+};
+
+}  // namespace dlsm

@@ -1,0 +1,120 @@
+// The DLSM system: particles, bonds, force laws, explicit integration and failure events.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dlsm/bond_network.hpp"
+#include "dlsm/drying_schedule.hpp"
+#include "dlsm/lattice.hpp"
+#include "dlsm/local_strain.hpp"
+#include "dlsm/restraint.hpp"
+
+namespace dlsm {
+
+/// Physical and numerical constants of a model (SI units).
+struct ModelParameters {
+  double k_n = 0.0;            ///< normal stiffness [N/m]
+  double k_s = 0.0;            ///< shear stiffness [N/m]; 0 skips the shear law entirely
+  double density = 0.0;        ///< [kg/m^3]; particle mass = density V / N
+  double damping = 0.0;        ///< mass-proportional damping coefficient c [1/s] (dt-independent)
+  double dt = 0.0;             ///< time step [s]; 0 = take safety * 2 / omega_max
+  double dt_safety = 0.5;      ///< fraction of the stability limit used when dt = 0
+  bool water_bonds = false;    ///< suction force law (eqs 8-10); false skips it entirely
+  double air_entry_strain = 0.0;  ///< sigma_s* / E (eq 12): u_w* = this x l0
+  double weak_factor = 1.0;       ///< kappa: weak water bonds fail at kappa u_w*
+  bool spring_failure = false;    ///< tension failure of springs (eq 13)
+  double failure_strain = 0.0;    ///< sigma_t* / E: u* = this x l0
+  DryingSchedule drying;
+  std::int64_t drying_steps = 0;  ///< if > 0: tau = drying_steps x dt (tau in pseudo-time steps)
+};
+
+/// One failure event.
+struct Event {
+  std::int64_t step;
+  double t;
+  double w;
+  std::int32_t bond;
+  std::int8_t kind;  ///< 1 = water bond failure (air entry), 2 = spring failure
+};
+
+class Model {
+ public:
+  Model(const Lattice& lattice, const ModelParameters& params, const Restraints& restraints,
+        const std::vector<std::int32_t>& weak_bonds);
+
+  /// Advance n explicit steps (central differences, paper eq 4). Throws NumericalInstability on
+  /// NaN or runaway motion; the state is then left at the failing step.
+  void advance(std::int64_t n);
+
+  /// Forces on every particle at the current positions and time, without changing the state
+  /// (for tests: equilibrium, Newton's third law, finite differences).
+  void compute_forces(std::vector<double>* f) const;
+  /// Elastic energy: springs (1/2 k_n u_n^2, compression only once broken), shear
+  /// (1/2 k_s |u_s|^2) and restraint springs [J]. Deterministic for any thread count.
+  double elastic_energy() const;
+  double kinetic_energy() const;
+  /// Virial stress of particle p: (1 / 2V_p) sum_j f_ij (x) X_ij, 3x3 row-major [Pa], with
+  /// V_p = cell volume. Exact Cauchy stress of an interior particle under homogeneous strain.
+  std::vector<double> particle_stress(int p) const;
+
+  /// Largest eigenvalue of M^-1 K at the reference state, by power iteration [1/s^2].
+  double omega_max_squared(int iterations = 200) const;
+  double stable_dt() const;  ///< 2 / omega_max
+
+  void set_threads(int n);
+  int threads() const { return threads_; }
+  /// Thread ids that worked on the last parallel loop, one entry per particle block.
+  std::vector<int> last_thread_ids() const { return thread_ids_; }
+
+  // State access (numpy views in Python).
+  std::vector<double>& position(int c) { return x_[c]; }
+  std::vector<double>& velocity(int c) { return v_[c]; }
+  const std::vector<double>& reference_position(int c) const { return x0_[c]; }
+  const BondNetwork& bonds() const { return bonds_; }
+  const Restraints& restraints() const { return restraints_; }
+  const std::vector<Event>& events() const { return events_; }
+  const ModelParameters& parameters() const { return p_; }
+  int dim() const { return dim_; }
+  std::int64_t step() const { return step_; }
+  double time() const { return step_ * p_.dt; }
+  double particle_mass() const { return mass_; }
+  double cell_volume() const { return cell_volume_; }
+  std::size_t n_particles() const { return x_[0].size(); }
+  std::size_t n_bonds() const { return bonds_.size(); }
+  std::size_t count_broken_springs() const;
+  std::size_t count_failed_water_bonds() const;
+  /// Bytes held by all engine arrays (positions, velocities, bonds, CSR, caches, restraints).
+  std::size_t bytes() const;
+  std::string laws() const;  ///< which force laws this scene runs, e.g. "normal+shear+water"
+
+ private:
+  template <int D, bool Shear, bool Water, bool Check>
+  void step_kernel(double eps_s);
+  template <int D, bool Shear, bool Water>
+  void force_kernel(const std::vector<double>* x, double eps_s, std::vector<double>* f) const;
+  void forces_at(const std::vector<double>* x, double eps_s, bool water,
+                 std::vector<double>* f) const;
+  void restraint_forces(const std::vector<double>* x, std::vector<double>* f) const;
+  void one_step();
+  void apply_failures();
+  void check_health() const;
+  bool shear_on() const { return p_.k_s != 0.0; }
+  bool check_on() const { return p_.water_bonds || p_.spring_failure; }
+
+  int dim_;
+  ModelParameters p_;
+  double mass_ = 0.0, cell_volume_ = 0.0, spacing_ = 0.0;
+  int threads_ = 1;
+  std::int64_t step_ = 0;
+  std::vector<double> x0_[3], x_[3], v_[3];
+  BondNetwork bonds_;
+  LocalStrainOperator strain_op_;
+  std::vector<double> eps_;  // per-particle local strain (shear law only)
+  Restraints restraints_;
+  std::vector<Event> events_;
+  std::vector<std::vector<std::pair<std::int32_t, std::int8_t>>> pending_;  // per thread
+  std::vector<int> thread_ids_;
+};
+
+}  // namespace dlsm

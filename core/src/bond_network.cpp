@@ -1,0 +1,69 @@
+#include "dlsm/bond_network.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "dlsm/errors.hpp"
+
+namespace dlsm {
+
+BondNetwork::BondNetwork(const Lattice& lattice, bool water)
+    : i(lattice.bond_i), j(lattice.bond_j), l0(lattice.rest_lengths()) {
+  const std::size_t n = lattice.n_particles(), m = i.size();
+  const std::uint8_t s0 = kSpringIntact | (water ? kWaterIntact : 0);
+  state.assign(m, s0);
+  for (std::size_t b = 0; b < m; ++b) {
+    if (i[b] < 0 || j[b] < 0 || static_cast<std::size_t>(i[b]) >= n ||
+        static_cast<std::size_t>(j[b]) >= n || i[b] >= j[b])
+      throw_invalid("bond " + std::to_string(b) + " particles", i[b],
+                    "0 <= i < j < n_particles");
+    if (!(l0[b] > 0.0)) throw_invalid("bond " + std::to_string(b) + " rest length", l0[b], "> 0");
+  }
+  // CSR by particle; within a row, neighbours in increasing index order (fixed summation order).
+  row.assign(n + 1, 0);
+  for (std::size_t b = 0; b < m; ++b) { ++row[i[b] + 1]; ++row[j[b] + 1]; }
+  std::partial_sum(row.begin(), row.end(), row.begin());
+  nbr.resize(2 * m);
+  bond.resize(2 * m);
+  std::vector<std::int32_t> fill(row.begin(), row.end() - 1);
+  for (std::size_t b = 0; b < m; ++b) {
+    nbr[fill[i[b]]] = j[b]; bond[fill[i[b]]++] = static_cast<std::int32_t>(b);
+    nbr[fill[j[b]]] = i[b]; bond[fill[j[b]]++] = static_cast<std::int32_t>(b);
+  }
+  std::vector<std::int32_t> order;
+  for (std::size_t p = 0; p < n; ++p) {
+    const int lo = row[p], hi = row[p + 1];
+    order.resize(hi - lo);
+    std::iota(order.begin(), order.end(), lo);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return nbr[a] < nbr[b]; });
+    std::vector<std::int32_t> nb(hi - lo), bb(hi - lo);
+    for (int k = 0; k < hi - lo; ++k) { nb[k] = nbr[order[k]]; bb[k] = bond[order[k]]; }
+    std::copy(nb.begin(), nb.end(), nbr.begin() + lo);
+    std::copy(bb.begin(), bb.end(), bond.begin() + lo);
+  }
+}
+
+std::size_t BondNetwork::bytes() const {
+  return i.size() * 4 + j.size() * 4 + l0.size() * 8 + state.size() + row.size() * 4 +
+         nbr.size() * 4 + bond.size() * 4;
+}
+
+std::vector<std::int32_t> choose_weak_bonds(std::size_t n_bonds, double ratio,
+                                            std::uint64_t seed) {
+  require_range("heterogeneity.random_ratio (fraction of weak water bonds)", ratio, 0.0, 1.0,
+                true, true);
+  const std::size_t k = static_cast<std::size_t>(std::llround(ratio * n_bonds));
+  std::vector<std::int32_t> idx(n_bonds);
+  std::iota(idx.begin(), idx.end(), 0);
+  SeededStream rng(seed);
+  for (std::size_t a = 0; a < k; ++a) {  // partial Fisher-Yates
+    const std::size_t b = a + static_cast<std::size_t>(rng.uniform() * (n_bonds - a));
+    std::swap(idx[a], idx[std::min(b, n_bonds - 1)]);
+  }
+  idx.resize(k);
+  std::sort(idx.begin(), idx.end());
+  return idx;
+}
+
+}  // namespace dlsm

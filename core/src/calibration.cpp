@@ -1,0 +1,47 @@
+#include "dlsm/calibration.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "dlsm/errors.hpp"
+
+namespace dlsm {
+
+double max_poisson_ratio(Formulation f) {
+  return f == Formulation::PlaneStress ? 1.0 / 3.0 : 0.25;
+}
+
+SpringStiffness calibrate(double E, double nu, double alpha, Formulation f) {
+  require_range("E (Young's modulus, Pa)", E, 0.0, INFINITY);
+  require_range("alpha (microstructure coefficient, 1/m)", alpha, 0.0, INFINITY);
+  const double nu_max = max_poisson_ratio(f);
+  const char* name = f == Formulation::ThreeD        ? "3D"
+                     : f == Formulation::PlaneStress ? "plane stress"
+                                                     : "plane strain";
+  if (!(nu > -1.0 && nu <= nu_max)) {
+    throw_invalid("nu (Poisson's ratio)", nu,
+                  std::string("(-1, ") + (nu_max > 0.3 ? "1/3" : "1/4") + "] in " + name +
+                      ": above it the DLSM shear stiffness k_s is negative and the lattice "
+                      "operator loses positive definiteness");
+  }
+  SpringStiffness k{};
+  switch (f) {
+    case Formulation::ThreeD:  // paper eqs 1-2
+      k.k_n = 3.0 * E / (alpha * (1.0 - 2.0 * nu));
+      k.k_s = 3.0 * E * (1.0 - 4.0 * nu) / (alpha * (1.0 + nu) * (1.0 - 2.0 * nu));
+      break;
+    case Formulation::PlaneStress:
+      k.k_n = 2.0 * E / (alpha * (1.0 - nu));
+      k.k_s = 2.0 * E * (1.0 - 3.0 * nu) / (alpha * (1.0 - nu * nu));
+      break;
+    case Formulation::PlaneStrain:
+      k.k_n = 2.0 * E / (alpha * (1.0 + nu) * (1.0 - 2.0 * nu));
+      k.k_s = k.k_n * (1.0 - 4.0 * nu);
+      break;
+  }
+  // Exactly zero at the limit, so the shear law is skipped rather than run with round-off.
+  if (std::abs(k.k_s) < 1e-14 * k.k_n) k.k_s = 0.0;
+  return k;
+}
+
+}  // namespace dlsm

@@ -1,0 +1,37 @@
+#include "dlsm/drying_schedule.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dlsm/errors.hpp"
+
+namespace dlsm {
+
+void DryingSchedule::validate() const {
+  require_range("drying.tau (drying duration, s)", tau, 0.0, INFINITY);
+  if (law == DryingLaw::Exponential) {
+    require_range("drying.a (exponent of eq 5)", a, 0.0, 1.0, true, false);
+  } else {
+    require_range("drying.eps_v_final (final volumetric strain)", eps_v_final, 0.0, 1.0, true);
+  }
+  require_range("drying.w0 (initial water content)", w0, 0.0, 10.0, true);
+  require_range("drying.w_final (final water content)", w_final, 0.0, w0, true, true);
+}
+
+double DryingSchedule::shrinkage_strain(double t) const {
+  const double s = std::min(std::max(t / tau, 0.0), 1.0);
+  if (law == DryingLaw::Exponential) return -std::expm1(-a * s);  // eq 5: 1 - exp(-a t/tau)
+  return eps_v_final / 3.0 * s;                                   // eq 6, per direction
+}
+
+double DryingSchedule::water_content(double t) const {
+  const double s = std::min(std::max(t / tau, 0.0), 1.0);
+  return w0 - (w0 - w_final) * s;
+}
+
+double exponent_from_volumetric_strain(double eps_v_final) {
+  require_range("eps_v_final (final volumetric strain)", eps_v_final, 0.0, 3.0);
+  return -std::log1p(-eps_v_final / 3.0);  // eq 14
+}
+
+}  // namespace dlsm

@@ -1,0 +1,488 @@
+#include "dlsm/model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "dlsm/errors.hpp"
+
+#ifdef DLSM_HAVE_OPENMP
+#include <omp.h>
+#else
+inline int omp_get_thread_num() { return 0; }
+inline int omp_get_max_threads() { return 1; }
+#endif
+
+namespace dlsm {
+
+namespace {
+
+constexpr int kBlock = 4096;  // fixed reduction blocks: sums independent of the thread count
+
+/// Deterministic parallel sum of term(p) over p in [0, n): fixed blocks, then a serial sum.
+template <class Term>
+double block_sum(std::size_t n, int threads, Term term) {
+  const std::size_t nb = (n + kBlock - 1) / kBlock;
+  std::vector<double> part(nb, 0.0);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t b = 0; b < nb; ++b) {
+    double s = 0.0;
+    const std::size_t hi = std::min(n, (b + 1) * kBlock);
+    for (std::size_t p = b * kBlock; p < hi; ++p) s += term(p);
+    part[b] = s;
+  }
+  double s = 0.0;
+  for (double v : part) s += v;
+  return s;
+}
+
+template <int D>
+inline void load_sym(const double* e, double E[D][D]) {
+  if constexpr (D == 2) {
+    E[0][0] = e[0]; E[1][1] = e[1]; E[0][1] = E[1][0] = e[2];
+  } else {
+    E[0][0] = e[0]; E[1][1] = e[1]; E[2][2] = e[2];
+    E[0][1] = E[1][0] = e[3]; E[0][2] = E[2][0] = e[4]; E[1][2] = E[2][1] = e[5];
+  }
+}
+
+/// Everything one particle's force gather reads, as raw pointers (keeps the hot loop simple).
+template <int D>
+struct View {
+  const double* x[D];
+  const double* x0[D];
+  const std::int32_t* row;
+  const std::int32_t* nbr;
+  const std::int32_t* bond;
+  const double* l0;
+  const std::uint8_t* state;
+  const double* eps;
+  double kn, ks, air_entry, kappa, fail;
+  bool spring_failure;
+};
+
+/// Force on particle i from all its bonds (normal spring + water bond, paper eqs 8-9; DLSM shear
+/// spring from the local strain), and, when Check, the failures of the bonds i owns (i < j):
+/// air entry u_n + eps_s l0 >= u_w* (eqs 10-12), spring failure u_n >= u* (eq 13).
+template <int D, bool Shear, bool Water, bool Check>
+inline void particle_force(const View<D>& w, int i, double eps_s, double* fi,
+                           std::vector<std::pair<std::int32_t, std::int8_t>>* pend) {
+  double xi[D];
+  for (int c = 0; c < D; ++c) { xi[c] = w.x[c][i]; fi[c] = 0.0; }
+  constexpr int S = sym_size(D);
+  double Ei[D][D];
+  if constexpr (Shear) load_sym<D>(w.eps + static_cast<std::size_t>(i) * S, Ei);
+  for (int k = w.row[i]; k < w.row[i + 1]; ++k) {
+    const int j = w.nbr[k];
+    const int b = w.bond[k];
+    double dx[D], r2 = 0.0;
+    for (int c = 0; c < D; ++c) { dx[c] = w.x[c][j] - xi[c]; r2 += dx[c] * dx[c]; }
+    const double r = std::sqrt(r2);
+    const double L = w.l0[b];
+    const std::uint8_t s = w.state[b];
+    const double un = r - L;  // elongation, > 0 in tension
+    const bool intact = s & kSpringIntact;
+    double F;  // bond tension [N]
+    if (intact) {
+      F = w.kn * un;
+      if (Water && (s & kWaterIntact)) F += w.kn * eps_s * L;  // eq 9a: suction F^w = k_n eps_s l
+    } else {
+      F = un < 0.0 ? w.kn * un : 0.0;  // broken: compression-only contact
+    }
+    const double g = F / r;
+    for (int c = 0; c < D; ++c) fi[c] += g * dx[c];
+    if constexpr (Shear) {
+      if (intact) {
+        double n0[D], Ej[D][D], t[D], sn = 0.0;
+        for (int c = 0; c < D; ++c) n0[c] = (w.x0[c][j] - w.x0[c][i]) / L;
+        load_sym<D>(w.eps + static_cast<std::size_t>(j) * S, Ej);
+        for (int a = 0; a < D; ++a) {
+          t[a] = 0.0;
+          for (int c = 0; c < D; ++c) t[a] += 0.5 * (Ei[a][c] + Ej[a][c]) * n0[c];
+          sn += n0[a] * t[a];
+        }
+        // u_s = l0 (eps_b n0 - (n0 . eps_b n0) n0); force +k_s u_s on i, -k_s u_s on j.
+        for (int c = 0; c < D; ++c) fi[c] += w.ks * L * (t[c] - sn * n0[c]);
+      }
+    }
+    if constexpr (Check) {
+      if (j > i) {
+        if (Water && (s & kWaterIntact)) {
+          const double limit = w.air_entry * L * ((s & kWeak) ? w.kappa : 1.0);
+          if (un + eps_s * L >= limit) pend->emplace_back(b, 1);
+        }
+        if (w.spring_failure && intact && un >= w.fail * L) pend->emplace_back(b, 2);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Model::Model(const Lattice& lattice, const ModelParameters& params, const Restraints& restraints,
+             const std::vector<std::int32_t>& weak_bonds)
+    : dim_(lattice.dim), p_(params), restraints_(restraints) {
+  if (dim_ != 2 && dim_ != 3) throw_invalid("lattice dimension", dim_, "2 or 3");
+  const std::size_t n = lattice.n_particles();
+  if (n < 2) throw_invalid("number of particles", n, "at least 2");
+  require_range("material.k_n (normal stiffness, N/m)", p_.k_n, 0.0, INFINITY);
+  require_range("material.k_s (shear stiffness, N/m)", p_.k_s, 0.0, INFINITY, true);
+  require_range("material.density (kg/m^3)", p_.density, 0.0, INFINITY);
+  require_range("solver.damping (coefficient, 1/s)", p_.damping, 0.0, INFINITY, true);
+  require_range("solver.dt_safety (fraction of the stability limit)", p_.dt_safety, 0.0, 1.0,
+                false, true);
+  require_range("solver.dt (s)", p_.dt, 0.0, INFINITY, true);
+  if (p_.water_bonds) {
+    if (p_.drying_steps < 0) throw_invalid("solver.steps (drying duration in steps)", p_.drying_steps, ">= 1");
+    if (p_.drying_steps > 0) p_.drying.tau = 1.0;  // placeholder until dt is known
+    p_.drying.validate();
+    require_range("material.air_entry_strain (sigma_s*/E)", p_.air_entry_strain, 0.0, INFINITY);
+    require_range("heterogeneity.kappa (weak air-entry factor)", p_.weak_factor, 0.0, 1.0, true,
+                  true);
+  }
+  if (p_.spring_failure)
+    require_range("material.failure_strain (sigma_t*/E)", p_.failure_strain, 0.0, INFINITY);
+  restraints_.validate(n);
+
+  cell_volume_ = lattice.volume / n;
+  mass_ = p_.density * cell_volume_;
+  spacing_ = lattice.spacing;
+  for (int c = 0; c < 3; ++c) {
+    x0_[c] = lattice.x0[c];
+    x_[c] = lattice.x0[c];
+    v_[c].assign(dim_ > c ? n : 0, 0.0);
+    if (c >= dim_) { x0_[c].clear(); x_[c].clear(); }
+  }
+  bonds_ = BondNetwork(lattice, p_.water_bonds);
+  for (std::int32_t b : weak_bonds) {
+    if (b < 0 || static_cast<std::size_t>(b) >= bonds_.size())
+      throw_invalid("weak bond index", b, "0 <= index < n_bonds");
+    bonds_.state[b] |= kWeak;
+  }
+  if (shear_on()) strain_op_ = LocalStrainOperator(dim_, x0_, bonds_);
+  set_threads(omp_get_max_threads());
+
+  const double dt_crit = stable_dt();
+  if (p_.dt == 0.0) {
+    p_.dt = p_.dt_safety * dt_crit;
+  } else if (p_.dt > dt_crit) {
+    std::ostringstream os;
+    os << "solver.dt = " << p_.dt << " s is above the stability limit 2/omega_max = " << dt_crit
+       << " s of this lattice (explicit central differences diverge): allowed (0, " << dt_crit
+       << "]; leave solver.dt unset to use dt_safety x the limit";
+    throw InvalidParameter(os.str());
+  }
+  if (p_.water_bonds && p_.drying_steps > 0) p_.drying.tau = p_.drying_steps * p_.dt;
+}
+
+void Model::set_threads(int n) {
+  if (n < 1 || n > 1024) throw_invalid("threads", n, "1..1024");
+  threads_ = n;
+  pending_.assign(n, {});
+}
+
+template <int D, bool Shear, bool Water, bool Check>
+void Model::step_kernel(double eps_s) {
+  View<D> w;
+  for (int c = 0; c < D; ++c) { w.x[c] = x_[c].data(); w.x0[c] = x0_[c].data(); }
+  w.row = bonds_.row.data(); w.nbr = bonds_.nbr.data(); w.bond = bonds_.bond.data();
+  w.l0 = bonds_.l0.data(); w.state = bonds_.state.data(); w.eps = eps_.data();
+  w.kn = p_.k_n; w.ks = p_.k_s; w.air_entry = p_.air_entry_strain; w.kappa = p_.weak_factor;
+  w.fail = p_.failure_strain; w.spring_failure = p_.spring_failure;
+  const int n = static_cast<int>(n_particles());
+  const double dt = p_.dt, ch = 0.5 * p_.damping * dt;
+  // Central differences with mass-proportional damping treated implicitly-averaged:
+  // v+ = ((1 - c dt/2) v- + dt f / m) / (1 + c dt/2), stable for any c >= 0.
+  const double a1 = (1.0 - ch) / (1.0 + ch), a2 = dt / (mass_ * (1.0 + ch));
+  double* v[D];
+  double* x[D];
+  for (int c = 0; c < D; ++c) { v[c] = v_[c].data(); x[c] = x_[c].data(); }
+  const std::size_t nr = restraints_.size();
+  const int nblocks = (n + kBlock - 1) / kBlock;
+  thread_ids_.assign(nblocks, -1);
+#pragma omp parallel num_threads(threads_)
+  {
+    const int tid = omp_get_thread_num();
+    auto* pend = &pending_[tid];
+#pragma omp for schedule(static)
+    for (int blk = 0; blk < nblocks; ++blk) {
+      thread_ids_[blk] = tid;
+      const int hi = std::min(n, (blk + 1) * kBlock);
+      for (int i = blk * kBlock; i < hi; ++i) {
+        double f[D];
+        particle_force<D, Shear, Water, Check>(w, i, eps_s, f, pend);
+        for (int c = 0; c < D; ++c) v[c][i] = a1 * v[c][i] + a2 * f[c];
+      }
+    }
+    // Restraint springs: only restrained particles are visited (each at most once).
+#pragma omp for schedule(static)
+    for (std::size_t r = 0; r < nr; ++r) {
+      const int p = restraints_.particle[r];
+      const double k = restraints_.stiffness[r];
+      double f[D] = {}, du[D] = {}, f2 = 0.0;
+      for (int c = 0; c < D; ++c) {
+        if (!(restraints_.mask[r] >> c & 1)) continue;
+        du[c] = x[c][p] - x0_[c][p] - restraints_.anchor[c][r];
+        f[c] = -k * du[c];
+        f2 += f[c] * f[c];
+      }
+      const double cap = restraints_.capacity[r];
+      if (f2 > cap * cap) {  // slip: return mapping onto |f| = cap
+        const double scale = cap / std::sqrt(f2);
+        for (int c = 0; c < D; ++c) {
+          restraints_.anchor[c][r] += du[c] * (1.0 - scale);
+          f[c] *= scale;
+        }
+      }
+      for (int c = 0; c < D; ++c) v[c][p] += a2 * f[c];
+    }
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i)
+      for (int c = 0; c < D; ++c) x[c][i] += dt * v[c][i];
+  }
+}
+
+void Model::one_step() {
+  const double t = time();
+  const double eps_s = p_.water_bonds ? p_.drying.shrinkage_strain(t) : 0.0;
+  if (shear_on()) strain_op_.compute(x_, bonds_, eps_, threads_);
+  const bool sh = shear_on(), wa = p_.water_bonds, ch = check_on();
+  // Each law is compiled in only where the scene uses it.
+#define DLSM_CASE(D)                                                         \
+  if (sh && wa) step_kernel<D, true, true, true>(eps_s);                     \
+  else if (sh && ch) step_kernel<D, true, false, true>(eps_s);               \
+  else if (sh) step_kernel<D, true, false, false>(eps_s);                    \
+  else if (wa) step_kernel<D, false, true, true>(eps_s);                     \
+  else if (ch) step_kernel<D, false, false, true>(eps_s);                    \
+  else step_kernel<D, false, false, false>(eps_s);
+  if (dim_ == 2) { DLSM_CASE(2) } else { DLSM_CASE(3) }
+#undef DLSM_CASE
+  if (ch) apply_failures();
+  ++step_;
+}
+
+void Model::apply_failures() {
+  std::vector<std::pair<std::int32_t, std::int8_t>> all;
+  for (auto& p : pending_) { all.insert(all.end(), p.begin(), p.end()); p.clear(); }
+  if (all.empty()) return;
+  std::sort(all.begin(), all.end());  // bond order, whatever thread found them
+  const double t = time();
+  const double w = p_.water_bonds ? p_.drying.water_content(t) : 0.0;
+  for (const auto& [b, kind] : all) {
+    events_.push_back({step_, t, w, b, kind});
+    if (kind == 1) {
+      bonds_.state[b] &= ~kWaterIntact;
+    } else {
+      // The crack takes the water bond with it (no event: C7 asks whether it had failed first).
+      bonds_.state[b] &= ~(kSpringIntact | kWaterIntact);
+      if (shear_on()) {
+        strain_op_.update_particle(bonds_.i[b], bonds_);
+        strain_op_.update_particle(bonds_.j[b], bonds_);
+      }
+    }
+  }
+}
+
+void Model::check_health() const {
+  const double limit = 0.25 * spacing_ / p_.dt;  // a quarter spacing per step is runaway
+  for (int c = 0; c < dim_; ++c)
+    for (std::size_t i = 0; i < v_[c].size(); ++i) {
+      const double vi = v_[c][i];
+      if (!(std::abs(vi) < limit)) {
+        std::ostringstream os;
+        os << "numerical instability at step " << step_ << ": particle " << i
+           << (vi != vi ? " has a NaN velocity" : " moves more than d/4 per step")
+           << " (|v| = " << std::abs(vi) << " m/s, dt = " << p_.dt
+           << " s); lower solver.dt_safety or check the stiffness contrast";
+        throw NumericalInstability(os.str());
+      }
+    }
+}
+
+void Model::advance(std::int64_t n) {
+  if (n < 0) throw_invalid("steps", n, ">= 0");
+  for (std::int64_t s = 0; s < n; ++s) {
+    one_step();
+    if ((step_ & 63) == 0 || s + 1 == n) check_health();
+  }
+}
+
+template <int D, bool Shear, bool Water>
+void Model::force_kernel(const std::vector<double>* x, double eps_s, std::vector<double>* f) const {
+  std::vector<double> eps;
+  if (Shear) strain_op_.compute(x, bonds_, eps, threads_);
+  View<D> w;
+  for (int c = 0; c < D; ++c) { w.x[c] = x[c].data(); w.x0[c] = x0_[c].data(); }
+  w.row = bonds_.row.data(); w.nbr = bonds_.nbr.data(); w.bond = bonds_.bond.data();
+  w.l0 = bonds_.l0.data(); w.state = bonds_.state.data(); w.eps = eps.data();
+  w.kn = p_.k_n; w.ks = p_.k_s; w.air_entry = 0; w.kappa = 1; w.fail = 0;
+  w.spring_failure = false;
+  const int n = static_cast<int>(n_particles());
+  for (int c = 0; c < D; ++c) f[c].assign(n, 0.0);
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (int i = 0; i < n; ++i) {
+    double fi[D];
+    particle_force<D, Shear, Water, false>(w, i, eps_s, fi, nullptr);
+    for (int c = 0; c < D; ++c) f[c][i] = fi[c];
+  }
+}
+
+void Model::forces_at(const std::vector<double>* x, double eps_s, bool water,
+                      std::vector<double>* f) const {
+  const bool sh = shear_on();
+  if (dim_ == 2) {
+    if (sh && water) force_kernel<2, true, true>(x, eps_s, f);
+    else if (sh) force_kernel<2, true, false>(x, eps_s, f);
+    else if (water) force_kernel<2, false, true>(x, eps_s, f);
+    else force_kernel<2, false, false>(x, eps_s, f);
+  } else {
+    if (sh && water) force_kernel<3, true, true>(x, eps_s, f);
+    else if (sh) force_kernel<3, true, false>(x, eps_s, f);
+    else if (water) force_kernel<3, false, true>(x, eps_s, f);
+    else force_kernel<3, false, false>(x, eps_s, f);
+  }
+}
+
+void Model::restraint_forces(const std::vector<double>* x, std::vector<double>* f) const {
+  for (std::size_t r = 0; r < restraints_.size(); ++r) {
+    const int p = restraints_.particle[r];
+    for (int c = 0; c < dim_; ++c)
+      if (restraints_.mask[r] >> c & 1)
+        f[c][p] -= restraints_.stiffness[r] * (x[c][p] - x0_[c][p] - restraints_.anchor[c][r]);
+  }
+}
+
+void Model::compute_forces(std::vector<double>* f) const {
+  const double eps_s = p_.water_bonds ? p_.drying.shrinkage_strain(time()) : 0.0;
+  forces_at(x_, eps_s, p_.water_bonds, f);
+  restraint_forces(x_, f);
+}
+
+double Model::kinetic_energy() const {
+  return block_sum(n_particles(), threads_, [&](std::size_t p) {
+    double s = 0.0;
+    for (int c = 0; c < dim_; ++c) s += v_[c][p] * v_[c][p];
+    return 0.5 * mass_ * s;
+  });
+}
+
+double Model::elastic_energy() const {
+  const BondNetwork& bn = bonds_;
+  double e = block_sum(n_bonds(), threads_, [&](std::size_t b) {
+    double r2 = 0.0;
+    for (int c = 0; c < dim_; ++c) {
+      const double dx = x_[c][bn.j[b]] - x_[c][bn.i[b]];
+      r2 += dx * dx;
+    }
+    const double un = std::sqrt(r2) - bn.l0[b];
+    const bool intact = bn.state[b] & kSpringIntact;
+    return (intact || un < 0.0) ? 0.5 * p_.k_n * un * un : 0.0;
+  });
+  if (shear_on()) {
+    std::vector<double> eps;
+    strain_op_.compute(x_, bn, eps, threads_);
+    const int S = sym_size(dim_), D = dim_;
+    e += block_sum(n_bonds(), threads_, [&](std::size_t b) {
+      if (!(bn.state[b] & kSpringIntact)) return 0.0;
+      double n0[3], t[3] = {0, 0, 0}, sn = 0.0, E[3][3];
+      for (int c = 0; c < D; ++c) n0[c] = (x0_[c][bn.j[b]] - x0_[c][bn.i[b]]) / bn.l0[b];
+      double e2[6];
+      for (int s = 0; s < S; ++s)
+        e2[s] = 0.5 * (eps[bn.i[b] * S + s] + eps[bn.j[b] * S + s]);
+      if (D == 2) {
+        E[0][0] = e2[0]; E[1][1] = e2[1]; E[0][1] = E[1][0] = e2[2];
+      } else {
+        load_sym<3>(e2, E);
+      }
+      for (int a = 0; a < D; ++a) {
+        for (int c = 0; c < D; ++c) t[a] += E[a][c] * n0[c];
+        sn += n0[a] * t[a];
+      }
+      double us2 = 0.0;
+      for (int c = 0; c < D; ++c) {
+        const double us = bn.l0[b] * (t[c] - sn * n0[c]);
+        us2 += us * us;
+      }
+      return 0.5 * p_.k_s * us2;
+    });
+  }
+  for (std::size_t r = 0; r < restraints_.size(); ++r) {
+    const int p = restraints_.particle[r];
+    for (int c = 0; c < dim_; ++c)
+      if (restraints_.mask[r] >> c & 1) {
+        const double du = x_[c][p] - x0_[c][p] - restraints_.anchor[c][r];
+        e += 0.5 * restraints_.stiffness[r] * du * du;
+      }
+  }
+  return e;
+}
+
+std::vector<double> Model::particle_stress(int p) const {
+  if (p < 0 || static_cast<std::size_t>(p) >= n_particles())
+    throw_invalid("particle", p, "0 <= p < n_particles");
+  // Force of each bond of p alone: the gather of particle_force, term by term.
+  std::vector<double> eps;
+  if (shear_on()) strain_op_.compute(x_, bonds_, eps, threads_);
+  const int S = sym_size(dim_), D = dim_;
+  const double eps_s = p_.water_bonds ? p_.drying.shrinkage_strain(time()) : 0.0;
+  std::vector<double> sigma(9, 0.0);
+  for (int k = bonds_.row[p]; k < bonds_.row[p + 1]; ++k) {
+    const int j = bonds_.nbr[k], b = bonds_.bond[k];
+    double dx[3] = {0, 0, 0}, X[3] = {0, 0, 0}, r2 = 0.0;
+    for (int c = 0; c < D; ++c) {
+      dx[c] = x_[c][j] - x_[c][p];
+      X[c] = x0_[c][j] - x0_[c][p];
+      r2 += dx[c] * dx[c];
+    }
+    const double r = std::sqrt(r2), L = bonds_.l0[b], un = r - L;
+    const std::uint8_t s = bonds_.state[b];
+    const bool intact = s & kSpringIntact;
+    double F = intact ? p_.k_n * un : (un < 0 ? p_.k_n * un : 0.0);
+    if (intact && p_.water_bonds && (s & kWaterIntact)) F += p_.k_n * eps_s * L;
+    double fi[3];
+    for (int c = 0; c < 3; ++c) fi[c] = F / r * dx[c];
+    if (shear_on() && intact) {
+      double e2[6], E[3][3] = {}, t[3] = {0, 0, 0}, sn = 0.0;
+      for (int q = 0; q < S; ++q) e2[q] = 0.5 * (eps[p * S + q] + eps[j * S + q]);
+      if (D == 2) { E[0][0] = e2[0]; E[1][1] = e2[1]; E[0][1] = E[1][0] = e2[2]; }
+      else load_sym<3>(e2, E);
+      for (int a = 0; a < D; ++a) {
+        for (int c = 0; c < D; ++c) t[a] += E[a][c] * X[c] / L;
+        sn += X[a] / L * t[a];
+      }
+      for (int c = 0; c < D; ++c) fi[c] += p_.k_s * L * (t[c] - sn * X[c] / L);
+    }
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c) sigma[a * 3 + c] += fi[a] * X[c] / (2.0 * cell_volume_);
+  }
+  return sigma;
+}
+
+std::size_t Model::count_broken_springs() const {
+  return std::count_if(bonds_.state.begin(), bonds_.state.end(),
+                       [](std::uint8_t s) { return !(s & kSpringIntact); });
+}
+
+std::size_t Model::count_failed_water_bonds() const {
+  if (!p_.water_bonds) return 0;
+  return std::count_if(bonds_.state.begin(), bonds_.state.end(),
+                       [](std::uint8_t s) { return !(s & kWaterIntact); });
+}
+
+std::size_t Model::bytes() const {
+  std::size_t b = bonds_.bytes() + restraints_.bytes() + eps_.size() * 8 +
+                  strain_op_.inverse().size() * 8 + events_.size() * sizeof(Event);
+  for (int c = 0; c < 3; ++c) b += (x0_[c].size() + x_[c].size() + v_[c].size()) * 8;
+  return b;
+}
+
+std::string Model::laws() const {
+  std::string s = "normal";
+  if (shear_on()) s += "+shear";
+  if (p_.water_bonds) s += "+water";
+  if (p_.spring_failure) s += "+failure";
+  if (restraints_.size()) s += "+restraint";
+  return s;
+}
+
+}  // namespace dlsm
