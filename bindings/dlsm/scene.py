@@ -102,11 +102,25 @@ def _get(scene: dict, path: str, required: bool = True):
     return node
 
 
+def _put(scene: dict, path: str, value) -> None:
+    keys = path.split(".")
+    node = scene
+    for k in keys[:-1]:
+        node = node[k]
+    node[keys[-1]] = value
+
+
 def _number(scene, path, lo=-math.inf, hi=math.inf, lo_open=True, hi_open=True, required=True,
             integer=False):
     v = _get(scene, path, required)
     if v is None:
         return None
+    if isinstance(v, str):  # YAML 1.1 reads 1.0e5 (no sign in the exponent) as a string
+        try:
+            v = float(v)
+        except ValueError:
+            raise bad(path, v, "a number") from None
+        _put(scene, path, v)
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         raise bad(path, v, "a number")
     if integer and int(v) != v:

@@ -1,0 +1,55 @@
+# Two commands for a fresh machine:
+#   make paper   set up and reproduce the paper (the main job)
+#   make test    set up and run every test (C++ and Python)
+# Both bootstrap a local virtual environment (.venv) idempotently.
+
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.dlsm-installed
+SOURCES := $(shell find core bindings analysis -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.py' -o -name 'CMakeLists.txt' \)) CMakeLists.txt pyproject.toml
+JOBS   ?= 2
+
+export MPLBACKEND := Agg
+export HDF5_USE_FILE_LOCKING := FALSE
+
+.PHONY: setup test test-cpp test-python paper demo bench clean
+
+setup: $(STAMP)
+
+$(STAMP): $(SOURCES)
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e '.[test,workflow]'
+	touch $@
+
+# GoogleTest comes from Debian's libgtest-dev when it is missing (needs root or sudo).
+gtest:
+	@if [ ! -f /usr/include/gtest/gtest.h ]; then \
+	  echo "installing GoogleTest (libgtest-dev)"; \
+	  if [ "$$(id -u)" = 0 ]; then apt-get install -y -q libgtest-dev >/dev/null || (apt-get update -q && apt-get install -y -q libgtest-dev >/dev/null); \
+	  else sudo apt-get install -y -q libgtest-dev >/dev/null; fi; \
+	fi
+
+test-cpp: setup gtest
+	$(VENV)/bin/cmake -S . -B build-cpp -G Ninja -DDLSM_BUILD_TESTS=ON -DDLSM_BUILD_PYTHON=OFF \
+	  -DPython_EXECUTABLE=$(abspath $(PY)) > build-cpp.log 2>&1 || (cat build-cpp.log; exit 1)
+	$(VENV)/bin/cmake --build build-cpp -j $(JOBS)
+	cd build-cpp && ../$(VENV)/bin/ctest --output-on-failure -j 1
+
+test-python: setup
+	$(PY) -m pytest -q
+
+test: test-cpp test-python
+
+demo: setup
+	$(VENV)/bin/dlsm run config/scenes/demo.yaml -o results/demo.nc
+
+bench: setup
+	$(VENV)/bin/dlsm bench --json
+
+paper: setup
+	$(VENV)/bin/dlsm run config/scenes/demo.yaml -o results/demo.nc
+
+clean:
+	rm -rf build build-cpp build-cpp.log results .snakemake

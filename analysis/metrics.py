@@ -1,0 +1,194 @@
+"""One flat dictionary of crack metrics per run (graph, raster, first crack, C7)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import as_bond_flags, as_bond_steps, as_bonds, as_domain, as_positions, positive
+from .bond_graph import bond_graph_metrics
+from .crack_map import crack_map
+from .first_crack import failure_steps_from_events, first_crack, spring_after_water
+from .raster_metrics import raster_metrics
+from .top_layer import top_layer
+
+#: Unit and meaning of every key returned by :func:`crack_metrics`.
+METRIC_UNITS: dict[str, tuple[str, str]] = {
+    "graph_n_clods": ("1", "clods (intact-bond components) with >= min_particles particles"),
+    "graph_n_small_clods": ("1", "clods ignored for having < min_particles particles"),
+    "graph_clod_area_mean_m2": ("m2", "mean clod area"),
+    "graph_clod_area_median_m2": ("m2", "median clod area"),
+    "graph_clod_area_max_m2": ("m2", "largest clod area"),
+    "graph_n_broken_bonds": ("1", "broken springs"),
+    "graph_broken_bond_fraction": ("1", "broken springs / all springs"),
+    "graph_n_cracks": ("1", "cracks (broken-bond components) with >= min_bonds bonds"),
+    "graph_n_small_cracks": ("1", "cracks ignored for having < min_bonds bonds"),
+    "graph_crack_length_m": ("m", "Crofton estimate of total crack length"),
+    "graph_crack_length_max_m": ("m", "length of the longest crack"),
+    "graph_crack_density_per_m": ("m-1", "crack length / surface area"),
+    "graph_n_through_cracks": ("1", "cracks spanning the bar width"),
+    "graph_n_pieces": ("1", "clods spanning the bar width (pieces of the bar)"),
+    "raster_cif": ("1", "crack intensity factor, crack area / surface area"),
+    "raster_crack_area_m2": ("m2", "crack pixel area"),
+    "raster_crack_length_m": ("m", "skeleton length"),
+    "raster_crack_density_per_m": ("m-1", "skeleton length / surface area"),
+    "raster_crack_width_mean_m": ("m", "crack area / skeleton length"),
+    "raster_n_clods": ("1", "non-crack regions >= min_clod_area"),
+    "raster_n_small_clods": ("1", "non-crack regions ignored for being < min_clod_area"),
+    "raster_clod_area_mean_m2": ("m2", "mean clod area"),
+    "raster_clod_area_median_m2": ("m2", "median clod area"),
+    "raster_clod_area_max_m2": ("m2", "largest clod area"),
+    "raster_n_nodes": ("1", "junctions + free ends"),
+    "raster_n_ends": ("1", "free crack ends (border ends included)"),
+    "raster_n_junctions": ("1", "junctions (>= 3 branches)"),
+    "raster_n_junctions_3": ("1", "three-branch junctions"),
+    "raster_n_junctions_4plus": ("1", "junctions with >= 4 branches"),
+    "raster_n_nodes_per_m2": ("m-2", "nodes / surface area"),
+    "raster_n_segments": ("1", "skeleton segments between nodes (loops included)"),
+    "raster_n_segments_per_m2": ("m-2", "segments / surface area"),
+    "raster_segment_length_mean_m": ("m", "mean segment length"),
+    "raster_junction_min_angle_mean_deg": ("degree", "mean smallest branch angle of junctions"),
+    "raster_junction_max_angle_mean_deg": ("degree", "mean largest branch angle of junctions"),
+    "raster_frac_right_angle_junctions": ("1", "junctions whose smallest angle < 105 degrees"),
+    "raster_frac_t_junctions": ("1", "three-branch junctions whose largest angle > 150 degrees"),
+    "first_crack_step": ("1", "step of the first spring failure (-1: none)"),
+    "first_crack_w": ("1", "water content at the first spring failure"),
+    "first_crack_bond": ("1", "bond index of the first spring failure (-1: none)"),
+    "first_crack_x_m": ("m", "x of the first broken bond's midpoint"),
+    "first_crack_y_m": ("m", "y of the first broken bond's midpoint"),
+    "first_crack_offset_from_middle": ("1", "|x - Lx/2| / (Lx/2) of the first crack"),
+    "first_air_entry_step": ("1", "step of the first water-bond failure (-1: none)"),
+    "first_air_entry_w": ("1", "water content at the first water-bond failure"),
+    "n_spring_failures": ("1", "springs that failed"),
+    "n_spring_failures_after_water": ("1", "spring failures at or after their water bond's failure"),
+    "n_spring_failures_intact_water": ("1", "spring failures with the water bond still intact"),
+    "frac_spring_after_water": ("1", "claim C7 fraction: 1 when no spring breaks before air entry"),
+}
+
+
+def crack_metrics(
+    x0,
+    bonds,
+    broken,
+    d,
+    domain,
+    *,
+    events=None,
+    spring_fail_step=None,
+    water_fail_step=None,
+    min_particles: int = 3,
+    min_bonds: int = 2,
+    min_clod_area=None,
+    bar_axis: str = "x",
+    through_tolerance: float = 2.5,
+    connectivity: str = "triangle",
+    pixel_size=None,
+    crack_width=None,
+    junction_merge_distance=None,
+    prune_length=None,
+    length_step=None,
+    probe_distance=None,
+) -> dict:
+    """All crack metrics of one run as a flat ``dict[str, float | int]``.
+
+    Parameters
+    ----------
+    x0 : array_like, shape (N, 2) or (N, 3)
+        Initial positions, m, covering [0, Lx] x [0, Ly]. 3D runs are analysed
+        on their top layer (:func:`top_layer`); first-crack positions use all
+        bonds.
+    bonds : array_like, shape (M, 2), int
+        Particle index pairs.
+    broken : array_like, shape (M,), bool
+        Spring broken at the end of the run.
+    d : float
+        Particle spacing, m.
+    domain : (Lx, Ly) or (Lx, Ly, Lz)
+        Sample size, m.
+    events : mapping, optional
+        Event log with ``step``, ``w``, ``bond``, ``kind`` (see
+        :mod:`.first_crack`); gives the first-crack keys, and the failure
+        steps when those are not passed.
+    spring_fail_step, water_fail_step : array_like, shape (M,), int, optional
+        Failure step per bond, -1 if never; give the C7 keys.
+    min_particles : int
+        Smallest clod counted, particles (graph); also sets the raster default
+        ``min_clod_area = min_particles * (Lx Ly / N) / 4`` (a quarter, since
+        the drawn crack band eats into small clods).
+    min_bonds : int
+        Smallest crack counted, broken bonds.
+    min_clod_area : float, optional
+        Smallest raster clod counted, m^2.
+    bar_axis, through_tolerance, connectivity
+        See :func:`bond_graph_metrics`.
+    pixel_size, crack_width, junction_merge_distance, prune_length, length_step, probe_distance
+        See :func:`crack_map`.
+
+    Returns
+    -------
+    dict
+        Keys and units in :data:`METRIC_UNITS`. Keys are always present:
+        without an event log or failure steps, floats are NaN and steps and
+        counts -1.
+    """
+    x = as_positions(x0)
+    b = as_bonds(bonds, x.shape[0])
+    br = as_bond_flags(broken, b.shape[0])
+    d = positive(d, "d")
+    lx, ly = as_domain(domain)
+    layer = top_layer(x, b, br, d)
+    n2 = layer.positions.shape[0]
+
+    out = bond_graph_metrics(
+        layer.positions,
+        layer.bonds,
+        layer.broken,
+        d,
+        (lx, ly),
+        min_particles=min_particles,
+        min_bonds=min_bonds,
+        bar_axis=bar_axis,
+        through_tolerance=through_tolerance,
+        connectivity=connectivity,
+    )
+    if crack_width is not None and np.ndim(crack_width) == 1:
+        crack_width = np.asarray(crack_width, dtype=np.float64)
+        if crack_width.shape != (b.shape[0],):
+            raise ValueError(f"crack_width: expected a scalar or shape ({b.shape[0]},), got {crack_width.shape}")
+        crack_width = crack_width[layer.bond_index]
+    cmap = crack_map(
+        layer.positions,
+        layer.bonds,
+        layer.broken,
+        d,
+        (lx, ly),
+        pixel_size=pixel_size,
+        crack_width=crack_width,
+        junction_merge_distance=junction_merge_distance,
+        prune_length=prune_length,
+        length_step=length_step,
+        probe_distance=probe_distance,
+    )
+    if min_clod_area is None:
+        min_clod_area = max(min_particles, 1) * lx * ly / n2 / 4
+    out.update(raster_metrics(cmap, min_clod_area))
+
+    if events is not None:
+        out.update(first_crack(events, x, b, (lx, ly)))
+        if spring_fail_step is None and water_fail_step is None:
+            spring_fail_step, water_fail_step = failure_steps_from_events(events, b.shape[0])
+    else:
+        out.update(first_crack({"step": [], "w": [], "bond": [], "kind": []}, x, b, (lx, ly)))
+    if (spring_fail_step is None) != (water_fail_step is None):
+        raise ValueError("spring_fail_step, water_fail_step: give both or neither")
+    if spring_fail_step is not None:
+        s = as_bond_steps(spring_fail_step, b.shape[0], "spring_fail_step")
+        w = as_bond_steps(water_fail_step, b.shape[0], "water_fail_step")
+        out.update(spring_after_water(s, w))
+    else:
+        out.update(
+            n_spring_failures=-1,
+            n_spring_failures_after_water=-1,
+            n_spring_failures_intact_water=-1,
+            frac_spring_after_water=np.nan,
+        )
+    return out

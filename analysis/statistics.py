@@ -1,0 +1,212 @@
+"""Statistics across seeds: confidence intervals and trend tests for the claims.
+
+All functions ignore NaN entries (a run that produced no value for a metric),
+and never warn on empty or constant samples: they return NaN instead.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+from scipy import stats
+
+
+def _confidence(confidence) -> float:
+    c = float(confidence)
+    if not 0 < c < 1:
+        raise ValueError(f"confidence: must be in (0, 1), got {confidence!r}")
+    return c
+
+
+def mean_confidence_interval(values, axis: int = -1, confidence: float = 0.95) -> dict:
+    """Mean, standard deviation, count and Student-t confidence interval.
+
+    Parameters
+    ----------
+    values : array_like
+        Samples (e.g. one metric over seeds) along ``axis``; NaN are ignored.
+    axis : int
+        Axis holding the samples.
+    confidence : float
+        Two-sided confidence level in (0, 1).
+
+    Returns
+    -------
+    dict of ndarray (shape of ``values`` without ``axis``)
+        ``mean``, ``std`` (sample, ddof = 1), ``n`` (finite samples, int),
+        ``ci_low``, ``ci_high`` = mean -/+ t_{(1+c)/2, n-1} std / sqrt(n).
+        ``std`` and the interval are NaN for n < 2, everything but n for n = 0.
+    """
+    c = _confidence(confidence)
+    v = np.moveaxis(np.asarray(values, dtype=np.float64), axis, -1)
+    finite = np.isfinite(v)
+    n = finite.sum(axis=-1)
+    vz = np.where(finite, v, 0.0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mean = np.where(n > 0, vz.sum(axis=-1) / n, np.nan)
+        dev = np.where(finite, v - mean[..., None], 0.0)
+        var = np.where(n > 1, (dev**2).sum(axis=-1) / (n - 1), np.nan)
+    std = np.sqrt(var)
+    df = np.where(n > 1, n - 1, 1)
+    t = np.where(n > 1, stats.t.ppf(0.5 * (1 + c), df), np.nan)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        half = t * std / np.sqrt(np.maximum(n, 1))
+    return {"mean": mean, "std": std, "n": n.astype(np.int64), "ci_low": mean - half, "ci_high": mean + half}
+
+
+def summarize_over_seeds(ds: xr.Dataset, dim: str = "seed", confidence: float = 0.95) -> xr.Dataset:
+    """Per-parameter statistics of every metric of an aggregated dataset.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Metrics with a ``dim`` dimension (e.g. dims (random_ratio, seed)).
+    dim : str
+        Dimension of the repeated runs.
+    confidence : float
+        Two-sided confidence level in (0, 1).
+
+    Returns
+    -------
+    xarray.Dataset
+        For each numeric variable ``v`` with ``dim``: ``v_mean``, ``v_std``,
+        ``v_ci_low``, ``v_ci_high``, ``v_n`` over the remaining dimensions
+        (attributes of ``v`` are copied). Variables without ``dim`` are kept.
+    """
+    if not isinstance(ds, xr.Dataset):
+        raise ValueError(f"ds: expected an xarray.Dataset, got {type(ds).__name__}")
+    if dim not in ds.dims:
+        raise ValueError(f"dim: {dim!r} is not a dimension of ds (dimensions: {list(ds.dims)})")
+    c = _confidence(confidence)
+    out = {}
+    for name, da in ds.data_vars.items():
+        if dim not in da.dims:
+            out[name] = da
+            continue
+        if not (np.issubdtype(da.dtype, np.number) or np.issubdtype(da.dtype, np.bool_)):
+            continue
+        res = mean_confidence_interval(da.values, axis=da.get_axis_num(dim), confidence=c)
+        dims = [k for k in da.dims if k != dim]
+        coords = {k: v for k, v in da.coords.items() if dim not in v.dims}
+        for key in ("mean", "std", "ci_low", "ci_high", "n"):
+            out[f"{name}_{key}"] = xr.DataArray(res[key], dims=dims, coords=coords, attrs=dict(da.attrs))
+    result = xr.Dataset(out, attrs=dict(ds.attrs))
+    result.attrs["confidence_level"] = c
+    return result
+
+
+def summarize_by_parameter(parameter, values, confidence: float = 0.95) -> dict:
+    """Statistics of a metric grouped by parameter value, for flat run tables.
+
+    Parameters
+    ----------
+    parameter : array_like, shape (R,)
+        Parameter value of each run.
+    values : array_like, shape (R,)
+        Metric of each run (NaN ignored).
+    confidence : float
+        Two-sided confidence level in (0, 1).
+
+    Returns
+    -------
+    dict of ndarray, shape (G,)
+        ``parameter`` (sorted unique values), ``mean``, ``std``, ``n``,
+        ``ci_low``, ``ci_high``.
+    """
+    p = np.asarray(parameter).ravel()
+    v = np.asarray(values, dtype=np.float64).ravel()
+    if p.shape != v.shape:
+        raise ValueError(f"values: expected {p.size} entries like parameter, got {v.size}")
+    groups, inv = np.unique(p, return_inverse=True)
+    counts = np.bincount(inv, minlength=groups.size)
+    table = np.full((groups.size, counts.max() if counts.size else 0), np.nan)
+    order = np.argsort(inv, kind="stable")
+    rank = np.arange(p.size) - np.repeat(np.r_[0, np.cumsum(counts)[:-1]], counts)
+    table[inv[order], rank] = v[order]
+    res = mean_confidence_interval(table, axis=1, confidence=confidence)
+    return {"parameter": groups, **res}
+
+
+def _paired_finite(parameter, metric):
+    if isinstance(metric, xr.DataArray) and isinstance(parameter, str):
+        if parameter not in metric.coords:
+            raise ValueError(f"parameter: {parameter!r} is not a coordinate of the metric")
+        parameter = metric[parameter].broadcast_like(metric)
+    x = np.asarray(parameter, dtype=np.float64).ravel()
+    y = np.asarray(metric, dtype=np.float64).ravel()
+    if x.shape != y.shape:
+        raise ValueError(f"metric: expected {x.size} entries like parameter, got {y.size}")
+    ok = np.isfinite(x) & np.isfinite(y)
+    return x[ok], y[ok]
+
+
+def trend_test(parameter, metric) -> dict:
+    """Rank correlation of a metric with a parameter over all runs.
+
+    Parameters
+    ----------
+    parameter : array_like, shape (R,), or str
+        Parameter value of each run; or, with ``metric`` an
+        ``xarray.DataArray``, the name of one of its coordinates (broadcast over
+        the other dimensions, e.g. seeds).
+    metric : array_like, shape (R,), or xarray.DataArray
+        Metric of each run; pairs with a NaN are dropped.
+
+    Returns
+    -------
+    dict
+        ``n`` (pairs used), ``spearman_rho``, ``spearman_p``, ``kendall_tau``,
+        ``kendall_p`` (two-sided), ``sign`` (+1 increasing, -1 decreasing,
+        0 none; from rho). NaN (sign 0) for fewer than 3 pairs or constant
+        input.
+    """
+    x, y = _paired_finite(parameter, metric)
+    out = {
+        "n": int(x.size),
+        "spearman_rho": np.nan,
+        "spearman_p": np.nan,
+        "kendall_tau": np.nan,
+        "kendall_p": np.nan,
+        "sign": 0,
+    }
+    if x.size < 3 or np.ptp(x) == 0 or np.ptp(y) == 0:
+        return out
+    rho, p_rho = stats.spearmanr(x, y)
+    tau, p_tau = stats.kendalltau(x, y)
+    out.update(
+        spearman_rho=float(rho),
+        spearman_p=float(p_rho),
+        kendall_tau=float(tau),
+        kendall_p=float(p_tau),
+        sign=int(np.sign(rho)),
+    )
+    return out
+
+
+def mann_whitney(a, b, alternative: str = "greater") -> dict:
+    """One-sided Mann-Whitney U test that group ``a`` tends to exceed ``b``.
+
+    Parameters
+    ----------
+    a, b : array_like
+        The two samples (NaN dropped).
+    alternative : {"greater", "less", "two-sided"}
+        "greater": H1 is that values of ``a`` are stochastically larger.
+
+    Returns
+    -------
+    dict
+        ``u`` (U statistic of ``a``), ``p``, ``n_a``, ``n_b``,
+        ``alternative``; u and p are NaN if a group is empty.
+    """
+    if alternative not in ("greater", "less", "two-sided"):
+        raise ValueError(f"alternative: expected 'greater', 'less' or 'two-sided', got {alternative!r}")
+    a = np.asarray(a, dtype=np.float64).ravel()
+    b = np.asarray(b, dtype=np.float64).ravel()
+    a, b = a[np.isfinite(a)], b[np.isfinite(b)]
+    out = {"u": np.nan, "p": np.nan, "n_a": int(a.size), "n_b": int(b.size), "alternative": alternative}
+    if a.size == 0 or b.size == 0:
+        return out
+    res = stats.mannwhitneyu(a, b, alternative=alternative)
+    out.update(u=float(res.statistic), p=float(res.pvalue))
+    return out

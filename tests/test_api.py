@@ -1,0 +1,111 @@
+"""Python API and CLI: datasets, NetCDF files, zero-copy views, the GIL, the benchmark."""
+import json
+import os
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+
+import dlsm
+from dlsm.dataset import write_atomic
+from scenes import drying, elastic_2d
+
+ROOT = Path(__file__).resolve().parents[1]
+DEMO = ROOT / "config" / "scenes" / "demo.yaml"
+
+
+def test_engine_arrays_are_views_not_copies():
+    m = dlsm.build(elastic_2d()).model
+    x = m.position(0)
+    assert not x.flags.owndata and x.base is not None
+    x[3] += 1e-4  # writes go to the engine: the force changes
+    assert np.abs(m.compute_forces()).max() > 0
+    assert m.position(0)[3] == x[3]
+    assert np.shares_memory(m.position(0), x)
+    assert not m.reference_position(0).flags.writeable
+
+
+def test_gil_is_released_while_stepping():
+    """A Python thread keeps counting while the engine steps on one thread. Held GIL: the counter
+    could only run in the few switch slices around the call (about 5 ms each)."""
+    sim = dlsm.build(drying(elastic_2d(nx=60, ny=60), random_ratio=0.1, steps=10**6), threads=1)
+    counter = [0]
+    stop = threading.Event()
+
+    def count():
+        while not stop.is_set():
+            counter[0] += 1
+
+    t = threading.Thread(target=count)
+    t.start()
+    try:
+        c0, t0 = counter[0], time.perf_counter()
+        time.sleep(0.2)
+        rate = (counter[0] - c0) / (time.perf_counter() - t0)
+        steps = 500
+        while True:
+            c0, t0 = counter[0], time.perf_counter()
+            sim.model.advance(steps)
+            during, elapsed = counter[0] - c0, time.perf_counter() - t0
+            if elapsed > 0.3:
+                break
+            steps *= 2
+    finally:
+        stop.set()
+        t.join()
+    assert during > 0.2 * rate * elapsed  # counted through most of the call
+    assert during > rate * 0.03  # far more than a few switch slices
+
+
+def test_run_scene_dataset_has_design_section_6_content():
+    ds = dlsm.run_scene(DEMO)
+    for var in ("x0", "displacement", "frame_displacement", "bond_i", "bond_j", "bond_broken",
+                "spring_fail_step", "water_fail_step", "t", "w", "eps_s", "strain_length",
+                "kinetic_energy", "elastic_energy", "n_broken", "event_step", "event_w", "event_bond",
+                "event_kind"):
+        assert var in ds, var
+    for attr in ("scene_json", "seed", "git_commit", "dlsm_version", "threads", "wall_time_s",
+                 "scene.material.E", "k_n", "alpha", "dt", "laws"):
+        assert attr in ds.attrs or f"scene.{attr}" in ds.attrs, attr
+    assert ds.x0.attrs["units"] == "m"
+    assert ds.w.values[0] == pytest.approx(0.319) and ds.w.values[-1] == pytest.approx(0.22)
+    # Event log and per-bond failure steps agree.
+    sf = ds.spring_fail_step.values
+    assert (sf >= 0).sum() == (ds.event_kind.values == 2).sum() == ds.bond_broken.values.sum()
+
+
+def test_cli_run_writes_one_complete_netcdf(tmp_path):
+    out = tmp_path / "demo.nc"
+    res = subprocess.run([sys.executable, "-m", "dlsm.cli", "run", str(DEMO), "-o", str(out),
+                          "--set", "solver.steps=1500", "--threads", "1"],
+                         capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["demo.nc"]
+    with xr.open_dataset(out) as ds:
+        assert ds.attrs["scene.solver.steps"] == 1500 and ds.attrs["threads"] == 1
+        assert ds.attrs["total_steps"] == 2000  # 1500 drying + 500 relaxation
+
+
+def test_interrupted_write_leaves_nothing(tmp_path):
+    ds = xr.Dataset({"a": ("x", np.arange(3))}, attrs={"bad": {"not": "serialisable"}})
+    with pytest.raises(Exception):
+        write_atomic(ds, tmp_path / "out.nc")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_bench_json_has_the_figures():
+    res = subprocess.run([sys.executable, "-m", "dlsm.cli", "bench", "--json", "--size", "10",
+                          "--steps", "5", "--repeats", "1"], capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr
+    out = json.loads(res.stdout)
+    for key in ("n_particles", "n_bonds", "threads", "bond_updates_per_s_central",
+                "bond_updates_per_s_dlsm", "bytes_per_bond", "peak_rss_mb"):
+        assert key in out and out[key] > 0
+    assert out["n_particles"] == 1000
+    assert out["n_bonds"] == 3 * 10 * 10 * 9 + 6 * 10 * 9 * 9  # 3 axes + 6 face diagonals
+    assert out["laws_central"] == "normal"

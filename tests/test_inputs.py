@@ -1,0 +1,102 @@
+"""Invalid input gives one clear error naming the parameter, its value and the allowed range."""
+import copy
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+import dlsm
+from scenes import drying, elastic_2d, elastic_3d
+
+BASE2D = drying(elastic_2d(), random_ratio=0.1)
+BASE3D = elastic_3d()
+
+
+def edit(base, path, value, delete=False):
+    s = copy.deepcopy(base)
+    node = s
+    keys = path.split(".")
+    for k in keys[:-1]:
+        node = node.setdefault(k, {})
+    if delete:
+        del node[keys[-1]]
+    else:
+        node[keys[-1]] = value
+    return s
+
+
+CASES = [
+    ("missing E", edit(BASE2D, "material.E", None, delete=True), "material.E"),
+    ("negative E", edit(BASE2D, "material.E", -1.0), "material.E"),
+    ("E not a number", edit(BASE2D, "material.E", "soft"), "material.E"),
+    ("nu above 1/4 in 3D", edit(BASE3D, "material.nu", 0.3), "material.nu"),
+    ("nu above 1/3 in plane stress", edit(BASE2D, "material.nu", 0.4), "material.nu"),
+    ("spacing above length", edit(BASE2D, "geometry.spacing", 1.0), "geometry.spacing"),
+    ("random ratio above 1", edit(BASE2D, "heterogeneity.random_ratio", 1.5), "heterogeneity.random_ratio"),
+    ("kappa zero", edit(BASE2D, "heterogeneity.kappa", 0.0), "heterogeneity.kappa"),
+    ("unknown section", edit(BASE2D, "materials", {}), "materials"),
+    ("unknown drying law", edit(BASE2D, "drying.law", "cubic"), "drying.law"),
+    ("unknown model", edit(BASE2D, "geometry.model", "1d"), "geometry.model"),
+    ("final above initial water content", edit(BASE2D, "drying.w_final", 0.5), "drying.w_final"),
+    ("dt safety zero", edit(BASE2D, "solver.dt_safety", 0.0), "solver.dt_safety"),
+    ("dt above the stability limit", edit(BASE2D, "solver.dt", 1.0), "solver.dt"),
+    ("jitter too large", edit(BASE2D, "packing.jitter", 0.6), "packing.jitter"),
+    ("zero steps", edit(BASE2D, "solver.steps", 0), "solver.steps"),
+    ("unknown base region", edit(BASE2D, "restraint", {"base": {"region": "sides", "stiffness": 1.0, "strength": 1.0}}), "restraint.base.region"),
+    ("notches without spacing", edit(BASE2D, "restraint", {"base": {"region": "notches", "stiffness": 1.0, "strength": 1.0, "notch_width": 0.001}}), "restraint.base.notch_spacing"),
+    ("negative interface stiffness", edit(BASE2D, "restraint", {"base": {"region": "all", "stiffness": -1.0, "strength": 1.0}}), "restraint.base.stiffness"),
+    ("3D formulation in 2D", edit(BASE2D, "material.formulation", "3d"), "material.formulation"),
+    ("negative seed", edit(BASE2D, "seed", -3), "seed"),
+    ("missing air entry stress", edit(BASE2D, "material.air_entry_stress", None, delete=True), "material.air_entry_stress"),
+]
+
+
+@pytest.mark.parametrize("name,scene,param", CASES, ids=[c[0] for c in CASES])
+def test_invalid_scene_names_the_parameter(name, scene, param):
+    with pytest.raises(ValueError) as err:
+        dlsm.build(scene)
+    msg = str(err.value)
+    assert param in msg, msg
+    assert "\n" not in msg
+
+
+def test_error_message_gives_value_and_range():
+    with pytest.raises(ValueError, match=r"heterogeneity.random_ratio = 1.5 is invalid: allowed \[0, 1\]"):
+        dlsm.build(edit(BASE2D, "heterogeneity.random_ratio", 1.5))
+
+
+def cli(*args, cwd):
+    env = dict(os.environ, MPLBACKEND="Agg")
+    return subprocess.run([sys.executable, "-m", "dlsm.cli", *args], cwd=cwd, capture_output=True,
+                          text=True, env=env, timeout=300)
+
+
+@pytest.mark.parametrize("args,param", [
+    (["--set", "heterogeneity.kappa=2"], "heterogeneity.kappa"),
+    (["--set", "solver.steps"], "--set"),
+    (["--threads", "0"], "--threads"),
+    (["--set", "material.nu=0.45"], "material.nu"),
+])
+def test_cli_bad_input_exits_with_one_line_and_no_file(tmp_path, args, param):
+    scene = tmp_path / "scene.yaml"
+    scene.write_text(yaml.safe_dump(BASE2D))
+    out = tmp_path / "out.nc"
+    res = cli("run", str(scene), "-o", str(out), "--quiet", *args, cwd=tmp_path)
+    assert res.returncode == 2
+    assert "Traceback" not in res.stderr
+    lines = [l for l in res.stderr.splitlines() if l.strip()]
+    assert len(lines) == 1 and param in lines[0], res.stderr
+    assert list(tmp_path.iterdir()) == [scene]  # nothing written, not even a temporary file
+
+
+def test_cli_missing_and_malformed_scene_files(tmp_path):
+    res = cli("run", "nope.yaml", "-o", "x.nc", cwd=tmp_path)
+    assert res.returncode == 2 and "does not exist" in res.stderr
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("geometry: [unclosed\n")
+    res = cli("run", str(bad), "-o", "x.nc", cwd=tmp_path)
+    assert res.returncode == 2 and "not valid YAML" in res.stderr and "Traceback" not in res.stderr
+    assert not (tmp_path / "x.nc").exists()
