@@ -203,6 +203,7 @@ def validate_scene(raw: dict) -> dict:
         _number(s, f"restraint.{part}.stiffness", 0, math.inf, lo_open=False)
         _number(s, f"restraint.{part}.strength", 0, math.inf, lo_open=False, hi_open=False)
         if part == "base":
+            _choice(s, "restraint.base.components", ("x", "xy"), required=False)
             region = _choice(s, "restraint.base.region", REGIONS)
             if region == "notches":
                 _number(s, "restraint.base.notch_spacing", 0, math.inf)

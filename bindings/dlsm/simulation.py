@@ -49,6 +49,17 @@ def restrained_particles(scene: dict, lat: _core.Lattice):
     h = lat.thickness if dim == 2 else d
     area = cell / h  # plan area per particle [m^2]
     parts, stiff, cap, mask = [], [], [], []
+    walls = scene["restraint"].get("walls")
+    on_wall = np.zeros(len(x0), bool)
+    if walls:  # mould walls take the particles along the four sides (they win over the base)
+        xy = x0[:, :2]
+        on_wall = (xy[:, 0] < d) | (xy[:, 0] > ext[0] - d) | (xy[:, 1] < d) | (xy[:, 1] > ext[1] - d)
+        idx = np.flatnonzero(on_wall)
+        face_area = d * h  # wall contact area of a particle
+        parts.append(idx)
+        stiff.append(np.full(len(idx), walls["stiffness"] * face_area))
+        cap.append(np.full(len(idx), walls["strength"] * face_area))
+        mask.append(np.full(len(idx), 0b011 if dim == 2 else 0b111, np.uint8))
     base = scene["restraint"].get("base")
     if base and base["region"] != "none":
         x = x0[:, 0]
@@ -63,23 +74,11 @@ def restrained_particles(scene: dict, lat: _core.Lattice):
             sel = np.min(np.abs(x[:, None] - centres[None, :]), axis=1) <= 0.5 * wd
         if dim == 3:
             sel &= x0[:, 2] < d  # bottom layer only
-        idx = np.flatnonzero(sel)
+        idx = np.flatnonzero(sel & ~on_wall)
         parts.append(idx)
         stiff.append(np.full(len(idx), base["stiffness"] * area))
         cap.append(np.full(len(idx), base["strength"] * area))
-        mask.append(np.full(len(idx), 0b011, np.uint8))
-    walls = scene["restraint"].get("walls")
-    if walls:
-        xy = x0[:, :2]
-        side = (xy[:, 0] < d) | (xy[:, 0] > ext[0] - d) | (xy[:, 1] < d) | (xy[:, 1] > ext[1] - d)
-        taken = np.concatenate(parts) if parts else np.zeros(0, int)
-        side[taken] = False
-        idx = np.flatnonzero(side)
-        face_area = d * h  # wall contact area of a particle
-        parts.append(idx)
-        stiff.append(np.full(len(idx), walls["stiffness"] * face_area))
-        cap.append(np.full(len(idx), walls["strength"] * face_area))
-        mask.append(np.full(len(idx), 0b011 if dim == 2 else 0b111, np.uint8))
+        mask.append(np.full(len(idx), 0b001 if base.get("components", "xy") == "x" else 0b011, np.uint8))
     if not parts:
         return _core.Restraints()
     return _core.Restraints(

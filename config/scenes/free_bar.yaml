@@ -3,7 +3,7 @@
 name: free_bar
 seed: 1
 geometry: {model: 3d, length: 0.295, width: 0.049, thickness: 0.012, spacing: 0.002}
-packing: {jitter: 0.2}
+packing: {jitter: 0.05}
 material:
   E: 1.0e5
   nu: 0.25                 # 3D: the largest nu with k_s >= 0 (k_s = 0 here, central springs)

@@ -2,7 +2,7 @@
 name: plate_2d
 seed: 1
 geometry: {model: 2d, length: 0.300, width: 0.300, thickness: 0.004, spacing: 0.003}
-packing: {jitter: 0.2}
+packing: {jitter: 0.05}
 material:
   E: 1.0e5
   nu: 0.3

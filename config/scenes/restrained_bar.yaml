@@ -2,7 +2,7 @@
 name: restrained_bar
 seed: 1
 geometry: {model: 2d, length: 0.295, width: 0.049, thickness: 0.012, spacing: 0.002}
-packing: {jitter: 0.2}
+packing: {jitter: 0.05}
 material:
   E: 1.0e5
   nu: 0.3
@@ -13,6 +13,7 @@ material:
 drying: {law: exponential, eps_v_final: 0.145, a: exact, w0: 0.319, w_final: 0.22}
 heterogeneity: {random_ratio: 0.10, kappa: 0.8}
 restraint:
-  base: {region: notches, notch_spacing: 0.05, notch_width: 0.004, stiffness: 1.0e9, strength: 1.0e6}
+  # Notches across the width lock the longitudinal displacement only (the soil slides along them).
+  base: {region: notches, components: x, notch_spacing: 0.05, notch_width: 0.004, stiffness: 1.0e9, strength: 1.0e6}
 solver: {steps: 20000, relax_steps: 2000}
 output: {samples: 100, frames: 2}

@@ -1,0 +1,54 @@
+"""Collect per-run metrics of a study into one xarray Dataset with dims (swept parameter, seed)."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from ..dataset import write_atomic
+
+
+def aggregate_study(study: str, metric_files: list, run_files: list, swept: list[str]) -> xr.Dataset:
+    """One variable per metric. With one swept parameter its short name is the dimension (e.g.
+    random_ratio); with none or several, runs are indexed by `case` (swept values as coordinates)."""
+    records = []
+    for mf, rf in zip(metric_files, run_files):
+        rec = json.loads(Path(mf).read_text())
+        records.append((rec["params"], rec["metrics"], str(rf)))
+    keys = sorted({k for _, m, _ in records for k in m if isinstance(m[k], (int, float))})
+    seeds = sorted({p["seed"] for p, _, _ in records})
+    if len(swept) == 1:
+        dim = swept[0].split(".")[-1]
+        values = sorted({p[swept[0]] for p, _, _ in records})
+        index = {v: i for i, v in enumerate(values)}
+        pos = [index[p[swept[0]]] for p, _, _ in records]
+        coords = {dim: values}
+    else:
+        dim = "case"
+        points = sorted({tuple(p[k] for k in swept) for p, _, _ in records})
+        index = {v: i for i, v in enumerate(points)}
+        pos = [index[tuple(p[k] for k in swept)] for p, _, _ in records]
+        coords = {dim: np.arange(len(points))}
+        for j, k in enumerate(swept):
+            coords[k.split(".")[-1]] = (dim, [pt[j] for pt in points])
+    shape = (len(coords[dim]), len(seeds))
+    sidx = {s: i for i, s in enumerate(seeds)}
+    data = {k: np.full(shape, np.nan) for k in keys}
+    paths = np.full(shape, "", dtype=object)
+    for (p, m, rf), i in zip(records, pos):
+        j = sidx[p["seed"]]
+        for k in keys:
+            v = m.get(k)
+            data[k][i, j] = np.nan if v is None else v
+        paths[i, j] = rf
+    ds = xr.Dataset({k: ((dim, "seed"), v) for k, v in data.items()},
+                    coords={**coords, "seed": seeds},
+                    attrs={"study": study, "swept": ",".join(swept)})
+    ds["run_path"] = ((dim, "seed"), paths.astype(str))
+    return ds
+
+
+def write_dataset(ds: xr.Dataset, path) -> None:
+    write_atomic(ds, path)

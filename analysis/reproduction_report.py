@@ -1,0 +1,61 @@
+"""The workflow's last step: claims C1-C7, claims.csv and the Markdown report from workflow outputs."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import xarray as xr
+import yaml
+
+from .claims import evaluate_claims, write_claims_csv
+from .report import build_report
+
+
+DIFFERENCES = [
+    "Drying exponent: the paper prints a = 0.0483, which is eps_v^f / 3; eq 14 gives "
+    "a = -ln(1 - eps_v^f / 3) = 0.04954. This reproduction uses the exact value (drying.a: exact).",
+    "The paper gives no E, nu, density, sigma_s*, sigma_t*, weak-bond factor kappa, interface "
+    "stiffness or strength, notch layout or w0; they are calibrated from published anchors or "
+    "assumed, as the parameter table states.",
+    "The random ratio selects weak water bonds (air entry at kappa sigma_s*); the paper does not say "
+    "how much lower their threshold is.",
+    "The 2D plan view stands in for thin layers (Fig 9 bar, Fig 11 plate), as DESIGN section 4 plans.",
+    "Packings are jittered by 0.05 d only: with 0.1 d or more, the disorder of the packing alone "
+    "stretches some bonds past air entry before the end of drying, so r = 0 would crack.",
+]
+
+
+def parameter_rows(calibration: dict, sources_path: Path) -> list[dict]:
+    sources = yaml.safe_load(Path(sources_path).read_text()) if Path(sources_path).exists() else {}
+    rows = []
+    derivation = calibration.get("_derivation", {})
+    for key, value in calibration.items():
+        if key.startswith("_"):
+            continue
+        rows.append({"name": key, "value": f"{value:.6g}" if isinstance(value, float) else str(value),
+                     "unit": "Pa" if "stress" in key or "strength" in key or key.endswith(".E") else "-",
+                     "source": f"{sources.get(key, '')} [{derivation.get(key, 'anchor')}]"})
+    for key, src in sources.items():
+        if key not in calibration:
+            rows.append({"name": key, "value": "see scenes", "unit": "", "source": src})
+    for key, value in calibration.get("_anchors", {}).items():
+        rows.append({"name": f"anchor: {key}", "value": f"{value:g}", "unit": "", "source": "config/config.yaml"})
+    return rows
+
+
+def make_report(inputs, outputs, params) -> None:
+    datasets = {Path(p).stem: xr.open_dataset(p).load() for p in inputs.datasets}
+    paper = params.paper
+    runs = lambda study: [str(p) for p in datasets[study].run_path.values.ravel() if str(p)]  # noqa: E731
+    claims = evaluate_claims(
+        datasets.get(paper["fig03"]), datasets.get(paper["fig09"]), datasets.get(paper["fig10"]),
+        datasets.get(paper["fig11"]), free_runs=[Path(p) for p in runs(paper["fig03"])],
+        all_datasets=list(datasets.values()))
+    write_claims_csv(claims, outputs.claims)
+    calibration = yaml.safe_load(Path(inputs.calibration).read_text())
+    sources = Path("config/parameter_sources.yaml")
+    figures = {}
+    for png in inputs.figures:
+        stem = Path(png).with_suffix("")
+        figures[stem.name] = [Path(f"{stem}.png"), Path(f"{stem}.pdf")]
+    build_report(Path(outputs.report), figures, claims, parameter_rows(calibration, sources), datasets,
+                 {"differences": DIFFERENCES})

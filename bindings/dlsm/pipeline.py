@@ -1,0 +1,47 @@
+"""What the workflow's scripts call: each step of the reproduction as one tested function."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+from .api import run_scene
+from .scene import load_scene, set_path
+from .soil_calibration import calibrate_soil
+
+
+def write_calibration(anchors: dict, output) -> dict:
+    """Calibrated parameters (with their derivation) as YAML, written atomically."""
+    cal = calibrate_soil(anchors)
+    cal["_anchors"] = dict(anchors)
+    out = Path(output)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.name}.tmp")
+    tmp.write_text(yaml.safe_dump(cal, sort_keys=False))
+    tmp.replace(out)
+    return cal
+
+
+def scene_for_case(scene_path, calibration_path, overrides: dict) -> dict:
+    """Base scene, then the calibrated parameters, then the study's overrides (which win)."""
+    import copy
+
+    raw = yaml.safe_load(Path(scene_path).read_text())
+    scene = copy.deepcopy(raw)
+    cal = yaml.safe_load(Path(calibration_path).read_text()) if calibration_path else {}
+    for key, value in cal.items():
+        if not key.startswith("_"):
+            if key.startswith("drying.") and "drying" not in scene:
+                continue
+            if key.startswith("heterogeneity.") and "drying" not in scene:
+                continue
+            set_path(scene, key, value)
+    for key, value in overrides.items():
+        set_path(scene, key, value)
+    return load_scene(scene)
+
+
+def simulate_case(scene_path, calibration_path, overrides: dict, output, threads: int = 1,
+                  progress: bool = False) -> None:
+    scene = scene_for_case(scene_path, calibration_path, overrides)
+    run_scene(scene, threads=threads, progress=progress, output=output)

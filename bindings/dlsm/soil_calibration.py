@@ -1,0 +1,62 @@
+"""Calibration of the physical parameters the paper does not give, from published anchors
+(DESIGN 3.4). Run by the workflow's `calibrate` rule so the numbers are re-derived, not remembered.
+
+Anchors (each with its source in config/config.yaml):
+- eps_v^f = 0.145 at w_f = 22 % (paper Fig 3)          -> drying exponent a (eq 14)
+- the saturated line through that point (Table 1: Gs)   -> initial water content w0
+- first crack at sigma = 3.7 kPa near w = 24 % in the restrained test (Hu et al. 2006)
+      -> E = sigma / eps_s(w = 24 %) (a fully restrained bar carries sigma = E eps_s, eq 9a)
+      -> weak water bonds reach air entry at w = 24 %: kappa sigma_s* = E eps_s(24 %)
+- air entry of the bulk soil below w_f (Hu et al. 2008: w still above 20 %)
+      -> sigma_s* = E eps_s(w_air_entry) with the drying law extended past tau
+- sigma_t* = ratio x the first-crack stress (ratio given in the config)
+"""
+from __future__ import annotations
+
+import math
+
+from . import _core
+
+GS = 27.1 / 9.81  # specific gravity of Bioley silt, from Table 1 (unit weight of solids / gamma_w)
+
+
+def saturation_w0(eps_v_final: float, w_final: float, gs: float = GS) -> float:
+    """w0 such that the saturated line eps_v = 1 - (1 + Gs w)/(1 + Gs w0) passes (w_f, eps_v^f)."""
+    return ((1 + gs * w_final) / (1 - eps_v_final) - 1) / gs
+
+
+def shrinkage_at(w: float, a: float, w0: float, w_final: float) -> float:
+    """eps_s of eq 5 at water content w (w falls linearly with t; extended past t = tau)."""
+    s = (w0 - w) / (w0 - w_final)
+    return -math.expm1(-a * s)
+
+
+def calibrate_soil(anchors: dict) -> dict:
+    """Material and drying parameters from the anchors; returns {dotted scene key: value} and,
+    under '_derivation', how each was obtained."""
+    eps_v, w_f = anchors["eps_v_final"], anchors["w_final"]
+    a = _core.exponent_from_volumetric_strain(eps_v)
+    w0 = saturation_w0(eps_v, w_f)
+    eps_crack = shrinkage_at(anchors["first_crack_w"], a, w0, w_f)
+    E = anchors["first_crack_stress"] / eps_crack
+    eps_ae = shrinkage_at(anchors["air_entry_w"], a, w0, w_f)
+    sigma_s = E * eps_ae
+    kappa = eps_crack / eps_ae
+    sigma_t = anchors["tensile_strength_ratio"] * anchors["first_crack_stress"]
+    return {
+        "drying.eps_v_final": eps_v,
+        "drying.w_final": w_f,
+        "drying.w0": w0,
+        "material.E": E,
+        "material.air_entry_stress": sigma_s,
+        "material.tensile_strength": sigma_t,
+        "heterogeneity.kappa": kappa,
+        "_derivation": {
+            "drying.a": f"-ln(1 - eps_v^f/3) = {a:.5f} (eq 14; the paper prints 0.0483 = eps_v^f/3)",
+            "drying.w0": f"saturated line through eps_v = {eps_v} at w = {w_f} with Gs = {GS:.3f}",
+            "material.E": f"{anchors['first_crack_stress']} Pa / eps_s(w = {anchors['first_crack_w']}) = {eps_crack:.5f}",
+            "material.air_entry_stress": f"E eps_s(w = {anchors['air_entry_w']}) = E x {eps_ae:.5f}",
+            "heterogeneity.kappa": f"eps_s(w = {anchors['first_crack_w']}) / eps_s(w = {anchors['air_entry_w']})",
+            "material.tensile_strength": f"{anchors['tensile_strength_ratio']} x {anchors['first_crack_stress']} Pa",
+        },
+    }

@@ -1,0 +1,51 @@
+# Full reproduction of the paper (Figs 3, 8-11, claims C1-C7). Units: SI (m, Pa, s).
+# Every key is explained in config/README.md; the schema is config/schemas/config.schema.yaml.
+results: results          # folder for runs, metrics, datasets and the calibration
+figures: paper/figures    # where fig03 ... fig11 (PDF and PNG) go
+report: paper/report.md   # the report; claims.csv is written beside it
+threads: 1                # OpenMP threads per simulation (run jobs in parallel instead)
+
+# Anchors for the parameters the paper does not give; the `calibrate` rule turns them into
+# material.E, material.air_entry_stress, material.tensile_strength, heterogeneity.kappa, drying.w0.
+calibration:
+  eps_v_final: 0.145          # paper Fig 3 / section 3.1: volumetric strain at the end of drying
+  w_final: 0.22               # paper section 3.1: w_f = 22 %
+  first_crack_stress: 3700.0  # Pa, tension at the first crack, restrained test (Hu, Peron, Hueckel, Laloui 2006)
+  first_crack_w: 0.24         # water content of the first crack in that test (Hu et al. 2006)
+  air_entry_w: 0.21           # bulk air entry below w_f; w still above 20 % at air entry (Hu et al. 2008)
+  tensile_strength_ratio: 1.0 # sigma_t* / first_crack_stress (assumption: the measured stress is the strength)
+
+# Studies: a base scene, scene overrides (`set`), a sweep (lists, product) or a `table` of
+# parameter rows, and seeds (a count or a list). One simulation per (point, seed).
+studies:
+  free_bar:                   # Figs 3 and 8
+    scene: config/scenes/free_bar.yaml
+    seeds: 3
+    set: {solver.steps: 10000, output.frames: 30}
+  bar:                        # Fig 9: random ratio sweep on the notched (constrained) bar
+    scene: config/scenes/restrained_bar.yaml
+    seeds: 10
+    set: {solver.steps: 10000, solver.relax_steps: 1000}
+    sweep:
+      heterogeneity.random_ratio: [0.0, 0.05, 0.10, 0.30, 0.50]
+  plate:                      # Fig 10: 3D plate in its mould, r = 10 %, four runs as in the paper
+    scene: config/scenes/plate_3d.yaml
+    seeds: 4
+    set: {solver.steps: 10000, solver.relax_steps: 1000}
+  sizes:                      # Fig 11: particle size sweep on the plate (2D plan view)
+    scene: config/scenes/plate_2d.yaml
+    seeds: 10
+    set: {solver.steps: 10000, solver.relax_steps: 1000}
+    sweep:
+      geometry.spacing: [0.006, 0.003, 0.002, 0.001]
+
+# Which study feeds which paper figure.
+paper:
+  fig03: free_bar
+  fig08: free_bar
+  fig09: bar
+  fig10: plate
+  fig11: sizes
+
+# Extra sweeps: plain studies whose crack statistics get a trend figure in the report.
+extra: []

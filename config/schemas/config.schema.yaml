@@ -1,0 +1,55 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: Configuration of the DLSM paper-reproduction workflow (see config/README.md)
+type: object
+additionalProperties: false
+required: [results, figures, report, threads, calibration, studies, paper]
+properties:
+  results: {type: string, description: output folder for runs, metrics, datasets}
+  figures: {type: string, description: folder of the figure files}
+  report: {type: string, pattern: "\\.md$", description: report path (Markdown)}
+  threads: {type: integer, minimum: 1, maximum: 1024}
+  calibration:
+    type: object
+    additionalProperties: false
+    required: [eps_v_final, w_final, first_crack_stress, first_crack_w, air_entry_w, tensile_strength_ratio]
+    properties:
+      eps_v_final: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      w_final: {type: number, exclusiveMinimum: 0, maximum: 1}
+      first_crack_stress: {type: number, exclusiveMinimum: 0}
+      first_crack_w: {type: number, exclusiveMinimum: 0, maximum: 1}
+      air_entry_w: {type: number, exclusiveMinimum: 0, maximum: 1}
+      tensile_strength_ratio: {type: number, exclusiveMinimum: 0}
+  studies:
+    type: object
+    minProperties: 1
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [scene]
+      properties:
+        scene: {type: string}
+        seeds:
+          oneOf:
+            - {type: integer, minimum: 1}
+            - {type: array, items: {type: integer, minimum: 0}, minItems: 1, uniqueItems: true}
+        set: {type: object}
+        sweep:
+          type: object
+          additionalProperties: {type: array, minItems: 1}
+        table:
+          type: array
+          minItems: 1
+          items: {type: object, minProperties: 1}
+  paper:
+    type: object
+    additionalProperties: false
+    required: [fig03, fig08, fig09, fig10, fig11]
+    properties:
+      fig03: {type: string}
+      fig08: {type: string}
+      fig09: {type: string}
+      fig10: {type: string}
+      fig11: {type: string}
+  extra:
+    type: array
+    items: {type: string}

@@ -1,0 +1,122 @@
+"""The reproduction workflow: study expansion, calibration, lint, and the CI workflow run end to
+end through the cluster-generic executor (a local submit script), then resumed after a loss."""
+import math
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import xarray as xr
+import yaml
+
+from dlsm import _core
+from dlsm.soil_calibration import GS, calibrate_soil, shrinkage_at
+from dlsm.study import expand_study
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", "workflow/Snakefile"]
+ANCHORS = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["calibration"]
+
+
+def test_study_expansion_gives_readable_unique_runs():
+    spec = {"scene": "x.yaml", "seeds": 3, "set": {"solver.steps": 100},
+            "sweep": {"heterogeneity.random_ratio": [0.0, 0.1], "geometry.spacing": [0.002]}}
+    cases = expand_study("bar", spec)
+    assert len(cases) == 6
+    assert cases[0].id == "random_ratio=0_spacing=0.002_seed=1"
+    assert cases[-1].overrides == {"solver.steps": 100, "heterogeneity.random_ratio": 0.1,
+                                   "geometry.spacing": 0.002, "seed": 3}
+    table = expand_study("t", {"scene": "x", "seeds": [7], "table": [{"a.b": 1, "c": 2}, {"a.b": 3, "c": 4}]})
+    assert [c.id for c in table] == ["b=1_c=2_seed=7", "b=3_c=4_seed=7"]
+
+
+def test_calibration_meets_its_anchors():
+    cal = calibrate_soil(ANCHORS)
+    a = _core.exponent_from_volumetric_strain(ANCHORS["eps_v_final"])
+    w0, wf = cal["drying.w0"], ANCHORS["w_final"]
+    # The saturated line of Table 1's soil passes through the calibration point of Fig 3.
+    assert 1 - (1 + GS * wf) / (1 + GS * w0) == pytest.approx(0.145, rel=1e-12)
+    assert 0.30 < w0 < 0.33  # close to the liquid limit 31.8 %
+    # A restrained bar carries E eps_s: 3.7 kPa at w = 24 %.
+    assert cal["material.E"] * shrinkage_at(0.24, a, w0, wf) == pytest.approx(3700.0, rel=1e-12)
+    # Weak water bonds drain at 24 %, the others at 21 % (after the end of drying at 22 %).
+    eps_w = cal["heterogeneity.kappa"] * cal["material.air_entry_stress"] / cal["material.E"]
+    assert eps_w == pytest.approx(shrinkage_at(0.24, a, w0, wf), rel=1e-12)
+    assert cal["material.air_entry_stress"] / cal["material.E"] > -math.expm1(-a)
+
+
+def run_snakemake(*args, cwd=ROOT, timeout=900):
+    env = dict(os.environ, MPLBACKEND="Agg", HDF5_USE_FILE_LOCKING="FALSE",
+               PATH=f"{Path(sys.executable).parent}:{os.environ['PATH']}")
+    return subprocess.run([*SNAKEMAKE, *args], cwd=cwd, capture_output=True, text=True, env=env,
+                          timeout=timeout)
+
+
+def test_workflow_lints_clean_but_for_software_environments():
+    """The only lint left is 'specify a conda environment or container' (README: the rules run in
+    the project's virtual environment, installed by `make`)."""
+    res = run_snakemake("--lint", "--configfile", "config/ci.yaml")
+    kinds = {line.strip() for line in (res.stdout + res.stderr).splitlines() if line.startswith("    * ")}
+    assert kinds == {"* Specify a conda environment or container for each rule.:"}, kinds
+
+
+@pytest.fixture(scope="module")
+def ci_run(tmp_path_factory):
+    """The CI workflow, every job submitted through workflow/profiles/local-cluster."""
+    out = tmp_path_factory.mktemp("ci")
+    overrides = ["--config", f"results={out}/results", f"figures={out}/figures", f"report={out}/report.md"]
+    res = run_snakemake("--profile", "workflow/profiles/local-cluster", "--configfile", "config/ci.yaml",
+                        *overrides)
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-5000:]
+    return out, overrides, res
+
+
+def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
+    out, _, res = ci_run
+    assert "cluster-generic" in res.stderr or "cluster-generic" in res.stdout
+    for fig in ("fig03", "fig08", "fig09", "fig10", "fig11", "sweep_kappa"):
+        for ext in ("pdf", "png"):
+            assert (out / "figures" / f"{fig}.{ext}").stat().st_size > 1000, fig
+    report = (out / "report.md").read_text()
+    for claim in ("C1", "C2", "C3", "C4", "C5", "C6", "C7"):
+        assert claim in report
+    claims = (out / "claims.csv").read_text().splitlines()
+    assert claims[0].startswith("claim") and len(claims) == 8
+    with xr.open_dataset(out / "results" / "datasets" / "bar.nc") as ds:
+        assert ds.sizes["random_ratio"] == 5 and ds.sizes["seed"] == 3
+        assert "graph_n_cracks" in ds and ds.graph_n_cracks.notnull().all()
+    assert not list((out / "results").rglob("*.tmp"))  # nothing half-written
+
+
+def test_rerun_after_a_lost_run_redoes_only_what_is_missing(ci_run):
+    out, overrides, _ = ci_run
+    lost = next((out / "results" / "runs" / "bar").glob("random_ratio=0.1_seed=2.nc"))
+    lost.unlink()
+    dry = run_snakemake("-n", "--cores", "1", "--configfile", "config/ci.yaml", *overrides)
+    assert dry.returncode == 0, dry.stderr
+    plan = dry.stdout
+    assert "simulate" in plan and plan.count("rule simulate") == 1
+    assert "calibrate" not in plan.split("Job stats")[-1]
+    res = run_snakemake("--cores", "2", "--configfile", "config/ci.yaml", *overrides)
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert lost.exists()
+    again = run_snakemake("-n", "--cores", "1", "--configfile", "config/ci.yaml", *overrides)
+    assert "Nothing to be done" in again.stdout + again.stderr
+
+
+def test_interrupted_simulation_leaves_no_output(tmp_path):
+    out = tmp_path / "run.nc"
+    proc = subprocess.Popen([sys.executable, "-m", "dlsm.cli", "run", str(ROOT / "config/scenes/restrained_bar.yaml"),
+                             "-o", str(out), "--quiet", "--threads", "1", "--set", "solver.steps=1000000"])
+    try:
+        import time
+        time.sleep(4)
+        proc.terminate()
+        proc.wait(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode != 0
+    assert list(tmp_path.iterdir()) == []

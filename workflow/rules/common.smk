@@ -1,0 +1,22 @@
+# Helper functions of the rules (kept apart from the rules, as the Snakemake style guide asks).
+
+
+def scene_of(wildcards):
+    return config["studies"][wildcards.study]["scene"]
+
+
+def runs_of(study, seed_index=0):
+    """Run files of a study: the first seed of every sweep point, keyed by the swept value."""
+    spec = config["studies"][study]
+    keys = swept_keys(spec)
+    first = {}
+    for c in STUDIES[study]:
+        key = c.params[0][1] if keys else c.seed
+        first.setdefault(key, []).append(f"{RESULTS}/runs/{study}/{c.id}.nc")
+    if keys:
+        return {k: v[min(seed_index, len(v) - 1)] for k, v in first.items()}
+    return [v[0] for v in first.values()]
+
+
+def dataset_of(study):
+    return f"{RESULTS}/datasets/{study}.nc"

@@ -1,0 +1,18 @@
+rule report:
+    """The report (last target): figures, parameter table with sources, claims C1-C7, claims.csv."""
+    input:
+        figures=[f"{FIGS}/{f}.png" for f in ("fig03", "fig08", "fig09", "fig10", "fig11")]
+        + [f"{FIGS}/sweep_{s}.png" for s in config.get("extra", [])],
+        datasets=[f"{RESULTS}/datasets/{s}.nc" for s in config["studies"]],
+        calibration=f"{RESULTS}/calibration.yaml",
+    output:
+        report=config["report"],
+        claims=os.path.join(os.path.dirname(config["report"]), "claims.csv"),
+    params:
+        paper=config["paper"],
+        studies=config["studies"],
+        extra=config.get("extra", []),
+    log:
+        f"{RESULTS}/logs/report.log",
+    script:
+        "../scripts/report.py"
