@@ -11,7 +11,9 @@ add_library(dlsm_core STATIC
 )
 target_include_directories(dlsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dlsm_core PUBLIC Eigen3::Eigen)
-target_compile_options(dlsm_core PRIVATE -Wall -Wextra -O3)
+# -fno-math-errno: sqrt need not set errno, so it compiles to one instruction without a branch;
+# results are unchanged (IEEE sqrt is exactly rounded either way).
+target_compile_options(dlsm_core PRIVATE -Wall -Wextra -O3 -fno-math-errno)
 if(DLSM_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native DLSM_HAS_MARCH_NATIVE)

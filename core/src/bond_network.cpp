@@ -42,6 +42,25 @@ BondNetwork::BondNetwork(const Lattice& lattice, bool water)
     std::copy(nb.begin(), nb.end(), nbr.begin() + lo);
     std::copy(bb.begin(), bb.end(), bond.begin() + lo);
   }
+  // Reuse window: requires the upper half-bonds to number the bonds in sweep order (true for
+  // bonds sorted by (i, j), as the lattices make them); else the sweep computes both ends.
+  std::size_t next = 0, reach = 1;
+  bool ordered = true;
+  for (std::size_t p = 0; p < n && ordered; ++p)
+    for (int k = row[p]; k < row[p + 1]; ++k) {
+      if (static_cast<std::size_t>(nbr[k]) > p) {
+        ordered = static_cast<std::size_t>(bond[k]) == next++;
+      } else {
+        reach = std::max(reach, next - static_cast<std::size_t>(bond[k]));
+      }
+    }
+  window = 0;
+  if (ordered && m > 0) {
+    window = 1;
+    while (window < reach) window *= 2;
+    // A ring as large as the bond list would only add memory traffic: compute both ends then.
+    if (window > std::max<std::size_t>(4096, m / 8)) window = 0;
+  }
 }
 
 std::size_t BondNetwork::bytes() const {

@@ -7,6 +7,8 @@ namespace dlsm {
 
 namespace {
 
+constexpr double kMinConditioning = 0.2;
+
 template <int D>
 void invert_particle(int p, const std::vector<double>* x0, const BondNetwork& bn, double* out) {
   using Mat = Eigen::Matrix<double, D, D>;
@@ -21,7 +23,12 @@ void invert_particle(int p, const std::vector<double>* x0, const BondNetwork& bn
   const auto ev = es.eigenvalues();
   const double lmax = ev.maxCoeff(), lmin = ev.minCoeff();
   constexpr int S = sym_size(D);
-  if (!(lmax > 0.0) || lmin < 1e-8 * lmax) {  // does not span the space: no strain, no NaN
+  // A neighbourhood that does not span the space, or spans it badly, gets no strain (never NaN).
+  // Badly means lambda_min < kMinConditioning lambda_max: a near-colinear pair of bonds left by
+  // cracking would otherwise amplify noise by lambda_max / lambda_min into the shear forces and
+  // push omega_max past the step chosen at the start (found by tests/test_hard_cases.py). Intact
+  // neighbourhoods pass: hexagonal interior 1, edge 0.6, corner 1/3; cubic faces, edges, corners.
+  if (!(lmax > 0.0) || lmin < kMinConditioning * lmax) {
     for (int s = 0; s < S; ++s) out[s] = 0.0;
     return;
   }

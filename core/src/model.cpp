@@ -11,11 +11,34 @@
 #else
 inline int omp_get_thread_num() { return 0; }
 inline int omp_get_max_threads() { return 1; }
+inline int omp_get_num_threads() { return 1; }
 #endif
 
 namespace dlsm {
 
+namespace detail_ {
+
+/// Everything one particle's force gather reads, as raw pointers (keeps the hot loop simple).
+template <int D>
+struct View {
+  const double* x[D];
+  const double* x0[D];
+  const std::int32_t* row;
+  const std::int32_t* nbr;
+  const std::int32_t* bond;
+  const double* l0;
+  const std::uint8_t* state;
+  const double* eps;
+  double kn, ks, air_entry, kappa, fail;
+  bool spring_failure;
+  std::size_t mask;  // ring window - 1
+};
+
+}  // namespace detail_
+
 namespace {
+
+using detail_::View;
 
 constexpr int kBlock = 4096;  // fixed reduction blocks: sums independent of the thread count
 
@@ -46,75 +69,104 @@ inline void load_sym(const double* e, double E[D][D]) {
   }
 }
 
-/// Everything one particle's force gather reads, as raw pointers (keeps the hot loop simple).
-template <int D>
-struct View {
-  const double* x[D];
-  const double* x0[D];
-  const std::int32_t* row;
-  const std::int32_t* nbr;
-  const std::int32_t* bond;
-  const double* l0;
-  const std::uint8_t* state;
-  const double* eps;
-  double kn, ks, air_entry, kappa, fail;
-  bool spring_failure;
-};
+using Pending = std::vector<std::pair<std::int32_t, std::int8_t>>;
 
-/// Force on particle i from all its bonds (normal spring + water bond, paper eqs 8-9; DLSM shear
-/// spring from the local strain), and, when Check, the failures of the bonds i owns (i < j):
-/// air entry u_n + eps_s l0 >= u_w* (eqs 10-12), spring failure u_n >= u* (eq 13).
+/// Force fb on particle o from bond b to particle q > o (normal spring + water bond, paper eqs
+/// 8-9; DLSM shear spring from the local strain). The force on q is exactly -fb: every term flips
+/// sign bit for bit when o and q swap, so each bond is computed once, by its lower end. When
+/// Check, also the failures of the bond: air entry u_n + eps_s l0 >= u_w* (eqs 10-12), spring
+/// failure u_n >= u* (eq 13).
 template <int D, bool Shear, bool Water, bool Check>
-inline void particle_force(const View<D>& w, int i, double eps_s, double* fi,
-                           std::vector<std::pair<std::int32_t, std::int8_t>>* pend) {
-  double xi[D];
-  for (int c = 0; c < D; ++c) { xi[c] = w.x[c][i]; fi[c] = 0.0; }
-  constexpr int S = sym_size(D);
-  double Ei[D][D];
-  if constexpr (Shear) load_sym<D>(w.eps + static_cast<std::size_t>(i) * S, Ei);
-  for (int k = w.row[i]; k < w.row[i + 1]; ++k) {
-    const int j = w.nbr[k];
-    const int b = w.bond[k];
-    double dx[D], r2 = 0.0;
-    for (int c = 0; c < D; ++c) { dx[c] = w.x[c][j] - xi[c]; r2 += dx[c] * dx[c]; }
-    const double r = std::sqrt(r2);
-    const double L = w.l0[b];
-    const std::uint8_t s = w.state[b];
-    const double un = r - L;  // elongation, > 0 in tension
-    const bool intact = s & kSpringIntact;
-    double F;  // bond tension [N]
+inline void bond_force(const View<D>& w, int o, int q, int b, double eps_s, double* fb,
+                       Pending* pend) {
+  double dx[D], r2 = 0.0;
+  for (int c = 0; c < D; ++c) { dx[c] = w.x[c][q] - w.x[c][o]; r2 += dx[c] * dx[c]; }
+  const double r = std::sqrt(r2);
+  const double L = w.l0[b];
+  const std::uint8_t s = w.state[b];
+  const double un = r - L;  // elongation, > 0 in tension
+  const bool intact = s & kSpringIntact;
+  double F;  // bond tension [N]
+  if (intact) {
+    F = w.kn * un;
+    if (Water && (s & kWaterIntact)) F += w.kn * eps_s * L;  // eq 9a: suction F^w = k_n eps_s l
+  } else {
+    F = un < 0.0 ? w.kn * un : 0.0;  // broken: compression-only contact
+  }
+  const double g = F / r;
+  for (int c = 0; c < D; ++c) fb[c] = g * dx[c];
+  if constexpr (Shear) {
     if (intact) {
-      F = w.kn * un;
-      if (Water && (s & kWaterIntact)) F += w.kn * eps_s * L;  // eq 9a: suction F^w = k_n eps_s l
-    } else {
-      F = un < 0.0 ? w.kn * un : 0.0;  // broken: compression-only contact
-    }
-    const double g = F / r;
-    for (int c = 0; c < D; ++c) fi[c] += g * dx[c];
-    if constexpr (Shear) {
-      if (intact) {
-        double n0[D], Ej[D][D], t[D], sn = 0.0;
-        for (int c = 0; c < D; ++c) n0[c] = (w.x0[c][j] - w.x0[c][i]) / L;
-        load_sym<D>(w.eps + static_cast<std::size_t>(j) * S, Ej);
-        for (int a = 0; a < D; ++a) {
-          t[a] = 0.0;
-          for (int c = 0; c < D; ++c) t[a] += 0.5 * (Ei[a][c] + Ej[a][c]) * n0[c];
-          sn += n0[a] * t[a];
-        }
-        // u_s = l0 (eps_b n0 - (n0 . eps_b n0) n0); force +k_s u_s on i, -k_s u_s on j.
-        for (int c = 0; c < D; ++c) fi[c] += w.ks * L * (t[c] - sn * n0[c]);
+      // u_s = l0 (eps_b n0 - (n0 . eps_b n0) n0) with n0 = X / l0, X = x0_q - x0_o, written as
+      // u_s = eps_b X - (X . eps_b X / l0^2) X (no per-component division). eps_b =
+      // (eps_o + eps_q) / 2; the 1/2 moves to k_s (exact). Force +k_s u_s on o, -k_s u_s on q.
+      constexpr int S = sym_size(D);
+      const double* eo = w.eps + static_cast<std::size_t>(o) * S;
+      const double* eq = w.eps + static_cast<std::size_t>(q) * S;
+      double e[S], X[D], t[D], xt = 0.0;
+      for (int k = 0; k < S; ++k) e[k] = eo[k] + eq[k];
+      for (int c = 0; c < D; ++c) X[c] = w.x0[c][q] - w.x0[c][o];
+      if constexpr (D == 2) {
+        t[0] = e[0] * X[0] + e[2] * X[1];
+        t[1] = e[2] * X[0] + e[1] * X[1];
+      } else {
+        t[0] = e[0] * X[0] + e[3] * X[1] + e[4] * X[2];
+        t[1] = e[3] * X[0] + e[1] * X[1] + e[5] * X[2];
+        t[2] = e[4] * X[0] + e[5] * X[1] + e[2] * X[2];
       }
-    }
-    if constexpr (Check) {
-      if (j > i) {
-        if (Water && (s & kWaterIntact)) {
-          const double limit = w.air_entry * L * ((s & kWeak) ? w.kappa : 1.0);
-          if (un + eps_s * L >= limit) pend->emplace_back(b, 1);
-        }
-        if (w.spring_failure && intact && un >= w.fail * L) pend->emplace_back(b, 2);
-      }
+      for (int c = 0; c < D; ++c) xt += X[c] * t[c];
+      const double sn = xt / (L * L);
+      const double hks = 0.5 * w.ks;
+      for (int c = 0; c < D; ++c) fb[c] += hks * (t[c] - sn * X[c]);
     }
   }
+  if constexpr (Check) {
+    if (Water && (s & kWaterIntact)) {
+      const double limit = w.air_entry * L * ((s & kWeak) ? w.kappa : 1.0);
+      if (un + eps_s * L >= limit) pend->emplace_back(b, 1);
+    }
+    if (w.spring_failure && intact && un >= w.fail * L) pend->emplace_back(b, 2);
+  }
+}
+
+/// Force on particle i from all its bonds, gathered over its CSR row in a fixed order (lower
+/// neighbours first: the row is sorted). A bond to a lower neighbour j was computed when j was
+/// swept, by this thread if j >= lo (the first particle of this thread's range), and its force
+/// is still in `ring` (slot b & mask, see BondNetwork::window); otherwise it is recomputed, bit
+/// for bit the same. Bonds to higher neighbours are computed, checked and put in the ring.
+template <int D, bool Shear, bool Water, bool Check>
+inline void particle_force(const View<D>& w, int i, int lo, double* __restrict ring, double eps_s,
+                           double* fi, Pending* pend) {
+  for (int c = 0; c < D; ++c) fi[c] = 0.0;
+  int k = w.row[i];
+  const int end = w.row[i + 1];
+  for (; k < end && w.nbr[k] < i; ++k) {
+    const int j = w.nbr[k], b = w.bond[k];
+    double fb[D];
+    if (ring && j >= lo) {
+      const double* slot = ring + (static_cast<std::size_t>(b) & w.mask) * D;
+      for (int c = 0; c < D; ++c) fb[c] = slot[c];
+    } else {
+      bond_force<D, Shear, Water, false>(w, j, i, b, eps_s, fb, nullptr);
+    }
+    for (int c = 0; c < D; ++c) fi[c] -= fb[c];
+  }
+  for (; k < end; ++k) {
+    const int b = w.bond[k];
+    double fb[D];
+    bond_force<D, Shear, Water, Check>(w, i, w.nbr[k], b, eps_s, fb, pend);
+    if (ring) {
+      double* slot = ring + (static_cast<std::size_t>(b) & w.mask) * D;
+      for (int c = 0; c < D; ++c) slot[c] = fb[c];
+    }
+    for (int c = 0; c < D; ++c) fi[c] += fb[c];
+  }
+}
+
+/// Blocks [b0, b1) of thread t out of nt: contiguous, so the ring carries across its blocks.
+inline void thread_blocks(int nblocks, int t, int nt, int* b0, int* b1) {
+  *b0 = static_cast<int>(static_cast<long long>(nblocks) * t / nt);
+  *b1 = static_cast<int>(static_cast<long long>(nblocks) * (t + 1) / nt);
 }
 
 }  // namespace
@@ -179,16 +231,24 @@ void Model::set_threads(int n) {
   if (n < 1 || n > 1024) throw_invalid("threads", n, "1..1024");
   threads_ = n;
   pending_.assign(n, {});
+  ring_.assign(bonds_.window * dim_ * n, 0.0);
+}
+
+template <int D>
+View<D> Model::view(const std::vector<double>* x, const std::vector<double>& eps) const {
+  View<D> w;
+  for (int c = 0; c < D; ++c) { w.x[c] = x[c].data(); w.x0[c] = x0_[c].data(); }
+  w.row = bonds_.row.data(); w.nbr = bonds_.nbr.data(); w.bond = bonds_.bond.data();
+  w.l0 = bonds_.l0.data(); w.state = bonds_.state.data(); w.eps = eps.data();
+  w.kn = p_.k_n; w.ks = p_.k_s; w.air_entry = p_.air_entry_strain; w.kappa = p_.weak_factor;
+  w.fail = p_.failure_strain; w.spring_failure = p_.spring_failure;
+  w.mask = bonds_.window ? bonds_.window - 1 : 0;
+  return w;
 }
 
 template <int D, bool Shear, bool Water, bool Check>
 void Model::step_kernel(double eps_s) {
-  View<D> w;
-  for (int c = 0; c < D; ++c) { w.x[c] = x_[c].data(); w.x0[c] = x0_[c].data(); }
-  w.row = bonds_.row.data(); w.nbr = bonds_.nbr.data(); w.bond = bonds_.bond.data();
-  w.l0 = bonds_.l0.data(); w.state = bonds_.state.data(); w.eps = eps_.data();
-  w.kn = p_.k_n; w.ks = p_.k_s; w.air_entry = p_.air_entry_strain; w.kappa = p_.weak_factor;
-  w.fail = p_.failure_strain; w.spring_failure = p_.spring_failure;
+  const View<D> w = view<D>(x_, eps_);
   const int n = static_cast<int>(n_particles());
   const double dt = p_.dt, ch = 0.5 * p_.damping * dt;
   // Central differences with mass-proportional damping treated implicitly-averaged:
@@ -199,21 +259,27 @@ void Model::step_kernel(double eps_s) {
   for (int c = 0; c < D; ++c) { v[c] = v_[c].data(); x[c] = x_[c].data(); }
   const std::size_t nr = restraints_.size();
   const int nblocks = (n + kBlock - 1) / kBlock;
+  const std::size_t ring_size = bonds_.window * D;
   thread_ids_.assign(nblocks, -1);
 #pragma omp parallel num_threads(threads_)
   {
+    const View<D> wt = w;  // this thread's copy: the ring stores cannot alias it
     const int tid = omp_get_thread_num();
     auto* pend = &pending_[tid];
-#pragma omp for schedule(static)
-    for (int blk = 0; blk < nblocks; ++blk) {
+    double* ring = ring_size ? ring_.data() + tid * ring_size : nullptr;
+    int b0, b1;
+    thread_blocks(nblocks, tid, omp_get_num_threads(), &b0, &b1);
+    const int lo = b0 * kBlock;
+    for (int blk = b0; blk < b1; ++blk) {
       thread_ids_[blk] = tid;
       const int hi = std::min(n, (blk + 1) * kBlock);
       for (int i = blk * kBlock; i < hi; ++i) {
         double f[D];
-        particle_force<D, Shear, Water, Check>(w, i, eps_s, f, pend);
+        particle_force<D, Shear, Water, Check>(wt, i, lo, ring, eps_s, f, pend);
         for (int c = 0; c < D; ++c) v[c][i] = a1 * v[c][i] + a2 * f[c];
       }
     }
+#pragma omp barrier
     // Restraint springs: only restrained particles are visited (each at most once).
 #pragma omp for schedule(static)
     for (std::size_t r = 0; r < nr; ++r) {
@@ -311,19 +377,25 @@ template <int D, bool Shear, bool Water>
 void Model::force_kernel(const std::vector<double>* x, double eps_s, std::vector<double>* f) const {
   std::vector<double> eps;
   if (Shear) strain_op_.compute(x, bonds_, eps, threads_);
-  View<D> w;
-  for (int c = 0; c < D; ++c) { w.x[c] = x[c].data(); w.x0[c] = x0_[c].data(); }
-  w.row = bonds_.row.data(); w.nbr = bonds_.nbr.data(); w.bond = bonds_.bond.data();
-  w.l0 = bonds_.l0.data(); w.state = bonds_.state.data(); w.eps = eps.data();
-  w.kn = p_.k_n; w.ks = p_.k_s; w.air_entry = 0; w.kappa = 1; w.fail = 0;
-  w.spring_failure = false;
+  View<D> w = view<D>(x, eps);
+  w.air_entry = 0; w.kappa = 1; w.fail = 0; w.spring_failure = false;
   const int n = static_cast<int>(n_particles());
   for (int c = 0; c < D; ++c) f[c].assign(n, 0.0);
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (int i = 0; i < n; ++i) {
-    double fi[D];
-    particle_force<D, Shear, Water, false>(w, i, eps_s, fi, nullptr);
-    for (int c = 0; c < D; ++c) f[c][i] = fi[c];
+  const int nblocks = (n + kBlock - 1) / kBlock;
+  const std::size_t ring_size = bonds_.window * D;
+  std::vector<double> rings(ring_size * threads_);  // scratch of this call only
+#pragma omp parallel num_threads(threads_)
+  {
+    const int tid = omp_get_thread_num();
+    double* ring = ring_size ? rings.data() + tid * ring_size : nullptr;
+    int b0, b1;
+    thread_blocks(nblocks, tid, omp_get_num_threads(), &b0, &b1);
+    const int lo = b0 * kBlock, hi = std::min(n, b1 * kBlock);
+    for (int i = lo; i < hi; ++i) {
+      double fi[D];
+      particle_force<D, Shear, Water, false>(w, i, lo, ring, eps_s, fi, nullptr);
+      for (int c = 0; c < D; ++c) f[c][i] = fi[c];
+    }
   }
 }
 
@@ -470,7 +542,7 @@ std::size_t Model::count_failed_water_bonds() const {
 }
 
 std::size_t Model::bytes() const {
-  std::size_t b = bonds_.bytes() + restraints_.bytes() + eps_.size() * 8 +
+  std::size_t b = bonds_.bytes() + restraints_.bytes() + eps_.size() * 8 + ring_.size() * 8 +
                   strain_op_.inverse().size() * 8 + events_.size() * sizeof(Event);
   for (int c = 0; c < 3; ++c) b += (x0_[c].size() + x_[c].size() + v_[c].size()) * 8;
   return b;

@@ -23,6 +23,11 @@ struct BondNetwork {
   std::vector<std::int32_t> row;      ///< CSR row pointers, size N + 1
   std::vector<std::int32_t> nbr;      ///< neighbour particle of each half-bond
   std::vector<std::int32_t> bond;     ///< bond index of each half-bond
+  /// Reuse window of the force sweep (power of two, 0 = no reuse): sweeping particles in order,
+  /// the bond ids of the half-bonds to higher neighbours come out as 0, 1, 2, ... and a bond is
+  /// met again from its other end within `window` later bonds. The sweep then computes each
+  /// bond once and keeps its force in a ring of `window` entries (force sweep, model.cpp).
+  std::size_t window = 0;
 
   BondNetwork() = default;
   BondNetwork(const Lattice& lattice, bool water);

@@ -12,7 +12,7 @@ constexpr int sym_size(int dim) { return dim == 2 ? 3 : 6; }
 
 /// A_i^-1 with A_i = sum_j X_ij X_ij^T over the intact bonds of i (X_ij = x0_j - x0_i).
 /// Cached; recomputed only for particles whose bonds broke. A particle whose intact bonds do
-/// not span the space (fewer than dim independent directions, or condition worse than 1e-8)
+/// not span the space well (lambda_min(A) < 0.2 lambda_max(A), e.g. fewer than dim independent directions)
 /// gets a zero inverse, hence zero strain: never NaN.
 class LocalStrainOperator {
  public:

@@ -12,6 +12,11 @@
 
 namespace dlsm {
 
+namespace detail_ {
+template <int D>
+struct View;  // raw pointers of the force sweep (model.cpp)
+}
+
 /// Physical and numerical constants of a model (SI units).
 struct ModelParameters {
   double k_n = 0.0;            ///< normal stiffness [N/m]
@@ -89,6 +94,8 @@ class Model {
   std::string laws() const;  ///< which force laws this scene runs, e.g. "normal+shear+water"
 
  private:
+  template <int D>
+  detail_::View<D> view(const std::vector<double>* x, const std::vector<double>& eps) const;
   template <int D, bool Shear, bool Water, bool Check>
   void step_kernel(double eps_s);
   template <int D, bool Shear, bool Water>
@@ -115,6 +122,7 @@ class Model {
   std::vector<Event> events_;
   std::vector<std::vector<std::pair<std::int32_t, std::int8_t>>> pending_;  // per thread
   std::vector<int> thread_ids_;
+  std::vector<double> ring_;  // per thread: forces of the last BondNetwork::window bonds swept
 };
 
 }  // namespace dlsm
