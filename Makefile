@@ -13,7 +13,7 @@ JOBS   ?= 2
 export MPLBACKEND := Agg
 export HDF5_USE_FILE_LOCKING := FALSE
 
-.PHONY: setup test test-cpp test-python paper demo bench clean
+.PHONY: setup gtest test test-cpp test-python paper paper-ci demo bench clean
 
 setup: $(STAMP)
 
@@ -49,7 +49,10 @@ bench: setup
 	$(VENV)/bin/dlsm bench --json
 
 paper: setup
-	$(VENV)/bin/dlsm run config/scenes/demo.yaml -o results/demo.nc
+	PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/snakemake -s workflow/Snakefile --cores $(JOBS) --rerun-incomplete
+
+paper-ci: setup
+	PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/snakemake -s workflow/Snakefile --cores $(JOBS) --rerun-incomplete --configfile config/ci.yaml
 
 clean:
 	rm -rf build build-cpp build-cpp.log results .snakemake

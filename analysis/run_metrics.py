@@ -34,7 +34,7 @@ def run_arrays(ds: xr.Dataset) -> dict:
 def analyze_run(path) -> dict:
     """All crack metrics of a run plus its drying-curve error and cost.
 
-    Extra keys: ``shrinkage_error_max`` (max |strain_length - eps_s| over the time series, C1),
+    Extra keys: ``crack_length_mean_m`` (graph crack length per crack, C3), ``shrinkage_error_max`` (max |strain_length - eps_s| over the time series, C1),
     ``n_broken_final``, ``wall_time_s``, ``n_particles``, ``first_crack_corner_distance`` (distance
     of the first crack to the nearest corner of the plan, over half the diagonal; C5).
     """
@@ -44,6 +44,8 @@ def analyze_run(path) -> dict:
                           spring_fail_step=a["spring_fail_step"], water_fail_step=a["water_fail_step"])
         m["shrinkage_error_max"] = float(np.nanmax(np.abs(ds.strain_length.values - ds.eps_s.values)))
         m["n_broken_final"] = int(ds.bond_broken.values.sum())
+        n_cracks = m.get("graph_n_cracks", 0)
+        m["crack_length_mean_m"] = m["graph_crack_length_m"] / n_cracks if n_cracks else float("nan")
         m["wall_time_s"] = float(ds.attrs["wall_time_s"])
         m["n_particles"] = int(ds.attrs["n_particles"])
         lx, ly = a["domain"]

@@ -14,4 +14,4 @@ drying.a: "eq 14 exact: -ln(1 - eps_v/3) = 0.04954 (the paper prints 0.0483 = ep
 drying.w0: "calibrated: saturated line through (22 %, 0.145) with Gs = 2.76 (Table 1); liquid limit 31.8 %"
 restraint.base (bar): "notched base (Peron et al. 2009): notches every 50 mm, 4 mm wide, locking x only (layout assumed)"
 restraint.base (plate): "base friction 2 MPa/m, 500 Pa strength (assumed); mould walls 1 GPa/m (assumed rigid)"
-packing.jitter: "0.05 d: larger disorder seeds cracks without air entry (measured, see README)"
+packing.jitter: "0.05 d (bars, 2D plates): larger disorder seeds cracks without air entry (measured, see README); 0.2 d for the 3D plate, where 0.05 d leaves cracks along the lattice diagonals"

@@ -2,7 +2,7 @@
 name: plate_3d
 seed: 1
 geometry: {model: 3d, length: 0.300, width: 0.300, thickness: 0.004, spacing: 0.002}
-packing: {jitter: 0.05}
+packing: {jitter: 0.2}   # 0.05 d leaves cracks on the lattice diagonals (measured)
 material:
   E: 1.0e5
   nu: 0.25

@@ -1,0 +1,445 @@
+"""The paper's Figures 3 and 8-11, one function per figure, from run files and study datasets.
+
+Every function takes run files (NetCDF, one per simulation) and/or an aggregated study dataset
+(dims (<param>, seed), one variable per crack metric), writes ``out_stem.pdf`` and
+``out_stem.png`` and returns both paths. Plan views show the particles at their final (deformed)
+positions, the top layer of 3D runs, with the broken springs drawn as red segments between their
+deformed end particles, so open cracks appear as gaps crossed by red lines.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+from matplotlib.collections import LineCollection
+from matplotlib.figure import Figure
+
+from ..soil_calibration import GS
+from .crack_map import crack_map
+from .first_crack import first_crack
+from .statistics import mean_confidence_interval, trend_test
+from .top_layer import top_layer
+
+MM = 1e3  # m -> mm
+PERCENT = 100.0
+DPI = 150
+STRAIN_COLORS = {"length": "C0", "width": "C1", "height": "C2", "volume": "C3"}
+
+
+def load_run(source) -> xr.Dataset:
+    """Read a run file or study dataset fully into memory and close the file.
+
+    Parameters
+    ----------
+    source : str, Path or xarray.Dataset
+        NetCDF file (read with the netcdf4 engine), or a dataset returned as is.
+
+    Returns
+    -------
+    xarray.Dataset
+
+    Notes
+    -----
+    Sets ``HDF5_USE_FILE_LOCKING=FALSE`` unless already set (shared and network file systems).
+    """
+    if isinstance(source, xr.Dataset):
+        return source
+    os.environ.setdefault("HDF5_USE_FILE_LOCKING", "FALSE")
+    with xr.open_dataset(source, engine="netcdf4") as ds:
+        return ds.load()
+
+
+def save_figure(fig: Figure, out_stem) -> list[Path]:
+    """Write ``out_stem.pdf`` and ``out_stem.png`` (each under a temporary name, then renamed).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    out_stem : str or Path
+        Output path without suffix; its folder is created.
+
+    Returns
+    -------
+    list of Path
+        [pdf, png].
+    """
+    stem = Path(out_stem)
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    _fit_particle_markers(fig)
+    paths = []
+    for fmt in ("pdf", "png"):
+        path = stem.with_name(f"{stem.name}.{fmt}")
+        tmp = stem.with_name(f".{stem.name}.tmp.{fmt}")
+        fig.savefig(tmp, format=fmt, dpi=DPI)
+        os.replace(tmp, path)
+        paths.append(path)
+    return paths
+
+
+def _bonds(ds: xr.Dataset) -> np.ndarray:
+    return np.stack([ds.bond_i.values, ds.bond_j.values], axis=1).astype(np.int64)
+
+
+def _events(ds: xr.Dataset) -> dict:
+    return {"step": ds.event_step.values, "w": ds.event_w.values, "bond": ds.event_bond.values,
+            "kind": ds.event_kind.values}
+
+
+def _domain(ds: xr.Dataset) -> tuple[float, float]:
+    return float(ds.attrs["domain_length"]), float(ds.attrs["domain_width"])
+
+
+def _fit_particle_markers(fig: Figure, fraction: float = 0.7) -> None:
+    """Size the particle markers of every plan view to ``fraction`` of the spacing on the page.
+
+    Particle scatters carry the gid ``particles:<d in data units>``; the final layout is computed
+    first so the axis scale is the one printed.
+    """
+    fig.draw_without_rendering()
+    for ax in fig.axes:
+        scale = ax.get_window_extent().width / fig.dpi * 72.0 / abs(np.diff(ax.get_xlim())[0])  # pt / unit
+        for coll in ax.collections:
+            gid = coll.get_gid() or ""
+            if gid.startswith("particles:"):
+                coll.set_sizes([max(fraction * float(gid.split(":")[1]) * scale, 0.3) ** 2])
+
+
+def draw_plan(ax, ds: xr.Dataset, mark_first_crack: bool = False) -> int:
+    """Plan view of a run's final state: deformed particles and broken springs.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    ds : xarray.Dataset
+        A run; 3D runs are shown by their top layer.
+    mark_first_crack : bool
+        Mark the midpoint of the first broken spring with a star.
+
+    Returns
+    -------
+    int
+        Broken springs drawn.
+    """
+    x0, u, bonds = ds.x0.values, ds.displacement.values, _bonds(ds)
+    broken = ds.bond_broken.values.astype(bool)
+    d, (lx, ly) = float(ds.attrs["spacing"]), _domain(ds)
+    layer = top_layer(x0, bonds, broken, d)
+    xy = (x0 + u)[layer.particle_index, :2] * MM
+    ax.scatter(xy[:, 0], xy[:, 1], s=1.0, c="0.75", lw=0, rasterized=True, gid=f"particles:{d * MM!r}")
+    seg = xy[layer.bonds[layer.broken]]
+    ax.add_collection(LineCollection(seg, colors="red", linewidths=0.8, rasterized=True,
+                                     label="broken springs"))
+    ax.plot(np.array([0, lx, lx, 0, 0]) * MM, np.array([0, 0, ly, ly, 0]) * MM, ":", color="0.3",
+            lw=0.6, label="initial outline")
+    if mark_first_crack:
+        fc = first_crack(_events(ds), x0, bonds, (lx, ly))
+        if fc["first_crack_bond"] >= 0:
+            mid = (x0 + u)[bonds[fc["first_crack_bond"]], :2].mean(axis=0) * MM
+            ax.plot(mid[0], mid[1], "*", ms=12, mfc="gold", mec="k", label="first crack")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    return int(layer.broken.sum())
+
+
+def study_param_dim(ds: xr.Dataset) -> str:
+    """Name of the swept dimension of a study dataset with dims (<param>, seed)."""
+    dims = [k for k in ds.dims if k != "seed"]
+    if len(dims) != 1:
+        raise ValueError(f"dataset: expected dims (<param>, seed), got {list(ds.dims)}")
+    return dims[0]
+
+
+def draw_seed_trend(ax, ds: xr.Dataset, metric: str, scale: float, xlabel: str, ylabel: str,
+                    where=None) -> dict:
+    """A metric against the swept parameter: each seed as a dot, mean with its 95 % CI as bars.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    ds : xarray.Dataset
+        Study dataset with dims (<param>, seed).
+    metric : str
+        Variable to plot.
+    scale : float
+        Factor from the parameter's unit to the plotted one (e.g. 100 for %).
+    xlabel, ylabel : str
+        Axis labels (with units).
+    where : callable, optional
+        ``where(param_values) -> bool mask`` of the parameter values used in the trend test.
+
+    Returns
+    -------
+    dict
+        :func:`trend_test` of the metric against the parameter (over the selected values).
+    """
+    dim = study_param_dim(ds)
+    da = ds[metric].transpose(dim, "seed")
+    x, y = da[dim].values.astype(np.float64), da.values.astype(np.float64)
+    st = mean_confidence_interval(y, axis=1)
+    for j in range(y.shape[1]):
+        ax.plot(x * scale, y[:, j], "o", ms=3, color="0.6", alpha=0.7, label="single seeds" if j == 0 else None)
+    err = np.vstack([st["mean"] - st["ci_low"], st["ci_high"] - st["mean"]])
+    ax.errorbar(x * scale, st["mean"], yerr=err, fmt="s-", color="C0", capsize=3,
+                label=f"mean, 95 % CI ({int(st['n'].max(initial=0))} seeds)")
+    keep = np.ones(x.size, bool) if where is None else np.asarray(where(x), bool)
+    trend = trend_test(np.repeat(x[keep], y.shape[1]), y[keep].ravel())
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=7, title=f"Spearman rho = {trend['spearman_rho']:.2f}, p = {trend['spearman_p']:.2g}",
+              title_fontsize=7)
+    return trend
+
+
+def _strains(ds: xr.Dataset) -> dict[str, np.ndarray]:
+    """Shrinkage strains of a run (positive = shortening); height and volume in 3D only."""
+    out = {"length": ds.strain_length.values, "width": ds.strain_width.values}
+    h = ds.strain_height.values
+    if int(ds.attrs["dim"]) == 3 and np.isfinite(h).any():
+        out["height"] = h
+        out["volume"] = 1 - (1 - out["length"]) * (1 - out["width"]) * (1 - h)
+    return out
+
+
+def fig03(run_paths, out_stem, w0=None) -> list[Path]:
+    """Paper Fig 3: shrinkage strains against water content in free drying.
+
+    Length, width, height and volumetric strain (eps_v = 1 - (1-eL)(1-eW)(1-eH); 2D runs have
+    length and width only) of each run as thin lines, against w in %, the w axis inverted so
+    drying runs left to right; with the saturation line eps_v = 1 - (1 + Gs w)/(1 + Gs w0),
+    Gs = 27.1 / 9.81 (Table 1), and the calibration point (eps_v^f at w_f, from the run's scene).
+
+    Parameters
+    ----------
+    run_paths : sequence of path or xarray.Dataset
+        Free-drying runs (e.g. seeds).
+    out_stem : Path
+        Output path without suffix.
+    w0 : float, optional
+        Initial water content (fraction) of the saturation line; default ``scene.drying.w0``.
+
+    Returns
+    -------
+    list of Path
+    """
+    runs = [load_run(p) for p in run_paths]
+    if not runs:
+        raise ValueError("run_paths: expected at least one run")
+    fig = Figure(figsize=(6.4, 4.8), layout="constrained")
+    ax = fig.add_subplot()
+    for k, ds in enumerate(runs):
+        for name, eps in _strains(ds).items():
+            ax.plot(ds.w.values * PERCENT, eps * PERCENT, lw=0.8, alpha=0.8, color=STRAIN_COLORS[name],
+                    label=f"{name} strain" if k == 0 else None)
+    attrs = runs[0].attrs
+    w0 = float(attrs["scene.drying.w0"]) if w0 is None else float(w0)
+    wf, evf = float(attrs["scene.drying.w_final"]), float(attrs["scene.drying.eps_v_final"])
+    w_min = min(float(np.nanmin(ds.w.values)) for ds in runs)
+    w = np.linspace(min(w_min, wf), w0, 200)
+    ax.plot(w * PERCENT, (1 - (1 + GS * w) / (1 + GS * w0)) * PERCENT, "k--", lw=1,
+            label=f"saturation line (Gs = {GS:.2f}, w0 = {w0 * PERCENT:.1f} %)")
+    ax.plot(wf * PERCENT, evf * PERCENT, "k*", ms=11, label=f"calibration: eps_v = {evf:g} at w = {wf * PERCENT:g} %")
+    ax.invert_xaxis()
+    ax.set_xlabel("water content w (%)  [axis inverted: drying runs left to right]")
+    ax.set_ylabel("shrinkage strain (%)  [positive = shortening]")
+    ax.set_title(f"Paper Fig. 3: free drying strains against water content ({len(runs)} runs)")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return save_figure(fig, out_stem)
+
+
+def fig08(run_path, out_stem, exaggeration: float = 5.0) -> list[Path]:
+    """Paper Fig 8: the free bar at its first and last saved frame.
+
+    Particles at x0 + exaggeration * displacement, coloured by the true displacement magnitude;
+    plan view (x-y) and, for 3D runs, side view (x-z).
+
+    Parameters
+    ----------
+    run_path : path or xarray.Dataset
+        A free-drying run with at least two frames.
+    out_stem : Path
+        Output path without suffix.
+    exaggeration : float
+        Displacement magnification of the drawing (stated in the title).
+
+    Returns
+    -------
+    list of Path
+    """
+    ds = load_run(run_path)
+    x0 = ds.x0.values
+    frames = ds.frame_displacement.values.astype(np.float64)
+    steps, last = ds.frame_step.values, frames.shape[0] - 1
+    lo, hi = x0.min(axis=0) * MM, x0.max(axis=0) * MM
+    pad = 2 * float(ds.attrs["spacing"]) * MM
+    views = [(1, "y (mm)")] + ([(2, "z (mm)")] if x0.shape[1] == 3 else [])
+    ratios = [max((hi[j] - lo[j] + 2 * pad) / (hi[0] - lo[0] + 2 * pad), 0.06) for j, _ in views] * 2
+    fig = Figure(figsize=(8.0, 0.9 + 6.0 * sum(ratios) + 0.5 * len(ratios)), layout="constrained")
+    axes = fig.subplots(len(ratios), 1, gridspec_kw={"height_ratios": ratios}, sharex=True)
+    umax = float(np.abs(frames).max()) * MM or 1.0
+    for row, (k, letter) in enumerate(((0, "a"), (last, "b"))):
+        x = (x0 + exaggeration * frames[k]) * MM
+        mag = np.linalg.norm(frames[k], axis=1) * MM
+        for v, (j, ylabel) in enumerate(views):
+            ax = axes[row * len(views) + v]
+            sc = ax.scatter(x[:, 0], x[:, j], s=1.0, c=mag, vmin=0, vmax=umax, cmap="viridis", lw=0,
+                            rasterized=True, gid=f"particles:{float(ds.attrs['spacing']) * MM!r}")
+            ax.set_xlim(lo[0] - pad, hi[0] + pad)
+            ax.set_ylim(lo[j] - pad, hi[j] + pad)
+            ax.set_aspect("equal")
+            ax.set_ylabel(ylabel)
+            view = "plan" if j == 1 else "side"
+            ax.set_title(f"({letter}) {view} view, frame {k + 1} of {last + 1} (step {int(steps[k])})", fontsize=9)
+    axes[-1].set_xlabel("x (mm)")
+    fig.colorbar(sc, ax=axes, label="|displacement| (mm), true scale", shrink=0.8)
+    fig.suptitle(f"Paper Fig. 8: free shrinking bar, first and last frame\n(positions x0 + {exaggeration:g} x "
+                 f"displacement; {int(ds.bond_broken.values.sum())} broken springs)", fontsize=10)
+    return save_figure(fig, out_stem)
+
+
+def _map_panels(fig: Figure, runs: dict, titles: dict, specs: list, mark_first_crack: bool = False) -> None:
+    """Plan views of several runs, one per subplot spec (in order)."""
+    for k, ((key, ds), spec) in enumerate(zip(runs.items(), specs)):
+        ax = fig.add_subplot(spec)
+        n = draw_plan(ax, ds, mark_first_crack)
+        ax.set_title(f"{titles[key]}: {n} broken springs", fontsize=9)
+        if k == 0:
+            ax.legend(fontsize=6, loc="upper right")
+
+
+def _letter(k: int) -> str:
+    return "abcdefghijklmnopqrstuvwxyz"[k]
+
+
+def fig09(run_paths_by_ratio: dict, dataset_path, out_stem) -> list[Path]:
+    """Paper Fig 9: crack maps of the constrained bar by random ratio, and crack count against r.
+
+    Maps are ordered by increasing r > 0, then r = 0 last (the paper's panels a-e); the last
+    panel shows graph_n_cracks over seeds (dots), mean and 95 % CI, and the Spearman test over r > 0.
+
+    Parameters
+    ----------
+    run_paths_by_ratio : dict of float -> path or Dataset
+        One run per random ratio (fraction) to map.
+    dataset_path : path or xarray.Dataset
+        The study dataset (dims (random_ratio, seed)).
+    out_stem : Path
+        Output path without suffix.
+
+    Returns
+    -------
+    list of Path
+    """
+    keys = sorted(r for r in run_paths_by_ratio if r > 0) + [r for r in run_paths_by_ratio if r == 0]
+    runs = {r: load_run(run_paths_by_ratio[r]) for r in keys}
+    titles = {r: f"({_letter(k)}) r = {r * PERCENT:g} %" for k, r in enumerate(keys)}
+    n = len(keys)
+    fig = Figure(figsize=(8.0, 1.7 * n + 3.2), layout="constrained")
+    grid = fig.add_gridspec(n + 2, 1)
+    _map_panels(fig, runs, titles, [grid[k, 0] for k in range(n)])
+    ax = fig.add_subplot(grid[n:, 0])
+    draw_seed_trend(ax, load_run(dataset_path), "graph_n_cracks", PERCENT, "random ratio r (%)",
+                    "number of cracks (graph_n_cracks)", where=lambda x: x > 0)
+    ax.set_title(f"({_letter(n)}) cracks against random ratio (trend test over r > 0)", fontsize=9)
+    fig.suptitle("Paper Fig. 9: constrained bar, crack maps by random ratio", fontsize=11)
+    return save_figure(fig, out_stem)
+
+
+def _pooled_angles(sources) -> tuple[np.ndarray, np.ndarray]:
+    """All junction angles and the smallest angle per junction, pooled over runs, degrees."""
+    every, smallest = [np.zeros(0)], [np.zeros(0)]
+    for src in sources:
+        ds = load_run(src)
+        cm = crack_map(ds.x0.values, _bonds(ds), ds.bond_broken.values.astype(bool),
+                       float(ds.attrs["spacing"]), _domain(ds))
+        every.append(cm.angles.flat())
+        if cm.angles.angles_deg.shape[1]:
+            smallest.append(cm.angles.angles_deg[:, 0])
+    return np.concatenate(every), np.concatenate(smallest)
+
+
+def _dataset_runs(ds: xr.Dataset) -> list[str]:
+    """Existing run files listed in a study dataset's run_path."""
+    if "run_path" not in ds:
+        return []
+    return [p for p in np.asarray(ds.run_path.values).ravel().astype(str) if p and Path(p).is_file()]
+
+
+def fig10(run_paths, dataset_path, out_stem) -> list[Path]:
+    """Paper Fig 10: four plate crack maps with the first crack marked, and junction angles.
+
+    The histogram pools the junction angles of every run of the dataset (its ``run_path``; the
+    mapped runs when those files are missing), all angles filled and the smallest angle of each
+    junction as an outline, with 90 (T) and 120 (Y) degree reference lines.
+
+    Parameters
+    ----------
+    run_paths : sequence of path or Dataset
+        Plate runs to map (the first four are drawn).
+    dataset_path : path or xarray.Dataset
+        The plate study dataset.
+    out_stem : Path
+        Output path without suffix.
+
+    Returns
+    -------
+    list of Path
+    """
+    runs = {k: load_run(p) for k, p in enumerate(list(run_paths)[:4])}
+    titles = {k: f"({_letter(k)}) run {k + 1}" for k in runs}
+    fig = Figure(figsize=(12.0, 6.4), layout="constrained")
+    grid = fig.add_gridspec(2, 3)
+    _map_panels(fig, runs, titles, [grid[0, 0], grid[0, 1], grid[1, 0], grid[1, 1]], True)
+    ds = load_run(dataset_path)
+    pooled = _dataset_runs(ds) or list(runs.values())
+    every, smallest = _pooled_angles(pooled)
+    ax = fig.add_subplot(grid[:, 2])
+    bins = np.arange(0, 181, 10)
+    ax.hist(every, bins=bins, color="0.7", label=f"all junction angles ({every.size})")
+    ax.hist(smallest, bins=bins, histtype="step", color="C0", lw=1.5,
+            label=f"smallest angle per junction ({smallest.size})")
+    for ref, style in ((90, "--"), (120, ":")):
+        ax.axvline(ref, color="k", ls=style, lw=1, label=f"{ref} degrees")
+    ax.set_xlabel("angle between crack branches (degrees)")
+    ax.set_ylabel("count")
+    ax.set_title(f"({_letter(len(runs))}) junction angles pooled over {len(pooled)} runs", fontsize=9)
+    ax.legend(fontsize=7)
+    fig.suptitle("Paper Fig. 10: plate crack patterns (top surface), first crack marked", fontsize=11)
+    return save_figure(fig, out_stem)
+
+
+def fig11(run_paths_by_spacing: dict, dataset_path, out_stem) -> list[Path]:
+    """Paper Fig 11: plate crack maps by particle size, crack count and density against d.
+
+    Parameters
+    ----------
+    run_paths_by_spacing : dict of float -> path or Dataset
+        One run per particle spacing d (m) to map; drawn from the largest d down.
+    dataset_path : path or xarray.Dataset
+        The particle-size study dataset (dims (spacing, seed), spacing in m).
+    out_stem : Path
+        Output path without suffix.
+
+    Returns
+    -------
+    list of Path
+    """
+    keys = sorted(run_paths_by_spacing, reverse=True)
+    runs = {d: load_run(run_paths_by_spacing[d]) for d in keys}
+    titles = {d: f"({_letter(k)}) d = {d * MM:g} mm" for k, d in enumerate(keys)}
+    cols = max(len(keys), 2)
+    fig = Figure(figsize=(3.2 * cols, 6.6), layout="constrained")
+    grid = fig.add_gridspec(2, 2 * cols)
+    _map_panels(fig, runs, titles, [grid[0, 2 * k:2 * k + 2] for k in range(len(keys))])
+    ds = load_run(dataset_path)
+    for k, (metric, label) in enumerate((("graph_n_cracks", "number of cracks (graph_n_cracks)"),
+                                          ("graph_crack_density_per_m", "crack density (1/m)"))):
+        ax = fig.add_subplot(grid[1, k * cols:(k + 1) * cols])
+        draw_seed_trend(ax, ds, metric, MM, "particle spacing d (mm)", label)
+        ax.set_title(f"({_letter(len(keys) + k)}) {label.split(' (')[0]} against particle size", fontsize=9)
+    fig.suptitle("Paper Fig. 11: plate cracks for different particle sizes", fontsize=11)
+    return save_figure(fig, out_stem)

@@ -1,0 +1,148 @@
+"""The Markdown reproduction report: figures, parameters, claims C1-C7, differences, run statistics.
+
+Every number in the report comes from its inputs: the claims rows (their ``measured`` text is
+copied verbatim), the parameter rows, the notes, and counts and sums over the study datasets.
+"""
+
+from __future__ import annotations
+
+import os
+from datetime import datetime, timezone
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from .claims import holds_text
+from .figures import load_run
+
+CAPTIONS = {
+    "fig03": "Shrinkage strains of the free bar against water content, with the saturation line and the "
+             "calibration point.",
+    "fig08": "The free bar at its first and last saved frame (displacement magnification stated on the figure).",
+    "fig09": "Crack maps of the constrained bar for each random ratio, and the crack count against the random "
+             "ratio over seeds (mean and confidence interval).",
+    "fig10": "Crack maps of the plate with the first crack marked, and the junction angles pooled over runs.",
+    "fig11": "Crack maps of the plate for each particle size, and crack count and crack density against the "
+             "particle size over seeds.",
+}
+
+
+def _cell(value) -> str:
+    """Text of a Markdown table cell (pipes escaped, one line)."""
+    return str(value).replace("|", "\\|").replace("\n", " ")
+
+
+def _table(header: list[str], rows: list[list]) -> list[str]:
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    return lines + ["| " + " | ".join(_cell(v) for v in row) + " |" for row in rows]
+
+
+def _run_paths(ds: xr.Dataset) -> list[str]:
+    if "run_path" not in ds:
+        return []
+    return [p for p in np.asarray(ds.run_path.values).ravel().astype(str) if p]
+
+
+def _commits(datasets: dict[str, xr.Dataset]) -> list[str]:
+    """git commits named by the datasets' attributes, else by the first readable run of each."""
+    found = []
+    for ds in datasets.values():
+        commit = ds.attrs.get("git_commit")
+        if commit is None:
+            path = next((p for p in _run_paths(ds) if Path(p).is_file()), None)
+            commit = load_run(path).attrs.get("git_commit") if path else None
+        if commit and str(commit) not in found:
+            found.append(str(commit))
+    return found
+
+
+def _run_statistics(datasets: dict[str, xr.Dataset]) -> list[str]:
+    """Table of runs and wall time per dataset, with the total."""
+    rows, n_total, t_total = [], 0, 0.0
+    for key, ds in datasets.items():
+        wall = np.asarray(ds["wall_time_s"].values, dtype=np.float64).ravel() if "wall_time_s" in ds else np.zeros(0)
+        paths = _run_paths(ds)
+        n = len(paths) if paths else int(np.isfinite(wall).sum())
+        t = float(wall[np.isfinite(wall)].sum())
+        n_seeds = ds.sizes.get("seed", 0)
+        rows.append([key, ds.attrs.get("study", key), ds.attrs.get("swept", "") or "(none)", n, n_seeds, f"{t:.1f}"])
+        n_total += n
+        t_total += t
+    rows.append(["all", "", "", n_total, "", f"{t_total:.1f}"])
+    return _table(["dataset", "study", "swept parameter", "runs", "seeds", "total wall time (s)"], rows)
+
+
+def _figure_section(fid: str, paths: list[Path], out_dir: Path, claims: list[dict], captions: dict) -> list[str]:
+    png = next((Path(p) for p in paths if Path(p).suffix == ".png"), None)
+    pdf = next((Path(p) for p in paths if Path(p).suffix == ".pdf"), None)
+    number = fid[3:].lstrip("0") if fid.startswith("fig") else fid
+    caption = captions.get(fid, CAPTIONS.get(fid, ""))
+    lines = [f"### Figure {number} ({fid})", ""]
+    if png is not None:
+        lines += [f"![{fid}]({Path(os.path.relpath(png, out_dir)).as_posix()})", ""]
+    link = f" ([PDF]({Path(os.path.relpath(pdf, out_dir)).as_posix()}))" if pdf is not None else ""
+    lines += [f"*Paper Figure {number}.* {caption}{link}", ""]
+    checked = [c for c in claims if c.get("figure") == fid]
+    summary = "; ".join(f"{c['claim']} ({holds_text(c['holds'])}): {c['measured']}" for c in checked)
+    lines += [f"Numbers: {summary or 'no claim is checked on this figure.'}", ""]
+    return lines
+
+
+def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict], parameters: list[dict],
+                 datasets: dict[str, xr.Dataset], notes: dict) -> Path:
+    """Write the reproduction report as Markdown, atomically.
+
+    Parameters
+    ----------
+    out_md : Path
+        Report file; figure links are relative to its folder.
+    figures : dict of str -> list of Path
+        Files of each figure (e.g. ``{"fig09": [pdf, png]}``), in report order.
+    claims : list of dict
+        Rows of :func:`dlsm.analysis.claims.evaluate_claims`.
+    parameters : list of dict
+        Rows with ``name``, ``value``, ``unit``, ``source``.
+    datasets : dict of str -> xarray.Dataset
+        The study datasets (run counts, wall time, git commit).
+    notes : dict
+        ``differences`` (list of str, required), optional ``title``, ``paper``, ``how`` (how the
+        results were produced, e.g. the command), ``captions`` (dict figure id -> caption),
+        ``date``, ``git_commit``.
+
+    Returns
+    -------
+    Path
+        ``out_md``.
+    """
+    out_md = Path(out_md)
+    out_dir = out_md.parent
+    out_dir.mkdir(parents=True, exist_ok=True)
+    commits = [notes["git_commit"]] if notes.get("git_commit") else _commits(datasets)
+    date = notes.get("date") or datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    lines = [f"# {notes.get('title', 'Reproduction report: desiccation cracking with the DLSM')}", ""]
+    if notes.get("paper"):
+        lines += [f"Paper: {notes['paper']}", ""]
+    lines += ["## How this report was made", ""]
+    if notes.get("how"):
+        lines += [str(notes["how"]), ""]
+    studies = ", ".join(f"{key} (study {ds.attrs.get('study', key)})" for key, ds in datasets.items())
+    lines += [f"- git commit: {', '.join(commits) if commits else 'unknown'}", f"- date: {date}",
+              f"- datasets: {studies or '(none)'}", ""]
+    lines += ["## Figures", ""]
+    for fid, paths in figures.items():
+        lines += _figure_section(fid, paths, out_dir, claims, notes.get("captions", {}))
+    lines += ["## Parameters", ""]
+    lines += _table(["name", "value", "unit", "source"],
+                    [[p["name"], p["value"], p.get("unit", ""), p.get("source", "")] for p in parameters]) + [""]
+    lines += ["## Claims", ""]
+    lines += _table(["claim", "statement", "measured", "holds", "figure"],
+                    [[c["claim"], c["statement"], c["measured"], holds_text(c["holds"]), c.get("figure") or "(none)"]
+                     for c in claims]) + [""]
+    lines += ["## Where this reproduction differs from the paper", ""]
+    lines += [f"- {d}" for d in notes.get("differences", [])] + [""]
+    lines += ["## Run statistics", ""] + _run_statistics(datasets) + [""]
+    tmp = out_md.with_name(f".{out_md.name}.tmp")
+    tmp.write_text("\n".join(lines))
+    os.replace(tmp, out_md)
+    return out_md
