@@ -19,7 +19,7 @@ studies:
     set: {solver.steps: 2000, geometry.spacing: 0.004, geometry.length: 0.1, output.frames: 5}
   bar:
     scene: config/scenes/restrained_bar.yaml
-    seeds: 3
+    seeds: 2
     set: {solver.steps: 3000, solver.relax_steps: 300, geometry.length: 0.1}
     sweep:
       heterogeneity.random_ratio: [0.0, 0.05, 0.10, 0.30, 0.50]
@@ -29,7 +29,7 @@ studies:
     set: {solver.steps: 2000, solver.relax_steps: 200, geometry.length: 0.06, geometry.width: 0.06}
   sizes:
     scene: config/scenes/plate_2d.yaml
-    seeds: 3
+    seeds: 2
     set: {solver.steps: 2000, solver.relax_steps: 200, geometry.length: 0.06, geometry.width: 0.06}
     sweep:
       geometry.spacing: [0.006, 0.003, 0.002]

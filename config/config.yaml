@@ -39,6 +39,13 @@ studies:
     sweep:
       geometry.spacing: [0.006, 0.003, 0.002, 0.001]
 
+  kappa:                      # "Add a sweep" example: the weak-bond air-entry factor kappa
+    scene: config/scenes/restrained_bar.yaml
+    seeds: 5
+    set: {solver.steps: 10000, solver.relax_steps: 1000, heterogeneity.random_ratio: 0.10}
+    sweep:
+      heterogeneity.kappa: [0.6, 0.73, 0.9]
+
 # Which study feeds which paper figure.
 paper:
   fig03: free_bar
@@ -47,5 +54,5 @@ paper:
   fig10: plate
   fig11: sizes
 
-# Extra sweeps: plain studies whose crack statistics get a trend figure in the report.
-extra: []
+# Extra sweeps: studies whose crack statistics get a trend figure sweep_<study> in the report.
+extra: [kappa]

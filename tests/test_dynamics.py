@@ -94,3 +94,19 @@ def test_p_wave_speed_converges_to_bar_speed():
         print(f"  80 particles per wavelength, {rows:2d} rows: wave speed error {by_rows[-1]:+.3%}")
     assert by_rows[0] > by_rows[1] > by_rows[2]
     assert by_rows[2] < 0.025
+
+
+def test_damping_does_not_depend_on_the_time_step():
+    """Mass-proportional damping is a physical coefficient [1/s]: the kinetic energy after the
+    same physical time is the same for two time steps (to the O(dt^2) integration error)."""
+    def ke_after(safety, t_end=0.02):
+        s = elastic_3d(n=6, nu=0.25, jitter=0.2, damping_ratio=0.05, dt_safety=safety)
+        m = dlsm.build(s).model
+        x = np.asarray(m.reference_position(0))
+        m.position(0)[:] = x + 1e-6 * np.sin(np.pi * x / x.max())
+        m.advance(int(round(t_end / m.dt)))
+        return m.kinetic_energy() + m.elastic_energy(), m.dt
+
+    (e1, dt1), (e2, dt2) = ke_after(0.4), ke_after(0.2)
+    assert dt1 == pytest.approx(2 * dt2, rel=1e-9)
+    assert e1 == pytest.approx(e2, rel=0.05)

@@ -86,3 +86,30 @@ def test_normal_and_restraint_forces_are_energy_gradients(scene):
             set_displacement(m, um); em = m.elastic_energy()
             fd = -(ep - em) / (2 * h)
             assert fd == pytest.approx(f[p, c], rel=1e-5, abs=1e-9 * np.abs(f).max())
+
+
+def test_restraint_slips_at_its_strength():
+    """Elastic - perfectly plastic base: pushed far past its slip displacement, every restraint
+    spring carries exactly its capacity (strength x area) and its anchor has moved."""
+    s = elastic_2d(jitter=0.2)
+    strength, stiffness = 50.0, 1e8
+    s["restraint"] = {"base": {"region": "all", "stiffness": stiffness, "strength": strength}}
+    sim = dlsm.build(s)
+    m = sim.model
+    area = sim.lattice.volume / sim.lattice.n_particles / sim.lattice.thickness
+    cap = strength * area
+    delta = 100 * cap / (stiffness * area)  # 100 x the elastic slip displacement
+    m.position(0)[:] += delta  # rigid translation: no lattice force, only restraint forces
+    m.advance(1)  # the step's return mapping slides the anchors
+    f = m.compute_forces()
+    assert np.abs(np.linalg.norm(f, axis=1) / cap - 1).max() < 0.02
+    assert np.all(f[:, 0] < 0)  # pulling back towards the (moved) anchors
+
+
+def test_each_law_runs_only_where_the_scene_uses_it():
+    assert dlsm.build(elastic_3d(nu=0.25)).model.laws == "normal"
+    assert dlsm.build(elastic_3d(nu=0.2)).model.laws == "normal+shear"
+    wet = drying(elastic_2d(), random_ratio=0.1, tensile_strength=None)
+    assert dlsm.build(wet).model.laws == "normal+shear+water"
+    wet["restraint"] = {"base": {"region": "ends", "stiffness": 1e6, "strength": 1e3}}
+    assert dlsm.build(wet).model.laws == "normal+shear+water+restraint"

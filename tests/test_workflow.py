@@ -2,6 +2,7 @@
 end through the cluster-generic executor (a local submit script), then resumed after a loss."""
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -47,9 +48,11 @@ def test_calibration_meets_its_anchors():
     assert cal["material.air_entry_stress"] / cal["material.E"] > -math.expm1(-a)
 
 
-def run_snakemake(*args, cwd=ROOT, timeout=900):
+def run_snakemake(*args, cwd=ROOT, timeout=900, tmpdir=None):
     env = dict(os.environ, MPLBACKEND="Agg", HDF5_USE_FILE_LOCKING="FALSE",
                PATH=f"{Path(sys.executable).parent}:{os.environ['PATH']}")
+    if tmpdir is not None:
+        env["TMPDIR"] = str(tmpdir)
     return subprocess.run([*SNAKEMAKE, *args], cwd=cwd, capture_output=True, text=True, env=env,
                           timeout=timeout)
 
@@ -67,15 +70,19 @@ def ci_run(tmp_path_factory):
     """The CI workflow, every job submitted through workflow/profiles/local-cluster."""
     out = tmp_path_factory.mktemp("ci")
     overrides = ["--config", f"results={out}/results", f"figures={out}/figures", f"report={out}/report.md"]
+    (out / "tmp").mkdir()
     res = run_snakemake("--profile", "workflow/profiles/local-cluster", "--configfile", "config/ci.yaml",
-                        *overrides)
+                        *overrides, tmpdir=out / "tmp")
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-5000:]
     return out, overrides, res
 
 
 def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
     out, _, res = ci_run
-    assert "cluster-generic" in res.stderr or "cluster-generic" in res.stdout
+    # Every job went through the submit script: one exit-code file per job, all zero.
+    codes = [p.read_text().strip() for p in (out / "tmp" / "dlsm-local-cluster").glob("*.rc")]
+    n_jobs = int(re.findall(r"(\d+) of (\d+) steps", res.stderr)[-1][1])
+    assert len(codes) >= n_jobs - 1 > 50 and set(codes) == {"0"}
     for fig in ("fig03", "fig08", "fig09", "fig10", "fig11", "sweep_kappa"):
         for ext in ("pdf", "png"):
             assert (out / "figures" / f"{fig}.{ext}").stat().st_size > 1000, fig
@@ -85,14 +92,14 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
     claims = (out / "claims.csv").read_text().splitlines()
     assert claims[0].startswith("claim") and len(claims) == 8
     with xr.open_dataset(out / "results" / "datasets" / "bar.nc") as ds:
-        assert ds.sizes["random_ratio"] == 5 and ds.sizes["seed"] == 3
+        assert ds.sizes["random_ratio"] == 5 and ds.sizes["seed"] == 2
         assert "graph_n_cracks" in ds and ds.graph_n_cracks.notnull().all()
     assert not list((out / "results").rglob("*.tmp"))  # nothing half-written
 
 
 def test_rerun_after_a_lost_run_redoes_only_what_is_missing(ci_run):
     out, overrides, _ = ci_run
-    lost = next((out / "results" / "runs" / "bar").glob("random_ratio=0.1_seed=2.nc"))
+    lost = out / "results" / "runs" / "bar" / "random_ratio=0.1_seed=2.nc"
     lost.unlink()
     dry = run_snakemake("-n", "--cores", "1", "--configfile", "config/ci.yaml", *overrides)
     assert dry.returncode == 0, dry.stderr

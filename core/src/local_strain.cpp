@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdint>
 
 namespace dlsm {
 
@@ -41,27 +42,47 @@ void invert_particle(int p, const std::vector<double>* x0, const BondNetwork& bn
   }
 }
 
+// (Tried: AVX2 over the 3 columns or over 4 half-bonds; both slower than this scalar loop.)
+/// H_p = sum_j (u_j - u_p) X_pj^T over the intact bonds of p, each element summed in row order.
 template <int D>
-void strain_all(const std::vector<double>* x0, const std::vector<double>* x, const BondNetwork& bn,
+inline void strain_sum_scalar(int p, const double* const* x0, const double* const* x,
+                              const std::int32_t* row, const std::int32_t* nbr,
+                              const std::int32_t* bond, const std::uint8_t* state,
+                              double H[D][D]) {
+  for (int a = 0; a < D; ++a)
+    for (int b = 0; b < D; ++b) H[a][b] = 0.0;
+  for (int k = row[p]; k < row[p + 1]; ++k) {
+    if (!(state[bond[k]] & kSpringIntact)) continue;
+    const int j = nbr[k];
+    double X[D], du[D];
+    for (int c = 0; c < D; ++c) {
+      X[c] = x0[c][j] - x0[c][p];
+      du[c] = (x[c][j] - x[c][p]) - X[c];
+    }
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) H[a][b] += du[a] * X[b];
+  }
+}
+
+template <int D>
+void strain_all(const std::vector<double>* x0v, const std::vector<double>* xv, const BondNetwork& bn,
                 const std::vector<double>& a_inv, std::vector<double>& eps, int threads) {
   constexpr int S = sym_size(D);
-  const int n = static_cast<int>(x0[0].size());
+  const int n = static_cast<int>(x0v[0].size());
   eps.resize(static_cast<std::size_t>(n) * S);
+  // Raw pointers: the eps stores then cannot alias the inputs (no reloads in the loop).
+  const double* x0[D];
+  const double* x[D];
+  for (int c = 0; c < D; ++c) { x0[c] = x0v[c].data(); x[c] = xv[c].data(); }
+  const std::int32_t *row = bn.row.data(), *nbr = bn.nbr.data(), *bond = bn.bond.data();
+  const std::uint8_t* state = bn.state.data();
+  const double* ainv = a_inv.data();
+  double* eout = eps.data();
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (int p = 0; p < n; ++p) {
-    double H[D][D] = {};  // sum_j (u_j - u_i) X_ij^T
-    for (int k = bn.row[p]; k < bn.row[p + 1]; ++k) {
-      if (!(bn.state[bn.bond[k]] & kSpringIntact)) continue;
-      const int j = bn.nbr[k];
-      double X[D], du[D];
-      for (int c = 0; c < D; ++c) {
-        X[c] = x0[c][j] - x0[c][p];
-        du[c] = (x[c][j] - x[c][p]) - X[c];
-      }
-      for (int a = 0; a < D; ++a)
-        for (int b = 0; b < D; ++b) H[a][b] += du[a] * X[b];
-    }
-    const double* ai = &a_inv[static_cast<std::size_t>(p) * S];
+    double H[D][D];  // sum_j (u_j - u_i) X_ij^T
+    strain_sum_scalar<D>(p, x0, x, row, nbr, bond, state, H);
+    const double* ai = ainv + static_cast<std::size_t>(p) * S;
     double Ai[D][D];
     if constexpr (D == 2) {
       Ai[0][0] = ai[0]; Ai[1][1] = ai[1]; Ai[0][1] = Ai[1][0] = ai[2];
@@ -73,7 +94,7 @@ void strain_all(const std::vector<double>* x0, const std::vector<double>* x, con
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b)
         for (int c = 0; c < D; ++c) G[a][b] += H[a][c] * Ai[c][b];
-    double* e = &eps[static_cast<std::size_t>(p) * S];
+    double* e = eout + static_cast<std::size_t>(p) * S;
     if constexpr (D == 2) {
       e[0] = G[0][0]; e[1] = G[1][1]; e[2] = 0.5 * (G[0][1] + G[1][0]);
     } else {
