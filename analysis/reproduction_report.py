@@ -1,6 +1,7 @@
 """The workflow's last step: claims C1-C7, claims.csv and the Markdown report from workflow outputs."""
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import xarray as xr
@@ -10,15 +11,34 @@ from .claims import evaluate_claims, write_claims_csv
 from .report import build_report
 
 
+def differences(calibration: dict) -> list[str]:
+    """The list of differences, with every number computed from the calibration file."""
+    eps_v = calibration["drying.eps_v_final"]
+    side = eps_v / 3.0
+    a_exact = -math.log1p(-side)
+    finite = 1.0 - (1.0 - side) ** 3
+    return [
+        f"Drying exponent: the paper prints a = {side:.4f}, which is eps_v^f / 3; eq 14 gives "
+        f"a = -ln(1 - eps_v^f / 3) = {a_exact:.5f}. This reproduction uses the exact value (drying.a: exact).",
+        f"Volumetric strain: with eq 5 per direction, each side shortens by eps_v^f / 3 = {side:.4f} at w_f, "
+        f"so the finite volumetric strain is 1 - (1 - {side:.4f})^3 = {finite:.3f}; {eps_v} is the small-strain "
+        "sum of the three (Fig 3 shows both the point and the curve).",
+    ] + DIFFERENCES
+
+
 DIFFERENCES = [
-    "Drying exponent: the paper prints a = 0.0483, which is eps_v^f / 3; eq 14 gives "
-    "a = -ln(1 - eps_v^f / 3) = 0.04954. This reproduction uses the exact value (drying.a: exact).",
     "The paper gives no E, nu, density, sigma_s*, sigma_t*, weak-bond factor kappa, interface "
     "stiffness or strength, notch layout or w0; they are calibrated from published anchors or "
     "assumed, as the parameter table states.",
     "The random ratio selects weak water bonds (air entry at kappa sigma_s*); the paper does not say "
     "how much lower their threshold is.",
     "The 2D plan view stands in for thin layers (Fig 9 bar, Fig 11 plate), as DESIGN section 4 plans.",
+    "Particle size (C6): crack count and density grow as d shrinks, but in this model crack spacing "
+    "scales with the lattice spacing (density about 1/d), so the trend measures the model's resolution "
+    "dependence as much as the physics the paper invokes (finer pores); no pore-size law is modelled.",
+    "Plates (C5): the first crack is not at a corner in our runs and junction angles cluster below 90 "
+    "degrees (T and Y mixed); 3D plates use 0.2 d jitter because 0.05 d leaves cracks along the cubic "
+    "lattice's face diagonals.",
     "Packings are jittered by 0.05 d only: with 0.1 d or more, the disorder of the packing alone "
     "stretches some bonds past air entry before the end of drying, so r = 0 would crack.",
 ]
@@ -58,4 +78,4 @@ def make_report(inputs, outputs, params) -> None:
         stem = Path(png).with_suffix("")
         figures[stem.name] = [Path(f"{stem}.png"), Path(f"{stem}.pdf")]
     build_report(Path(outputs.report), figures, claims, parameter_rows(calibration, sources), datasets,
-                 {"differences": DIFFERENCES})
+                 {"differences": differences(calibration)})
