@@ -22,6 +22,11 @@ if(NOT Eigen3_FOUND)
                     OUTPUT_VARIABLE _cmeel_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
     execute_process(COMMAND "${Python_EXECUTABLE}" -c "import sysconfig; print(sysconfig.get_paths()['purelib'])"
                     OUTPUT_VARIABLE _purelib OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    # cmeel packages install next to the `cmeel` module (a build-isolation prefix under pip).
+    if(_cmeel_dir)
+      get_filename_component(_cmeel_site "${_cmeel_dir}" DIRECTORY)
+      list(APPEND CMAKE_PREFIX_PATH "${_cmeel_site}/cmeel.prefix")
+    endif()
     list(APPEND CMAKE_PREFIX_PATH "${_purelib}/cmeel.prefix")
   endif()
   find_package(Eigen3 3.3 CONFIG REQUIRED)
