@@ -97,18 +97,26 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
     assert not list((out / "results").rglob("*.tmp"))  # nothing half-written
 
 
-def test_rerun_after_a_lost_run_redoes_only_what_is_missing(ci_run):
+def test_rerun_after_an_interruption_redoes_only_what_is_missing(ci_run):
+    """An interrupted workflow: one simulation never finished, so neither did anything downstream of
+    it. Running again plans exactly that simulation, its analysis and what depends on them."""
     out, overrides, _ = ci_run
-    lost = out / "results" / "runs" / "bar" / "random_ratio=0.1_seed=2.nc"
-    lost.unlink()
+    res_dir = out / "results"
+    lost = [res_dir / "runs" / "bar" / "random_ratio=0.1_seed=2.nc",
+            res_dir / "metrics" / "bar" / "random_ratio=0.1_seed=2.json",
+            res_dir / "datasets" / "bar.nc", out / "figures" / "fig09.pdf", out / "figures" / "fig09.png",
+            out / "report.md", out / "claims.csv"]
+    for p in lost:
+        p.unlink()
     dry = run_snakemake("-n", "--cores", "1", "--configfile", "config/ci.yaml", *overrides)
     assert dry.returncode == 0, dry.stderr
-    plan = dry.stdout
-    assert "simulate" in plan and plan.count("rule simulate") == 1
-    assert "calibrate" not in plan.split("Job stats")[-1]
+    plan = dry.stdout + dry.stderr
+    stats = dict(re.findall(r"^(\w+)\s+(\d+)$", plan.split("Job stats")[-1], flags=re.M))
+    assert stats == {"simulate": "1", "analyze_run": "1", "aggregate": "1", "fig09": "1", "report": "1",
+                     "all": "1", "total": "6"}, stats
     res = run_snakemake("--cores", "2", "--configfile", "config/ci.yaml", *overrides)
     assert res.returncode == 0, res.stderr[-3000:]
-    assert lost.exists()
+    assert all(p.exists() for p in lost)
     again = run_snakemake("-n", "--cores", "1", "--configfile", "config/ci.yaml", *overrides)
     assert "Nothing to be done" in again.stdout + again.stderr
 
