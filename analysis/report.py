@@ -82,7 +82,8 @@ def _figure_section(fid: str, paths: list[Path], out_dir: Path, claims: list[dic
     if png is not None:
         lines += [f"![{fid}]({Path(os.path.relpath(png, out_dir)).as_posix()})", ""]
     link = f" ([PDF]({Path(os.path.relpath(pdf, out_dir)).as_posix()}))" if pdf is not None else ""
-    lines += [f"*Paper Figure {number}.* {caption}{link}", ""]
+    label = f"Paper Figure {number}." if fid.startswith("fig") else "Extra figure."
+    lines += [f"*{label}* {caption}{link}", ""]
     checked = [c for c in claims if c.get("figure") == fid]
     summary = "; ".join(f"{c['claim']} ({holds_text(c['holds'])}): {c['measured']}" for c in checked)
     lines += [f"Numbers: {summary or 'no claim is checked on this figure.'}", ""]

@@ -62,6 +62,26 @@ def parameter_rows(calibration: dict, sources_path: Path) -> list[dict]:
     return rows
 
 
+def speed_error_caption(table_path, defaults: dict) -> str:
+    """Why the defaults: for each knob, the default's error and cost against the finest setting."""
+    import csv
+
+    rows = list(csv.DictReader(Path(table_path).open()))
+    parts = []
+    for knob in sorted({r["knob"] for r in rows}):
+        mine = [r for r in rows if r["knob"] == knob]
+        default = defaults.get(knob)
+        ref = next(r for r in mine if r["is_reference"] == "True")
+        at = [r for r in mine if default is not None and math.isclose(float(r["value"]), float(default))]
+        if not at:
+            continue
+        errs = ", ".join(f"{r['metric']} {float(r['error']):.3g}" for r in at)
+        parts.append(f"{knob}: default {default:g} takes {float(at[0]['wall_time_s']):.1f} s per run against "
+                     f"{float(ref['wall_time_s']):.1f} s at the finest {float(ref['value']):g}; its errors: {errs}")
+    return ("Wall time against error, one point per setting, each knob against its finest setting "
+            "(crack count and density relative; first-crack w and position absolute). " + "; ".join(parts) + ".")
+
+
 def make_report(inputs, outputs, params) -> None:
     datasets = {Path(p).stem: xr.open_dataset(p).load() for p in inputs.datasets}
     paper = params.paper
@@ -77,5 +97,19 @@ def make_report(inputs, outputs, params) -> None:
     for png in inputs.figures:
         stem = Path(png).with_suffix("")
         figures[stem.name] = [Path(f"{stem}.png"), Path(f"{stem}.pdf")]
-    build_report(Path(outputs.report), figures, claims, parameter_rows(calibration, sources), datasets,
-                 {"differences": differences(calibration)})
+    notes = {"differences": differences(calibration), "captions": {}}
+    if params.speed_error:
+        from ..pipeline import scene_for_case
+
+        bar = params.studies[paper["fig09"]]
+        scene = scene_for_case(bar["scene"], None, bar.get("set") or {})
+        defaults = {k: _get(scene, k) for k in ("solver.steps", "solver.dt_safety", "geometry.spacing")}
+        notes["captions"]["speed_error"] = speed_error_caption(inputs.speed_error[0], defaults)
+    build_report(Path(outputs.report), figures, claims, parameter_rows(calibration, sources), datasets, notes)
+
+
+def _get(scene: dict, dotted: str):
+    node = scene
+    for k in dotted.split("."):
+        node = node[k]
+    return node

@@ -40,5 +40,12 @@ studies:
     set: {solver.steps: 3000, solver.relax_steps: 300, geometry.length: 0.1, heterogeneity.random_ratio: 0.1}
     sweep:
       heterogeneity.kappa: [0.6, 0.73, 0.9]
+  se_steps:
+    scene: config/scenes/restrained_bar.yaml
+    seeds: 1
+    set: {solver.relax_steps: 300, geometry.length: 0.1, heterogeneity.random_ratio: 0.1}
+    sweep:
+      solver.steps: [1500, 3000]
 paper: {fig03: free_bar, fig08: free_bar, fig09: bar, fig10: plate, fig11: sizes}
 extra: [kappa]
+speed_error: {se_steps: max}

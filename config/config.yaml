@@ -46,6 +46,26 @@ studies:
     sweep:
       heterogeneity.kappa: [0.6, 0.73, 0.9]
 
+  # Speed against error (numerical knobs on the bar at r = 10 %): each against its finest setting.
+  se_steps:                   # drying duration tau in steps: is the drying quasi-static?
+    scene: config/scenes/restrained_bar.yaml
+    seeds: 3
+    set: {solver.relax_steps: 1000, heterogeneity.random_ratio: 0.10}
+    sweep:
+      solver.steps: [2500, 5000, 10000, 20000, 40000]
+  se_dt:                      # time-step safety factor (fraction of 2 / omega_max)
+    scene: config/scenes/restrained_bar.yaml
+    seeds: 3
+    set: {solver.steps: 10000, solver.relax_steps: 1000, heterogeneity.random_ratio: 0.10}
+    sweep:
+      solver.dt_safety: [0.15, 0.3, 0.5, 0.8]
+  se_spacing:                 # particle spacing d (the bar's resolution)
+    scene: config/scenes/restrained_bar.yaml
+    seeds: 3
+    set: {solver.steps: 10000, solver.relax_steps: 1000, heterogeneity.random_ratio: 0.10}
+    sweep:
+      geometry.spacing: [0.004, 0.003, 0.002, 0.0015, 0.001]
+
 # Which study feeds which paper figure.
 paper:
   fig03: free_bar
@@ -56,3 +76,6 @@ paper:
 
 # Extra sweeps: studies whose crack statistics get a trend figure sweep_<study> in the report.
 extra: [kappa]
+
+# Knob studies of the speed-against-error figure and which end of each is the finest setting.
+speed_error: {se_steps: max, se_dt: min, se_spacing: min}

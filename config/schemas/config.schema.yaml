@@ -53,3 +53,7 @@ properties:
   extra:
     type: array
     items: {type: string}
+  speed_error:
+    description: knob studies for the speed-against-error figure, each with its finest end
+    type: object
+    additionalProperties: {enum: [min, max]}

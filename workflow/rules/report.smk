@@ -2,9 +2,11 @@ rule report:
     """The report (last target): figures, parameter table with sources, claims C1-C7, claims.csv."""
     input:
         figures=[f"{FIGS}/{f}.png" for f in ("fig03", "fig08", "fig09", "fig10", "fig11")]
-        + [f"{FIGS}/sweep_{s}.png" for s in config.get("extra", [])],
+        + [f"{FIGS}/sweep_{s}.png" for s in config.get("extra", [])]
+        + ([f"{FIGS}/speed_error.png"] if config.get("speed_error") else []),
         datasets=[f"{RESULTS}/datasets/{s}.nc" for s in config["studies"]],
         calibration=f"{RESULTS}/calibration.yaml",
+        speed_error=[f"{RESULTS}/speed_error.csv"] if config.get("speed_error") else [],
     output:
         report=config["report"],
         claims=os.path.join(os.path.dirname(config["report"]), "claims.csv"),
@@ -12,6 +14,7 @@ rule report:
         paper=config["paper"],
         studies=config["studies"],
         extra=config.get("extra", []),
+        speed_error=config.get("speed_error", {}),
     log:
         f"{RESULTS}/logs/report.log",
     script:
