@@ -6,7 +6,9 @@ rule report:
         + ([f"{FIGS}/speed_error.png"] if config.get("speed_error") else []),
         datasets=[f"{RESULTS}/datasets/{s}.nc" for s in config["studies"]],
         calibration=f"{RESULTS}/calibration.yaml",
-        speed_error=[f"{RESULTS}/speed_error.csv"] if config.get("speed_error") else [],
+        speed_error=[os.path.join(os.path.dirname(config["report"]), "speed_error.csv")]
+        if config.get("speed_error")
+        else [],
     output:
         report=config["report"],
         claims=os.path.join(os.path.dirname(config["report"]), "claims.csv"),

@@ -3,7 +3,7 @@ rule speed_error:
     input:
         datasets=[f"{RESULTS}/datasets/{s}.nc" for s in config.get("speed_error", {})],
     output:
-        table=f"{RESULTS}/speed_error.csv",
+        table=os.path.join(os.path.dirname(config["report"]), "speed_error.csv"),
         figure=multiext(f"{FIGS}/speed_error", ".pdf", ".png"),
     params:
         references=config.get("speed_error", {}),
