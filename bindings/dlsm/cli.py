@@ -4,7 +4,6 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from pathlib import Path
 
 from ._core import NumericalInstabilityError
 from .errors import SceneError
@@ -33,19 +32,9 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _scene_with_overrides(path: str, sets: list[str]) -> dict:
-    import yaml
+    from .scene import parse_assignment, read_scene_file, set_path, validate_scene
 
-    from .scene import parse_assignment, set_path, validate_scene
-
-    p = Path(path)
-    if not p.is_file():
-        raise SceneError(f"scene file {path!r} does not exist")
-    try:
-        raw = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as err:
-        raise SceneError(f"scene file {path!r} is not valid YAML: {err}") from None
-    if not isinstance(raw, dict):
-        raise SceneError(f"scene file {path!r} must hold a mapping of sections")
+    raw = read_scene_file(path)
     for text in sets:
         set_path(raw, *parse_assignment(text))
     return validate_scene(raw)

@@ -6,7 +6,7 @@ from pathlib import Path
 import yaml
 
 from .api import run_scene
-from .scene import load_scene, set_path
+from .scene import load_scene, read_scene_file, set_path
 from .soil_calibration import calibrate_soil
 
 
@@ -24,10 +24,7 @@ def write_calibration(anchors: dict, output) -> dict:
 
 def scene_for_case(scene_path, calibration_path, overrides: dict) -> dict:
     """Base scene, then the calibrated parameters, then the study's overrides (which win)."""
-    import copy
-
-    raw = yaml.safe_load(Path(scene_path).read_text())
-    scene = copy.deepcopy(raw)
+    scene = read_scene_file(scene_path)
     cal = yaml.safe_load(Path(calibration_path).read_text()) if calibration_path else {}
     for key, value in cal.items():
         if not key.startswith("_"):

@@ -39,20 +39,23 @@ LAWS = ("exponential", "linear")
 REGIONS = ("none", "all", "notches", "ends")
 
 
+def read_scene_file(source: str | Path) -> dict:
+    """The raw (unvalidated) scene of a YAML file, with clear errors for a missing or bad file."""
+    path = Path(source)
+    if not path.is_file():
+        raise SceneError(f"scene file {str(path)!r} does not exist")
+    try:
+        raw = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as err:
+        raise SceneError(f"scene file {str(path)!r} is not valid YAML: {err}") from None
+    if not isinstance(raw, dict):
+        raise SceneError(f"scene file {str(path)!r} must hold a mapping of sections")
+    return raw
+
+
 def load_scene(source: str | Path | dict) -> dict:
     """Read a scene from a YAML file or a dict and return the validated, completed scene."""
-    if isinstance(source, dict):
-        raw = copy.deepcopy(source)
-    else:
-        path = Path(source)
-        if not path.is_file():
-            raise SceneError(f"scene file {str(path)!r} does not exist")
-        try:
-            raw = yaml.safe_load(path.read_text())
-        except yaml.YAMLError as err:
-            raise SceneError(f"scene file {str(path)!r} is not valid YAML: {err}") from None
-        if not isinstance(raw, dict):
-            raise SceneError(f"scene file {str(path)!r} must hold a mapping of sections")
+    raw = copy.deepcopy(source) if isinstance(source, dict) else read_scene_file(source)
     return validate_scene(raw)
 
 

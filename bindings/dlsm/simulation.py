@@ -2,9 +2,8 @@
 from __future__ import annotations
 
 import math
-import os
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -98,7 +97,6 @@ class Simulation:
     k_n: float
     k_s: float
     weak_bonds: np.ndarray
-    info: dict = field(default_factory=dict)
 
     @property
     def displacement(self) -> np.ndarray:
@@ -197,7 +195,3 @@ def run(sim: Simulation, progress: bool = False) -> dict:
     wall = time.perf_counter() - t0
     return {"series": rows, "frames": frames, "frame_steps": frame_steps, "wall_time": wall,
             "threads": m.threads, "total_steps": total}
-
-
-def default_threads() -> int:
-    return int(os.environ.get("OMP_NUM_THREADS", os.cpu_count() or 1))
