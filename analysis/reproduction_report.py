@@ -44,7 +44,24 @@ DIFFERENCES = [
 ]
 
 
-def parameter_rows(calibration: dict, sources_path: Path) -> list[dict]:
+def scene_values(studies: dict, key: str) -> str:
+    """The values a dotted scene key takes in the studies' scenes (after each study's `set`)."""
+    from ..pipeline import scene_for_case
+
+    found = []
+    for spec in studies.values():
+        scene = scene_for_case(spec["scene"], None, spec.get("set") or {})
+        node = scene
+        for k in key.split("."):
+            node = node.get(k) if isinstance(node, dict) else None
+        swept = (spec.get("sweep") or {}).get(key)
+        for v in (swept if swept else [node]):
+            if v is not None and v not in found:
+                found.append(v)
+    return ", ".join(f"{v:g}" if isinstance(v, float) else str(v) for v in found) or "see scenes"
+
+
+def parameter_rows(calibration: dict, sources_path: Path, studies: dict | None = None) -> list[dict]:
     sources = yaml.safe_load(Path(sources_path).read_text()) if Path(sources_path).exists() else {}
     rows = []
     derivation = calibration.get("_derivation", {})
@@ -56,7 +73,9 @@ def parameter_rows(calibration: dict, sources_path: Path) -> list[dict]:
                      "source": f"{sources.get(key, '')} [{derivation.get(key, 'anchor')}]"})
     for key, src in sources.items():
         if key not in calibration:
-            rows.append({"name": key, "value": "see scenes", "unit": "", "source": src})
+            dotted = " " not in key and studies is not None
+            value = scene_values(studies, key) if dotted else "see config/scenes"
+            rows.append({"name": key, "value": value, "unit": "", "source": src})
     for key, value in calibration.get("_anchors", {}).items():
         rows.append({"name": f"anchor: {key}", "value": f"{value:g}", "unit": "", "source": "config/config.yaml"})
     return rows
@@ -105,7 +124,7 @@ def make_report(inputs, outputs, params) -> None:
         scene = scene_for_case(bar["scene"], None, bar.get("set") or {})
         defaults = {k: _get(scene, k) for k in ("solver.steps", "solver.dt_safety", "geometry.spacing")}
         notes["captions"]["speed_error"] = speed_error_caption(inputs.speed_error[0], defaults)
-    build_report(Path(outputs.report), figures, claims, parameter_rows(calibration, sources), datasets, notes)
+    build_report(Path(outputs.report), figures, claims, parameter_rows(calibration, sources, params.studies), datasets, notes)
 
 
 def _get(scene: dict, dotted: str):
