@@ -489,43 +489,38 @@ double Model::elastic_energy() const {
   return e;
 }
 
+template <int D, bool Shear, bool Water>
+void Model::stress_of(int p, std::vector<double>& sigma) const {
+  // The engine's own bond force law (bond_force), bond by bond, so the patch tests check it.
+  std::vector<double> eps;
+  if (Shear) strain_op_.compute(x_, bonds_, eps, threads_);
+  const View<D> w = view<D>(x_, eps);
+  const double eps_s = Water ? p_.drying.shrinkage_strain(time()) : 0.0;
+  for (int k = bonds_.row[p]; k < bonds_.row[p + 1]; ++k) {
+    const int j = bonds_.nbr[k];
+    double f[D];  // force on p from this bond
+    bond_force<D, Shear, Water, false>(w, p, j, bonds_.bond[k], eps_s, f, nullptr);
+    for (int a = 0; a < D; ++a)
+      for (int c = 0; c < D; ++c)
+        sigma[a * 3 + c] += f[a] * (x0_[c][j] - x0_[c][p]) / (2.0 * cell_volume_);
+  }
+}
+
 std::vector<double> Model::particle_stress(int p) const {
   if (p < 0 || static_cast<std::size_t>(p) >= n_particles())
     throw_invalid("particle", p, "0 <= p < n_particles");
-  // Force of each bond of p alone: the gather of particle_force, term by term.
-  std::vector<double> eps;
-  if (shear_on()) strain_op_.compute(x_, bonds_, eps, threads_);
-  const int S = sym_size(dim_), D = dim_;
-  const double eps_s = p_.water_bonds ? p_.drying.shrinkage_strain(time()) : 0.0;
   std::vector<double> sigma(9, 0.0);
-  for (int k = bonds_.row[p]; k < bonds_.row[p + 1]; ++k) {
-    const int j = bonds_.nbr[k], b = bonds_.bond[k];
-    double dx[3] = {0, 0, 0}, X[3] = {0, 0, 0}, r2 = 0.0;
-    for (int c = 0; c < D; ++c) {
-      dx[c] = x_[c][j] - x_[c][p];
-      X[c] = x0_[c][j] - x0_[c][p];
-      r2 += dx[c] * dx[c];
-    }
-    const double r = std::sqrt(r2), L = bonds_.l0[b], un = r - L;
-    const std::uint8_t s = bonds_.state[b];
-    const bool intact = s & kSpringIntact;
-    double F = intact ? p_.k_n * un : (un < 0 ? p_.k_n * un : 0.0);
-    if (intact && p_.water_bonds && (s & kWaterIntact)) F += p_.k_n * eps_s * L;
-    double fi[3];
-    for (int c = 0; c < 3; ++c) fi[c] = F / r * dx[c];
-    if (shear_on() && intact) {
-      double e2[6], E[3][3] = {}, t[3] = {0, 0, 0}, sn = 0.0;
-      for (int q = 0; q < S; ++q) e2[q] = 0.5 * (eps[p * S + q] + eps[j * S + q]);
-      if (D == 2) { E[0][0] = e2[0]; E[1][1] = e2[1]; E[0][1] = E[1][0] = e2[2]; }
-      else load_sym<3>(e2, E);
-      for (int a = 0; a < D; ++a) {
-        for (int c = 0; c < D; ++c) t[a] += E[a][c] * X[c] / L;
-        sn += X[a] / L * t[a];
-      }
-      for (int c = 0; c < D; ++c) fi[c] += p_.k_s * L * (t[c] - sn * X[c] / L);
-    }
-    for (int a = 0; a < 3; ++a)
-      for (int c = 0; c < 3; ++c) sigma[a * 3 + c] += fi[a] * X[c] / (2.0 * cell_volume_);
+  const bool sh = shear_on(), wa = p_.water_bonds;
+  if (dim_ == 2) {
+    if (sh && wa) stress_of<2, true, true>(p, sigma);
+    else if (sh) stress_of<2, true, false>(p, sigma);
+    else if (wa) stress_of<2, false, true>(p, sigma);
+    else stress_of<2, false, false>(p, sigma);
+  } else {
+    if (sh && wa) stress_of<3, true, true>(p, sigma);
+    else if (sh) stress_of<3, true, false>(p, sigma);
+    else if (wa) stress_of<3, false, true>(p, sigma);
+    else stress_of<3, false, false>(p, sigma);
   }
   return sigma;
 }

@@ -99,6 +99,8 @@ class Model {
   template <int D, bool Shear, bool Water, bool Check>
   void step_kernel(double eps_s);
   template <int D, bool Shear, bool Water>
+  void stress_of(int p, std::vector<double>& sigma) const;
+  template <int D, bool Shear, bool Water>
   void force_kernel(const std::vector<double>* x, double eps_s, std::vector<double>* f) const;
   void forces_at(const std::vector<double>* x, double eps_s, bool water,
                  std::vector<double>* f) const;
