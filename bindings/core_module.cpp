@@ -143,7 +143,8 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("spring_failure", &ModelParameters::spring_failure)
       .def_readwrite("failure_strain", &ModelParameters::failure_strain)
       .def_readwrite("drying", &ModelParameters::drying)
-      .def_readwrite("drying_steps", &ModelParameters::drying_steps);
+      .def_readwrite("drying_steps", &ModelParameters::drying_steps)
+      .def_readwrite("hold_steps", &ModelParameters::hold_steps);
 
   py::class_<Model>(m, "Model")
       .def(py::init([](const Lattice& L, const ModelParameters& p, const Restraints& r,
@@ -170,6 +171,7 @@ PYBIND11_MODULE(_core, m) {
       .def("omega_max_squared", &Model::omega_max_squared, py::arg("iterations") = 200)
       .def("stable_dt", &Model::stable_dt)
       .def("set_threads", &Model::set_threads, py::arg("n"))
+      .def("set_hold_steps", &Model::set_hold_steps, py::arg("n"))
       .def_property_readonly("threads", &Model::threads)
       .def("last_thread_ids", &Model::last_thread_ids)
       .def("position", [](py::object self, int c) {
@@ -203,6 +205,8 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("dim", &Model::dim)
       .def_property_readonly("step", &Model::step)
       .def_property_readonly("time", &Model::time)
+      .def_property_readonly("drying_time", &Model::drying_time)
+      .def_property_readonly("held_steps", &Model::held_steps)
       .def_property_readonly("dt", [](const Model& M) { return M.parameters().dt; })
       .def_property_readonly("parameters", &Model::parameters)
       .def_property_readonly("particle_mass", &Model::particle_mass)

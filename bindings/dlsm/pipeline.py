@@ -38,6 +38,23 @@ def scene_for_case(scene_path, calibration_path, overrides: dict) -> dict:
     return load_scene(scene)
 
 
+def probe_case(scene_path, calibration_path, case, output) -> dict:
+    """Accuracy probes (dlsm.accuracy) of a study's sweep point, written atomically as JSON."""
+    import json
+
+    from .accuracy import probe
+
+    scene = scene_for_case(scene_path, calibration_path, case.overrides)
+    value = case.params[0][1] if case.params else None
+    rec = {"study": case.study, "point": case.point_id, "value": value, "probe": probe(scene)}
+    out = Path(output)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.name}.tmp")
+    tmp.write_text(json.dumps(rec, indent=1))
+    tmp.replace(out)
+    return rec
+
+
 def simulate_case(scene_path, calibration_path, overrides: dict, output, threads: int = 1,
                   progress: bool = False) -> None:
     scene = scene_for_case(scene_path, calibration_path, overrides)

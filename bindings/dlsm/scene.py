@@ -23,6 +23,9 @@ NUMERICAL_DEFAULTS: dict[str, Any] = {
     "solver": {
         "steps": 20000,        # drying duration tau in time steps (pseudo-time)
         "relax_steps": 0,      # steps after tau with the drying held
+        "tau_periods": None,   # tau in fundamental periods T1 = 2 L / c (overrides steps)
+        "relax_periods": None, # relaxation in T1 (overrides relax_steps)
+        "hold_periods": 0.0,   # hold the drying this long (in T1) after each spring failure
         "dt_safety": 0.5,      # fraction of the stability limit 2/omega_max
         "dt": None,            # explicit step [s]; None = dt_safety x limit
         "damping_ratio": 0.5,  # fraction of critical damping of the fundamental mode
@@ -213,6 +216,9 @@ def validate_scene(raw: dict) -> dict:
                 _number(s, "restraint.base.notch_width", 0, math.inf)
     _number(s, "solver.steps", 0, 1e10, integer=True)
     _number(s, "solver.relax_steps", 0, 1e10, lo_open=False, integer=True)
+    _number(s, "solver.tau_periods", 0, 1e6, required=False)
+    _number(s, "solver.relax_periods", 0, 1e6, lo_open=False, required=False)
+    _number(s, "solver.hold_periods", 0, 1e3, lo_open=False)
     _number(s, "solver.dt_safety", 0, 1, hi_open=False)
     _number(s, "solver.dt", 0, math.inf, required=False)
     _number(s, "solver.damping_ratio", 0, 100, lo_open=False)

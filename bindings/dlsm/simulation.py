@@ -94,6 +94,7 @@ class Simulation:
     lattice: _core.Lattice
     model: _core.Model
     alpha: float
+    period: float  # T1 = 2 L / c of the longest side [s]
     k_n: float
     k_s: float
     weak_bonds: np.ndarray
@@ -133,6 +134,7 @@ def build(scene_source, threads: int | None = None) -> Simulation:
     c_bar = math.sqrt(mat["E"] / mat["density"])
     omega_1 = math.pi * c_bar / max(lat.extent[: lat.dim])
     p.damping = 2.0 * sol["damping_ratio"] * omega_1
+    period = 2.0 * math.pi / omega_1  # T1 = 2 L / c: the unit of tau_periods, hold_periods
     weak = np.zeros(0, np.int32)
     if scene.get("drying") is not None:
         dry = scene["drying"]
@@ -141,7 +143,11 @@ def build(scene_source, threads: int | None = None) -> Simulation:
         sched.a = drying_exponent(scene) if dry["law"] == "exponential" else 0.0
         sched.eps_v_final = dry["eps_v_final"]
         sched.w0, sched.w_final = dry["w0"], dry["w_final"]
-        p.drying_steps = sol["steps"]  # the engine sets tau = steps x dt once dt is known
+        if sol["tau_periods"] is None:
+            p.drying_steps = sol["steps"]  # the engine sets tau = steps x dt once dt is known
+        else:  # tau in physical time: independent of the time step
+            p.drying_steps = 0
+            sched.tau = sol["tau_periods"] * period
         p.water_bonds = True
         p.air_entry_strain = mat["air_entry_stress"] / mat["E"]  # eq 12
         het = scene["heterogeneity"]
@@ -154,9 +160,19 @@ def build(scene_source, threads: int | None = None) -> Simulation:
         p.failure_strain = mat["tensile_strength"] / mat["E"]  # eq 13
     restraints = restrained_particles(scene, lat)
     model = _core.Model(lat, p, restraints, weak)
+    # Durations given in periods become step counts now that dt is known (written back, so the
+    # stored scene says how many steps ran).
+    dt = model.parameters.dt
+    if scene.get("drying") is not None and sol["tau_periods"] is not None:
+        sol["steps"] = max(1, round(sol["tau_periods"] * period / dt))
+    if sol["relax_periods"] is not None:
+        sol["relax_steps"] = round(sol["relax_periods"] * period / dt)
+    if sol["hold_periods"]:
+        model.set_hold_steps(max(1, round(sol["hold_periods"] * period / dt)))
+    sol["period_s"] = period
     if threads or sol.get("threads"):
         model.set_threads(int(threads or sol["threads"]))
-    return Simulation(scene, lat, model, alpha, k.k_n, k.k_s, weak)
+    return Simulation(scene, lat, model, alpha, period, k.k_n, k.k_s, weak)
 
 
 def sample_schedule(total_steps: int, samples: int) -> np.ndarray:
@@ -169,7 +185,10 @@ def run(sim: Simulation, progress: bool = False) -> dict:
     from tqdm.auto import tqdm
 
     scene, m = sim.scene, sim.model
+    # Samples and frames are placed on the drying clock (steps less those held after failures),
+    # so a run with drying holds samples the same stages of drying as one without.
     total = scene["solver"]["steps"] + scene["solver"]["relax_steps"]
+    drying_steps = scene["solver"]["steps"]
     at = sample_schedule(total, scene["output"]["samples"])
     nf = scene["output"]["frames"]
     frame_at = set(np.linspace(0, total, nf).round().astype(np.int64).tolist()) if nf > 1 else {total}
@@ -177,14 +196,21 @@ def run(sim: Simulation, progress: bool = False) -> dict:
     rows, frames, frame_steps = [], [], []
     t0 = time.perf_counter()
     bar = tqdm(total=total, disable=not progress, unit="step", desc=scene.get("name", "run"))
+    end_of_drying = None  # engine step at which the drying clock reached tau
     for target in at:
-        m.advance(int(target - m.step))
+        while m.step - m.held_steps < min(target, drying_steps):
+            m.advance(int(min(target, drying_steps) - (m.step - m.held_steps)))
+        if target >= drying_steps and end_of_drying is None:
+            end_of_drying = m.step
+        if target > drying_steps:  # relaxation: plain steps after the drying has ended
+            m.advance(int(end_of_drying + target - drying_steps - m.step))
         bar.update(int(target) - bar.n)
         t = m.time
+        td = m.drying_time
         strains = sim.shrinkage_strains()
         rows.append(
-            (m.step, t, sched.water_content(t) if sched else np.nan,
-             sched.shrinkage_strain(t) if sched else 0.0, *strains,
+            (m.step, t, sched.water_content(td) if sched else np.nan,
+             sched.shrinkage_strain(td) if sched else 0.0, *strains,
              m.kinetic_energy(), m.elastic_energy(), m.count_broken_springs(),
              m.count_failed_water_bonds())
         )
@@ -194,4 +220,6 @@ def run(sim: Simulation, progress: bool = False) -> dict:
     bar.close()
     wall = time.perf_counter() - t0
     return {"series": rows, "frames": frames, "frame_steps": frame_steps, "wall_time": wall,
-            "threads": m.threads, "total_steps": total}
+            "threads": m.threads, "total_steps": m.step,
+            # steps the drying clock stood still before tau (holds in the relaxation are plain steps)
+            "held_steps": (end_of_drying - drying_steps) if end_of_drying is not None else m.held_steps}

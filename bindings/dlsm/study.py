@@ -21,6 +21,11 @@ class Case:
         parts = [f"{short_name(k)}={format_value(v)}" for k, v in self.params]
         return "_".join(parts + [f"seed={self.seed}"])
 
+    @property
+    def point_id(self) -> str:
+        """The id of the sweep point, without the seed (e.g. for per-setting accuracy probes)."""
+        return "_".join(f"{short_name(k)}={format_value(v)}" for k, v in self.params) or "base"
+
 
 def short_name(key: str) -> str:
     return key.split(".")[-1]

@@ -54,6 +54,16 @@ properties:
     type: array
     items: {type: string}
   speed_error:
-    description: knob studies for the speed-against-error figure, each with its finest end
+    description: >-
+      knob studies for the speed-against-error figure, each with its reference: the finest end of
+      its own sweep (min or max), or an end of another study ({study, end})
     type: object
-    additionalProperties: {enum: [min, max]}
+    additionalProperties:
+      oneOf:
+        - {enum: [min, max]}
+        - type: object
+          required: [study, end]
+          additionalProperties: false
+          properties:
+            study: {type: string}
+            end: {enum: [min, max]}

@@ -184,6 +184,7 @@ Model::Model(const Lattice& lattice, const ModelParameters& params, const Restra
   require_range("solver.dt_safety (fraction of the stability limit)", p_.dt_safety, 0.0, 1.0,
                 false, true);
   require_range("solver.dt (s)", p_.dt, 0.0, INFINITY, true);
+  if (p_.hold_steps < 0) throw_invalid("solver.hold_steps (drying hold after a failure)", p_.hold_steps, ">= 0");
   if (p_.water_bonds) {
     if (p_.drying_steps < 0) throw_invalid("solver.steps (drying duration in steps)", p_.drying_steps, ">= 1");
     if (p_.drying_steps > 0) p_.drying.tau = 1.0;  // placeholder until dt is known
@@ -232,6 +233,11 @@ void Model::set_threads(int n) {
   threads_ = n;
   pending_.assign(n, {});
   ring_.assign(bonds_.window * dim_ * n, 0.0);
+}
+
+void Model::set_hold_steps(std::int64_t n) {
+  if (n < 0) throw_invalid("solver.hold_steps (drying hold after a failure)", n, ">= 0");
+  p_.hold_steps = n;
 }
 
 template <int D>
@@ -309,8 +315,7 @@ void Model::step_kernel(double eps_s) {
 }
 
 void Model::one_step() {
-  const double t = time();
-  const double eps_s = p_.water_bonds ? p_.drying.shrinkage_strain(t) : 0.0;
+  const double eps_s = p_.water_bonds ? p_.drying.shrinkage_strain(drying_time()) : 0.0;
   if (shear_on()) strain_op_.compute(x_, bonds_, eps_, threads_);
   const bool sh = shear_on(), wa = p_.water_bonds, ch = check_on();
   // Each law is compiled in only where the scene uses it.
@@ -323,7 +328,13 @@ void Model::one_step() {
   else step_kernel<D, false, false, false>(eps_s);
   if (dim_ == 2) { DLSM_CASE(2) } else { DLSM_CASE(3) }
 #undef DLSM_CASE
+  const std::size_t n_events = events_.size();
   if (ch) apply_failures();
+  if (p_.hold_steps > 0) {
+    for (std::size_t e = n_events; e < events_.size(); ++e)
+      if (events_[e].kind == 2) hold_left_ = p_.hold_steps;
+    if (hold_left_ > 0) { --hold_left_; ++held_steps_; }
+  }
   ++step_;
 }
 
@@ -333,7 +344,7 @@ void Model::apply_failures() {
   if (all.empty()) return;
   std::sort(all.begin(), all.end());  // bond order, whatever thread found them
   const double t = time();
-  const double w = p_.water_bonds ? p_.drying.water_content(t) : 0.0;
+  const double w = p_.water_bonds ? p_.drying.water_content(drying_time()) : 0.0;
   for (const auto& [b, kind] : all) {
     events_.push_back({step_, t, w, b, kind});
     if (kind == 1) {
@@ -425,7 +436,7 @@ void Model::restraint_forces(const std::vector<double>* x, std::vector<double>* 
 }
 
 void Model::compute_forces(std::vector<double>* f) const {
-  const double eps_s = p_.water_bonds ? p_.drying.shrinkage_strain(time()) : 0.0;
+  const double eps_s = p_.water_bonds ? p_.drying.shrinkage_strain(drying_time()) : 0.0;
   forces_at(x_, eps_s, p_.water_bonds, f);
   restraint_forces(x_, f);
 }
@@ -495,7 +506,7 @@ void Model::stress_of(int p, std::vector<double>& sigma) const {
   std::vector<double> eps;
   if (Shear) strain_op_.compute(x_, bonds_, eps, threads_);
   const View<D> w = view<D>(x_, eps);
-  const double eps_s = Water ? p_.drying.shrinkage_strain(time()) : 0.0;
+  const double eps_s = Water ? p_.drying.shrinkage_strain(drying_time()) : 0.0;
   for (int k = bonds_.row[p]; k < bonds_.row[p + 1]; ++k) {
     const int j = bonds_.nbr[k];
     double f[D];  // force on p from this bond

@@ -20,3 +20,15 @@ def runs_of(study, seed_index=0):
 
 def dataset_of(study):
     return f"{RESULTS}/datasets/{study}.nc"
+
+
+def points_of(study):
+    """{point id: first-seed case} of a study: one entry per sweep point."""
+    out = {}
+    for c in STUDIES[study]:
+        out.setdefault(c.point_id, c)
+    return out
+
+
+def probes_of(study):
+    return [f"{RESULTS}/probes/{study}/{p}.json" for p in points_of(study)]

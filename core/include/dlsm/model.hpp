@@ -32,6 +32,9 @@ struct ModelParameters {
   double failure_strain = 0.0;    ///< sigma_t* / E: u* = this x l0
   DryingSchedule drying;
   std::int64_t drying_steps = 0;  ///< if > 0: tau = drying_steps x dt (tau in pseudo-time steps)
+  /// Adaptive quasi-static drying: after a step with a spring failure the drying clock stops for
+  /// this many steps (restarted by every new failure), so the lattice relaxes before drying on.
+  std::int64_t hold_steps = 0;
 };
 
 /// One failure event.
@@ -68,6 +71,8 @@ class Model {
   double stable_dt() const;  ///< 2 / omega_max
 
   void set_threads(int n);
+  /// Drying hold after spring failures (see ModelParameters::hold_steps), set once dt is known.
+  void set_hold_steps(std::int64_t n);
   int threads() const { return threads_; }
   /// Thread ids that worked on the last parallel loop, one entry per particle block.
   std::vector<int> last_thread_ids() const { return thread_ids_; }
@@ -83,6 +88,9 @@ class Model {
   int dim() const { return dim_; }
   std::int64_t step() const { return step_; }
   double time() const { return step_ * p_.dt; }
+  /// Time of the drying schedule: the physical time less the steps held after failures [s].
+  double drying_time() const { return (step_ - held_steps_) * p_.dt; }
+  std::int64_t held_steps() const { return held_steps_; }
   double particle_mass() const { return mass_; }
   double cell_volume() const { return cell_volume_; }
   std::size_t n_particles() const { return x_[0].size(); }
@@ -116,6 +124,8 @@ class Model {
   double mass_ = 0.0, cell_volume_ = 0.0, spacing_ = 0.0;
   int threads_ = 1;
   std::int64_t step_ = 0;
+  std::int64_t held_steps_ = 0;  // steps in which the drying clock stood still
+  std::int64_t hold_left_ = 0;   // steps of the current hold still to go
   std::vector<double> x0_[3], x_[3], v_[3];
   BondNetwork bonds_;
   LocalStrainOperator strain_op_;

@@ -1,0 +1,4 @@
+from dlsm.pipeline import probe_case
+
+case = snakemake.params.case
+probe_case(snakemake.input.scene, snakemake.input.calibration, case, snakemake.output[0])
