@@ -109,7 +109,8 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
     notes : dict
         ``differences`` (list of str, required), optional ``title``, ``paper``, ``how`` (how the
         results were produced, e.g. the command), ``captions`` (dict figure id -> caption),
-        ``date``, ``git_commit``.
+        ``date``, ``git_commit``, ``sections`` (list of (title, Markdown lines), placed after
+        the figures).
 
     Returns
     -------
@@ -133,6 +134,8 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
     lines += ["## Figures", ""]
     for fid, paths in figures.items():
         lines += _figure_section(fid, paths, out_dir, claims, notes.get("captions", {}))
+    for title, body in notes.get("sections", []):
+        lines += [f"## {title}", ""] + list(body) + [""]
     lines += ["## Parameters", ""]
     lines += _table(["name", "value", "unit", "source"],
                     [[p["name"], p["value"], p.get("unit", ""), p.get("source", "")] for p in parameters]) + [""]

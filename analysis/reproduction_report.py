@@ -82,23 +82,23 @@ def parameter_rows(calibration: dict, sources_path: Path, studies: dict | None =
 
 
 def speed_error_caption(table_path, defaults: dict) -> str:
-    """Why the defaults: for each knob, the default's error and cost against the finest setting."""
+    """What the figure shows and, per knob, the default's cost and errors."""
     import csv
 
     rows = list(csv.DictReader(Path(table_path).open()))
     parts = []
     for knob in sorted({r["knob"] for r in rows}):
-        mine = [r for r in rows if r["knob"] == knob]
         default = defaults.get(knob)
-        ref = next(r for r in mine if r["is_reference"] == "True")
-        at = [r for r in mine if default is not None and math.isclose(float(r["value"]), float(default))]
+        at = [r for r in rows if r["knob"] == knob and default is not None
+              and math.isclose(float(r["value"]), float(default))]
         if not at:
             continue
+        ref = at[0]["reference"]
         errs = ", ".join(f"{r['metric']} {float(r['error']):.3g}" for r in at)
-        parts.append(f"{knob}: default {default:g} takes {float(at[0]['wall_time_s']):.1f} s per run against "
-                     f"{float(ref['wall_time_s']):.1f} s at the finest {float(ref['value']):g}; its errors: {errs}")
-    return ("Wall time against error, one point per setting, each knob against its finest setting "
-            "(crack count and density relative; first-crack w and position absolute). " + "; ".join(parts) + ".")
+        parts.append(f"{knob} = {default:g} ({float(at[0]['wall_time_s']):.1f} s per run; against {ref}): {errs}")
+    return ("Wall time against error, one point per setting: crack statistics against each knob's reference "
+            "(relative; first-crack w and position absolute), accuracy probes against analytic values. "
+            + "; ".join(parts) + ".")
 
 
 def make_report(inputs, outputs, params) -> None:
@@ -119,11 +119,28 @@ def make_report(inputs, outputs, params) -> None:
     notes = {"differences": differences(calibration), "captions": {}}
     if params.speed_error:
         from ..pipeline import scene_for_case
+        from .numerics_report import KNOBS, cost_section, defaults_section, quasi_static_section
 
         bar = params.studies[paper["fig09"]]
         scene = scene_for_case(bar["scene"], None, bar.get("set") or {})
-        defaults = {k: _get(scene, k) for k in ("solver.steps", "solver.dt_safety", "geometry.spacing")}
-        notes["captions"]["speed_error"] = speed_error_caption(inputs.speed_error[0], defaults)
+        defaults = {k: _get(scene, k) for k in KNOBS}
+        table = inputs.speed_error[0]
+        notes["captions"]["speed_error"] = speed_error_caption(table, defaults)
+        notes["sections"] = [
+            ("Speed against error: the defaults", defaults_section(table, defaults)),
+            ("Is the drying quasi-static?", quasi_static_section(table)),
+            ("Cost against the number of particles", cost_section(datasets)),
+        ]
+    if getattr(inputs, "simplifications", None):
+        from .numerics_report import simplifications_section
+
+        notes.setdefault("sections", []).append(
+            ("Model only what a scene needs", [
+                "Cost saved and error paid by each simplification the workflow uses (wall times in s "
+                "on one thread; differences in m for displacements, relative for float32 frames; for "
+                "the plan view, means over the runs of the fig10 and fig11 studies at the same spacing, "
+                "which also differ in jitter and nu as the scenes say)."] + [""]
+             + simplifications_section(inputs.simplifications[0])))
     build_report(Path(outputs.report), figures, claims, parameter_rows(calibration, sources, params.studies), datasets, notes)
 
 

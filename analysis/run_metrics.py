@@ -35,7 +35,8 @@ def analyze_run(path) -> dict:
     """All crack metrics of a run plus its drying-curve error and cost.
 
     Extra keys: ``crack_length_mean_m`` (graph crack length per crack, C3), ``shrinkage_error_max`` (max |strain_length - eps_s| over the time series, C1),
-    ``n_broken_final``, ``wall_time_s``, ``n_particles``, ``first_crack_corner_distance`` (distance
+    ``n_broken_final``, ``wall_time_s``, ``n_particles``, ``total_steps``, ``held_steps`` (steps the
+    drying clock stood still), ``first_crack_corner_distance`` (distance
     of the first crack to the nearest corner of the plan, over half the diagonal; C5).
     """
     with open_run(path) as ds:
@@ -48,6 +49,8 @@ def analyze_run(path) -> dict:
         m["crack_length_mean_m"] = m["graph_crack_length_m"] / n_cracks if n_cracks else float("nan")
         m["wall_time_s"] = float(ds.attrs["wall_time_s"])
         m["n_particles"] = int(ds.attrs["n_particles"])
+        m["total_steps"] = int(ds.attrs["total_steps"])
+        m["held_steps"] = int(ds.attrs.get("held_steps", 0))
         lx, ly = a["domain"]
         fx, fy = m.get("first_crack_x_m", np.nan), m.get("first_crack_y_m", np.nan)
         corners = np.array([[0, 0], [lx, 0], [0, ly], [lx, ly]])

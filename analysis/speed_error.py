@@ -78,6 +78,8 @@ def knob_rows(ds: xr.Dataset, spec, datasets: dict | None = None, probes: dict |
     rows = []
     for v in ds[dim].values:
         wall = float(ds["wall_time_s"].sel({dim: v}).mean("seed"))
+        work = (float((ds["total_steps"] * ds["n_particles"]).sel({dim: v}).mean("seed"))
+                if "total_steps" in ds and "n_particles" in ds else math.nan)
         for metric in METRICS:
             if metric not in ds or metric not in ref_ds:
                 continue
@@ -90,22 +92,24 @@ def knob_rows(ds: xr.Dataset, spec, datasets: dict | None = None, probes: dict |
             if metric not in ABSOLUTE:
                 scale = abs(ref_mean) if ref_mean else math.nan
                 err, sem = err / scale, sem / scale
-            rows.append({"knob": knob, "value": float(v), "wall_time_s": wall, "metric": metric,
-                         "reference": ref_label, "reference_value": ref_mean, "mean": m,
+            rows.append({"knob": knob, "value": float(v), "wall_time_s": wall, "particle_steps": work,
+                         "metric": metric, "reference": ref_label, "reference_value": ref_mean, "mean": m,
                          "error": float(err), "reference_sem": float(sem),
                          "is_reference": bool(own and float(v) == ref)})
         for metric in PROBES:
             p = (probes or {}).get(float(v), {})
             if metric in p and p[metric] is not None and np.isfinite(p[metric]):
-                rows.append({"knob": knob, "value": float(v), "wall_time_s": wall, "metric": metric,
-                             "reference": "analytic", "reference_value": 0.0, "mean": p[metric],
+                rows.append({"knob": knob, "value": float(v), "wall_time_s": wall, "particle_steps": work,
+                             "metric": metric, "reference": "analytic", "reference_value": 0.0, "mean": p[metric],
                              "error": float(p[metric]), "reference_sem": 0.0, "is_reference": False})
     return rows
 
 
 def choose_settings(rows: list[dict], tolerance: dict = TOLERANCE) -> dict:
     """Per knob, the cheapest setting that meets every tolerance it is measured in (an error
-    counts as met when below max(tolerance, 2 x the reference's seed standard error)).
+    counts as met when below max(tolerance, 2 x the reference's seed standard error)). Cheapest
+    by particle-steps (N x steps, deterministic) where known, else by wall time (noisy on a
+    shared machine).
     Returns {knob: {"value", "wall_time_s", "reason"}}; value None when no setting meets them."""
     out = {}
     for knob in sorted({r["knob"] for r in rows}):
@@ -119,9 +123,10 @@ def choose_settings(rows: list[dict], tolerance: dict = TOLERANCE) -> dict:
                 sem = r["reference_sem"] if np.isfinite(r["reference_sem"]) else 0.0
                 return r["error"] <= max(tolerance[r["metric"]], 2 * sem)
             if all(met(r) for r in rs):
-                ok.append((rs[0]["wall_time_s"], v))
+                cost = rs[0].get("particle_steps", math.nan)
+                ok.append((cost if np.isfinite(cost) else rs[0]["wall_time_s"], v, rs[0]["wall_time_s"]))
         if ok:
-            wall, v = min(ok)
+            _, v, wall = min(ok)
             out[knob] = {"value": v, "wall_time_s": wall,
                          "reason": "cheapest setting within " + ", ".join(
                              f"{PROBES.get(k, METRICS.get(k, k))} {t:g}" for k, t in tolerance.items()

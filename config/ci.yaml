@@ -40,12 +40,18 @@ studies:
     set: {solver.steps: 3000, solver.relax_steps: 300, geometry.length: 0.1, heterogeneity.random_ratio: 0.1}
     sweep:
       heterogeneity.kappa: [0.6, 0.73, 0.9]
-  se_steps:
+  se_tau:
     scene: config/scenes/restrained_bar.yaml
     seeds: 1
-    set: {solver.relax_steps: 300, geometry.length: 0.1, heterogeneity.random_ratio: 0.1}
+    set: {solver.relax_periods: 1.0, geometry.length: 0.1, heterogeneity.random_ratio: 0.1}
     sweep:
-      solver.steps: [1500, 3000]
+      solver.tau_periods: [3, 12]
+  se_hold:
+    scene: config/scenes/restrained_bar.yaml
+    seeds: 1
+    set: {solver.tau_periods: 3, solver.relax_periods: 1.0, geometry.length: 0.1, heterogeneity.random_ratio: 0.1}
+    sweep:
+      solver.hold_periods: [0.0, 0.5]
 paper: {fig03: free_bar, fig08: free_bar, fig09: bar, fig10: plate, fig11: sizes}
 extra: [kappa]
-speed_error: {se_steps: max}
+speed_error: {se_tau: max, se_hold: {study: se_tau, end: max}}

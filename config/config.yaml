@@ -17,52 +17,69 @@ calibration:
 
 # Studies: a base scene, scene overrides (`set`), a sweep (lists, product) or a `table` of
 # parameter rows, and seeds (a count or a list). One simulation per (point, seed).
+# Drying and relaxation are given in fundamental periods T1 = 2 L / c (physical time, the same
+# for every spacing and time step): tau = 12 T1 and the other numerical defaults are the
+# cheapest settings within tolerance on the speed-against-error front (se_* studies below;
+# the report's section "Speed against error: the defaults" shows the numbers).
 studies:
   free_bar:                   # Figs 3 and 8
     scene: config/scenes/free_bar.yaml
     seeds: 3
-    set: {solver.steps: 10000, output.frames: 30}
+    set: {solver.tau_periods: 12, output.frames: 30}
   bar:                        # Fig 9: random ratio sweep on the notched (constrained) bar
     scene: config/scenes/restrained_bar.yaml
     seeds: 10
-    set: {solver.steps: 10000, solver.relax_steps: 1000}
+    set: {solver.tau_periods: 12, solver.relax_periods: 1.2}
     sweep:
       heterogeneity.random_ratio: [0.0, 0.05, 0.10, 0.30, 0.50]
   plate:                      # Fig 10: 3D plate in its mould, r = 10 %, four runs as in the paper
     scene: config/scenes/plate_3d.yaml
     seeds: 4
-    set: {solver.steps: 10000, solver.relax_steps: 1000}
+    set: {solver.tau_periods: 12, solver.relax_periods: 1.2}
   sizes:                      # Fig 11: particle size sweep on the plate (2D plan view)
     scene: config/scenes/plate_2d.yaml
     seeds: 10
-    set: {solver.steps: 10000, solver.relax_steps: 1000}
+    set: {solver.tau_periods: 12, solver.relax_periods: 1.2}
     sweep:
       geometry.spacing: [0.006, 0.003, 0.002, 0.001]
 
   kappa:                      # "Add a sweep" example: the weak-bond air-entry factor kappa
     scene: config/scenes/restrained_bar.yaml
     seeds: 5
-    set: {solver.steps: 10000, solver.relax_steps: 1000, heterogeneity.random_ratio: 0.10}
+    set: {solver.tau_periods: 12, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
     sweep:
       heterogeneity.kappa: [0.6, 0.73, 0.9]
 
-  # Speed against error (numerical knobs on the bar at r = 10 %): each against its finest setting.
-  se_steps:                   # drying duration tau in steps: is the drying quasi-static?
+  # Speed against error (numerical knobs on the bar at r = 10 %). Durations are in fundamental
+  # periods T1 = 2 L / c of the longest side (T1 = 844 steps of the 2 mm bar at dt_safety 0.5).
+  se_tau:                     # drying duration tau: how slow must the drying be to be quasi-static?
     scene: config/scenes/restrained_bar.yaml
     seeds: 3
-    set: {solver.relax_steps: 1000, heterogeneity.random_ratio: 0.10}
+    set: {solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
     sweep:
-      solver.steps: [2500, 5000, 10000, 20000, 40000]
-  se_dt:                      # time-step safety factor (fraction of 2 / omega_max)
+      solver.tau_periods: [3, 6, 12, 24, 48, 96]
+  se_hold:                    # adaptive: hold the drying after each spring failure, at tau = 3 T1
     scene: config/scenes/restrained_bar.yaml
     seeds: 3
-    set: {solver.steps: 10000, solver.relax_steps: 1000, heterogeneity.random_ratio: 0.10}
+    set: {solver.tau_periods: 3, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    sweep:
+      solver.hold_periods: [0.0, 0.1, 0.25, 0.5, 1.0]
+  se_dt:                      # time-step safety factor (fraction of 2 / omega_max), tau fixed
+    scene: config/scenes/restrained_bar.yaml
+    seeds: 3
+    set: {solver.tau_periods: 12, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
     sweep:
       solver.dt_safety: [0.15, 0.3, 0.5, 0.8]
+  se_damping:                 # fraction of critical damping of the fundamental mode
+    scene: config/scenes/restrained_bar.yaml
+    seeds: 3
+    set: {solver.tau_periods: 12, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    sweep:
+      solver.damping_ratio: [0.1, 0.25, 0.5, 1.0, 2.0]
   se_spacing:                 # particle spacing d (the bar's resolution)
     scene: config/scenes/restrained_bar.yaml
     seeds: 3
-    set: {solver.steps: 10000, solver.relax_steps: 1000, heterogeneity.random_ratio: 0.10}
+    set: {solver.tau_periods: 12, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
     sweep:
       geometry.spacing: [0.004, 0.003, 0.002, 0.0015, 0.001]
 
@@ -77,5 +94,11 @@ paper:
 # Extra sweeps: studies whose crack statistics get a trend figure sweep_<study> in the report.
 extra: [kappa]
 
-# Knob studies of the speed-against-error figure and which end of each is the finest setting.
-speed_error: {se_steps: max, se_dt: min, se_spacing: min}
+# Knob studies of the speed-against-error figure and each one's reference: the finest end of its
+# own sweep, or the slowest drying of se_tau (the quasi-static reference of the time knobs).
+speed_error:
+  se_tau: max
+  se_hold: {study: se_tau, end: max}
+  se_dt: min
+  se_damping: {study: se_tau, end: max}
+  se_spacing: min

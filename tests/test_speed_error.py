@@ -31,7 +31,7 @@ def test_errors_are_measured_against_the_finest_setting(tmp_path):
     assert by[("graph_n_cracks", 5000.0)]["reference_sem"] == 0.0
     assert knob_rows(knob_dataset(), "min")[0]["reference_value"] == pytest.approx(21.0)
     table = write_table(rows, tmp_path / "se.csv")
-    assert table.read_text().splitlines()[0].startswith("knob,value,wall_time_s,metric,reference")
+    assert table.read_text().splitlines()[0].startswith("knob,value,wall_time_s,particle_steps,metric,reference")
     pdf, png = plot(rows, tmp_path / "se")
     assert pdf.stat().st_size > 1000 and png.stat().st_size > 1000
 
@@ -71,3 +71,28 @@ def test_choose_settings_takes_the_cheapest_setting_within_tolerance():
     assert choose_settings(rows, {"graph_n_cracks": 0.1})["solver.steps"]["value"] == 10000.0
     # Nothing but the reference itself meets a zero tolerance; a knob without that metric: none.
     assert choose_settings(rows, {"graph_n_cracks": 0.0})["solver.steps"]["value"] == 10000.0
+
+
+def test_cost_exponent_recovers_a_known_power_law():
+    from dlsm.analysis.cost_scaling import cost_exponent
+
+    n = np.array([[1e3, 1e3], [4e3, 4e3], [1.6e4, 1.6e4]])
+    steps = np.sqrt(n / 1e3) * 1000  # dt ~ d ~ N^-1/2 in 2D at fixed physical tau
+    wall = 2e-8 * n * steps * np.array([[1.0, 1.02], [0.99, 1.0], [1.01, 1.0]])
+    ds = xr.Dataset({"n_particles": (("spacing", "seed"), n), "total_steps": (("spacing", "seed"), steps),
+                     "wall_time_s": (("spacing", "seed"), wall)})
+    e = cost_exponent(ds)
+    assert e["per_step"] == pytest.approx(1.0, abs=0.02)
+    assert e["per_run"] == pytest.approx(1.5, abs=0.02)
+    assert (e["n_min"], e["n_max"]) == (1e3, 1.6e4)
+
+
+def test_choice_uses_the_deterministic_work_count_over_noisy_wall_time():
+    """Wall times on a shared machine are noisy; particle-steps (N x steps) decide the cost."""
+    ds = knob_dataset()
+    ds["wall_time_s"][:] = np.array([[9.0, 9.0], [1.0, 1.0], [5.0, 5.0]])  # noise: 2500 looks slow
+    ds["total_steps"] = (("steps", "seed"), np.array([[2500.0] * 2, [5000.0] * 2, [10000.0] * 2]))
+    ds["n_particles"] = (("steps", "seed"), np.full((3, 2), 100.0))
+    rows = knob_rows(ds, "max")
+    assert {r["particle_steps"] for r in rows} == {2.5e5, 5e5, 1e6}
+    assert choose_settings(rows, {"graph_n_cracks": 0.5})["solver.steps"]["value"] == 2500.0

@@ -1,5 +1,6 @@
 """The reproduction workflow: study expansion, calibration, lint, and the CI workflow run end to
 end through the cluster-generic executor (a local submit script), then resumed after a loss."""
+import csv
 import math
 import os
 import re
@@ -91,6 +92,17 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
         assert claim in report
     claims = (out / "claims.csv").read_text().splitlines()
     assert claims[0].startswith("claim") and len(claims) == 8
+    # Speed against error: hold runs measured against the tau study's slowest drying, probes in.
+    se = list(csv.DictReader((out / "speed_error.csv").open()))
+    hold = [r for r in se if r["knob"] == "solver.hold_periods" and r["metric"] == "graph_crack_density_per_m"]
+    assert len(hold) == 2 and all(r["reference"] == "se_tau solver.tau_periods=12" for r in hold)
+    assert {"free_shrinkage_error", "wave_speed_error", "modulus_error"} <= {r["metric"] for r in se}
+    simp = list(csv.DictReader((out / "simplifications.csv").open()))
+    assert {r["simplification"].split(" (")[0] for r in simp} >= {
+        "restraint loop over restrained particles only", "sparse output", "2D plan view instead of 3D"}
+    for section in ("Speed against error: the defaults", "Is the drying quasi-static?",
+                    "Model only what a scene needs"):
+        assert f"## {section}" in report
     with xr.open_dataset(out / "results" / "datasets" / "bar.nc") as ds:
         assert ds.sizes["random_ratio"] == 5 and ds.sizes["seed"] == 2
         assert "graph_n_cracks" in ds and ds.graph_n_cracks.notnull().all()

@@ -55,6 +55,29 @@ def probe_case(scene_path, calibration_path, case, output) -> dict:
     return rec
 
 
+def simplifications_case(scene_path, calibration_path, overrides: dict, plate_3d, plate_2d,
+                         spacing: float, output, repeats: int = 3) -> list[dict]:
+    """The simplifications table (dlsm.simplifications) as CSV, written atomically."""
+    import csv
+
+    import xarray as xr
+
+    from .simplifications import simplification_table
+
+    scene = scene_for_case(scene_path, calibration_path, overrides)
+    with xr.open_dataset(plate_3d) as d3, xr.open_dataset(plate_2d) as d2:
+        rows = simplification_table(scene, d3.load(), d2.load(), spacing, repeats=repeats)
+    out = Path(output)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.name}.tmp")
+    with tmp.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=["simplification", "variant", "quantity", "value"])
+        w.writeheader()
+        w.writerows(rows)
+    tmp.replace(out)
+    return rows
+
+
 def simulate_case(scene_path, calibration_path, overrides: dict, output, threads: int = 1,
                   progress: bool = False) -> None:
     scene = scene_for_case(scene_path, calibration_path, overrides)

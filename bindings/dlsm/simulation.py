@@ -39,8 +39,15 @@ def build_lattice(scene: dict) -> _core.Lattice:
     return lat
 
 
-def restrained_particles(scene: dict, lat: _core.Lattice):
+def restrained_particles(scene: dict, lat: _core.Lattice) -> _core.Restraints:
     """Restraint springs of the base and the mould walls (DESIGN 3.3), per particle."""
+    arrays = restraint_arrays(scene, lat)
+    return _core.Restraints(*arrays) if arrays is not None else _core.Restraints()
+
+
+def restraint_arrays(scene: dict, lat: _core.Lattice):
+    """(particle, stiffness [N/m], capacity [N], component mask) of the restraint springs, or
+    None when the scene has none."""
     x0 = lat.x0
     d, dim = lat.spacing, lat.dim
     ext = lat.extent
@@ -79,11 +86,9 @@ def restrained_particles(scene: dict, lat: _core.Lattice):
         cap.append(np.full(len(idx), base["strength"] * area))
         mask.append(np.full(len(idx), 0b001 if base.get("components", "xy") == "x" else 0b011, np.uint8))
     if not parts:
-        return _core.Restraints()
-    return _core.Restraints(
-        np.concatenate(parts).astype(np.int32), np.concatenate(stiff), np.concatenate(cap),
-        np.concatenate(mask),
-    )
+        return None
+    return (np.concatenate(parts).astype(np.int32), np.concatenate(stiff), np.concatenate(cap),
+            np.concatenate(mask))
 
 
 @dataclass

@@ -32,3 +32,11 @@ def points_of(study):
 
 def probes_of(study):
     return [f"{RESULTS}/probes/{study}/{p}.json" for p in points_of(study)]
+
+
+def plate_spacing():
+    """Particle spacing of the 3D plate study (fig10), for the 2D-against-3D comparison."""
+    from dlsm.pipeline import scene_for_case
+
+    spec = config["studies"][config["paper"]["fig10"]]
+    return scene_for_case(spec["scene"], None, spec.get("set") or {})["geometry"]["spacing"]

@@ -9,6 +9,9 @@ rule report:
         speed_error=[os.path.join(os.path.dirname(config["report"]), "speed_error.csv")]
         if config.get("speed_error")
         else [],
+        simplifications=[os.path.join(os.path.dirname(config["report"]), "simplifications.csv")]
+        if config.get("speed_error")
+        else [],
     output:
         report=config["report"],
         claims=os.path.join(os.path.dirname(config["report"]), "claims.csv"),

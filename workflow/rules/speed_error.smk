@@ -32,3 +32,25 @@ rule speed_error:
         f"{RESULTS}/logs/speed_error.log",
     script:
         "../scripts/speed_error.py"
+
+
+rule simplifications:
+    """Cost saved and error paid by each simplification: skipped laws and sparse output on the
+    bar (fig09 study's scene), 2D plan view against the 3D plate (fig10 / fig11 datasets)."""
+    input:
+        scene=config["studies"][config["paper"]["fig09"]]["scene"],
+        calibration=f"{RESULTS}/calibration.yaml",
+        plate_3d=f"{RESULTS}/datasets/{config['paper']['fig10']}.nc",
+        plate_2d=f"{RESULTS}/datasets/{config['paper']['fig11']}.nc",
+    output:
+        os.path.join(os.path.dirname(config["report"]), "simplifications.csv"),
+    params:
+        overrides={
+            **(config["studies"][config["paper"]["fig09"]].get("set") or {}),
+            "heterogeneity.random_ratio": 0.1,
+        },
+        spacing=lambda wc: plate_spacing(),
+    log:
+        f"{RESULTS}/logs/simplifications.log",
+    script:
+        "../scripts/simplifications.py"

@@ -1,0 +1,131 @@
+"""Report sections on the numerics: defaults chosen from the speed-against-error front, the
+quasi-static question, the cost exponent, and the simplifications (issue 4)."""
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+from .cost_scaling import cost_exponent
+from .report import _table
+from .speed_error import METRICS, PROBES, TOLERANCE, choose_settings
+
+#: Knobs of the speed-error studies, as scene keys.
+KNOBS = ("solver.tau_periods", "solver.hold_periods", "solver.dt_safety", "solver.damping_ratio",
+         "geometry.spacing")
+
+
+def _rows(table_path) -> list[dict]:
+    rows = []
+    for r in csv.DictReader(Path(table_path).open()):
+        for k in ("value", "wall_time_s", "particle_steps", "reference_value", "mean", "error", "reference_sem"):
+            if k in r:
+                r[k] = float(r[k]) if r[k] not in ("", None) else math.nan
+        r["is_reference"] = r["is_reference"] == "True"
+        rows.append(r)
+    return rows
+
+
+def _at(rows, knob, value, metric):
+    for r in rows:
+        if r["knob"] == knob and r["metric"] == metric and math.isclose(r["value"], value, rel_tol=1e-9):
+            return r
+    return None
+
+
+def _fmt(x, pct=False) -> str:
+    if x is None or not math.isfinite(x):
+        return "n/a"
+    return f"{100 * x:.1f} %" if pct else f"{x:.3g}"
+
+
+def defaults_section(table_path, defaults: dict) -> list[str]:
+    """Per knob: the config default, the front's choice (cheapest setting within TOLERANCE),
+    the default's errors and cost, and whether the two agree."""
+    rows = _rows(table_path)
+    choice = choose_settings(rows)
+    tol = ", ".join(f"{PROBES.get(k, METRICS.get(k, k))} <= {v:g}" for k, v in TOLERANCE.items())
+    out = [f"Tolerances for choosing a default (relative for crack density, absolute for w): {tol}; a "
+           "statistic counts as met when its error is within 2 seed standard errors of the reference. "
+           "The front's choice is the cheapest setting that meets all of them.", ""]
+    body = []
+    for knob in sorted({r["knob"] for r in rows}):
+        d = defaults.get(knob)
+        c = choice.get(knob, {})
+        errs = []
+        if d is not None:
+            for m in ("graph_crack_density_per_m", "first_crack_w", "free_shrinkage_error", "wave_speed_error"):
+                r = _at(rows, knob, float(d), m)
+                if r is not None:
+                    errs.append(f"{PROBES.get(m, METRICS.get(m, m))} {_fmt(r['error'], pct=m != 'first_crack_w')}")
+        wall_d = next((r["wall_time_s"] for r in rows if r["knob"] == knob and d is not None
+                       and math.isclose(r["value"], float(d), rel_tol=1e-9)), math.nan)
+        agree = c.get("value") is not None and d is not None and math.isclose(float(d), c["value"], rel_tol=1e-9)
+        body.append([knob, "n/a" if d is None else f"{d:g}", "none" if c.get("value") is None else f"{c['value']:g}",
+                     _fmt(wall_d), "; ".join(errs) or "n/a",
+                     "yes" if agree else ("not measured at the default" if not errs else "no")])
+    out += _table(["knob", "config default", "front's choice", "default: s per run", "default: errors",
+                   "default = choice"], body)
+    return out
+
+
+def quasi_static_section(table_path, tau_knob="solver.tau_periods", hold_knob="solver.hold_periods") -> list[str]:
+    """How long tau must be, and whether the drying hold gets there faster (numbers from the table)."""
+    rows = _rows(table_path)
+    choice = choose_settings(rows)
+    m = "graph_crack_density_per_m"
+    lines = []
+    tau = sorted({r["value"] for r in rows if r["knob"] == tau_knob})
+    if tau:
+        series = [(v, _at(rows, tau_knob, v, m)) for v in tau]
+        lines.append("Crack density against the slowest drying (tau = " + f"{tau[-1]:g} T1), by tau in T1: " +
+                     ", ".join(f"{v:g}: {_fmt(r['error'], True)} ({r['wall_time_s']:.1f} s)" for v, r in series if r) +
+                     (f"; the reference's seed standard error is {_fmt(series[-1][1]['reference_sem'], True)}."
+                      if series[-1][1] else "."))
+    hold = sorted({r["value"] for r in rows if r["knob"] == hold_knob})
+    if hold:
+        series = [(v, _at(rows, hold_knob, v, m)) for v in hold]
+        lines.append("Holding the drying after each spring failure (hold in T1, same reference): " +
+                     ", ".join(f"{v:g}: {_fmt(r['error'], True)} ({r['wall_time_s']:.1f} s)" for v, r in series if r) + ".")
+    ct, ch = choice.get(tau_knob, {}), choice.get(hold_knob, {})
+    if ct.get("value") is not None:
+        lines.append(f"Plain drying meets the tolerances from tau = {ct['value']:g} T1 on ({ct['wall_time_s']:.1f} s per run).")
+    if ch.get("value") is not None and ct.get("value") is not None:
+        faster = ch["wall_time_s"] < ct["wall_time_s"]
+        lines.append(f"With a hold of {ch['value']:g} T1 the short drying meets them at {ch['wall_time_s']:.1f} s per run: "
+                     + ("the hold wins and is kept." if faster and ch["value"] > 0 else
+                        "the hold does not win; plain drying is kept."))
+    elif hold:
+        lines.append("No hold setting meets the tolerances: plain drying is kept.")
+    return [" ".join(lines)] if lines else []
+
+
+def cost_section(datasets: dict) -> list[str]:
+    rows = []
+    for name, ds in datasets.items():
+        if "n_particles" not in ds or "wall_time_s" not in ds:
+            continue
+        e = cost_exponent(ds)
+        if math.isfinite(e["per_run"]) and e["n_max"] > 1.5 * e["n_min"]:
+            rows.append([name, f"{e['n_min']:.0f} - {e['n_max']:.0f}", _fmt(e["per_step"]), _fmt(e["per_run"])])
+    if not rows:
+        return []
+    return (["Least-squares slopes of log(wall time) against log(N) over all runs of each study in which N "
+             "varies: per step (the engine's own scaling) and per run (with tau fixed in T1 the step count also "
+             "grows, as dt ~ d)."] + [""] + _table(["study", "N (particles)", "exponent per step", "exponent per run"], rows))
+
+
+def simplifications_section(table_path) -> list[str]:
+    rows = list(csv.DictReader(Path(table_path).open()))
+    if not rows:
+        return []
+    head = [k for k in rows[0] if k]
+    return _table(head, [[(_fmt(float(r[k])) if _is_number(r[k]) else r[k]) for k in head] for r in rows])
+
+
+def _is_number(s) -> bool:
+    try:
+        float(s)
+        return True
+    except (TypeError, ValueError):
+        return False
