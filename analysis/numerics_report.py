@@ -89,15 +89,45 @@ def quasi_static_section(table_path, tau_knob="solver.tau_periods", hold_knob="s
                      ", ".join(f"{v:g}: {_fmt(r['error'], True)} ({r['wall_time_s']:.1f} s)" for v, r in series if r) + ".")
     ct, ch = choice.get(tau_knob, {}), choice.get(hold_knob, {})
     if ct.get("value") is not None:
-        lines.append(f"Plain drying meets the tolerances from tau = {ct['value']:g} T1 on ({ct['wall_time_s']:.1f} s per run).")
-    if ch.get("value") is not None and ct.get("value") is not None:
-        faster = ch["wall_time_s"] < ct["wall_time_s"]
-        lines.append(f"With a hold of {ch['value']:g} T1 the short drying meets them at {ch['wall_time_s']:.1f} s per run: "
-                     + ("the hold wins and is kept." if faster and ch["value"] > 0 else
-                        "the hold does not win; plain drying is kept."))
-    elif hold:
-        lines.append("No hold setting meets the tolerances: plain drying is kept.")
+        lines.append(f"Plain drying meets all tolerances from tau = {ct['value']:g} T1 on "
+                     f"({_work(rows, tau_knob, ct['value'])}).")
+    # The crack statistics alone: does the hold reach them with less work than slow drying?
+    cracks_only = {k: v for k, v in TOLERANCE.items() if k in METRICS}
+    c2 = choose_settings(rows, cracks_only)
+    t2, h2 = c2.get(tau_knob, {}), c2.get(hold_knob, {})
+    if t2.get("value") is not None and h2.get("value") is not None:
+        wt, wh = _cost(rows, tau_knob, t2["value"]), _cost(rows, hold_knob, h2["value"])
+        lines.append(f"For the crack statistics alone, plain drying needs tau = {t2['value']:g} T1 "
+                     f"({_work(rows, tau_knob, t2['value'])}) and the hold reaches them with a hold of "
+                     f"{h2['value']:g} T1 ({_work(rows, hold_knob, h2['value'])}): "
+                     + (f"{wt / wh:.1f} x less work." if wh < wt else f"{wh / wt:.1f} x more work."))
+    if hold and ch.get("value") is None:
+        fs = _at(rows, hold_knob, hold[0], "free_shrinkage_error")
+        lines.append("No hold setting meets all tolerances"
+                     + (f" (the hold leaves the drying itself fast: the free-shrinkage strain lags "
+                        f"eps_s(t) by {_fmt(fs['error'], True)} at the hold study's tau)" if fs else "")
+                     + ", so the defaults use plain drying.")
+    elif ch.get("value") is not None and ct.get("value") is not None:
+        lines.append("The hold meets all tolerances "
+                     + ("with less work than plain drying and is kept." if _cost(rows, hold_knob, ch["value"])
+                        < _cost(rows, tau_knob, ct["value"]) else "but with more work; plain drying is kept."))
     return [" ".join(lines)] if lines else []
+
+
+def _cost(rows, knob, value) -> float:
+    r = next((r for r in rows if r["knob"] == knob and math.isclose(r["value"], value, rel_tol=1e-9)), None)
+    if r is None:
+        return math.nan
+    c = r.get("particle_steps", math.nan)
+    return c if math.isfinite(c) else r["wall_time_s"]
+
+
+def _work(rows, knob, value) -> str:
+    r = next((r for r in rows if r["knob"] == knob and math.isclose(r["value"], value, rel_tol=1e-9)), None)
+    if r is None:
+        return "n/a"
+    ps = r.get("particle_steps", math.nan)
+    return (f"{ps:.3g} particle-steps, " if math.isfinite(ps) else "") + f"{r['wall_time_s']:.1f} s per run"
 
 
 def cost_section(datasets: dict) -> list[str]:
