@@ -39,15 +39,24 @@ def _fmt(x, pct=False) -> str:
     return f"{100 * x:.1f} %" if pct else f"{x:.3g}"
 
 
-def defaults_section(table_path, defaults: dict) -> list[str]:
-    """Per knob: the config default, the front's choice (cheapest setting within TOLERANCE),
+#: Which tolerances each kind of study answers to: crack studies (Figs 9-11) to the crack
+#: statistics, the drying curve (Figs 3, 8: the free bar) to the free-shrinkage strain.
+PURPOSES = {
+    "crack": {k: v for k, v in TOLERANCE.items() if k in METRICS},
+    "drying curve": {k: v for k, v in TOLERANCE.items() if k in PROBES},
+}
+
+
+def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, note: str = "") -> list[str]:
+    """Per knob: the config default, the front's choice (cheapest setting within `tolerance`),
     the default's errors and cost, and whether the two agree."""
     rows = _rows(table_path)
-    choice = choose_settings(rows)
-    tol = ", ".join(f"{PROBES.get(k, METRICS.get(k, k))} <= {v:g}" for k, v in TOLERANCE.items())
-    out = [f"Tolerances for choosing a default (relative for crack density, absolute for w): {tol}; a "
+    tolerance = TOLERANCE if tolerance is None else tolerance
+    choice = choose_settings(rows, tolerance)
+    tol = ", ".join(f"{PROBES.get(k, METRICS.get(k, k))} <= {v:g}" for k, v in tolerance.items())
+    out = [f"{note}Tolerances (relative for crack density and strain, absolute for w): {tol}; a "
            "statistic counts as met when its error is within 2 seed standard errors of the reference. "
-           "The front's choice is the cheapest setting that meets all of them.", ""]
+           "The front's choice is the setting with the least work (particle-steps) that meets them.", ""]
     body = []
     for knob in sorted({r["knob"] for r in rows}):
         d = defaults.get(knob)
@@ -62,17 +71,24 @@ def defaults_section(table_path, defaults: dict) -> list[str]:
                        and math.isclose(r["value"], float(d), rel_tol=1e-9)), math.nan)
         agree = c.get("value") is not None and d is not None and math.isclose(float(d), c["value"], rel_tol=1e-9)
         body.append([knob, "n/a" if d is None else f"{d:g}", "none" if c.get("value") is None else f"{c['value']:g}",
-                     _fmt(wall_d), "; ".join(errs) or "n/a",
-                     "yes" if agree else ("not measured at the default" if not errs else "no")])
+                     _fmt(wall_d), "; ".join(errs) or "not measured at the default",
+                     "yes" if agree else ("n/a" if not errs else _why_not(knob, defaults, choice))])
     out += _table(["knob", "config default", "front's choice", "default: s per run", "default: errors",
                    "default = choice"], body)
     return out
 
 
+def _why_not(knob, defaults, choice) -> str:
+    hold = defaults.get("solver.hold_periods") or 0.0
+    h = choice.get("solver.hold_periods", {}).get("value")
+    if knob == "solver.tau_periods" and hold > 0 and h is not None and math.isclose(hold, h, rel_tol=1e-9):
+        return "no: a short drying with the hold stands in for slow drying (next section)"
+    return "no"
+
+
 def quasi_static_section(table_path, tau_knob="solver.tau_periods", hold_knob="solver.hold_periods") -> list[str]:
     """How long tau must be, and whether the drying hold gets there faster (numbers from the table)."""
     rows = _rows(table_path)
-    choice = choose_settings(rows)
     m = "graph_crack_density_per_m"
     lines = []
     tau = sorted({r["value"] for r in rows if r["knob"] == tau_knob})
@@ -87,30 +103,30 @@ def quasi_static_section(table_path, tau_knob="solver.tau_periods", hold_knob="s
         series = [(v, _at(rows, hold_knob, v, m)) for v in hold]
         lines.append("Holding the drying after each spring failure (hold in T1, same reference): " +
                      ", ".join(f"{v:g}: {_fmt(r['error'], True)} ({r['wall_time_s']:.1f} s)" for v, r in series if r) + ".")
-    ct, ch = choice.get(tau_knob, {}), choice.get(hold_knob, {})
-    if ct.get("value") is not None:
-        lines.append(f"Plain drying meets all tolerances from tau = {ct['value']:g} T1 on "
-                     f"({_work(rows, tau_knob, ct['value'])}).")
-    # The crack statistics alone: does the hold reach them with less work than slow drying?
-    cracks_only = {k: v for k, v in TOLERANCE.items() if k in METRICS}
-    c2 = choose_settings(rows, cracks_only)
+    # Crack statistics: does the hold reach them with less work than slow drying?
+    c2 = choose_settings(rows, PURPOSES["crack"])
     t2, h2 = c2.get(tau_knob, {}), c2.get(hold_knob, {})
+    if t2.get("value") is not None:
+        lines.append(f"For the crack statistics, plain drying meets the tolerances from tau = {t2['value']:g} T1 "
+                     f"({_work(rows, tau_knob, t2['value'])}).")
     if t2.get("value") is not None and h2.get("value") is not None:
         wt, wh = _cost(rows, tau_knob, t2["value"]), _cost(rows, hold_knob, h2["value"])
-        lines.append(f"For the crack statistics alone, plain drying needs tau = {t2['value']:g} T1 "
-                     f"({_work(rows, tau_knob, t2['value'])}) and the hold reaches them with a hold of "
-                     f"{h2['value']:g} T1 ({_work(rows, hold_knob, h2['value'])}): "
-                     + (f"{wt / wh:.1f} x less work." if wh < wt else f"{wh / wt:.1f} x more work."))
-    if hold and ch.get("value") is None:
-        fs = _at(rows, hold_knob, hold[0], "free_shrinkage_error")
-        lines.append("No hold setting meets all tolerances"
-                     + (f" (the hold leaves the drying itself fast: the free-shrinkage strain lags "
-                        f"eps_s(t) by {_fmt(fs['error'], True)} at the hold study's tau)" if fs else "")
-                     + ", so the defaults use plain drying.")
-    elif ch.get("value") is not None and ct.get("value") is not None:
-        lines.append("The hold meets all tolerances "
-                     + ("with less work than plain drying and is kept." if _cost(rows, hold_knob, ch["value"])
-                        < _cost(rows, tau_knob, ct["value"]) else "but with more work; plain drying is kept."))
+        wins = wh < wt and h2["value"] > 0
+        lines.append(f"The short drying with a hold of {h2['value']:g} T1 meets them with "
+                     f"{_work(rows, hold_knob, h2['value'])}: "
+                     + (f"{wt / wh:.1f} x less work, so the hold wins and the crack studies use it."
+                        if wins else "no less work, so the crack studies dry plainly."))
+    elif hold:
+        lines.append("No hold setting meets the crack-statistics tolerances: the crack studies dry plainly.")
+    # The drying curve (no cracks: the hold never acts) needs the drying itself to be slow.
+    c3 = choose_settings(rows, PURPOSES["drying curve"])
+    t3 = c3.get(tau_knob, {})
+    if t3.get("value") is not None:
+        fs = _at(rows, tau_knob, t3["value"], "free_shrinkage_error")
+        lines.append(f"The drying curve (free shrinkage lagging eps_s(t) by at most "
+                     f"{_fmt(PURPOSES['drying curve'].get('free_shrinkage_error'), True)}) needs tau = {t3['value']:g} T1"
+                     + (f" (lag {_fmt(fs['error'], True)})" if fs else "") + "; a hold cannot shorten it, as "
+                     "a drying without cracks never holds.")
     return [" ".join(lines)] if lines else []
 
 

@@ -119,15 +119,23 @@ def make_report(inputs, outputs, params) -> None:
     notes = {"differences": differences(calibration), "captions": {}}
     if params.speed_error:
         from ..pipeline import scene_for_case
-        from .numerics_report import KNOBS, cost_section, defaults_section, quasi_static_section
+        from .numerics_report import KNOBS, PURPOSES, cost_section, defaults_section, quasi_static_section
 
-        bar = params.studies[paper["fig09"]]
-        scene = scene_for_case(bar["scene"], None, bar.get("set") or {})
-        defaults = {k: _get(scene, k) for k in KNOBS}
+        def defaults_of(study):
+            spec = params.studies[paper[study]]
+            scene = scene_for_case(spec["scene"], None, spec.get("set") or {})
+            return {k: _get(scene, k) for k in KNOBS}
+
+        crack, curve = defaults_of("fig09"), defaults_of("fig03")
         table = inputs.speed_error[0]
-        notes["captions"]["speed_error"] = speed_error_caption(table, defaults)
+        notes["captions"]["speed_error"] = speed_error_caption(table, crack)
         notes["sections"] = [
-            ("Speed against error: the defaults", defaults_section(table, defaults)),
+            ("Speed against error: the defaults",
+             defaults_section(table, crack, PURPOSES["crack"],
+                              f"Crack studies ({paper['fig09']}, {paper['fig10']}, {paper['fig11']} and the extra "
+                              "sweeps share these numerical settings). ")
+             + [""] + defaults_section(table, curve, PURPOSES["drying curve"],
+                                       f"Drying curve ({paper['fig03']}: Figs 3 and 8). ")),
             ("Is the drying quasi-static?", quasi_static_section(table)),
             ("Cost against the number of particles", cost_section(datasets)),
         ]

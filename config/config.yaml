@@ -18,9 +18,10 @@ calibration:
 # Studies: a base scene, scene overrides (`set`), a sweep (lists, product) or a `table` of
 # parameter rows, and seeds (a count or a list). One simulation per (point, seed).
 # Drying and relaxation are given in fundamental periods T1 = 2 L / c (physical time, the same
-# for every spacing and time step): tau = 12 T1 and the other numerical defaults are the
-# cheapest settings within tolerance on the speed-against-error front (se_* studies below;
-# the report's section "Speed against error: the defaults" shows the numbers).
+# for every spacing and time step). The numerical defaults are the cheapest settings within
+# tolerance on the speed-against-error front (se_* studies below; the report's section "Speed
+# against error: the defaults" shows the numbers): crack studies dry in 3 T1 and hold the drying
+# for 0.1 T1 after each spring failure; the free bar (a drying curve, no cracks) dries in 12 T1.
 studies:
   free_bar:                   # Figs 3 and 8
     scene: config/scenes/free_bar.yaml
@@ -29,24 +30,24 @@ studies:
   bar:                        # Fig 9: random ratio sweep on the notched (constrained) bar
     scene: config/scenes/restrained_bar.yaml
     seeds: 10
-    set: {solver.tau_periods: 12, solver.relax_periods: 1.2}
+    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2}
     sweep:
       heterogeneity.random_ratio: [0.0, 0.05, 0.10, 0.30, 0.50]
   plate:                      # Fig 10: 3D plate in its mould, r = 10 %, four runs as in the paper
     scene: config/scenes/plate_3d.yaml
     seeds: 4
-    set: {solver.tau_periods: 12, solver.relax_periods: 1.2}
+    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2}
   sizes:                      # Fig 11: particle size sweep on the plate (2D plan view)
     scene: config/scenes/plate_2d.yaml
     seeds: 10
-    set: {solver.tau_periods: 12, solver.relax_periods: 1.2}
+    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2}
     sweep:
       geometry.spacing: [0.006, 0.003, 0.002, 0.001]
 
   kappa:                      # "Add a sweep" example: the weak-bond air-entry factor kappa
     scene: config/scenes/restrained_bar.yaml
     seeds: 5
-    set: {solver.tau_periods: 12, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
     sweep:
       heterogeneity.kappa: [0.6, 0.73, 0.9]
 
@@ -67,19 +68,19 @@ studies:
   se_dt:                      # time-step safety factor (fraction of 2 / omega_max), tau fixed
     scene: config/scenes/restrained_bar.yaml
     seeds: 3
-    set: {solver.tau_periods: 12, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
     sweep:
       solver.dt_safety: [0.15, 0.3, 0.5, 0.8]
   se_damping:                 # fraction of critical damping of the fundamental mode
     scene: config/scenes/restrained_bar.yaml
     seeds: 3
-    set: {solver.tau_periods: 12, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
     sweep:
       solver.damping_ratio: [0.1, 0.25, 0.5, 1.0, 2.0]
   se_spacing:                 # particle spacing d (the bar's resolution)
     scene: config/scenes/restrained_bar.yaml
     seeds: 3
-    set: {solver.tau_periods: 12, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
     sweep:
       geometry.spacing: [0.004, 0.003, 0.002, 0.0015, 0.001]
 

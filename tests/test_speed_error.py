@@ -120,9 +120,9 @@ def test_report_sections_state_the_front_choice_and_the_quasi_static_answer(tmp_
         hold, {"study": "se_tau", "end": "max"}, {"se_tau": tau}, probes_hold)
     table = write_table(rows, tmp_path / "se.csv")
     text = quasi_static_section(table)[0]
-    assert "Plain drying meets all tolerances from tau = 12 T1" in text
-    assert "a hold of 0.5 T1" in text and "2.7 x less work" in text  # 4000 vs 1500 steps
-    assert "No hold setting meets all tolerances" in text and "7.0 %" in text
+    assert "plain drying meets the tolerances from tau = 12 T1" in text
+    assert "a hold of 0.5 T1" in text and "2.7 x less work, so the hold wins" in text  # 4000 vs 1500 steps
+    assert "The drying curve" in text and "needs tau = 12 T1 (lag 1.5 %)" in text
     lines = defaults_section(table, {"solver.tau_periods": 12.0, "solver.hold_periods": 0.0})
     row = next(line for line in lines if line.startswith("| solver.tau_periods"))
     assert "| 12 | 12 |" in row and row.endswith("| yes |")
