@@ -42,30 +42,29 @@ BondNetwork::BondNetwork(const Lattice& lattice, bool water)
     std::copy(nb.begin(), nb.end(), nbr.begin() + lo);
     std::copy(bb.begin(), bb.end(), bond.begin() + lo);
   }
-  // Reuse window: requires the upper half-bonds to number the bonds in sweep order (true for
-  // bonds sorted by (i, j), as the lattices make them); else the sweep computes both ends.
-  std::size_t next = 0, reach = 1;
-  bool ordered = true;
-  for (std::size_t p = 0; p < n && ordered; ++p)
-    for (int k = row[p]; k < row[p + 1]; ++k) {
-      if (static_cast<std::size_t>(nbr[k]) > p) {
-        ordered = static_cast<std::size_t>(bond[k]) == next++;
-      } else {
-        reach = std::max(reach, next - static_cast<std::size_t>(bond[k]));
-      }
-    }
-  window = 0;
-  if (ordered && m > 0) {
-    window = 1;
-    while (window < reach) window *= 2;
-    // A ring as large as the bond list would only add memory traffic: compute both ends then.
-    if (window > std::max<std::size_t>(4096, m / 8)) window = 0;
+  // Sweep order: bonds sorted by i (as the lattices make them), so the bonds of p as lower end
+  // are one range up[p] .. up[p + 1] - 1.
+  up.assign(n + 1, 0);
+  reach = 0;
+  for (std::size_t b = 0; b < m; ++b) {
+    if (b && i[b] < i[b - 1])
+      throw_invalid("bond " + std::to_string(b) + " lower particle", i[b],
+                    ">= that of bond " + std::to_string(b - 1) + " (bonds sorted by i)");
+    ++up[i[b] + 1];
+    reach = std::max(reach, j[b] - i[b]);
   }
+  std::partial_sum(up.begin(), up.end(), up.begin());
+  // Block size: a multiple of 4096 particles covering twice the reach, so that most bonds have
+  // both ends in one block (fewer cross-block bonds); never more than the whole lattice.
+  constexpr std::int64_t kUnit = 4096;
+  const auto up_to_unit = [&](std::int64_t v) { return (v + kUnit - 1) / kUnit * kUnit; };
+  block = static_cast<std::int32_t>(std::min(up_to_unit(std::max<std::int64_t>(1, 2 * std::int64_t(reach))),
+                                             up_to_unit(std::max<std::int64_t>(1, n))));
 }
 
 std::size_t BondNetwork::bytes() const {
   return i.size() * 4 + j.size() * 4 + l0.size() * 8 + state.size() + row.size() * 4 +
-         nbr.size() * 4 + bond.size() * 4;
+         nbr.size() * 4 + bond.size() * 4 + up.size() * 4;
 }
 
 std::vector<std::int32_t> choose_weak_bonds(std::size_t n_bonds, double ratio,

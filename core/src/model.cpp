@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 #include "dlsm/errors.hpp"
@@ -18,20 +19,16 @@ namespace dlsm {
 
 namespace detail_ {
 
-/// Everything one particle's force gather reads, as raw pointers (keeps the hot loop simple).
+/// Everything the bond force law reads, as raw pointers (keeps the hot loop simple).
 template <int D>
 struct View {
   const double* x[D];
   const double* x0[D];
-  const std::int32_t* row;
-  const std::int32_t* nbr;
-  const std::int32_t* bond;
   const double* l0;
   const std::uint8_t* state;
   const double* eps;
   double kn, ks, air_entry, kappa, fail;
   bool spring_failure;
-  std::size_t mask;  // ring window - 1
 };
 
 }  // namespace detail_
@@ -72,22 +69,23 @@ inline void load_sym(const double* e, double E[D][D]) {
 using Pending = std::vector<std::pair<std::int32_t, std::int8_t>>;
 
 /// Force fb on particle o from bond b to particle q > o (normal spring + water bond, paper eqs
-/// 8-9; DLSM shear spring from the local strain). The force on q is exactly -fb: every term flips
-/// sign bit for bit when o and q swap, so each bond is computed once, by its lower end. When
+/// 8-9; DLSM shear spring from the local strain). The force on q is exactly -fb, so each bond is
+/// computed once and scattered to both ends. When
 /// Check, also the failures of the bond: air entry u_n + eps_s l0 >= u_w* (eqs 10-12), spring
 /// failure u_n >= u* (eq 13).
-template <int D, bool Shear, bool Water, bool Check>
-inline void bond_force(const View<D>& w, int o, int q, int b, double eps_s, double* fb,
-                       Pending* pend) {
-  double dx[D], r2 = 0.0;
-  for (int c = 0; c < D; ++c) { dx[c] = w.x[c][q] - w.x[c][o]; r2 += dx[c] * dx[c]; }
+/// The law in two parts (the sweep passes o's data loaded once per particle); bond_force runs
+/// both. Normal part: o's position xo already loaded; gives dx = x_q - x_o, fb = normal force, un.
+template <int D, bool Water>
+inline void normal_law(const View<D>& w, const double* xo, int q, int b, double eps_s, double* dx,
+                       double* fb, double* un_out) {
+  double r2 = 0.0;
+  for (int c = 0; c < D; ++c) { dx[c] = w.x[c][q] - xo[c]; r2 += dx[c] * dx[c]; }
   const double r = std::sqrt(r2);
   const double L = w.l0[b];
   const std::uint8_t s = w.state[b];
   const double un = r - L;  // elongation, > 0 in tension
-  const bool intact = s & kSpringIntact;
   double F;  // bond tension [N]
-  if (intact) {
+  if (s & kSpringIntact) {
     F = w.kn * un;
     if (Water && (s & kWaterIntact)) F += w.kn * eps_s * L;  // eq 9a: suction F^w = k_n eps_s l
   } else {
@@ -95,17 +93,26 @@ inline void bond_force(const View<D>& w, int o, int q, int b, double eps_s, doub
   }
   const double g = F / r;
   for (int c = 0; c < D; ++c) fb[c] = g * dx[c];
+  *un_out = un;
+}
+
+/// Shear part (adds to fb) and failure checks; x0o, eo: o's reference position and strain.
+template <int D, bool Shear, bool Water, bool Check>
+inline void shear_law(const View<D>& w, const double* x0o, const double* eo, int q, int b,
+                      double eps_s, double un, double* fb, Pending* pend) {
+  const double L = w.l0[b];
+  const std::uint8_t s = w.state[b];
+  const bool intact = s & kSpringIntact;
   if constexpr (Shear) {
     if (intact) {
       // u_s = l0 (eps_b n0 - (n0 . eps_b n0) n0) with n0 = X / l0, X = x0_q - x0_o, written as
       // u_s = eps_b X - (X . eps_b X / l0^2) X (no per-component division). eps_b =
       // (eps_o + eps_q) / 2; the 1/2 moves to k_s (exact). Force +k_s u_s on o, -k_s u_s on q.
       constexpr int S = sym_size(D);
-      const double* eo = w.eps + static_cast<std::size_t>(o) * S;
       const double* eq = w.eps + static_cast<std::size_t>(q) * S;
       double e[S], X[D], t[D], xt = 0.0;
       for (int k = 0; k < S; ++k) e[k] = eo[k] + eq[k];
-      for (int c = 0; c < D; ++c) X[c] = w.x0[c][q] - w.x0[c][o];
+      for (int c = 0; c < D; ++c) X[c] = w.x0[c][q] - x0o[c];
       if constexpr (D == 2) {
         t[0] = e[0] * X[0] + e[2] * X[1];
         t[1] = e[2] * X[0] + e[1] * X[1];
@@ -129,44 +136,66 @@ inline void bond_force(const View<D>& w, int o, int q, int b, double eps_s, doub
   }
 }
 
-/// Force on particle i from all its bonds, gathered over its CSR row in a fixed order (lower
-/// neighbours first: the row is sorted). A bond to a lower neighbour j was computed when j was
-/// swept, by this thread if j >= lo (the first particle of this thread's range), and its force
-/// is still in `ring` (slot b & mask, see BondNetwork::window); otherwise it is recomputed, bit
-/// for bit the same. Bonds to higher neighbours are computed, checked and put in the ring.
 template <int D, bool Shear, bool Water, bool Check>
-inline void particle_force(const View<D>& w, int i, int lo, double* __restrict ring, double eps_s,
-                           double* fi, Pending* pend) {
-  for (int c = 0; c < D; ++c) fi[c] = 0.0;
-  int k = w.row[i];
-  const int end = w.row[i + 1];
-  for (; k < end && w.nbr[k] < i; ++k) {
-    const int j = w.nbr[k], b = w.bond[k];
-    double fb[D];
-    if (ring && j >= lo) {
-      const double* slot = ring + (static_cast<std::size_t>(b) & w.mask) * D;
-      for (int c = 0; c < D; ++c) fb[c] = slot[c];
-    } else {
-      bond_force<D, Shear, Water, false>(w, j, i, b, eps_s, fb, nullptr);
+inline void bond_force(const View<D>& w, int o, int q, int b, double eps_s, double* fb,
+                       Pending* pend) {
+  double xo[D], x0o[D], dx[D], un;
+  for (int c = 0; c < D; ++c) { xo[c] = w.x[c][o]; x0o[c] = Shear ? w.x0[c][o] : 0.0; }
+  const double* eo = Shear ? w.eps + static_cast<std::size_t>(o) * sym_size(D) : nullptr;
+  normal_law<D, Water>(w, xo, q, b, eps_s, dx, fb, &un);
+  shear_law<D, Shear, Water, Check>(w, x0o, eo, q, b, eps_s, un, fb, pend);
+}
+
+/// Bond sweep of block [lo, hi) in bond order (Cross: the bonds from it to the next block, whose
+/// lower ends lie within `reach` of hi): each bond force is computed once, +fb on i, -fb on j.
+/// f of the block is zeroed first: every contribution to it comes later (sweep_blocks).
+template <int D, bool Shear, bool Water, bool Check, bool Cross>
+inline void force_block(const View<D>& wr, const std::int32_t* up, const std::int32_t* jj, int lo,
+                        int hi, int reach, double eps_s, double* const* fv, Pending* pend) {
+  const View<D> w = wr;  // a local copy: the force stores cannot alias it (no reloads)
+  double* __restrict f[D];
+  for (int c = 0; c < D; ++c) f[c] = fv[c];
+  if (!Cross)
+    for (int c = 0; c < D; ++c) std::fill(f[c] + lo, f[c] + hi, 0.0);
+  constexpr int S = sym_size(D);
+  for (int i = Cross ? std::max(lo, hi - reach) : lo; i < hi; ++i) {
+    double fi[D], xi[D], x0i[D], ei[S];
+    for (int c = 0; c < D; ++c) {
+      fi[c] = f[c][i]; xi[c] = w.x[c][i]; x0i[c] = Shear ? w.x0[c][i] : 0.0;
     }
-    for (int c = 0; c < D; ++c) fi[c] -= fb[c];
-  }
-  for (; k < end; ++k) {
-    const int b = w.bond[k];
-    double fb[D];
-    bond_force<D, Shear, Water, Check>(w, i, w.nbr[k], b, eps_s, fb, pend);
-    if (ring) {
-      double* slot = ring + (static_cast<std::size_t>(b) & w.mask) * D;
-      for (int c = 0; c < D; ++c) slot[c] = fb[c];
+    for (int k = 0; k < S; ++k) ei[k] = Shear ? w.eps[std::size_t(i) * S + k] : 0.0;
+    for (int b = up[i]; b < up[i + 1]; ++b) {
+      const int j = jj[b];
+      if ((j >= hi) != Cross) continue;
+      double dx[D], fb[D], un;
+      normal_law<D, Water>(w, xi, j, b, eps_s, dx, fb, &un);
+      shear_law<D, Shear, Water, Check>(w, x0i, ei, j, b, eps_s, un, fb, pend);
+      for (int c = 0; c < D; ++c) { fi[c] += fb[c]; f[c][j] -= fb[c]; }
     }
-    for (int c = 0; c < D; ++c) fi[c] += fb[c];
+    for (int c = 0; c < D; ++c) f[c][i] = fi[c];
   }
 }
 
-/// Blocks [b0, b1) of thread t out of nt: contiguous, so the ring carries across its blocks.
-inline void thread_blocks(int nblocks, int t, int nt, int* b0, int* b1) {
-  *b0 = static_cast<int>(static_cast<long long>(nblocks) * t / nt);
-  *b1 = static_cast<int>(static_cast<long long>(nblocks) * (t + 1) / nt);
+/// All bond forces into f (zeroed here) with the fixed-block sweep; then done(k, tid) per block.
+template <int D, bool Shear, bool Water, bool Check, class Done>
+void sweep_forces(const View<D>& w, const BondNetwork& bn, int threads, double eps_s,
+                  double* const* f, std::vector<Pending>* pending, std::vector<int>* ids,
+                  Done&& done) {
+  const int n = static_cast<int>(bn.n_particles()), B = bn.block, reach = bn.reach;
+  const std::int32_t *up = bn.up.data(), *jj = bn.j.data();
+  auto pend = [&](int tid) { return pending ? &(*pending)[tid] : nullptr; };
+  sweep_blocks(
+      bn, threads,
+      [&](int k, int tid) {
+        if (ids) (*ids)[k] = tid;
+        force_block<D, Shear, Water, Check, false>(w, up, jj, k * B, std::min(n, (k + 1) * B),
+                                                   reach, eps_s, f, pend(tid));
+      },
+      [&](int k, int tid) {
+        force_block<D, Shear, Water, Check, true>(w, up, jj, k * B, (k + 1) * B, reach, eps_s, f,
+                                                  pend(tid));
+      },
+      done);
 }
 
 }  // namespace
@@ -212,6 +241,7 @@ Model::Model(const Lattice& lattice, const ModelParameters& params, const Restra
     bonds_.state[b] |= kWeak;
   }
   if (shear_on()) strain_op_ = LocalStrainOperator(dim_, x0_, bonds_);
+  prepare_sweep();
   set_threads(omp_get_max_threads());
 
   const double dt_crit = stable_dt();
@@ -231,87 +261,86 @@ void Model::set_threads(int n) {
   if (n < 1 || n > 1024) throw_invalid("threads", n, "1..1024");
   threads_ = n;
   pending_.assign(n, {});
-  ring_.assign(bonds_.window * dim_ * n, 0.0);
+}
+
+void Model::prepare_sweep() {
+  // One scratch array: the strain sums H (dim^2 per particle), then the forces (dim).
+  work_.assign(n_particles() * (shear_on() ? dim_ * dim_ : dim_), 0.0);
+  // Restraints by particle, cut at the sweep blocks: each block applies its own after its forces.
+  const int nb = bonds_.n_blocks();
+  restraint_order_.resize(restraints_.size());
+  std::iota(restraint_order_.begin(), restraint_order_.end(), 0);
+  std::stable_sort(restraint_order_.begin(), restraint_order_.end(), [&](int a, int b) {
+    return restraints_.particle[a] < restraints_.particle[b];
+  });
+  restraint_block_.assign(nb + 1, 0);
+  for (std::size_t r = 0; r < restraints_.size(); ++r)
+    ++restraint_block_[restraints_.particle[r] / bonds_.block + 1];
+  std::partial_sum(restraint_block_.begin(), restraint_block_.end(), restraint_block_.begin());
 }
 
 template <int D>
 View<D> Model::view(const std::vector<double>* x, const std::vector<double>& eps) const {
   View<D> w;
   for (int c = 0; c < D; ++c) { w.x[c] = x[c].data(); w.x0[c] = x0_[c].data(); }
-  w.row = bonds_.row.data(); w.nbr = bonds_.nbr.data(); w.bond = bonds_.bond.data();
   w.l0 = bonds_.l0.data(); w.state = bonds_.state.data(); w.eps = eps.data();
   w.kn = p_.k_n; w.ks = p_.k_s; w.air_entry = p_.air_entry_strain; w.kappa = p_.weak_factor;
   w.fail = p_.failure_strain; w.spring_failure = p_.spring_failure;
-  w.mask = bonds_.window ? bonds_.window - 1 : 0;
   return w;
 }
 
 template <int D, bool Shear, bool Water, bool Check>
 void Model::step_kernel(double eps_s) {
   const View<D> w = view<D>(x_, eps_);
-  const int n = static_cast<int>(n_particles());
+  const int n = static_cast<int>(n_particles()), B = bonds_.block;
   const double dt = p_.dt, ch = 0.5 * p_.damping * dt;
   // Central differences with mass-proportional damping treated implicitly-averaged:
   // v+ = ((1 - c dt/2) v- + dt f / m) / (1 + c dt/2), stable for any c >= 0.
   const double a1 = (1.0 - ch) / (1.0 + ch), a2 = dt / (mass_ * (1.0 + ch));
   double* v[D];
   double* x[D];
-  for (int c = 0; c < D; ++c) { v[c] = v_[c].data(); x[c] = x_[c].data(); }
-  const std::size_t nr = restraints_.size();
-  const int nblocks = (n + kBlock - 1) / kBlock;
-  const std::size_t ring_size = bonds_.window * D;
-  thread_ids_.assign(nblocks, -1);
-#pragma omp parallel num_threads(threads_)
-  {
-    const View<D> wt = w;  // this thread's copy: the ring stores cannot alias it
-    const int tid = omp_get_thread_num();
-    auto* pend = &pending_[tid];
-    double* ring = ring_size ? ring_.data() + tid * ring_size : nullptr;
-    int b0, b1;
-    thread_blocks(nblocks, tid, omp_get_num_threads(), &b0, &b1);
-    const int lo = b0 * kBlock;
-    for (int blk = b0; blk < b1; ++blk) {
-      thread_ids_[blk] = tid;
-      const int hi = std::min(n, (blk + 1) * kBlock);
-      for (int i = blk * kBlock; i < hi; ++i) {
-        double f[D];
-        particle_force<D, Shear, Water, Check>(wt, i, lo, ring, eps_s, f, pend);
-        for (int c = 0; c < D; ++c) v[c][i] = a1 * v[c][i] + a2 * f[c];
-      }
-    }
-#pragma omp barrier
-    // Restraint springs: only restrained particles are visited (each at most once).
-#pragma omp for schedule(static)
-    for (std::size_t r = 0; r < nr; ++r) {
+  double* f[D];
+  for (int c = 0; c < D; ++c) {
+    v[c] = v_[c].data(); x[c] = x_[c].data(); f[c] = work_.data() + std::size_t(c) * n;
+  }
+  thread_ids_.assign(bonds_.n_blocks(), -1);
+  // A block's forces are final once every bond touching it is swept: then its velocities, its
+  // restraint springs and its positions (no later bond reads them this step).
+  sweep_forces<D, Shear, Water, Check>(w, bonds_, threads_, eps_s, f, &pending_, &thread_ids_,
+                                       [&](int k, int) {
+    const int lo = k * B, hi = std::min(n, (k + 1) * B);
+    for (int c = 0; c < D; ++c)
+      for (int i = lo; i < hi; ++i) v[c][i] = a1 * v[c][i] + a2 * f[c][i];
+    for (int q = restraint_block_[k]; q < restraint_block_[k + 1]; ++q) {
+      const int r = restraint_order_[q];
       const int p = restraints_.particle[r];
-      const double k = restraints_.stiffness[r];
-      double f[D] = {}, du[D] = {}, f2 = 0.0;
+      const double kr = restraints_.stiffness[r];
+      double fr[D] = {}, du[D] = {}, f2 = 0.0;
       for (int c = 0; c < D; ++c) {
         if (!(restraints_.mask[r] >> c & 1)) continue;
         du[c] = x[c][p] - x0_[c][p] - restraints_.anchor[c][r];
-        f[c] = -k * du[c];
-        f2 += f[c] * f[c];
+        fr[c] = -kr * du[c];
+        f2 += fr[c] * fr[c];
       }
       const double cap = restraints_.capacity[r];
       if (f2 > cap * cap) {  // slip: return mapping onto |f| = cap
         const double scale = cap / std::sqrt(f2);
         for (int c = 0; c < D; ++c) {
           restraints_.anchor[c][r] += du[c] * (1.0 - scale);
-          f[c] *= scale;
+          fr[c] *= scale;
         }
       }
-      for (int c = 0; c < D; ++c) v[c][p] += a2 * f[c];
+      for (int c = 0; c < D; ++c) v[c][p] += a2 * fr[c];
     }
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i)
-      for (int c = 0; c < D; ++c) x[c][i] += dt * v[c][i];
-  }
+    for (int c = 0; c < D; ++c)
+      for (int i = lo; i < hi; ++i) x[c][i] += dt * v[c][i];
+  });
 }
 
 void Model::one_step() {
   const double t = time();
   const double eps_s = p_.water_bonds ? p_.drying.shrinkage_strain(t) : 0.0;
-  if (shear_on()) strain_op_.compute(x_, bonds_, eps_, threads_);
+  if (shear_on()) strain_op_.compute(x_, bonds_, eps_, threads_, &work_);
   const bool sh = shear_on(), wa = p_.water_bonds, ch = check_on();
   // Each law is compiled in only where the scene uses it.
 #define DLSM_CASE(D)                                                         \
@@ -379,24 +408,11 @@ void Model::force_kernel(const std::vector<double>* x, double eps_s, std::vector
   if (Shear) strain_op_.compute(x, bonds_, eps, threads_);
   View<D> w = view<D>(x, eps);
   w.air_entry = 0; w.kappa = 1; w.fail = 0; w.spring_failure = false;
-  const int n = static_cast<int>(n_particles());
-  for (int c = 0; c < D; ++c) f[c].assign(n, 0.0);
-  const int nblocks = (n + kBlock - 1) / kBlock;
-  const std::size_t ring_size = bonds_.window * D;
-  std::vector<double> rings(ring_size * threads_);  // scratch of this call only
-#pragma omp parallel num_threads(threads_)
-  {
-    const int tid = omp_get_thread_num();
-    double* ring = ring_size ? rings.data() + tid * ring_size : nullptr;
-    int b0, b1;
-    thread_blocks(nblocks, tid, omp_get_num_threads(), &b0, &b1);
-    const int lo = b0 * kBlock, hi = std::min(n, b1 * kBlock);
-    for (int i = lo; i < hi; ++i) {
-      double fi[D];
-      particle_force<D, Shear, Water, false>(w, i, lo, ring, eps_s, fi, nullptr);
-      for (int c = 0; c < D; ++c) f[c][i] = fi[c];
-    }
-  }
+  const std::size_t n = n_particles();
+  double* fp[D];
+  for (int c = 0; c < D; ++c) { f[c].assign(n, 0.0); fp[c] = f[c].data(); }
+  sweep_forces<D, Shear, Water, false>(w, bonds_, threads_, eps_s, fp, nullptr, nullptr,
+                                       [](int, int) {});
 }
 
 void Model::forces_at(const std::vector<double>* x, double eps_s, bool water,
@@ -537,7 +553,8 @@ std::size_t Model::count_failed_water_bonds() const {
 }
 
 std::size_t Model::bytes() const {
-  std::size_t b = bonds_.bytes() + restraints_.bytes() + eps_.size() * 8 + ring_.size() * 8 +
+  std::size_t b = bonds_.bytes() + restraints_.bytes() + eps_.size() * 8 + work_.size() * 8 +
+                  (restraint_order_.size() + restraint_block_.size()) * 4 +
                   strain_op_.inverse().size() * 8 + events_.size() * sizeof(Event);
   for (int c = 0; c < 3; ++c) b += (x0_[c].size() + x_[c].size() + v_[c].size()) * 8;
   return b;

@@ -105,6 +105,7 @@ class Model {
   void forces_at(const std::vector<double>* x, double eps_s, bool water,
                  std::vector<double>* f) const;
   void restraint_forces(const std::vector<double>* x, std::vector<double>* f) const;
+  void prepare_sweep();
   void one_step();
   void apply_failures();
   void check_health() const;
@@ -124,7 +125,9 @@ class Model {
   std::vector<Event> events_;
   std::vector<std::vector<std::pair<std::int32_t, std::int8_t>>> pending_;  // per thread
   std::vector<int> thread_ids_;
-  std::vector<double> ring_;  // per thread: forces of the last BondNetwork::window bonds swept
+  std::vector<double> work_;  // strain sums H, then the bond forces of the step (model.cpp)
+  std::vector<std::int32_t> restraint_order_;  // restraints by particle
+  std::vector<std::int32_t> restraint_block_;  // their start per sweep block (n_blocks + 1)
 };
 
 }  // namespace dlsm
