@@ -42,47 +42,46 @@ void invert_particle(int p, const std::vector<double>* x0, const BondNetwork& bn
   }
 }
 
-/// Bond sweep of block [lo, hi) (Cross: the bonds from it to the next block): each intact bond
-/// adds du X^T to H of both ends (seen from j, du and X both flip sign: the same term).
-template <int D, bool Cross>
-inline void strain_block(int lo, int hi, int reach, const double* const* x0, const double* const* x,
-                         const std::int32_t* up, const std::int32_t* jj, const std::uint8_t* state,
-                         double* __restrict H) {
-  constexpr int Q = D * D;
-  if (!Cross)
-    for (std::size_t k = std::size_t(lo) * Q; k < std::size_t(hi) * Q; ++k) H[k] = 0.0;
-  for (int p = Cross ? std::max(lo, hi - reach) : lo; p < hi; ++p) {
-    double Hp[Q];
-    double* hp = H + std::size_t(p) * Q;
-    for (int q = 0; q < Q; ++q) Hp[q] = hp[q];
-    double xp[D], x0p[D];
-    for (int c = 0; c < D; ++c) { xp[c] = x[c][p]; x0p[c] = x0[c][p]; }
-    for (int b = up[p]; b < up[p + 1]; ++b) {
-      const int j = jj[b];
-      if ((j >= hi) != Cross || !(state[b] & kSpringIntact)) continue;
-      double X[D], du[D];
-      for (int c = 0; c < D; ++c) {
-        X[c] = x0[c][j] - x0p[c];
-        du[c] = (x[c][j] - xp[c]) - X[c];
-      }
-      double* hj = H + std::size_t(j) * Q;
-      for (int a = 0; a < D; ++a)
-        for (int c = 0; c < D; ++c) {
-          const double t = du[a] * X[c];
-          Hp[a * D + c] += t;
-          hj[a * D + c] += t;
-        }
+// (Tried: AVX2 over the 3 columns or over 4 half-bonds; both slower than this scalar loop.)
+/// H_p = sum_j (u_j - u_p) X_pj^T over the intact bonds of p, each element summed in row order.
+template <int D>
+inline void strain_sum_scalar(int p, const double* const* x0, const double* const* x,
+                              const std::int32_t* row, const std::int32_t* nbr,
+                              const std::int32_t* bond, const std::uint8_t* state,
+                              double H[D][D]) {
+  for (int a = 0; a < D; ++a)
+    for (int b = 0; b < D; ++b) H[a][b] = 0.0;
+  for (int k = row[p]; k < row[p + 1]; ++k) {
+    if (!(state[bond[k]] & kSpringIntact)) continue;
+    const int j = nbr[k];
+    double X[D], du[D];
+    for (int c = 0; c < D; ++c) {
+      X[c] = x0[c][j] - x0[c][p];
+      du[c] = (x[c][j] - x[c][p]) - X[c];
     }
-    for (int q = 0; q < Q; ++q) hp[q] = Hp[q];
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) H[a][b] += du[a] * X[b];
   }
 }
 
-/// eps_p = sym(H_p A_p^-1) for p in [lo, hi).
 template <int D>
-inline void strain_finish(int lo, int hi, const double* H, const double* ainv, double* eout) {
+void strain_all(const std::vector<double>* x0v, const std::vector<double>* xv, const BondNetwork& bn,
+                const std::vector<double>& a_inv, std::vector<double>& eps, int threads) {
   constexpr int S = sym_size(D);
-  for (int p = lo; p < hi; ++p) {
-    const double* h = H + std::size_t(p) * D * D;
+  const int n = static_cast<int>(x0v[0].size());
+  eps.resize(static_cast<std::size_t>(n) * S);
+  // Raw pointers: the eps stores then cannot alias the inputs (no reloads in the loop).
+  const double* x0[D];
+  const double* x[D];
+  for (int c = 0; c < D; ++c) { x0[c] = x0v[c].data(); x[c] = xv[c].data(); }
+  const std::int32_t *row = bn.row.data(), *nbr = bn.nbr.data(), *bond = bn.bond.data();
+  const std::uint8_t* state = bn.state.data();
+  const double* ainv = a_inv.data();
+  double* eout = eps.data();
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int p = 0; p < n; ++p) {
+    double H[D][D];  // sum_j (u_j - u_i) X_ij^T
+    strain_sum_scalar<D>(p, x0, x, row, nbr, bond, state, H);
     const double* ai = ainv + static_cast<std::size_t>(p) * S;
     double Ai[D][D];
     if constexpr (D == 2) {
@@ -94,7 +93,7 @@ inline void strain_finish(int lo, int hi, const double* H, const double* ainv, d
     double G[D][D] = {};
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b)
-        for (int c = 0; c < D; ++c) G[a][b] += h[a * D + c] * Ai[c][b];
+        for (int c = 0; c < D; ++c) G[a][b] += H[a][c] * Ai[c][b];
     double* e = eout + static_cast<std::size_t>(p) * S;
     if constexpr (D == 2) {
       e[0] = G[0][0]; e[1] = G[1][1]; e[2] = 0.5 * (G[0][1] + G[1][0]);
@@ -105,35 +104,6 @@ inline void strain_finish(int lo, int hi, const double* H, const double* ainv, d
       e[5] = 0.5 * (G[1][2] + G[2][1]);
     }
   }
-}
-
-template <int D>
-void strain_all(const std::vector<double>* x0v, const std::vector<double>* xv, const BondNetwork& bn,
-                const std::vector<double>& a_inv, std::vector<double>& eps, int threads,
-                std::vector<double>& Hv) {
-  constexpr int S = sym_size(D);
-  const int n = static_cast<int>(x0v[0].size());
-  eps.resize(static_cast<std::size_t>(n) * S);
-  if (Hv.size() < static_cast<std::size_t>(n) * D * D) Hv.resize(static_cast<std::size_t>(n) * D * D);
-  // Raw pointers: the stores then cannot alias the inputs (no reloads in the loop).
-  const double* x0[D];
-  const double* x[D];
-  for (int c = 0; c < D; ++c) { x0[c] = x0v[c].data(); x[c] = xv[c].data(); }
-  const std::int32_t *up = bn.up.data(), *jj = bn.j.data();
-  const std::uint8_t* state = bn.state.data();
-  const double* ainv = a_inv.data();
-  double* eout = eps.data();
-  double* H = Hv.data();
-  const int B = bn.block, reach = bn.reach;
-  sweep_blocks(
-      bn, threads,
-      [&](int k, int) {
-        strain_block<D, false>(k * B, std::min(n, (k + 1) * B), reach, x0, x, up, jj, state, H);
-      },
-      [&](int k, int) {
-        strain_block<D, true>(k * B, (k + 1) * B, reach, x0, x, up, jj, state, H);
-      },
-      [&](int k, int) { strain_finish<D>(k * B, std::min(n, (k + 1) * B), H, ainv, eout); });
 }
 
 }  // namespace
@@ -153,12 +123,9 @@ void LocalStrainOperator::update_particle(int p, const BondNetwork& bonds) {
 }
 
 void LocalStrainOperator::compute(const std::vector<double>* x, const BondNetwork& bonds,
-                                  std::vector<double>& eps, int threads,
-                                  std::vector<double>* scratch) const {
-  std::vector<double> own;
-  std::vector<double>& H = scratch ? *scratch : own;
-  if (dim_ == 2) strain_all<2>(x0_, x, bonds, a_inv_, eps, threads, H);
-  else strain_all<3>(x0_, x, bonds, a_inv_, eps, threads, H);
+                                  std::vector<double>& eps, int threads) const {
+  if (dim_ == 2) strain_all<2>(x0_, x, bonds, a_inv_, eps, threads);
+  else strain_all<3>(x0_, x, bonds, a_inv_, eps, threads);
 }
 
 std::size_t LocalStrainOperator::degenerate_count() const {

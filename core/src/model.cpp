@@ -66,6 +66,71 @@ inline void load_sym(const double* e, double E[D][D]) {
   }
 }
 
+/// Bond scatter over the fixed blocks of `bn` on `threads` threads. inner(k, tid): the bonds with
+/// both ends in block k; cross(k, tid): the bonds from block k to block k + 1; done(k, tid): runs
+/// once every bond touching block k has been swept. Every block receives inner(k), then the
+/// even-numbered of cross(k - 1) / cross(k), then the odd one: a fixed order for any thread
+/// count, so the sums are bitwise equal. Threads own contiguous blocks and run the crosses
+/// between their own blocks at once (data still in cache); the others follow after barriers
+/// (even crosses, then odd: each touches two blocks, so same-parity crosses never overlap).
+template <class Inner, class Cross, class Done>
+void sweep_blocks(const BondNetwork& bn, int threads, Inner&& inner, Cross&& cross, Done&& done) {
+  const int nb = bn.n_blocks();
+  if (nb == 0) return;
+  std::vector<unsigned char> crossed(nb, 0), finished(nb, 0);
+#pragma omp parallel num_threads(std::min(threads, nb))
+  {
+    const int tid = omp_get_thread_num(), nt = omp_get_num_threads();
+    // Thread t owns blocks [nb t / nt, nb (t + 1) / nt).
+    const auto first = [&](int t) { return static_cast<int>(static_cast<long long>(nb) * t / nt); };
+    const auto owner = [&](int k) {
+      return static_cast<int>((static_cast<long long>(k + 1) * nt - 1) / nb);
+    };
+    const int b0 = first(tid), b1 = first(tid + 1);
+    // cross(m) runs in this thread's first pass if both its blocks are ours and, when m is odd,
+    // also the even crosses next to it (m - 1, m + 1, where they exist).
+    const auto local = [&](int m) {
+      return owner(m) == owner(m + 1) &&
+             (m % 2 == 0 || (owner(m - 1) == owner(m) && (m + 2 >= nb || owner(m + 2) == owner(m))));
+    };
+    const auto complete = [&](int q) {
+      return (q == 0 || crossed[q - 1]) && (q == nb - 1 || crossed[q]);
+    };
+    for (int k = b0; k < b1; ++k) {
+      inner(k, tid);
+      // Crosses now possible: m = k - 1 if even (needs inner(k - 1), inner(k)), then the odd
+      // ones whose even neighbours are done (m = k - 2, or m = k - 1 next to the last block).
+      const int m0 = std::max(b0, k - 2);
+      for (int m = m0; m <= k - 1; ++m)
+        if (m % 2 == 0 && !crossed[m] && local(m)) { cross(m, tid); crossed[m] = 1; }
+      for (int m = m0; m <= k - 1; ++m)
+        if (m % 2 == 1 && !crossed[m] && local(m) && (m + 1 >= nb - 1 || crossed[m + 1])) {
+          cross(m, tid);
+          crossed[m] = 1;
+        }
+      for (int q = m0; q <= k; ++q)
+        if (!finished[q] && complete(q)) { done(q, tid); finished[q] = 1; }
+    }
+#pragma omp barrier
+    // The rest: an unfinished block has a deferred cross; it is complete after its odd cross
+    // (or its only cross, at either end of the lattice).
+#pragma omp for schedule(static)
+    for (int m = 0; m < nb - 1; m += 2)
+      if (!crossed[m]) {
+        cross(m, tid);
+        if (m == 0 && !finished[0]) done(0, tid);
+        if (m + 1 == nb - 1 && !finished[m + 1]) done(m + 1, tid);
+      }
+#pragma omp for schedule(static) nowait
+    for (int m = 1; m < nb - 1; m += 2)
+      if (!crossed[m]) {
+        cross(m, tid);
+        if (!finished[m]) done(m, tid);
+        if (!finished[m + 1]) done(m + 1, tid);
+      }
+  }
+}
+
 using Pending = std::vector<std::pair<std::int32_t, std::int8_t>>;
 
 /// Force fb on particle o from bond b to particle q > o (normal spring + water bond, paper eqs
@@ -264,8 +329,7 @@ void Model::set_threads(int n) {
 }
 
 void Model::prepare_sweep() {
-  // One scratch array: the strain sums H (dim^2 per particle), then the forces (dim).
-  work_.assign(n_particles() * (shear_on() ? dim_ * dim_ : dim_), 0.0);
+  work_.assign(n_particles() * dim_, 0.0);  // bond forces of the step
   // Restraints by particle, cut at the sweep blocks: each block applies its own after its forces.
   const int nb = bonds_.n_blocks();
   restraint_order_.resize(restraints_.size());
@@ -340,7 +404,7 @@ void Model::step_kernel(double eps_s) {
 void Model::one_step() {
   const double t = time();
   const double eps_s = p_.water_bonds ? p_.drying.shrinkage_strain(t) : 0.0;
-  if (shear_on()) strain_op_.compute(x_, bonds_, eps_, threads_, &work_);
+  if (shear_on()) strain_op_.compute(x_, bonds_, eps_, threads_);
   const bool sh = shear_on(), wa = p_.water_bonds, ch = check_on();
   // Each law is compiled in only where the scene uses it.
 #define DLSM_CASE(D)                                                         \

@@ -20,9 +20,8 @@ class LocalStrainOperator {
   LocalStrainOperator(int dim, const std::vector<double>* x0, const BondNetwork& bonds);
   void update_particle(int p, const BondNetwork& bonds);
   /// Strain eps_i = sym(G_i), G_i = (sum_j (u_j - u_i) X_ij^T) A_i^-1, into eps (N x sym_size).
-  /// `scratch` (resized to N x dim^2 when given; else a temporary) holds the sums.
   void compute(const std::vector<double>* x, const BondNetwork& bonds, std::vector<double>& eps,
-               int threads, std::vector<double>* scratch = nullptr) const;
+               int threads) const;
   const std::vector<double>& inverse() const { return a_inv_; }
   std::size_t degenerate_count() const;
 

@@ -125,7 +125,7 @@ class Model {
   std::vector<Event> events_;
   std::vector<std::vector<std::pair<std::int32_t, std::int8_t>>> pending_;  // per thread
   std::vector<int> thread_ids_;
-  std::vector<double> work_;  // strain sums H, then the bond forces of the step (model.cpp)
+  std::vector<double> work_;  // bond forces of the step, dim x N
   std::vector<std::int32_t> restraint_order_;  // restraints by particle
   std::vector<std::int32_t> restraint_block_;  // their start per sweep block (n_blocks + 1)
 };
