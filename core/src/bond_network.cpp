@@ -55,11 +55,14 @@ BondNetwork::BondNetwork(const Lattice& lattice, bool water)
   }
   std::partial_sum(up.begin(), up.end(), up.begin());
   // Block size: a multiple of 4096 particles covering twice the reach, so that most bonds have
-  // both ends in one block (fewer cross-block bonds); never more than the whole lattice.
+  // both ends in one block (1x and 4x measured the same on the 50^3 bench); never more than the
+  // whole lattice.
   constexpr std::int64_t kUnit = 4096;
-  const auto up_to_unit = [&](std::int64_t v) { return (v + kUnit - 1) / kUnit * kUnit; };
-  block = static_cast<std::int32_t>(std::min(up_to_unit(std::max<std::int64_t>(1, 2 * std::int64_t(reach))),
-                                             up_to_unit(std::max<std::int64_t>(1, n))));
+  const auto up_to_unit = [](std::int64_t v) {
+    return (std::max<std::int64_t>(v, 1) + kUnit - 1) / kUnit * kUnit;
+  };
+  block = static_cast<std::int32_t>(
+      std::min(up_to_unit(2 * static_cast<std::int64_t>(reach)), up_to_unit(n)));
 }
 
 std::size_t BondNetwork::bytes() const {
