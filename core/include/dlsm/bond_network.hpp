@@ -14,8 +14,10 @@ enum BondState : std::uint8_t {
   kWeak = 4,          ///< water bond has the lowered air-entry threshold kappa u_w*
 };
 
-/// Bonds stored once (i < j) plus a CSR list of half-bonds per particle, so the force loop
-/// writes only its own particle: deterministic for any thread count, no atomics.
+/// Bonds stored once (i < j, sorted by i) plus a CSR list of half-bonds per particle (local
+/// strain, particle stress). The force sweep goes over the bonds in order and scatters each
+/// bond to both ends, in fixed particle blocks (model.cpp): deterministic for any thread count,
+/// no atomics.
 struct BondNetwork {
   std::vector<std::int32_t> i, j;     ///< bond end particles
   std::vector<double> l0;             ///< rest length [m]
@@ -23,15 +25,17 @@ struct BondNetwork {
   std::vector<std::int32_t> row;      ///< CSR row pointers, size N + 1
   std::vector<std::int32_t> nbr;      ///< neighbour particle of each half-bond
   std::vector<std::int32_t> bond;     ///< bond index of each half-bond
-  /// Reuse window of the force sweep (power of two, 0 = no reuse): sweeping particles in order,
-  /// the bond ids of the half-bonds to higher neighbours come out as 0, 1, 2, ... and a bond is
-  /// met again from its other end within `window` later bonds. The sweep then computes each
-  /// bond once and keeps its force in a ring of `window` entries (force sweep, model.cpp).
-  std::size_t window = 0;
+  std::vector<std::int32_t> up;       ///< bonds with i == p are up[p] .. up[p + 1] - 1
+  std::int32_t reach = 0;             ///< max (j - i) over the bonds
+  /// Particles per sweep block: a multiple of 4096 and >= reach, so a bond from block k ends in
+  /// block k or k + 1. Depends on the topology only, never on the thread count.
+  std::int32_t block = 1;
 
   BondNetwork() = default;
   BondNetwork(const Lattice& lattice, bool water);
   std::size_t size() const { return i.size(); }
+  int n_blocks() const { return static_cast<int>((n_particles() + block - 1) / block); }
+  std::size_t n_particles() const { return up.empty() ? 0 : up.size() - 1; }
   std::size_t bytes() const;
 };
 

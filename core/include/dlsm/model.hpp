@@ -113,6 +113,7 @@ class Model {
   void forces_at(const std::vector<double>* x, double eps_s, bool water,
                  std::vector<double>* f) const;
   void restraint_forces(const std::vector<double>* x, std::vector<double>* f) const;
+  void prepare_sweep();
   void one_step();
   void apply_failures();
   void check_health() const;
@@ -134,7 +135,9 @@ class Model {
   std::vector<Event> events_;
   std::vector<std::vector<std::pair<std::int32_t, std::int8_t>>> pending_;  // per thread
   std::vector<int> thread_ids_;
-  std::vector<double> ring_;  // per thread: forces of the last BondNetwork::window bonds swept
+  std::vector<double> work_;  // bond forces of the step, dim x N
+  std::vector<std::int32_t> restraint_order_;  // restraints by particle
+  std::vector<std::int32_t> restraint_block_;  // their start per sweep block (n_blocks + 1)
 };
 
 }  // namespace dlsm
