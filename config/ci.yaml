@@ -16,28 +16,28 @@ studies:
   free_bar:
     scene: config/scenes/free_bar.yaml
     seeds: 1
-    set: {solver.steps: 2000, geometry.spacing: 0.004, geometry.length: 0.1, output.frames: 5}
+    set: {solver.tau_periods: 12, geometry.spacing: 0.004, geometry.length: 0.1, output.frames: 5}
   bar:
     scene: config/scenes/restrained_bar.yaml
     seeds: 2
-    set: {solver.steps: 3000, solver.relax_steps: 300, geometry.length: 0.1}
+    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.0, geometry.length: 0.1}
     sweep:
       heterogeneity.random_ratio: [0.0, 0.05, 0.10, 0.30, 0.50]
   plate:
     scene: config/scenes/plate_3d.yaml
     seeds: 2
-    set: {solver.steps: 2000, solver.relax_steps: 200, geometry.length: 0.06, geometry.width: 0.06}
+    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.0, geometry.length: 0.06, geometry.width: 0.06}
   sizes:
     scene: config/scenes/plate_2d.yaml
     seeds: 2
-    set: {solver.steps: 2000, solver.relax_steps: 200, geometry.length: 0.06, geometry.width: 0.06}
+    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.0, geometry.length: 0.06, geometry.width: 0.06}
     sweep:
       geometry.spacing: [0.006, 0.003, 0.002]
   # "Add a sweep" worked example (README): the weak-bond factor kappa, in its reduced form.
   kappa:
     scene: config/scenes/restrained_bar.yaml
     seeds: 2
-    set: {solver.steps: 3000, solver.relax_steps: 300, geometry.length: 0.1, heterogeneity.random_ratio: 0.1}
+    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.0, geometry.length: 0.1, heterogeneity.random_ratio: 0.1}
     sweep:
       heterogeneity.kappa: [0.6, 0.73, 0.9]
   se_tau:
