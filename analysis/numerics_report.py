@@ -47,10 +47,13 @@ PURPOSES = {
 }
 
 
-def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, note: str = "") -> list[str]:
-    """Per knob: the config default, the front's choice (cheapest setting within `tolerance`),
-    the default's errors and cost, and whether the two agree."""
+def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, note: str = "",
+                     knobs=None) -> list[str]:
+    """Per knob (all in the table, or `knobs`): the config default, the front's choice (cheapest
+    setting within `tolerance`), the default's errors and cost, and whether the two agree."""
     rows = _rows(table_path)
+    if knobs is not None:
+        rows = [r for r in rows if r["knob"] in knobs]
     tolerance = TOLERANCE if tolerance is None else tolerance
     choice = choose_settings(rows, tolerance)
     tol = ", ".join(f"{PROBES.get(k, METRICS.get(k, k))} <= {v:g}" for k, v in tolerance.items())
@@ -72,18 +75,25 @@ def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, 
         agree = c.get("value") is not None and d is not None and math.isclose(float(d), c["value"], rel_tol=1e-9)
         body.append([knob, "n/a" if d is None else f"{d:g}", "none" if c.get("value") is None else f"{c['value']:g}",
                      _fmt(wall_d), "; ".join(errs) or "not measured at the default",
-                     "yes" if agree else ("n/a" if not errs else _why_not(knob, defaults, choice))])
+                     "yes" if agree else ("n/a" if not errs else _why_not(knob, defaults, choice, rows, tolerance))])
     out += _table(["knob", "config default", "front's choice", "default: s per run", "default: errors",
                    "default = choice"], body)
     return out
 
 
-def _why_not(knob, defaults, choice) -> str:
+def _why_not(knob, defaults, choice, rows, tolerance) -> str:
     hold = defaults.get("solver.hold_periods") or 0.0
     h = choice.get("solver.hold_periods", {}).get("value")
     if knob == "solver.tau_periods" and hold > 0 and h is not None and math.isclose(hold, h, rel_tol=1e-9):
         return "no: a short drying with the hold stands in for slow drying (next section)"
-    return "no"
+    d = float(defaults[knob])
+    mine = [r for r in rows if r["knob"] == knob and r["metric"] in tolerance
+            and math.isclose(r["value"], d, rel_tol=1e-9)]
+    ok = all(r["error"] <= max(tolerance[r["metric"]], 2 * (r["reference_sem"] if math.isfinite(r["reference_sem"]) else 0))
+             for r in mine)
+    if mine and ok:
+        return "within tolerance; the choice needs less work"
+    return "no: outside tolerance"
 
 
 def quasi_static_section(table_path, tau_knob="solver.tau_periods", hold_knob="solver.hold_periods") -> list[str]:

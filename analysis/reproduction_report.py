@@ -135,7 +135,9 @@ def make_report(inputs, outputs, params) -> None:
                               f"Crack studies ({paper['fig09']}, {paper['fig10']}, {paper['fig11']} and the extra "
                               "sweeps share these numerical settings). ")
              + [""] + defaults_section(table, curve, PURPOSES["drying curve"],
-                                       f"Drying curve ({paper['fig03']}: Figs 3 and 8). ")),
+                                       f"Drying curve ({paper['fig03']}: Figs 3 and 8; only tau is measured "
+                                       "with plain drying, the other knob studies use the crack studies' "
+                                       "scheme). ", knobs=("solver.tau_periods",))),
             ("Is the drying quasi-static?", quasi_static_section(table)),
             ("Cost against the number of particles", cost_section(datasets)),
         ]

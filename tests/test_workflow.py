@@ -96,7 +96,8 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
     se = list(csv.DictReader((out / "speed_error.csv").open()))
     hold = [r for r in se if r["knob"] == "solver.hold_periods" and r["metric"] == "graph_crack_density_per_m"]
     assert len(hold) == 2 and all(r["reference"] == "se_tau solver.tau_periods=12" for r in hold)
-    assert {"free_shrinkage_error", "wave_speed_error", "modulus_error"} <= {r["metric"] for r in se}
+    # (no wave-speed probe: the 0.1 m CI bar is shorter than 4 widths, not bar-like)
+    assert {"free_shrinkage_error", "modulus_error"} <= {r["metric"] for r in se}
     simp = list(csv.DictReader((out / "simplifications.csv").open()))
     assert {r["simplification"].split(" (")[0] for r in simp} >= {
         "restraint loop over restrained particles only", "sparse output", "2D plan view instead of 3D"}
