@@ -8,7 +8,7 @@ from pathlib import Path
 
 from .cost_scaling import cost_exponent
 from .report import _table
-from .speed_error import METRICS, PROBES, TOLERANCE, choose_settings
+from .speed_error import METRICS, PROBES, TOLERANCE, choose_settings, meets
 
 #: Knobs of the speed-error studies, as scene keys.
 KNOBS = ("solver.tau_periods", "solver.hold_periods", "solver.dt_safety", "solver.damping_ratio",
@@ -26,9 +26,11 @@ def _rows(table_path) -> list[dict]:
     return rows
 
 
-def _at(rows, knob, value, metric):
+def _at(rows, knob, value, metric=None):
+    """The row of (knob, value, metric); any metric's row of that setting when metric is None."""
     for r in rows:
-        if r["knob"] == knob and r["metric"] == metric and math.isclose(r["value"], value, rel_tol=1e-9):
+        if (r["knob"] == knob and (metric is None or r["metric"] == metric)
+                and math.isclose(r["value"], value, rel_tol=1e-9)):
             return r
     return None
 
@@ -70,8 +72,8 @@ def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, 
                 r = _at(rows, knob, float(d), m)
                 if r is not None:
                     errs.append(f"{PROBES.get(m, METRICS.get(m, m))} {_fmt(r['error'], pct=m != 'first_crack_w')}")
-        wall_d = next((r["wall_time_s"] for r in rows if r["knob"] == knob and d is not None
-                       and math.isclose(r["value"], float(d), rel_tol=1e-9)), math.nan)
+        at_d = _at(rows, knob, float(d)) if d is not None else None
+        wall_d = at_d["wall_time_s"] if at_d else math.nan
         agree = c.get("value") is not None and d is not None and math.isclose(float(d), c["value"], rel_tol=1e-9)
         body.append([knob, "n/a" if d is None else f"{d:g}", "none" if c.get("value") is None else f"{c['value']:g}",
                      _fmt(wall_d), "; ".join(errs) or "not measured at the default",
@@ -89,9 +91,7 @@ def _why_not(knob, defaults, choice, rows, tolerance) -> str:
     d = float(defaults[knob])
     mine = [r for r in rows if r["knob"] == knob and r["metric"] in tolerance
             and math.isclose(r["value"], d, rel_tol=1e-9)]
-    ok = all(r["error"] <= max(tolerance[r["metric"]], 2 * (r["reference_sem"] if math.isfinite(r["reference_sem"]) else 0))
-             for r in mine)
-    if mine and ok:
+    if mine and all(meets(r, tolerance) for r in mine):
         return "within tolerance; the choice needs less work"
     return "no: outside tolerance"
 
@@ -141,7 +141,8 @@ def quasi_static_section(table_path, tau_knob="solver.tau_periods", hold_knob="s
 
 
 def _cost(rows, knob, value) -> float:
-    r = next((r for r in rows if r["knob"] == knob and math.isclose(r["value"], value, rel_tol=1e-9)), None)
+    """Work of a setting: particle-steps where known, else wall time."""
+    r = _at(rows, knob, value)
     if r is None:
         return math.nan
     c = r.get("particle_steps", math.nan)
@@ -149,7 +150,7 @@ def _cost(rows, knob, value) -> float:
 
 
 def _work(rows, knob, value) -> str:
-    r = next((r for r in rows if r["knob"] == knob and math.isclose(r["value"], value, rel_tol=1e-9)), None)
+    r = _at(rows, knob, value)
     if r is None:
         return "n/a"
     ps = r.get("particle_steps", math.nan)

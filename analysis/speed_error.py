@@ -105,6 +105,12 @@ def knob_rows(ds: xr.Dataset, spec, datasets: dict | None = None, probes: dict |
     return rows
 
 
+def meets(row: dict, tolerance: dict) -> bool:
+    """Is a row's error within its tolerance, or within 2 seed standard errors of the reference?"""
+    sem = row["reference_sem"] if np.isfinite(row["reference_sem"]) else 0.0
+    return row["error"] <= max(tolerance[row["metric"]], 2 * sem)
+
+
 def choose_settings(rows: list[dict], tolerance: dict = TOLERANCE) -> dict:
     """Per knob, the cheapest setting that meets every tolerance it is measured in (an error
     counts as met when below max(tolerance, 2 x the reference's seed standard error)). Cheapest
@@ -119,10 +125,7 @@ def choose_settings(rows: list[dict], tolerance: dict = TOLERANCE) -> dict:
             by_value.setdefault(r["value"], []).append(r)
         ok = []
         for v, rs in by_value.items():
-            def met(r):
-                sem = r["reference_sem"] if np.isfinite(r["reference_sem"]) else 0.0
-                return r["error"] <= max(tolerance[r["metric"]], 2 * sem)
-            if all(met(r) for r in rs):
+            if all(meets(r, tolerance) for r in rs):
                 cost = rs[0].get("particle_steps", math.nan)
                 ok.append((cost if np.isfinite(cost) else rs[0]["wall_time_s"], v, rs[0]["wall_time_s"]))
         if ok:

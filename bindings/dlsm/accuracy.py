@@ -21,14 +21,10 @@ import numpy as np
 from .scene import load_scene
 from .simulation import build
 
-# Only the elastic parts of a scene: no drying, no failure, no restraint.
-_ELASTIC_DROP = ("drying",)
-
-
 def _elastic(scene: dict, damping_ratio: float | None = None) -> dict:
+    """Only the elastic parts of a scene: no drying, no failure, no restraint."""
     s = copy.deepcopy(load_scene(scene))
-    for k in _ELASTIC_DROP:
-        s.pop(k, None)
+    s.pop("drying", None)
     s["material"].pop("tensile_strength", None)
     s["restraint"] = {}
     s["heterogeneity"] = {"random_ratio": 0.0, "kappa": 1.0}

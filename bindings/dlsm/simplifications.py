@@ -58,45 +58,43 @@ def _inert_restraint_everywhere(sim):
     return sim
 
 
+def _compare(name: str, variant: str, fast: dict, full: dict, repeats: int,
+             fast_mutate=None, full_mutate=None) -> list[dict]:
+    """Rows for a law skipped (`fast`) against the same scene with the law on but inert (`full`):
+    wall times and the largest difference of the final displacements (0 when no bit changes)."""
+    t_skip, (sim_a, _) = _timed_run(fast, repeats, fast_mutate)
+    t_full, (sim_b, _) = _timed_run(full, repeats, full_mutate)
+    diff = float(np.abs(sim_a.displacement - sim_b.displacement).max())
+    return [{"simplification": name, "variant": "skipped", "wall_time_s": t_skip, "max_abs_difference": 0.0},
+            {"simplification": name, "variant": variant, "wall_time_s": t_full, "max_abs_difference": diff}]
+
+
 def skipped_laws(scene, repeats: int = 3, elastic_steps: int = 3000) -> list[dict]:
     """Rows (simplification, variant, wall_time_s, max_abs_difference) for the restraint loop
     and the failure checks of a scene (one thread: a shared machine's second core would only add
     noise to a ratio)."""
     base = load_scene(scene)
     base["solver"]["threads"] = 1
-    rows = []
     # Restraint loop: only restrained particles are visited.
-    t_skip, (sim_a, _) = _timed_run(base, repeats)
-    t_full, (sim_b, _) = _timed_run(base, repeats, _inert_restraint_everywhere)
-    diff = float(np.abs(sim_a.displacement - sim_b.displacement).max())
-    rows += [{"simplification": "restraint loop over restrained particles only", "variant": "skipped",
-              "wall_time_s": t_skip, "max_abs_difference": 0.0},
-             {"simplification": "restraint loop over restrained particles only",
-              "variant": "inert law on every particle", "wall_time_s": t_full, "max_abs_difference": diff}]
-    # Failure checks: a scene without tensile strength compiles no spring-failure check.
+    rows = _compare("restraint loop over restrained particles only", "inert law on every particle",
+                    base, base, repeats, full_mutate=_inert_restraint_everywhere)
+    # Failure checks: an elastic scene (no water bonds, no tensile strength) compiles none.
     free = copy.deepcopy(base)
     free["material"].pop("tensile_strength", None)
     free["restraint"] = {}
-    free.pop("drying", None)  # elastic: no water bonds, no checks at all
+    free.pop("drying", None)
     free["solver"].update(steps=elastic_steps, relax_steps=0, tau_periods=None, relax_periods=None)
-    rng_amp = 1e-6
 
-    def kick(sim):
+    def kick(sim):  # a small random displacement, so the springs carry force
         rng = np.random.default_rng(0)
         for c in range(sim.model.dim):
-            sim.model.position(c)[:] += rng_amp * rng.standard_normal(sim.model.n_particles)
+            sim.model.position(c)[:] += 1e-6 * rng.standard_normal(sim.model.n_particles)
         return sim
 
     inert = copy.deepcopy(free)
     inert["material"]["tensile_strength"] = 1e30  # the check runs every step and never fires
-    t_skip, (sim_a, _) = _timed_run(free, repeats, kick)
-    t_full, (sim_b, _) = _timed_run(inert, repeats, kick)
-    diff = float(np.abs(sim_a.displacement - sim_b.displacement).max())
-    rows += [{"simplification": "no failure checks in an elastic scene", "variant": "skipped",
-              "wall_time_s": t_skip, "max_abs_difference": 0.0},
-             {"simplification": "no failure checks in an elastic scene",
-              "variant": "inert check every step", "wall_time_s": t_full, "max_abs_difference": diff}]
-    return rows
+    return rows + _compare("no failure checks in an elastic scene", "inert check every step",
+                           free, inert, repeats, kick, kick)
 
 
 def sparse_output(scene, dense_samples: int = 2000, dense_frames: int = 100) -> list[dict]:

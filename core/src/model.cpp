@@ -278,7 +278,7 @@ Model::Model(const Lattice& lattice, const ModelParameters& params, const Restra
   require_range("solver.dt_safety (fraction of the stability limit)", p_.dt_safety, 0.0, 1.0,
                 false, true);
   require_range("solver.dt (s)", p_.dt, 0.0, INFINITY, true);
-  if (p_.hold_steps < 0) throw_invalid("solver.hold_steps (drying hold after a failure)", p_.hold_steps, ">= 0");
+  set_hold_steps(p_.hold_steps);
   if (p_.water_bonds) {
     if (p_.drying_steps < 0) throw_invalid("solver.steps (drying duration in steps)", p_.drying_steps, ">= 1");
     if (p_.drying_steps > 0) p_.drying.tau = 1.0;  // placeholder until dt is known
