@@ -8,7 +8,7 @@ from pathlib import Path
 
 from .cost_scaling import cost_exponent
 from .report import _table
-from .speed_error import METRICS, PROBES, TOLERANCE, choose_settings, meets
+from .speed_error import ABSOLUTE, METRICS, PROBES, TOLERANCE, choose_settings, meets
 
 #: Knobs of the speed-error studies, as scene keys.
 KNOBS = ("solver.tau_periods", "solver.hold_periods", "solver.dt_safety", "solver.damping_ratio",
@@ -59,7 +59,8 @@ def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, 
     tolerance = TOLERANCE if tolerance is None else tolerance
     choice = choose_settings(rows, tolerance)
     tol = ", ".join(f"{PROBES.get(k, METRICS.get(k, k))} <= {v:g}" for k, v in tolerance.items())
-    out = [f"{note}Tolerances (relative for crack density and strain, absolute for w): {tol}; a "
+    out = [f"{note}Tolerances (relative for crack count, density and strain; absolute for the first-crack "
+           f"w and position, a fraction of the half-length): {tol}; a "
            "statistic counts as met when its error is within 2 seed standard errors of the reference. "
            "The front's choice is the setting with the least work (particle-steps) that meets them.", ""]
     body = []
@@ -68,10 +69,11 @@ def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, 
         c = choice.get(knob, {})
         errs = []
         if d is not None:
-            for m in ("graph_crack_density_per_m", "first_crack_w", "free_shrinkage_error", "wave_speed_error"):
+            for m in ("graph_n_cracks", "graph_crack_density_per_m", "first_crack_w",
+                      "first_crack_offset_from_middle", "free_shrinkage_error", "wave_speed_error"):
                 r = _at(rows, knob, float(d), m)
                 if r is not None:
-                    errs.append(f"{PROBES.get(m, METRICS.get(m, m))} {_fmt(r['error'], pct=m != 'first_crack_w')}")
+                    errs.append(f"{PROBES.get(m, METRICS.get(m, m))} {_fmt(r['error'], pct=m not in ABSOLUTE)}")
         at_d = _at(rows, knob, float(d)) if d is not None else None
         wall_d = at_d["wall_time_s"] if at_d else math.nan
         agree = c.get("value") is not None and d is not None and math.isclose(float(d), c["value"], rel_tol=1e-9)
@@ -99,20 +101,28 @@ def _why_not(knob, defaults, choice, rows, tolerance) -> str:
 def quasi_static_section(table_path, tau_knob="solver.tau_periods", hold_knob="solver.hold_periods") -> list[str]:
     """How long tau must be, and whether the drying hold gets there faster (numbers from the table)."""
     rows = _rows(table_path)
-    m = "graph_crack_density_per_m"
+    stats = ("graph_crack_density_per_m", "graph_n_cracks")
+
+    def series(knob, values):
+        parts = []
+        for v in values:
+            rs = [r for r in (_at(rows, knob, v, m) for m in stats) if r]
+            if rs:
+                parts.append(f"{v:g}: {' / '.join(_fmt(r['error'], True) for r in rs)} ({rs[0]['wall_time_s']:.1f} s)")
+        return ", ".join(parts)
+
     lines = []
     tau = sorted({r["value"] for r in rows if r["knob"] == tau_knob})
     if tau:
-        series = [(v, _at(rows, tau_knob, v, m)) for v in tau]
-        lines.append("Crack density against the slowest drying (tau = " + f"{tau[-1]:g} T1), by tau in T1: " +
-                     ", ".join(f"{v:g}: {_fmt(r['error'], True)} ({r['wall_time_s']:.1f} s)" for v, r in series if r) +
-                     (f"; the reference's seed standard error is {_fmt(series[-1][1]['reference_sem'], True)}."
-                      if series[-1][1] else "."))
+        ref = [r for r in (_at(rows, tau_knob, tau[-1], m) for m in stats) if r]
+        lines.append("Crack density / crack count against the slowest drying (tau = " + f"{tau[-1]:g} T1), "
+                     "by tau in T1: " + series(tau_knob, tau) +
+                     (f"; the reference's seed standard errors are {' / '.join(_fmt(r['reference_sem'], True) for r in ref)}."
+                      if ref else "."))
     hold = sorted({r["value"] for r in rows if r["knob"] == hold_knob})
     if hold:
-        series = [(v, _at(rows, hold_knob, v, m)) for v in hold]
         lines.append("Holding the drying after each spring failure (hold in T1, same reference): " +
-                     ", ".join(f"{v:g}: {_fmt(r['error'], True)} ({r['wall_time_s']:.1f} s)" for v, r in series if r) + ".")
+                     series(hold_knob, hold) + ".")
     # Crack statistics: does the hold reach them with less work than slow drying?
     c2 = choose_settings(rows, PURPOSES["crack"])
     t2, h2 = c2.get(tau_knob, {}), c2.get(hold_knob, {})

@@ -39,8 +39,12 @@ PROBES = {
     "modulus_error": "Young's modulus",
     "wave_speed_error": "wave speed",
 }
-#: What a default must meet to be chosen from the front (see choose_settings).
-TOLERANCE = {"graph_crack_density_per_m": 0.05, "first_crack_w": 0.002, "free_shrinkage_error": 0.02}
+#: What a default must meet to be chosen from the front (see choose_settings): every crack
+#: statistic the figures report (count and density relative, first-crack w and position
+#: absolute) and the drying curve's strain lag. The number of pieces is left out: a restrained
+#: bar splits into 1 or 2, a count with no 5 % resolution.
+TOLERANCE = {"graph_n_cracks": 0.05, "graph_crack_density_per_m": 0.05, "first_crack_w": 0.002,
+             "first_crack_offset_from_middle": 0.05, "free_shrinkage_error": 0.02}
 
 
 def _dim(ds: xr.Dataset) -> str:

@@ -30,24 +30,24 @@ studies:
   bar:                        # Fig 9: random ratio sweep on the notched (constrained) bar
     scene: config/scenes/restrained_bar.yaml
     seeds: 10
-    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2}
+    set: {solver.dt_safety: 0.3, solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2}
     sweep:
       heterogeneity.random_ratio: [0.0, 0.05, 0.10, 0.30, 0.50]
   plate:                      # Fig 10: 3D plate in its mould, r = 10 %, four runs as in the paper
     scene: config/scenes/plate_3d.yaml
     seeds: 4
-    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2}
+    set: {solver.dt_safety: 0.3, solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2}
   sizes:                      # Fig 11: particle size sweep on the plate (2D plan view)
     scene: config/scenes/plate_2d.yaml
     seeds: 10
-    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2}
+    set: {solver.dt_safety: 0.3, solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2}
     sweep:
       geometry.spacing: [0.006, 0.003, 0.002, 0.001]
 
   kappa:                      # "Add a sweep" example: the weak-bond air-entry factor kappa
     scene: config/scenes/restrained_bar.yaml
     seeds: 5
-    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    set: {solver.dt_safety: 0.3, solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
     sweep:
       heterogeneity.kappa: [0.6, 0.73, 0.9]
 
@@ -55,32 +55,32 @@ studies:
   # periods T1 = 2 L / c of the longest side (T1 = 844 steps of the 2 mm bar at dt_safety 0.5).
   se_tau:                     # drying duration tau: how slow must the drying be to be quasi-static?
     scene: config/scenes/restrained_bar.yaml
-    seeds: 3
-    set: {solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    seeds: 10
+    set: {solver.dt_safety: 0.3, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
     sweep:
       solver.tau_periods: [3, 6, 12, 24, 48, 96]
   se_hold:                    # adaptive: hold the drying after each spring failure, at tau = 3 T1
     scene: config/scenes/restrained_bar.yaml
-    seeds: 3
-    set: {solver.tau_periods: 3, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    seeds: 10
+    set: {solver.dt_safety: 0.3, solver.tau_periods: 3, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
     sweep:
       solver.hold_periods: [0.0, 0.1, 0.25, 0.5, 1.0]
   se_dt:                      # time-step safety factor (fraction of 2 / omega_max), tau fixed
     scene: config/scenes/restrained_bar.yaml
-    seeds: 3
+    seeds: 20
     set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
     sweep:
       solver.dt_safety: [0.15, 0.3, 0.5, 0.8]
   se_damping:                 # fraction of critical damping of the fundamental mode
     scene: config/scenes/restrained_bar.yaml
-    seeds: 3
-    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    seeds: 10
+    set: {solver.dt_safety: 0.3, solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
     sweep:
       solver.damping_ratio: [0.1, 0.25, 0.5, 1.0, 2.0]
   se_spacing:                 # particle spacing d (the bar's resolution)
     scene: config/scenes/restrained_bar.yaml
     seeds: 3
-    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    set: {solver.dt_safety: 0.3, solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
     sweep:
       geometry.spacing: [0.004, 0.003, 0.002, 0.0015, 0.001]
 

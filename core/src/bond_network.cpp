@@ -50,6 +50,9 @@ BondNetwork::BondNetwork(const Lattice& lattice, bool water)
     if (b && i[b] < i[b - 1])
       throw_invalid("bond " + std::to_string(b) + " lower particle", i[b],
                     ">= that of bond " + std::to_string(b - 1) + " (bonds sorted by i)");
+    if (b && i[b] == i[b - 1] && j[b] <= j[b - 1])
+      throw_invalid("bond " + std::to_string(b) + " upper particle", j[b],
+                    "> that of bond " + std::to_string(b - 1) + " (bonds of one i sorted by j)");
     ++up[i[b] + 1];
     reach = std::max(reach, j[b] - i[b]);
   }
@@ -63,11 +66,20 @@ BondNetwork::BondNetwork(const Lattice& lattice, bool water)
   };
   block = static_cast<std::int32_t>(
       std::min(up_to_unit(2 * static_cast<std::int64_t>(reach)), up_to_unit(n)));
+  // Each particle's bonds split where they leave its block (they are sorted by j): the sweep's
+  // inner and cross passes then run over plain ranges, with no per-bond test.
+  split.resize(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const std::int64_t end = std::min<std::int64_t>(n, (p / block + 1) * std::int64_t(block));
+    std::int32_t b = up[p];
+    while (b < up[p + 1] && j[b] < end) ++b;
+    split[p] = b;
+  }
 }
 
 std::size_t BondNetwork::bytes() const {
   return i.size() * 4 + j.size() * 4 + l0.size() * 8 + state.size() + row.size() * 4 +
-         nbr.size() * 4 + bond.size() * 4 + up.size() * 4;
+         nbr.size() * 4 + bond.size() * 4 + up.size() * 4 + split.size() * 4;
 }
 
 std::vector<std::int32_t> choose_weak_bonds(std::size_t n_bonds, double ratio,

@@ -215,8 +215,9 @@ inline void bond_force(const View<D>& w, int o, int q, int b, double eps_s, doub
 /// lower ends lie within `reach` of hi): each bond force is computed once, +fb on i, -fb on j.
 /// f of the block is zeroed first: every contribution to it comes later (sweep_blocks).
 template <int D, bool Shear, bool Water, bool Check, bool Cross>
-inline void force_block(const View<D>& wr, const std::int32_t* up, const std::int32_t* jj, int lo,
-                        int hi, int reach, double eps_s, double* const* fv, Pending* pend) {
+inline void force_block(const View<D>& wr, const std::int32_t* up, const std::int32_t* split,
+                        const std::int32_t* jj, int lo, int hi, int reach, double eps_s,
+                        double* const* fv, Pending* pend) {
   const View<D> w = wr;  // a local copy: the force stores cannot alias it (no reloads)
   double* __restrict f[D];
   for (int c = 0; c < D; ++c) f[c] = fv[c];
@@ -224,14 +225,15 @@ inline void force_block(const View<D>& wr, const std::int32_t* up, const std::in
     for (int c = 0; c < D; ++c) std::fill(f[c] + lo, f[c] + hi, 0.0);
   constexpr int S = sym_size(D);
   for (int i = Cross ? std::max(lo, hi - reach) : lo; i < hi; ++i) {
+    if (Cross && split[i] == up[i + 1]) continue;  // no bond of i leaves the block
     double fi[D], xi[D], x0i[D], ei[S];
     for (int c = 0; c < D; ++c) {
       fi[c] = f[c][i]; xi[c] = w.x[c][i]; x0i[c] = Shear ? w.x0[c][i] : 0.0;
     }
     for (int k = 0; k < S; ++k) ei[k] = Shear ? w.eps[std::size_t(i) * S + k] : 0.0;
-    for (int b = up[i]; b < up[i + 1]; ++b) {
+    const int b_end = Cross ? up[i + 1] : split[i];
+    for (int b = Cross ? split[i] : up[i]; b < b_end; ++b) {
       const int j = jj[b];
-      if ((j >= hi) != Cross) continue;
       double dx[D], fb[D], un;
       normal_law<D, Water>(w, xi, j, b, eps_s, dx, fb, &un);
       shear_law<D, Shear, Water, Check>(w, x0i, ei, j, b, eps_s, un, fb, pend);
@@ -247,17 +249,17 @@ void sweep_forces(const View<D>& w, const BondNetwork& bn, int threads, double e
                   double* const* f, std::vector<Pending>* pending, std::vector<int>* ids,
                   Done&& done) {
   const int n = static_cast<int>(bn.n_particles()), B = bn.block, reach = bn.reach;
-  const std::int32_t *up = bn.up.data(), *jj = bn.j.data();
+  const std::int32_t *up = bn.up.data(), *split = bn.split.data(), *jj = bn.j.data();
   auto pend = [&](int tid) { return pending ? &(*pending)[tid] : nullptr; };
   sweep_blocks(
       bn, threads,
       [&](int k, int tid) {
         if (ids) (*ids)[k] = tid;
-        force_block<D, Shear, Water, Check, false>(w, up, jj, k * B, std::min(n, (k + 1) * B),
+        force_block<D, Shear, Water, Check, false>(w, up, split, jj, k * B, std::min(n, (k + 1) * B),
                                                    reach, eps_s, f, pend(tid));
       },
       [&](int k, int tid) {
-        force_block<D, Shear, Water, Check, true>(w, up, jj, k * B, (k + 1) * B, reach, eps_s, f,
+        force_block<D, Shear, Water, Check, true>(w, up, split, jj, k * B, (k + 1) * B, reach, eps_s, f,
                                                   pend(tid));
       },
       done);

@@ -1,9 +1,11 @@
 // Lattice geometry: neighbour counts, isotropic bond fabric, seeded jitter and weak-bond draws.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "dlsm/bond_network.hpp"
+#include "dlsm/errors.hpp"
 #include "dlsm/lattice.hpp"
 
 using namespace dlsm;
@@ -90,4 +92,27 @@ TEST(BondNetwork, CsrListsEveryBondTwice) {
   std::vector<int> seen(bn.size(), 0);
   for (int k = 0; k < bn.row.back(); ++k) ++seen[bn.bond[k]];
   for (int s : seen) EXPECT_EQ(s, 2);
+}
+
+TEST(BondNetwork, SplitSeparatesBondsThatLeaveTheirSweepBlock) {
+  // 20^3 particles: several sweep blocks, so some bonds cross a block end.
+  const auto L = cubic_lattice(0.02, 0.02, 0.02, 0.001);
+  const BondNetwork bn(L, false);
+  ASSERT_GT(bn.n_blocks(), 1);
+  std::size_t crossing = 0;
+  for (std::size_t p = 0; p < bn.n_particles(); ++p) {
+    const std::int64_t end = std::min<std::int64_t>(bn.n_particles(), (p / bn.block + 1) * std::int64_t(bn.block));
+    ASSERT_LE(bn.up[p], bn.split[p]);
+    ASSERT_LE(bn.split[p], bn.up[p + 1]);
+    for (int b = bn.up[p]; b < bn.up[p + 1]; ++b) EXPECT_EQ(bn.j[b] >= end, b >= bn.split[p]);
+    crossing += bn.up[p + 1] - bn.split[p];
+  }
+  EXPECT_GT(crossing, 0u);
+}
+
+TEST(BondNetwork, RefusesBondsOfOneParticleOutOfOrder) {
+  auto L = cubic_lattice(0.003, 0.002, 0.002, 0.001);
+  std::swap(L.bond_j[0], L.bond_j[1]);  // both belong to particle 0
+  ASSERT_EQ(L.bond_i[0], L.bond_i[1]);
+  EXPECT_THROW(BondNetwork(L, false), InvalidParameter);
 }

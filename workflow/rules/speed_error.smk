@@ -8,6 +8,8 @@ rule probe:
         f"{RESULTS}/probes/{{study}}/{{point}}.json",
     params:
         case=lambda wc: points_of(wc.study)[wc.point],
+        # The Case compares without its overrides; listing them makes a changed study rerun.
+        overrides=lambda wc: points_of(wc.study)[wc.point].overrides,
     threads: config["threads"]
     resources:
         mem_mb=2000,

@@ -14,7 +14,7 @@ enum BondState : std::uint8_t {
   kWeak = 4,          ///< water bond has the lowered air-entry threshold kappa u_w*
 };
 
-/// Bonds stored once (i < j, sorted by i) plus a CSR list of half-bonds per particle (local
+/// Bonds stored once (i < j, sorted by i, then j) plus a CSR list of half-bonds per particle (local
 /// strain, particle stress). The force sweep goes over the bonds in order and scatters each
 /// bond to both ends, in fixed particle blocks (model.cpp): deterministic for any thread count,
 /// no atomics.
@@ -26,6 +26,7 @@ struct BondNetwork {
   std::vector<std::int32_t> nbr;      ///< neighbour particle of each half-bond
   std::vector<std::int32_t> bond;     ///< bond index of each half-bond
   std::vector<std::int32_t> up;       ///< bonds with i == p are up[p] .. up[p + 1] - 1
+  std::vector<std::int32_t> split;    ///< bonds of p ending in p's own block: up[p] .. split[p] - 1
   std::int32_t reach = 0;             ///< max (j - i) over the bonds
   /// Particles per sweep block: a multiple of 4096 and >= reach, so a bond from block k ends in
   /// block k or k + 1. Depends on the topology only, never on the thread count.
