@@ -106,19 +106,21 @@ def quasi_static_section(table_path, tau_knob="solver.tau_periods", hold_knob="s
     def series(knob, values):
         parts = []
         for v in values:
-            rs = [r for r in (_at(rows, knob, v, m) for m in stats) if r]
-            if rs:
-                parts.append(f"{v:g}: {' / '.join(_fmt(r['error'], True) for r in rs)} ({rs[0]['wall_time_s']:.1f} s)")
+            rs = [_at(rows, knob, v, m) for m in stats]
+            if any(rs):
+                wall = next(r for r in rs if r)["wall_time_s"]
+                parts.append(f"{v:g}: {' / '.join(_fmt(r['error'], True) if r else 'n/a' for r in rs)} ({wall:.1f} s)")
         return ", ".join(parts)
 
     lines = []
     tau = sorted({r["value"] for r in rows if r["knob"] == tau_knob})
     if tau:
-        ref = [r for r in (_at(rows, tau_knob, tau[-1], m) for m in stats) if r]
+        ref = [_at(rows, tau_knob, tau[-1], m) for m in stats]
         lines.append("Crack density / crack count against the slowest drying (tau = " + f"{tau[-1]:g} T1), "
                      "by tau in T1: " + series(tau_knob, tau) +
-                     (f"; the reference's seed standard errors are {' / '.join(_fmt(r['reference_sem'], True) for r in ref)}."
-                      if ref else "."))
+                     (f"; the reference's seed standard errors are "
+                      f"{' / '.join(_fmt(r['reference_sem'], True) if r else 'n/a' for r in ref)}."
+                      if any(ref) else "."))
     hold = sorted({r["value"] for r in rows if r["knob"] == hold_knob})
     if hold:
         lines.append("Holding the drying after each spring failure (hold in T1, same reference): " +

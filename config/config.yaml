@@ -20,8 +20,9 @@ calibration:
 # Drying and relaxation are given in fundamental periods T1 = 2 L / c (physical time, the same
 # for every spacing and time step). The numerical defaults are the cheapest settings within
 # tolerance on the speed-against-error front (se_* studies below; the report's section "Speed
-# against error: the defaults" shows the numbers): crack studies dry in 3 T1 and hold the drying
-# for 0.1 T1 after each spring failure; the free bar (a drying curve, no cracks) dries in 12 T1.
+# against error: the defaults" shows the numbers): crack studies dry in 3 T1, hold the drying
+# for 0.1 T1 after each spring failure and step at dt_safety 0.3 (0.5 changes the crack count by
+# 11 %); the free bar (a drying curve, no cracks, dt-insensitive) dries in 12 T1 at 0.5.
 studies:
   free_bar:                   # Figs 3 and 8
     scene: config/scenes/free_bar.yaml
@@ -52,7 +53,8 @@ studies:
       heterogeneity.kappa: [0.6, 0.73, 0.9]
 
   # Speed against error (numerical knobs on the bar at r = 10 %). Durations are in fundamental
-  # periods T1 = 2 L / c of the longest side (T1 = 844 steps of the 2 mm bar at dt_safety 0.5).
+  # periods T1 = 2 L / c of the longest side (T1 = 844 steps of the 2 mm bar at dt_safety 0.5,
+  # about 1,400 at 0.3).
   se_tau:                     # drying duration tau: how slow must the drying be to be quasi-static?
     scene: config/scenes/restrained_bar.yaml
     seeds: 10

@@ -104,7 +104,7 @@ def test_report_sections_state_the_front_choice_and_the_quasi_static_answer(tmp_
     def study(dim, values, density, steps, swept):
         n = len(values)
         return xr.Dataset({"graph_crack_density_per_m": ((dim, "seed"), np.array(density)),
-                           "graph_n_cracks": ((dim, "seed"), 2 * np.array(density)),
+                           "graph_n_cracks": ((dim, "seed"), np.array(density) + 10.0),
                            "first_crack_w": ((dim, "seed"), np.full((n, 2), 0.245)),
                            "wall_time_s": ((dim, "seed"), np.array(steps, float)[:, None] / 1e3 * np.ones((n, 2))),
                            "total_steps": ((dim, "seed"), np.array(steps, float)[:, None] * np.ones((n, 2))),
@@ -122,8 +122,8 @@ def test_report_sections_state_the_front_choice_and_the_quasi_static_answer(tmp_
     table = write_table(rows, tmp_path / "se.csv")
     text = quasi_static_section(table)[0]
     assert "plain drying meets the tolerances from tau = 12 T1" in text
-    # Density and count errors (relative, both 1/3 at 3 T1), with the run's wall time.
-    assert "by tau in T1: 3: 33.3 % / 33.3 % (1.0 s), 12: 3.3 % / 3.3 % (4.0 s)" in text
+    # Density then count errors (relative: 10/30 and 10/40 at 3 T1), with the run's wall time.
+    assert "by tau in T1: 3: 33.3 % / 25.0 % (1.0 s), 12: 3.3 % / 2.5 % (4.0 s)" in text
     assert "a hold of 0.5 T1" in text and "2.7 x less work, so the hold wins" in text  # 4000 vs 1500 steps
     assert "The drying curve" in text and "needs tau = 12 T1 (lag 1.5 %)" in text
     lines = defaults_section(table, {"solver.tau_periods": 12.0, "solver.hold_periods": 0.0})

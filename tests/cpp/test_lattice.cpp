@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "dlsm/bond_network.hpp"
 #include "dlsm/errors.hpp"
@@ -114,5 +115,10 @@ TEST(BondNetwork, RefusesBondsOfOneParticleOutOfOrder) {
   auto L = cubic_lattice(0.003, 0.002, 0.002, 0.001);
   std::swap(L.bond_j[0], L.bond_j[1]);  // both belong to particle 0
   ASSERT_EQ(L.bond_i[0], L.bond_i[1]);
-  EXPECT_THROW(BondNetwork(L, false), InvalidParameter);
+  try {
+    BondNetwork bn(L, false);
+    FAIL() << "bonds out of order were accepted";
+  } catch (const InvalidParameter& e) {
+    EXPECT_NE(std::string(e.what()).find("sorted by j"), std::string::npos) << e.what();
+  }
 }

@@ -1,6 +1,7 @@
 // Model: Newton's third law, degenerate neighbourhoods, stable step, determinism across threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "dlsm/calibration.hpp"
@@ -93,4 +94,41 @@ TEST(Model, BitwiseIdenticalForOneAndTwoThreads) {
   EXPECT_EQ(a.events().size(), b.events().size());
   for (int c = 0; c < 2; ++c) EXPECT_EQ(a.position(c), b.position(c));
   EXPECT_EQ(a.kinetic_energy(), b.kinetic_energy());
+}
+
+TEST(Model, BlockSweepMatchesANaiveLoopOverEveryBond) {
+  // 20^3 particles: two sweep blocks, so the inner and the cross passes both run. An independent
+  // loop over the bond list (paper eq 8, k_s = 0) must give the same forces up to rounding.
+  auto L = cubic_lattice(0.02, 0.02, 0.02, 0.001);
+  jitter(L, 0.1, 4);
+  ModelParameters p;
+  p.k_n = calibrate(1e5, 0.25, L.alpha(), Formulation::ThreeD).k_n;
+  p.density = 1000;
+  Model m(L, p, Restraints{}, {});
+  ASSERT_GT(m.bonds().n_blocks(), 1);
+  SeededStream rng(5);
+  for (int c = 0; c < 3; ++c)
+    for (auto& x : m.position(c)) x += 1e-5 * (rng.uniform() - 0.5);
+  const auto& bn = m.bonds();
+  std::vector<double> naive[3];
+  for (int c = 0; c < 3; ++c) naive[c].assign(m.n_particles(), 0.0);
+  double fmax = 0.0;
+  for (std::size_t b = 0; b < bn.size(); ++b) {
+    const int i = bn.i[b], j = bn.j[b];
+    double dx[3], r2 = 0.0;
+    for (int c = 0; c < 3; ++c) { dx[c] = m.position(c)[j] - m.position(c)[i]; r2 += dx[c] * dx[c]; }
+    const double r = std::sqrt(r2), F = p.k_n * (r - bn.l0[b]);
+    for (int c = 0; c < 3; ++c) { naive[c][i] += F * dx[c] / r; naive[c][j] -= F * dx[c] / r; }
+  }
+  for (int c = 0; c < 3; ++c)
+    for (double v : naive[c]) fmax = std::max(fmax, std::abs(v));
+  ASSERT_GT(fmax, 0.0);
+  for (int threads : {1, 2}) {
+    m.set_threads(threads);
+    std::vector<double> f[3];
+    m.compute_forces(f);
+    for (int c = 0; c < 3; ++c)
+      for (std::size_t q = 0; q < m.n_particles(); ++q)
+        ASSERT_NEAR(f[c][q], naive[c][q], 1e-9 * fmax) << "particle " << q << " component " << c;
+  }
 }

@@ -8,7 +8,8 @@ rule probe:
         f"{RESULTS}/probes/{{study}}/{{point}}.json",
     params:
         case=lambda wc: points_of(wc.study)[wc.point],
-        # The Case compares without its overrides; listing them makes a changed study rerun.
+        # Snakemake tracks only params of builtin types (not the Case): the overrides dict makes
+        # a changed study rerun its probes.
         overrides=lambda wc: points_of(wc.study)[wc.point].overrides,
     threads: config["threads"]
     resources:
