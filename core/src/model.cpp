@@ -140,56 +140,83 @@ using Pending = std::vector<std::pair<std::int32_t, std::int8_t>>;
 /// failure u_n >= u* (eq 13).
 /// The law in two parts (the sweep passes o's data loaded once per particle); bond_force runs
 /// both. Normal part: o's position xo already loaded; gives dx = x_q - x_o, fb = normal force, un.
-template <int D, bool Water>
-inline void normal_law(const View<D>& w, const double* xo, int q, int b, double eps_s, double* dx,
-                       double* fb, double* un_out) {
-  double r2 = 0.0;
-  for (int c = 0; c < D; ++c) { dx[c] = w.x[c][q] - xo[c]; r2 += dx[c] * dx[c]; }
-  const double r = std::sqrt(r2);
-  const double L = w.l0[b];
-  const std::uint8_t s = w.state[b];
+/// Normal spring + water bond tension over the bond length, F / r, and the elongation un.
+template <bool Water>
+inline double tension_over_length(const double kn, double L, std::uint8_t s, double r,
+                                  double eps_s, double* un_out) {
   const double un = r - L;  // elongation, > 0 in tension
   double F;  // bond tension [N]
   if (s & kSpringIntact) {
-    F = w.kn * un;
-    if (Water && (s & kWaterIntact)) F += w.kn * eps_s * L;  // eq 9a: suction F^w = k_n eps_s l
+    F = kn * un;
+    if (Water && (s & kWaterIntact)) F += kn * eps_s * L;  // eq 9a: suction F^w = k_n eps_s l
   } else {
-    F = un < 0.0 ? w.kn * un : 0.0;  // broken: compression-only contact
+    F = un < 0.0 ? kn * un : 0.0;  // broken: compression-only contact
   }
-  const double g = F / r;
-  for (int c = 0; c < D; ++c) fb[c] = g * dx[c];
   *un_out = un;
+  return F / r;
 }
 
-/// Shear part (adds to fb) and failure checks; x0o, eo: o's reference position and strain.
+template <int D, bool Water>
+inline void normal_law_at(const View<D>& w, const double* dx, double r, int b, double eps_s,
+                          double* fb, double* un_out) {
+  const double g = tension_over_length<Water>(w.kn, w.l0[b], w.state[b], r, eps_s, un_out);
+  for (int c = 0; c < D; ++c) fb[c] = g * dx[c];
+}
+
+/// Bond geometry: dx = x_q - x_o and its length r.
+template <int D>
+inline double bond_geometry(const View<D>& w, const double* xo, int q, double* dx) {
+  double r2 = 0.0;
+  for (int c = 0; c < D; ++c) { dx[c] = w.x[c][q] - xo[c]; r2 += dx[c] * dx[c]; }
+  return std::sqrt(r2);
+}
+
+template <int D, bool Water>
+inline void normal_law(const View<D>& w, const double* xo, int q, int b, double eps_s, double* dx,
+                       double* fb, double* un_out) {
+  const double r = bond_geometry<D>(w, xo, q, dx);
+  normal_law_at<D, Water>(w, dx, r, b, eps_s, fb, un_out);
+}
+
+/// DLSM shear spring of bond b from o to q (x0o, eo: o's reference position and strain): the
+/// force on o, ks_t = t - sn X (times k_s / 2 in shear_law).
+/// u_s = l0 (eps_b n0 - (n0 . eps_b n0) n0) with n0 = X / l0, X = x0_q - x0_o, written as
+/// u_s = eps_b X - (X . eps_b X / l0^2) X (no per-component division). eps_b =
+/// (eps_o + eps_q) / 2; the 1/2 moves to k_s (exact). Force +k_s u_s on o, -k_s u_s on q.
+template <int D>
+inline void shear_direction(const View<D>& w, const double* x0o, const double* eo, int q, int b,
+                            double* us) {
+  constexpr int S = sym_size(D);
+  const double L = w.l0[b];
+  const double* eq = w.eps + static_cast<std::size_t>(q) * S;
+  double e[S], X[D], t[D], xt = 0.0;
+  for (int k = 0; k < S; ++k) e[k] = eo[k] + eq[k];
+  for (int c = 0; c < D; ++c) X[c] = w.x0[c][q] - x0o[c];
+  if constexpr (D == 2) {
+    t[0] = e[0] * X[0] + e[2] * X[1];
+    t[1] = e[2] * X[0] + e[1] * X[1];
+  } else {
+    t[0] = e[0] * X[0] + e[3] * X[1] + e[4] * X[2];
+    t[1] = e[3] * X[0] + e[1] * X[1] + e[5] * X[2];
+    t[2] = e[4] * X[0] + e[5] * X[1] + e[2] * X[2];
+  }
+  for (int c = 0; c < D; ++c) xt += X[c] * t[c];
+  const double sn = xt / (L * L);
+  for (int c = 0; c < D; ++c) us[c] = t[c] - sn * X[c];
+}
+
+/// Shear part (adds to fb; us from shear_direction) and failure checks: air entry
+/// u_n + eps_s l0 >= u_w* (eqs 10-12), spring failure u_n >= u* (eq 13).
 template <int D, bool Shear, bool Water, bool Check>
-inline void shear_law(const View<D>& w, const double* x0o, const double* eo, int q, int b,
-                      double eps_s, double un, double* fb, Pending* pend) {
+inline void shear_law_at(const View<D>& w, const double* us, int b, double eps_s, double un,
+                         double* fb, Pending* pend) {
   const double L = w.l0[b];
   const std::uint8_t s = w.state[b];
   const bool intact = s & kSpringIntact;
   if constexpr (Shear) {
     if (intact) {
-      // u_s = l0 (eps_b n0 - (n0 . eps_b n0) n0) with n0 = X / l0, X = x0_q - x0_o, written as
-      // u_s = eps_b X - (X . eps_b X / l0^2) X (no per-component division). eps_b =
-      // (eps_o + eps_q) / 2; the 1/2 moves to k_s (exact). Force +k_s u_s on o, -k_s u_s on q.
-      constexpr int S = sym_size(D);
-      const double* eq = w.eps + static_cast<std::size_t>(q) * S;
-      double e[S], X[D], t[D], xt = 0.0;
-      for (int k = 0; k < S; ++k) e[k] = eo[k] + eq[k];
-      for (int c = 0; c < D; ++c) X[c] = w.x0[c][q] - x0o[c];
-      if constexpr (D == 2) {
-        t[0] = e[0] * X[0] + e[2] * X[1];
-        t[1] = e[2] * X[0] + e[1] * X[1];
-      } else {
-        t[0] = e[0] * X[0] + e[3] * X[1] + e[4] * X[2];
-        t[1] = e[3] * X[0] + e[1] * X[1] + e[5] * X[2];
-        t[2] = e[4] * X[0] + e[5] * X[1] + e[2] * X[2];
-      }
-      for (int c = 0; c < D; ++c) xt += X[c] * t[c];
-      const double sn = xt / (L * L);
       const double hks = 0.5 * w.ks;
-      for (int c = 0; c < D; ++c) fb[c] += hks * (t[c] - sn * X[c]);
+      for (int c = 0; c < D; ++c) fb[c] += hks * us[c];
     }
   }
   if constexpr (Check) {
@@ -199,6 +226,14 @@ inline void shear_law(const View<D>& w, const double* x0o, const double* eo, int
     }
     if (w.spring_failure && intact && un >= w.fail * L) pend->emplace_back(b, 2);
   }
+}
+
+template <int D, bool Shear, bool Water, bool Check>
+inline void shear_law(const View<D>& w, const double* x0o, const double* eo, int q, int b,
+                      double eps_s, double un, double* fb, Pending* pend) {
+  double us[D] = {};
+  if (Shear && (w.state[b] & kSpringIntact)) shear_direction<D>(w, x0o, eo, q, b, us);
+  shear_law_at<D, Shear, Water, Check>(w, us, b, eps_s, un, fb, pend);
 }
 
 template <int D, bool Shear, bool Water, bool Check>
@@ -232,12 +267,24 @@ inline void force_block(const View<D>& wr, const std::int32_t* up, const std::in
     }
     for (int k = 0; k < S; ++k) ei[k] = Shear ? w.eps[std::size_t(i) * S + k] : 0.0;
     const int b_end = Cross ? up[i + 1] : split[i];
-    for (int b = Cross ? split[i] : up[i]; b < b_end; ++b) {
-      const int j = jj[b];
-      double dx[D], fb[D], un;
-      normal_law<D, Water>(w, xi, j, b, eps_s, dx, fb, &un);
-      shear_law<D, Shear, Water, Check>(w, x0i, ei, j, b, eps_s, un, fb, pend);
-      for (int c = 0; c < D; ++c) { fi[c] += fb[c]; f[c][j] -= fb[c]; }
+    // In stages of up to kStage bonds: first every bond's length (independent square roots, so
+    // they overlap), then the forces. The same operations on the same values as one bond at a
+    // time, so the same bits. (Staging the divisions too measured slower.)
+    constexpr int kStage = 16;
+    for (int b0 = Cross ? split[i] : up[i]; b0 < b_end; b0 += kStage) {
+      const int m = std::min(kStage, b_end - b0);
+      double dxs[kStage][D], rs[kStage], uss[kStage][D];
+      for (int k = 0; k < m; ++k) {
+        rs[k] = bond_geometry<D>(w, xi, jj[b0 + k], dxs[k]);
+        if (Shear) shear_direction<D>(w, x0i, ei, jj[b0 + k], b0 + k, uss[k]);
+      }
+      for (int k = 0; k < m; ++k) {
+        const int b = b0 + k, j = jj[b];
+        double fb[D], un;
+        normal_law_at<D, Water>(w, dxs[k], rs[k], b, eps_s, fb, &un);
+        shear_law_at<D, Shear, Water, Check>(w, uss[k], b, eps_s, un, fb, pend);
+        for (int c = 0; c < D; ++c) { fi[c] += fb[c]; f[c][j] -= fb[c]; }
+      }
     }
     for (int c = 0; c < D; ++c) f[c][i] = fi[c];
   }
@@ -632,7 +679,7 @@ std::size_t Model::count_failed_water_bonds() const {
 std::size_t Model::bytes() const {
   std::size_t b = bonds_.bytes() + restraints_.bytes() + eps_.size() * 8 + work_.size() * 8 +
                   (restraint_order_.size() + restraint_block_.size()) * 4 +
-                  strain_op_.inverse().size() * 8 + events_.size() * sizeof(Event);
+                  strain_op_.bytes() + events_.size() * sizeof(Event);
   for (int c = 0; c < 3; ++c) b += (x0_[c].size() + x_[c].size() + v_[c].size()) * 8;
   return b;
 }

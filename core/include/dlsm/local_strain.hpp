@@ -1,5 +1,6 @@
 // Least-squares local strain of each particle (the DLSM shear spring's input, DESIGN 3.3).
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include "dlsm/bond_network.hpp"
@@ -23,12 +24,21 @@ class LocalStrainOperator {
   void compute(const std::vector<double>* x, const BondNetwork& bonds, std::vector<double>& eps,
                int threads) const;
   const std::vector<double>& inverse() const { return a_inv_; }
+  /// Particles whose strain sums ran as vector lanes in the last compute(): same row pattern as
+  /// their item's neighbours and all bonds intact (the rest run one by one).
+  std::size_t vector_particles() const;
+  std::size_t bytes() const { return a_inv_.size() * 8 + item_start_.size() * 4 + item_kind_.size(); }
   std::size_t degenerate_count() const;
 
  private:
+  void refresh_item(int it, const BondNetwork& bonds);
   int dim_ = 3;
   const std::vector<double>* x0_ = nullptr;
   std::vector<double> a_inv_;  // N x sym_size, symmetric
+  // Work items of compute(), in particle order: item it covers item_start_[it] ..
+  // item_start_[it + 1] - 1; kind bits say whether it may run as vector lanes (local_strain.cpp).
+  std::vector<std::int32_t> item_start_;
+  std::vector<std::uint8_t> item_kind_;
 };
 
 }  // namespace dlsm
