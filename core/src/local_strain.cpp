@@ -1,10 +1,11 @@
 #include "dlsm/local_strain.hpp"
 
+#include "lanes.hpp"
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
 
 namespace dlsm {
 
@@ -71,16 +72,11 @@ inline void strain_sum_scalar(int p, const double* const* x0, const double* cons
 /// strain sums run as one vector per element, lane l = particle p + l, in the same row order and
 /// with the same operations as the scalar loop: the results are bitwise equal (tests/cpp:
 /// LocalStrain*). An item runs lane by lane (scalar) once one of its bonds has broken.
-constexpr int kLanes = 4;
+using lanes::kLanes;
+using lanes::Lanes;
+using lanes::load;
 constexpr std::uint8_t kUniformRows = 1;  // item kind bits: topology allows the vector path,
 constexpr std::uint8_t kAllIntact = 2;    // and every bond of its particles is intact
-using Lanes = double __attribute__((vector_size(kLanes * sizeof(double))));
-
-inline Lanes load_lanes(const double* a) {
-  Lanes v;
-  std::memcpy(&v, a, sizeof v);  // unaligned contiguous load
-  return v;
-}
 
 template <int D>
 inline void strain_sum_lanes(int p, const double* const* x0, const double* const* x,
@@ -88,13 +84,13 @@ inline void strain_sum_lanes(int p, const double* const* x0, const double* const
                              double H[D][D][kLanes]) {
   Lanes h[D][D] = {};
   Lanes xp[D], x0p[D];
-  for (int c = 0; c < D; ++c) { xp[c] = load_lanes(x[c] + p); x0p[c] = load_lanes(x0[c] + p); }
+  for (int c = 0; c < D; ++c) { xp[c] = load(x[c] + p); x0p[c] = load(x0[c] + p); }
   for (int k = row[p]; k < row[p + 1]; ++k) {
     const int j = nbr[k];  // lane l's neighbour is j + l
     Lanes X[D], du[D];
     for (int c = 0; c < D; ++c) {
-      X[c] = load_lanes(x0[c] + j) - x0p[c];
-      du[c] = (load_lanes(x[c] + j) - xp[c]) - X[c];
+      X[c] = load(x0[c] + j) - x0p[c];
+      du[c] = (load(x[c] + j) - xp[c]) - X[c];
     }
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) h[a][b] += du[a] * X[b];
