@@ -133,13 +133,11 @@ void sweep_blocks(const BondNetwork& bn, int threads, Inner&& inner, Cross&& cro
 
 using Pending = std::vector<std::pair<std::int32_t, std::int8_t>>;
 
-/// Force fb on particle o from bond b to particle q > o (normal spring + water bond, paper eqs
-/// 8-9; DLSM shear spring from the local strain). The force on q is exactly -fb, so each bond is
-/// computed once and scattered to both ends. When
-/// Check, also the failures of the bond: air entry u_n + eps_s l0 >= u_w* (eqs 10-12), spring
-/// failure u_n >= u* (eq 13).
-/// The law in two parts (the sweep passes o's data loaded once per particle); bond_force runs
-/// both. Normal part: o's position xo already loaded; gives dx = x_q - x_o, fb = normal force, un.
+// The bond law, in parts: the force fb on particle o from bond b to particle q > o (normal
+// spring + water bond, paper eqs 8-9; DLSM shear spring from the local strain). The force on q
+// is exactly -fb, so each bond is computed once and scattered to both ends. bond_force runs all
+// parts on one bond; the sweep (force_block) runs them in stages over a particle's bonds.
+
 /// Normal spring + water bond tension over the bond length, F / r, and the elongation un.
 template <bool Water>
 inline double tension_over_length(const double kn, double L, std::uint8_t s, double r,
@@ -156,6 +154,7 @@ inline double tension_over_length(const double kn, double L, std::uint8_t s, dou
   return F / r;
 }
 
+/// Normal force fb = (F / r) dx of a bond with dx = x_q - x_o and length r.
 template <int D, bool Water>
 inline void normal_law_at(const View<D>& w, const double* dx, double r, int b, double eps_s,
                           double* fb, double* un_out) {
@@ -171,6 +170,7 @@ inline double bond_geometry(const View<D>& w, const double* xo, int q, double* d
   return std::sqrt(r2);
 }
 
+/// Normal part with o's position xo already loaded: gives dx, fb and un.
 template <int D, bool Water>
 inline void normal_law(const View<D>& w, const double* xo, int q, int b, double eps_s, double* dx,
                        double* fb, double* un_out) {
@@ -267,9 +267,10 @@ inline void force_block(const View<D>& wr, const std::int32_t* up, const std::in
     }
     for (int k = 0; k < S; ++k) ei[k] = Shear ? w.eps[std::size_t(i) * S + k] : 0.0;
     const int b_end = Cross ? up[i + 1] : split[i];
-    // In stages of up to kStage bonds: first every bond's length (independent square roots, so
-    // they overlap), then the forces. The same operations on the same values as one bond at a
-    // time, so the same bits. (Staging the divisions too measured slower.)
+    // In stages of up to kStage bonds: first every bond's length and shear direction
+    // (independent square roots and divisions, so they overlap), then the forces. The same
+    // operations on the same values as one bond at a time, so the same bits. (A separate stage
+    // for the F / r divisions measured slower.)
     constexpr int kStage = 16;
     for (int b0 = Cross ? split[i] : up[i]; b0 < b_end; b0 += kStage) {
       const int m = std::min(kStage, b_end - b0);

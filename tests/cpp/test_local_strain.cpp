@@ -50,27 +50,8 @@ std::vector<double> strain_by_definition(int D, const std::vector<double>* x0,
   return eps;
 }
 
-void expect_vector_lanes_match_definition(Lattice L) {
-  jitter(L, 0.2, 11);
-  BondNetwork bn(L, false);
-  LocalStrainOperator op(L.dim, L.x0, bn);
-  const std::size_t n = L.n_particles(), vec_intact = op.vector_particles();
-  // Most of an intact lattice runs as vector lanes, its boundary one by one.
-  EXPECT_GT(vec_intact, n / 2);
-  EXPECT_LT(vec_intact, n);
-  // Break every 13th bond, as a crack would (the operator is told about both ends).
-  for (std::size_t b = 0; b < bn.size(); b += 13) {
-    bn.state[b] &= ~kSpringIntact;
-    op.update_particle(bn.i[b], bn);
-    op.update_particle(bn.j[b], bn);
-  }
-  EXPECT_LT(op.vector_particles(), vec_intact);  // items with a broken bond left the vector path
-  std::vector<double> x[3];
-  SeededStream rng(3);
-  for (int c = 0; c < L.dim; ++c) {
-    x[c] = L.x0[c];
-    for (double& v : x[c]) v += 1e-5 * (rng.uniform() - 0.5);
-  }
+void expect_equal_to_definition(const LocalStrainOperator& op, const Lattice& L,
+                                const std::vector<double>* x, const BondNetwork& bn) {
   const auto want = strain_by_definition(L.dim, L.x0, x, bn, op.inverse());
   for (int threads : {1, 2}) {
     std::vector<double> eps;
@@ -80,6 +61,34 @@ void expect_vector_lanes_match_definition(Lattice L) {
       ASSERT_EQ(eps[k], want[k]) << "strain component " << k % sym_size(L.dim) << " of particle "
                                  << k / sym_size(L.dim) << ", " << threads << " threads";
   }
+}
+
+void expect_vector_lanes_match_definition(Lattice L) {
+  jitter(L, 0.2, 11);
+  BondNetwork bn(L, false);
+  LocalStrainOperator op(L.dim, L.x0, bn);
+  std::vector<double> x[3];
+  SeededStream rng(3);
+  for (int c = 0; c < L.dim; ++c) {
+    x[c] = L.x0[c];
+    for (double& v : x[c]) v += 1e-5 * (rng.uniform() - 0.5);
+  }
+  // Intact: most of the lattice runs as vector lanes, its boundary one by one.
+  const std::size_t n = L.n_particles(), vec_intact = op.vector_particles();
+  EXPECT_GT(vec_intact, n / 2);
+  EXPECT_LT(vec_intact, n);
+  expect_equal_to_definition(op, L, x, bn);
+  // A crack in the first quarter of the particles (every 3rd bond there breaks; the operator is
+  // told about both ends): its items leave the vector path, the rest keep it.
+  for (std::size_t b = 0; b < bn.size(); b += 3)
+    if (static_cast<std::size_t>(bn.i[b]) < n / 4) {
+      bn.state[b] &= ~kSpringIntact;
+      op.update_particle(bn.i[b], bn);
+      op.update_particle(bn.j[b], bn);
+    }
+  EXPECT_LT(op.vector_particles(), vec_intact);
+  EXPECT_GT(op.vector_particles(), vec_intact / 3);
+  expect_equal_to_definition(op, L, x, bn);
 }
 
 }  // namespace

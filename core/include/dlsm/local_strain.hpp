@@ -19,13 +19,17 @@ class LocalStrainOperator {
  public:
   LocalStrainOperator() = default;
   LocalStrainOperator(int dim, const std::vector<double>* x0, const BondNetwork& bonds);
+  /// Must be called for both ends of every bond whose spring breaks (Model::apply_failures):
+  /// it recomputes A_p^-1 and whether p's work item may still run as vector lanes.
   void update_particle(int p, const BondNetwork& bonds);
   /// Strain eps_i = sym(G_i), G_i = (sum_j (u_j - u_i) X_ij^T) A_i^-1, into eps (N x sym_size).
+  /// bonds: the network this operator was built from, with every spring failure since reported
+  /// through update_particle (the vector lanes do not read the bond states).
   void compute(const std::vector<double>* x, const BondNetwork& bonds, std::vector<double>& eps,
                int threads) const;
   const std::vector<double>& inverse() const { return a_inv_; }
-  /// Particles whose strain sums ran as vector lanes in the last compute(): same row pattern as
-  /// their item's neighbours and all bonds intact (the rest run one by one).
+  /// Particles whose strain sums run as vector lanes now: same row pattern as the others of
+  /// their work item and all bonds intact (the rest run one by one).
   std::size_t vector_particles() const;
   std::size_t bytes() const { return a_inv_.size() * 8 + item_start_.size() * 4 + item_kind_.size(); }
   std::size_t degenerate_count() const;
