@@ -3,8 +3,8 @@
 #include "lanes.hpp"
 
 #include <Eigen/Dense>
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace dlsm {
@@ -67,17 +67,17 @@ inline void strain_sum_scalar(int p, const double* const* x0, const double* cons
   }
 }
 
-/// A vector item: kLanes consecutive particles whose CSR rows have the same length and the same
-/// neighbour offsets (nbr - p), with every bond intact: the uncracked lattice interior. Its
-/// strain sums run as one vector per element, lane l = particle p + l, in the same row order and
-/// with the same operations as the scalar loop: the results are bitwise equal (tests/cpp:
-/// LocalStrain*). An item runs lane by lane (scalar) once one of its bonds has broken.
 using lanes::kLanes;
 using lanes::Lanes;
 using lanes::load;
 constexpr std::uint8_t kUniformRows = 1;  // item kind bits: topology allows the vector path,
 constexpr std::uint8_t kAllIntact = 2;    // and every bond of its particles is intact
 
+/// strain_sum_scalar of a vector item: kLanes consecutive particles whose CSR rows have the same
+/// length and the same neighbour offsets (nbr - p), with every bond intact (the uncracked lattice
+/// interior). Each sum runs as one vector, lane l = particle p + l, in the same row order and
+/// with the same operations as the scalar loop: the results are bitwise equal (tests/cpp:
+/// LocalStrain*). An item runs particle by particle (scalar) once one of its bonds has broken.
 template <int D>
 inline void strain_sum_lanes(int p, const double* const* x0, const double* const* x,
                              const std::int32_t* row, const std::int32_t* nbr,
