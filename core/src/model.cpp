@@ -170,16 +170,8 @@ inline double bond_geometry(const View<D>& w, const double* xo, int q, double* d
   return std::sqrt(r2);
 }
 
-/// Normal part with o's position xo already loaded: gives dx, fb and un.
-template <int D, bool Water>
-inline void normal_law(const View<D>& w, const double* xo, int q, int b, double eps_s, double* dx,
-                       double* fb, double* un_out) {
-  const double r = bond_geometry<D>(w, xo, q, dx);
-  normal_law_at<D, Water>(w, dx, r, b, eps_s, fb, un_out);
-}
-
 /// DLSM shear spring of bond b from o to q (x0o, eo: o's reference position and strain): the
-/// force on o, ks_t = t - sn X (times k_s / 2 in shear_law).
+/// direction us = t - sn X of its force on o (times k_s / 2 in shear_law_at).
 /// u_s = l0 (eps_b n0 - (n0 . eps_b n0) n0) with n0 = X / l0, X = x0_q - x0_o, written as
 /// u_s = eps_b X - (X . eps_b X / l0^2) X (no per-component division). eps_b =
 /// (eps_o + eps_q) / 2; the 1/2 moves to k_s (exact). Force +k_s u_s on o, -k_s u_s on q.
@@ -228,22 +220,18 @@ inline void shear_law_at(const View<D>& w, const double* us, int b, double eps_s
   }
 }
 
-template <int D, bool Shear, bool Water, bool Check>
-inline void shear_law(const View<D>& w, const double* x0o, const double* eo, int q, int b,
-                      double eps_s, double un, double* fb, Pending* pend) {
-  double us[D] = {};
-  if (Shear && (w.state[b] & kSpringIntact)) shear_direction<D>(w, x0o, eo, q, b, us);
-  shear_law_at<D, Shear, Water, Check>(w, us, b, eps_s, un, fb, pend);
-}
-
+/// One bond's force on o, the parts in the order of the sweep (force_block).
 template <int D, bool Shear, bool Water, bool Check>
 inline void bond_force(const View<D>& w, int o, int q, int b, double eps_s, double* fb,
                        Pending* pend) {
   double xo[D], x0o[D], dx[D], un;
   for (int c = 0; c < D; ++c) { xo[c] = w.x[c][o]; x0o[c] = Shear ? w.x0[c][o] : 0.0; }
   const double* eo = Shear ? w.eps + static_cast<std::size_t>(o) * sym_size(D) : nullptr;
-  normal_law<D, Water>(w, xo, q, b, eps_s, dx, fb, &un);
-  shear_law<D, Shear, Water, Check>(w, x0o, eo, q, b, eps_s, un, fb, pend);
+  double us[D] = {};
+  const double r = bond_geometry<D>(w, xo, q, dx);
+  if (Shear) shear_direction<D>(w, x0o, eo, q, b, us);
+  normal_law_at<D, Water>(w, dx, r, b, eps_s, fb, &un);
+  shear_law_at<D, Shear, Water, Check>(w, us, b, eps_s, un, fb, pend);
 }
 
 /// Bond sweep of block [lo, hi) in bond order (Cross: the bonds from it to the next block, whose
