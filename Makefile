@@ -13,7 +13,7 @@ JOBS   ?= 2
 export MPLBACKEND := Agg
 export HDF5_USE_FILE_LOCKING := FALSE
 
-.PHONY: setup gtest test test-cpp test-python paper paper-ci demo bench clean
+.PHONY: setup gtest test test-cpp test-python paper paper-ci demo bench ceiling clean
 
 setup: $(STAMP)
 
@@ -47,6 +47,12 @@ demo: setup
 
 bench: setup
 	$(VENV)/bin/dlsm bench --json
+
+# The sweep-ceiling probe (tests/bench/sweep_ceiling.cpp): how fast an idealised kernel of the
+# bond sweep runs on this machine, each variant with 1 and 2 threads, one JSON line each.
+ceiling: test-cpp
+	@for v in exact no-bond-data no-divider; do for s in "" --shear; do for t in 1 2; do \
+	  build-cpp/tests/bench/dlsm_sweep_ceiling --variant $$v $$s --threads $$t; done; done; done
 
 paper: setup
 	PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/snakemake -s workflow/Snakefile --cores $(JOBS) --rerun-incomplete
