@@ -6,6 +6,7 @@ add_library(dlsm_core STATIC
   src/bond_network.cpp
   src/local_strain.cpp
   src/restraint.cpp
+  src/gather_plan.cpp
   src/model.cpp
   src/stable_step.cpp
 )

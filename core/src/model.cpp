@@ -4,38 +4,18 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 
 #include "dlsm/errors.hpp"
-
-#ifdef DLSM_HAVE_OPENMP
-#include <omp.h>
-#else
-inline int omp_get_thread_num() { return 0; }
-inline int omp_get_max_threads() { return 1; }
-inline int omp_get_num_threads() { return 1; }
-#endif
+#include "gather_sweep.hpp"
+#include "parallel.hpp"
+#include "scatter_sweep.hpp"
 
 namespace dlsm {
 
-namespace detail_ {
-
-/// Everything the bond force law reads, as raw pointers (keeps the hot loop simple).
-template <int D>
-struct View {
-  const double* x[D];
-  const double* x0[D];
-  const double* l0;
-  const std::uint8_t* state;
-  const double* eps;
-  double kn, ks, air_entry, kappa, fail;
-  bool spring_failure;
-};
-
-}  // namespace detail_
+using namespace detail_;
 
 namespace {
-
-using detail_::View;
 
 constexpr int kBlock = 4096;  // fixed reduction blocks: sums independent of the thread count
 
@@ -64,241 +44,6 @@ inline void load_sym(const double* e, double E[D][D]) {
     E[0][0] = e[0]; E[1][1] = e[1]; E[2][2] = e[2];
     E[0][1] = E[1][0] = e[3]; E[0][2] = E[2][0] = e[4]; E[1][2] = E[2][1] = e[5];
   }
-}
-
-/// Bond scatter over the fixed blocks of `bn` on `threads` threads. inner(k, tid): the bonds with
-/// both ends in block k; cross(k, tid): the bonds from block k to block k + 1; done(k, tid): runs
-/// once every bond touching block k has been swept. Every block receives inner(k), then the
-/// even-numbered of cross(k - 1) / cross(k), then the odd one: a fixed order for any thread
-/// count, so the sums are bitwise equal. Threads own contiguous blocks and run the crosses
-/// between their own blocks at once (data still in cache); the others follow after barriers
-/// (even crosses, then odd: each touches two blocks, so same-parity crosses never overlap).
-template <class Inner, class Cross, class Done>
-void sweep_blocks(const BondNetwork& bn, int threads, Inner&& inner, Cross&& cross, Done&& done) {
-  const int nb = bn.n_blocks();
-  if (nb == 0) return;
-  std::vector<unsigned char> crossed(nb, 0), finished(nb, 0);
-#pragma omp parallel num_threads(std::min(threads, nb))
-  {
-    const int tid = omp_get_thread_num(), nt = omp_get_num_threads();
-    // Thread t owns blocks [nb t / nt, nb (t + 1) / nt).
-    const auto first = [&](int t) { return static_cast<int>(static_cast<long long>(nb) * t / nt); };
-    const auto owner = [&](int k) {
-      return static_cast<int>((static_cast<long long>(k + 1) * nt - 1) / nb);
-    };
-    const int b0 = first(tid), b1 = first(tid + 1);
-    // cross(m) runs in this thread's first pass if both its blocks are ours and, when m is odd,
-    // also the even crosses next to it (m - 1, m + 1, where they exist).
-    const auto local = [&](int m) {
-      return owner(m) == owner(m + 1) &&
-             (m % 2 == 0 || (owner(m - 1) == owner(m) && (m + 2 >= nb || owner(m + 2) == owner(m))));
-    };
-    const auto complete = [&](int q) {
-      return (q == 0 || crossed[q - 1]) && (q == nb - 1 || crossed[q]);
-    };
-    for (int k = b0; k < b1; ++k) {
-      inner(k, tid);
-      // Crosses now possible: m = k - 1 if even (needs inner(k - 1), inner(k)), then the odd
-      // ones whose even neighbours are done (m = k - 2, or m = k - 1 next to the last block).
-      const int m0 = std::max(b0, k - 2);
-      for (int m = m0; m <= k - 1; ++m)
-        if (m % 2 == 0 && !crossed[m] && local(m)) { cross(m, tid); crossed[m] = 1; }
-      for (int m = m0; m <= k - 1; ++m)
-        if (m % 2 == 1 && !crossed[m] && local(m) && (m + 1 >= nb - 1 || crossed[m + 1])) {
-          cross(m, tid);
-          crossed[m] = 1;
-        }
-      for (int q = m0; q <= k; ++q)
-        if (!finished[q] && complete(q)) { done(q, tid); finished[q] = 1; }
-    }
-#pragma omp barrier
-    // The rest: an unfinished block has a deferred cross; it is complete after its odd cross
-    // (or its only cross, at either end of the lattice).
-#pragma omp for schedule(static)
-    for (int m = 0; m < nb - 1; m += 2)
-      if (!crossed[m]) {
-        cross(m, tid);
-        if (m == 0 && !finished[0]) done(0, tid);
-        if (m + 1 == nb - 1 && !finished[m + 1]) done(m + 1, tid);
-      }
-#pragma omp for schedule(static) nowait
-    for (int m = 1; m < nb - 1; m += 2)
-      if (!crossed[m]) {
-        cross(m, tid);
-        if (!finished[m]) done(m, tid);
-        if (!finished[m + 1]) done(m + 1, tid);
-      }
-  }
-}
-
-using Pending = std::vector<std::pair<std::int32_t, std::int8_t>>;
-
-// The bond law, in parts: the force fb on particle o from bond b to particle q > o (normal
-// spring + water bond, paper eqs 8-9; DLSM shear spring from the local strain). The force on q
-// is exactly -fb, so each bond is computed once and scattered to both ends. bond_force runs all
-// parts on one bond; the sweep (force_block) runs them in stages over a particle's bonds.
-
-/// Normal spring + water bond tension over the bond length, F / r, and the elongation un.
-template <bool Water>
-inline double tension_over_length(const double kn, double L, std::uint8_t s, double r,
-                                  double eps_s, double* un_out) {
-  const double un = r - L;  // elongation, > 0 in tension
-  double F;  // bond tension [N]
-  if (s & kSpringIntact) {
-    F = kn * un;
-    if (Water && (s & kWaterIntact)) F += kn * eps_s * L;  // eq 9a: suction F^w = k_n eps_s l
-  } else {
-    F = un < 0.0 ? kn * un : 0.0;  // broken: compression-only contact
-  }
-  *un_out = un;
-  return F / r;
-}
-
-/// Normal force fb = (F / r) dx of a bond with dx = x_q - x_o and length r.
-template <int D, bool Water>
-inline void normal_law_at(const View<D>& w, const double* dx, double r, int b, double eps_s,
-                          double* fb, double* un_out) {
-  const double g = tension_over_length<Water>(w.kn, w.l0[b], w.state[b], r, eps_s, un_out);
-  for (int c = 0; c < D; ++c) fb[c] = g * dx[c];
-}
-
-/// Bond geometry: dx = x_q - x_o and its length r.
-template <int D>
-inline double bond_geometry(const View<D>& w, const double* xo, int q, double* dx) {
-  double r2 = 0.0;
-  for (int c = 0; c < D; ++c) { dx[c] = w.x[c][q] - xo[c]; r2 += dx[c] * dx[c]; }
-  return std::sqrt(r2);
-}
-
-/// DLSM shear spring of bond b from o to q (x0o, eo: o's reference position and strain): the
-/// direction us = t - sn X of its force on o (times k_s / 2 in shear_law_at).
-/// u_s = l0 (eps_b n0 - (n0 . eps_b n0) n0) with n0 = X / l0, X = x0_q - x0_o, written as
-/// u_s = eps_b X - (X . eps_b X / l0^2) X (no per-component division). eps_b =
-/// (eps_o + eps_q) / 2; the 1/2 moves to k_s (exact). Force +k_s u_s on o, -k_s u_s on q.
-template <int D>
-inline void shear_direction(const View<D>& w, const double* x0o, const double* eo, int q, int b,
-                            double* us) {
-  constexpr int S = sym_size(D);
-  const double L = w.l0[b];
-  const double* eq = w.eps + static_cast<std::size_t>(q) * S;
-  double e[S], X[D], t[D], xt = 0.0;
-  for (int k = 0; k < S; ++k) e[k] = eo[k] + eq[k];
-  for (int c = 0; c < D; ++c) X[c] = w.x0[c][q] - x0o[c];
-  if constexpr (D == 2) {
-    t[0] = e[0] * X[0] + e[2] * X[1];
-    t[1] = e[2] * X[0] + e[1] * X[1];
-  } else {
-    t[0] = e[0] * X[0] + e[3] * X[1] + e[4] * X[2];
-    t[1] = e[3] * X[0] + e[1] * X[1] + e[5] * X[2];
-    t[2] = e[4] * X[0] + e[5] * X[1] + e[2] * X[2];
-  }
-  for (int c = 0; c < D; ++c) xt += X[c] * t[c];
-  const double sn = xt / (L * L);
-  for (int c = 0; c < D; ++c) us[c] = t[c] - sn * X[c];
-}
-
-/// Shear part (adds to fb; us from shear_direction) and failure checks: air entry
-/// u_n + eps_s l0 >= u_w* (eqs 10-12), spring failure u_n >= u* (eq 13).
-template <int D, bool Shear, bool Water, bool Check>
-inline void shear_law_at(const View<D>& w, const double* us, int b, double eps_s, double un,
-                         double* fb, Pending* pend) {
-  const double L = w.l0[b];
-  const std::uint8_t s = w.state[b];
-  const bool intact = s & kSpringIntact;
-  if constexpr (Shear) {
-    if (intact) {
-      const double hks = 0.5 * w.ks;
-      for (int c = 0; c < D; ++c) fb[c] += hks * us[c];
-    }
-  }
-  if constexpr (Check) {
-    if (Water && (s & kWaterIntact)) {
-      const double limit = w.air_entry * L * ((s & kWeak) ? w.kappa : 1.0);
-      if (un + eps_s * L >= limit) pend->emplace_back(b, 1);
-    }
-    if (w.spring_failure && intact && un >= w.fail * L) pend->emplace_back(b, 2);
-  }
-}
-
-/// One bond's force on o, the parts in the order of the sweep (force_block).
-template <int D, bool Shear, bool Water, bool Check>
-inline void bond_force(const View<D>& w, int o, int q, int b, double eps_s, double* fb,
-                       Pending* pend) {
-  double xo[D], x0o[D], dx[D], un;
-  for (int c = 0; c < D; ++c) { xo[c] = w.x[c][o]; x0o[c] = Shear ? w.x0[c][o] : 0.0; }
-  const double* eo = Shear ? w.eps + static_cast<std::size_t>(o) * sym_size(D) : nullptr;
-  double us[D] = {};
-  const double r = bond_geometry<D>(w, xo, q, dx);
-  if (Shear) shear_direction<D>(w, x0o, eo, q, b, us);
-  normal_law_at<D, Water>(w, dx, r, b, eps_s, fb, &un);
-  shear_law_at<D, Shear, Water, Check>(w, us, b, eps_s, un, fb, pend);
-}
-
-/// Bond sweep of block [lo, hi) in bond order (Cross: the bonds from it to the next block, whose
-/// lower ends lie within `reach` of hi): each bond force is computed once, +fb on i, -fb on j.
-/// f of the block is zeroed first: every contribution to it comes later (sweep_blocks).
-template <int D, bool Shear, bool Water, bool Check, bool Cross>
-inline void force_block(const View<D>& wr, const std::int32_t* up, const std::int32_t* split,
-                        const std::int32_t* jj, int lo, int hi, int reach, double eps_s,
-                        double* const* fv, Pending* pend) {
-  const View<D> w = wr;  // a local copy: the force stores cannot alias it (no reloads)
-  double* __restrict f[D];
-  for (int c = 0; c < D; ++c) f[c] = fv[c];
-  if (!Cross)
-    for (int c = 0; c < D; ++c) std::fill(f[c] + lo, f[c] + hi, 0.0);
-  constexpr int S = sym_size(D);
-  for (int i = Cross ? std::max(lo, hi - reach) : lo; i < hi; ++i) {
-    if (Cross && split[i] == up[i + 1]) continue;  // no bond of i leaves the block
-    double fi[D], xi[D], x0i[D], ei[S];
-    for (int c = 0; c < D; ++c) {
-      fi[c] = f[c][i]; xi[c] = w.x[c][i]; x0i[c] = Shear ? w.x0[c][i] : 0.0;
-    }
-    for (int k = 0; k < S; ++k) ei[k] = Shear ? w.eps[std::size_t(i) * S + k] : 0.0;
-    const int b_end = Cross ? up[i + 1] : split[i];
-    // In stages of up to kStage bonds: first every bond's length and shear direction
-    // (independent square roots and divisions, so they overlap), then the forces. The same
-    // operations on the same values as one bond at a time, so the same bits. (A separate stage
-    // for the F / r divisions measured slower.)
-    constexpr int kStage = 16;
-    for (int b0 = Cross ? split[i] : up[i]; b0 < b_end; b0 += kStage) {
-      const int m = std::min(kStage, b_end - b0);
-      double dxs[kStage][D], rs[kStage], uss[kStage][D];
-      for (int k = 0; k < m; ++k) {
-        rs[k] = bond_geometry<D>(w, xi, jj[b0 + k], dxs[k]);
-        if (Shear) shear_direction<D>(w, x0i, ei, jj[b0 + k], b0 + k, uss[k]);
-      }
-      for (int k = 0; k < m; ++k) {
-        const int b = b0 + k, j = jj[b];
-        double fb[D], un;
-        normal_law_at<D, Water>(w, dxs[k], rs[k], b, eps_s, fb, &un);
-        shear_law_at<D, Shear, Water, Check>(w, uss[k], b, eps_s, un, fb, pend);
-        for (int c = 0; c < D; ++c) { fi[c] += fb[c]; f[c][j] -= fb[c]; }
-      }
-    }
-    for (int c = 0; c < D; ++c) f[c][i] = fi[c];
-  }
-}
-
-/// All bond forces into f (zeroed here) with the fixed-block sweep; then done(k, tid) per block.
-template <int D, bool Shear, bool Water, bool Check, class Done>
-void sweep_forces(const View<D>& w, const BondNetwork& bn, int threads, double eps_s,
-                  double* const* f, std::vector<Pending>* pending, std::vector<int>* ids,
-                  Done&& done) {
-  const int n = static_cast<int>(bn.n_particles()), B = bn.block, reach = bn.reach;
-  const std::int32_t *up = bn.up.data(), *split = bn.split.data(), *jj = bn.j.data();
-  auto pend = [&](int tid) { return pending ? &(*pending)[tid] : nullptr; };
-  sweep_blocks(
-      bn, threads,
-      [&](int k, int tid) {
-        if (ids) (*ids)[k] = tid;
-        force_block<D, Shear, Water, Check, false>(w, up, split, jj, k * B, std::min(n, (k + 1) * B),
-                                                   reach, eps_s, f, pend(tid));
-      },
-      [&](int k, int tid) {
-        force_block<D, Shear, Water, Check, true>(w, up, split, jj, k * B, (k + 1) * B, reach, eps_s, f,
-                                                  pend(tid));
-      },
-      done);
 }
 
 }  // namespace
@@ -365,10 +110,14 @@ void Model::set_threads(int n) {
   if (n < 1 || n > 1024) throw_invalid("threads", n, "1..1024");
   threads_ = n;
   pending_.assign(n, {});
+  // One ring of bond quantities per thread (gather sweep).
+  rings_.assign(shear_on() ? 0 : n, std::vector<double>(gather_.ring_size(), 0.0));
 }
 
 void Model::prepare_sweep() {
-  work_.assign(n_particles() * dim_, 0.0);  // bond forces of the step
+  // The scatter sweep (shear on) needs the bond forces of the step; the gather keeps its own.
+  work_.assign(shear_on() ? n_particles() * dim_ : 0, 0.0);
+  if (!shear_on()) gather_ = GatherPlan(bonds_);
   // Restraints by particle, cut at the sweep blocks: each block applies its own after its forces.
   const int nb = bonds_.n_blocks();
   restraint_order_.resize(restraints_.size());
@@ -397,6 +146,30 @@ View<D> Model::view(const std::vector<double>* x, const std::vector<double>& eps
   return w;
 }
 
+template <int D>
+inline void Model::restrain(int q, const double* const* x, double a2, double* const* v) {
+  // Restraint spring q (restraint_order_[q]) on its particle's velocity; slip moves its anchor.
+  const int r = restraint_order_[q];
+  const int p = restraints_.particle[r];
+  const double kr = restraints_.stiffness[r];
+  double fr[D] = {}, du[D] = {}, f2 = 0.0;
+  for (int c = 0; c < D; ++c) {
+    if (!(restraints_.mask[r] >> c & 1)) continue;
+    du[c] = x[c][p] - x0_[c][p] - restraints_.anchor[c][r];
+    fr[c] = -kr * du[c];
+    f2 += fr[c] * fr[c];
+  }
+  const double cap = restraints_.capacity[r];
+  if (f2 > cap * cap) {  // slip: return mapping onto |f| = cap
+    const double scale = cap / std::sqrt(f2);
+    for (int c = 0; c < D; ++c) {
+      restraints_.anchor[c][r] += du[c] * (1.0 - scale);
+      fr[c] *= scale;
+    }
+  }
+  for (int c = 0; c < D; ++c) v[c][p] += a2 * fr[c];
+}
+
 template <int D, bool Shear, bool Water, bool Check>
 void Model::step_kernel(double eps_s) {
   const View<D> w = view<D>(x_, eps_);
@@ -407,11 +180,50 @@ void Model::step_kernel(double eps_s) {
   const double a1 = (1.0 - ch) / (1.0 + ch), a2 = dt / (mass_ * (1.0 + ch));
   double* v[D];
   double* x[D];
-  double* f[D];
-  for (int c = 0; c < D; ++c) {
-    v[c] = v_[c].data(); x[c] = x_[c].data(); f[c] = work_.data() + std::size_t(c) * n;
-  }
+  for (int c = 0; c < D; ++c) { v[c] = v_[c].data(); x[c] = x_[c].data(); }
   thread_ids_.assign(bonds_.n_blocks(), -1);
+  if constexpr (!Shear) {
+    // Bond pass + gather: a particle's force is final after its gather, so its velocity and its
+    // restraint springs follow at once; positions move once every thread has gathered.
+    const auto& rp = restraints_.particle;
+    const int n_restraints = static_cast<int>(restraint_order_.size());
+    struct Sink {
+      Model* m; double* const* v; double* const* x; double a1, a2; int q, nq;
+      const std::vector<std::int32_t>* rp;
+      void restraints_of(int p) {
+        while (q < nq && (*rp)[m->restraint_order_[q]] == p) m->restrain<D>(q++, x, a2, v);
+      }
+      void one(int p, const double* f) {
+        for (int c = 0; c < D; ++c) v[c][p] = a1 * v[c][p] + a2 * f[c];
+        restraints_of(p);
+      }
+      void four(int p, const Lanes* f) {
+        for (int c = 0; c < D; ++c) {
+          const Lanes vn = a1 * lanes::load(v[c] + p) + a2 * f[c];
+          std::memcpy(v[c] + p, &vn, sizeof vn);
+        }
+        for (int t = 0; t < kL; ++t) restraints_of(p + t);
+      }
+    };
+    const auto first_restraint = [&](int lo) {
+      // restraint_order_ is sorted by particle: the first restraint of a particle >= lo.
+      return static_cast<int>(std::partition_point(restraint_order_.begin(), restraint_order_.end(),
+                                                   [&](int r) { return rp[r] < lo; }) -
+                              restraint_order_.begin());
+    };
+    central_sweep<D, Water, Check>(
+        w, bonds_, gather_, rings_, threads_, eps_s,
+        &pending_,
+        [&](int lo) { return Sink{this, v, x, a1, a2, first_restraint(lo), n_restraints, &rp}; },
+        [&](int t, int lo, int hi) {
+          for (int c = 0; c < D; ++c)
+            for (int i = lo; i < hi; ++i) x[c][i] += dt * v[c][i];
+          for (int k = (lo + B - 1) / B; k * B < hi; ++k) thread_ids_[k] = t;
+        });
+    return;
+  }
+  double* f[D];
+  for (int c = 0; c < D; ++c) f[c] = work_.data() + std::size_t(c) * n;
   // A block's forces are final once every bond touching it is swept: then its velocities, its
   // restraint springs and its positions (no later bond reads them this step).
   sweep_forces<D, Shear, Water, Check>(w, bonds_, threads_, eps_s, f, &pending_, &thread_ids_,
@@ -419,27 +231,7 @@ void Model::step_kernel(double eps_s) {
     const int lo = k * B, hi = std::min(n, (k + 1) * B);
     for (int c = 0; c < D; ++c)
       for (int i = lo; i < hi; ++i) v[c][i] = a1 * v[c][i] + a2 * f[c][i];
-    for (int q = restraint_block_[k]; q < restraint_block_[k + 1]; ++q) {
-      const int r = restraint_order_[q];
-      const int p = restraints_.particle[r];
-      const double kr = restraints_.stiffness[r];
-      double fr[D] = {}, du[D] = {}, f2 = 0.0;
-      for (int c = 0; c < D; ++c) {
-        if (!(restraints_.mask[r] >> c & 1)) continue;
-        du[c] = x[c][p] - x0_[c][p] - restraints_.anchor[c][r];
-        fr[c] = -kr * du[c];
-        f2 += fr[c] * fr[c];
-      }
-      const double cap = restraints_.capacity[r];
-      if (f2 > cap * cap) {  // slip: return mapping onto |f| = cap
-        const double scale = cap / std::sqrt(f2);
-        for (int c = 0; c < D; ++c) {
-          restraints_.anchor[c][r] += du[c] * (1.0 - scale);
-          fr[c] *= scale;
-        }
-      }
-      for (int c = 0; c < D; ++c) v[c][p] += a2 * fr[c];
-    }
+    for (int q = restraint_block_[k]; q < restraint_block_[k + 1]; ++q) restrain<D>(q, x, a2, v);
     for (int c = 0; c < D; ++c)
       for (int i = lo; i < hi; ++i) x[c][i] += dt * v[c][i];
   });
@@ -524,6 +316,19 @@ void Model::force_kernel(const std::vector<double>* x, double eps_s, std::vector
   const std::size_t n = n_particles();
   double* fp[D];
   for (int c = 0; c < D; ++c) { f[c].assign(n, 0.0); fp[c] = f[c].data(); }
+  if constexpr (!Shear) {
+    struct Store {
+      double* const* f;
+      void one(int p, const double* fs) { for (int c = 0; c < D; ++c) f[c][p] = fs[c]; }
+      void four(int p, const Lanes* fs) {
+        for (int c = 0; c < D; ++c) std::memcpy(f[c] + p, &fs[c], sizeof fs[c]);
+      }
+    };
+    std::vector<std::vector<double>> rings(threads_, std::vector<double>(gather_.ring_size(), 0.0));
+    central_sweep<D, Water, false>(w, bonds_, gather_, rings, threads_, eps_s, nullptr,
+                                   [&](int) { return Store{fp}; }, [](int, int, int) {});
+    return;
+  }
   sweep_forces<D, Shear, Water, false>(w, bonds_, threads_, eps_s, fp, nullptr, nullptr,
                                        [](int, int) {});
 }
@@ -668,7 +473,8 @@ std::size_t Model::count_failed_water_bonds() const {
 std::size_t Model::bytes() const {
   std::size_t b = bonds_.bytes() + restraints_.bytes() + eps_.size() * 8 + work_.size() * 8 +
                   (restraint_order_.size() + restraint_block_.size()) * 4 +
-                  strain_op_.bytes() + events_.size() * sizeof(Event);
+                  strain_op_.bytes() + events_.size() * sizeof(Event) + gather_.bytes();
+  for (const auto& r : rings_) b += r.size() * 8;
   for (int c = 0; c < 3; ++c) b += (x0_[c].size() + x_[c].size() + v_[c].size()) * 8;
   return b;
 }

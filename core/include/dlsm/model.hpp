@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "dlsm/bond_network.hpp"
+#include "dlsm/gather_plan.hpp"
 #include "dlsm/drying_schedule.hpp"
 #include "dlsm/lattice.hpp"
 #include "dlsm/local_strain.hpp"
@@ -114,6 +115,8 @@ class Model {
                  std::vector<double>* f) const;
   void restraint_forces(const std::vector<double>* x, std::vector<double>* f) const;
   void prepare_sweep();
+  template <int D>
+  void restrain(int q, const double* const* x, double a2, double* const* v);
   void one_step();
   void apply_failures();
   void check_health() const;
@@ -138,6 +141,8 @@ class Model {
   std::vector<double> work_;  // bond forces of the step, dim x N
   std::vector<std::int32_t> restraint_order_;  // restraints by particle
   std::vector<std::int32_t> restraint_block_;  // their start per sweep block (n_blocks + 1)
+  GatherPlan gather_;                       // central sweep (k_s = 0) only
+  std::vector<std::vector<double>> rings_;  // its bond quantities, one ring per thread
 };
 
 }  // namespace dlsm

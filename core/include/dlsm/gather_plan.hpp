@@ -1,0 +1,43 @@
+// What the central-force sweep (bond pass + particle gather) needs to know about the bond
+// network, worked out once: where each bond's quantity lives in the per-thread ring, and which
+// groups of four consecutive particles can run as vector lanes.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "dlsm/bond_network.hpp"
+
+namespace dlsm {
+
+struct GatherPlan {
+  static constexpr int kLanes = 4;    ///< particles per vector group
+  static constexpr int kChunk = 128;  ///< particles per bond pass + gather (ring rows in L1)
+
+  std::vector<std::uint8_t> slot;         ///< per half-bond: its bond's place in the lower end's up-row
+  std::vector<std::uint8_t> up_lane;      ///< 1: i .. i + 3 share their up-row offsets j - i
+  std::vector<std::uint8_t> gather_lane;  ///< 1: p .. p + 3 share offsets, rotation and slots
+  int ring_len = 0;    ///< ring length: a power of two > reach + kChunk
+  int ring_slots = 0;  ///< longest up-row
+
+  GatherPlan() = default;
+  explicit GatherPlan(const BondNetwork& bn);
+  std::size_t bytes() const { return slot.size() + up_lane.size() + gather_lane.size(); }
+  /// Doubles in one thread's ring.
+  std::size_t ring_size() const { return static_cast<std::size_t>(ring_slots) * ring_len; }
+};
+
+/// The scatter sweep's order of p's bond forces as a rotation of p's CSR row (sorted by
+/// neighbour): first the neighbours from p's block start on (the inner pass: lower, then upper
+/// neighbours; then its own bonds into the next block), then those in the block below (the cross
+/// pass from it). Sweep blocks span at least twice the reach (BondNetwork), so no particle has
+/// bonds into both neighbouring blocks and the order of the two cross passes never matters.
+/// Returns the first entry of the row at or above p's block start.
+inline int block_start_entry(const std::int32_t* row, const std::int32_t* nbr, int p, int B) {
+  const int bs = p / B * B;
+  int k = row[p];
+  while (k < row[p + 1] && nbr[k] < bs) ++k;
+  return k;
+}
+
+}  // namespace dlsm

@@ -1,0 +1,182 @@
+// The central-force sweep (k_s = 0) as a bond pass and a particle gather.
+//
+// Without shear a bond's force on its lower end o is g dx with g = F / r and dx = x_q - x_o, and
+// on q exactly g (x_o - x_q) = -(g dx). So the bond pass computes g once per bond (from the lower
+// end, as the scatter sweep does) into a per-thread ring indexed by (slot in o's up-row, o), and
+// the gather then sums each particle's bonds itself, in the order in which the scatter sweep
+// adds them (so the same bits, see block_start_entry): no scatter stores, and four consecutive
+// particles with the same bond pattern run as vector lanes in both passes.
+#pragma once
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+#include "bond_law.hpp"
+#include "dlsm/gather_plan.hpp"
+#include "lanes.hpp"
+#include "parallel.hpp"
+
+namespace dlsm::detail_ {
+
+using lanes::Lanes;
+using lanes::Mask;
+using lanes::sqrt_lanes;
+constexpr int kL = lanes::kLanes;
+static_assert(kL == GatherPlan::kLanes, "the plan's lane groups are the vector width");
+
+/// The ring of one thread: g of bond slot s of lower end o at s * len + (o & (len - 1)).
+struct Ring {
+  double* g;
+  int len;
+  double& at(int s, int o) const { return g[static_cast<std::size_t>(s) * len + (o & (len - 1))]; }
+  const double* row(int s, int o) const { return &at(s, o); }
+};
+
+/// The two passes of the central sweep, one unit (four particles as lanes, or one) at a time.
+template <int D, bool Water, bool Check>
+class CentralSweep {
+ public:
+  CentralSweep(const View<D>& w, const BondNetwork& bn, const GatherPlan& plan, const Ring& ring,
+               double eps_s, Pending* pend)
+      : w_(w), up_(bn.up.data()), jj_(bn.j.data()), row_(bn.row.data()), nbr_(bn.nbr.data()),
+        up_lane_(plan.up_lane.data()), gather_lane_(plan.gather_lane.data()),
+        slot_(plan.slot.data()), ring_(ring), eps_s_(eps_s),
+        kne_(w.kn * eps_s), block_(bn.block), pend_(pend) {}
+
+  /// Bond pass of particle i's up-row (and i + 1 .. i + 3 with it where they share its offsets):
+  /// g = F / r of every bond into the ring, and (Check) the failure tests of paper eqs 10-13.
+  /// Returns the next particle.
+  int bond_unit(int i, int hi) {
+    const int b0 = up_[i], m = up_[i + 1] - b0;
+    if (up_lane_[i] && i + kL <= hi) {
+      // Same offsets j - i: every position load is contiguous (bond_geometry and
+      // tension_over_length, lane by lane).
+      Lanes xo[D];
+      for (int c = 0; c < D; ++c) xo[c] = lanes::load(w_.x[c] + i);
+      int bt[kL];
+      for (int t = 0; t < kL; ++t) bt[t] = up_[i + t];
+      for (int s = 0; s < m; ++s) {
+        const int q = jj_[b0 + s];
+        Lanes r2 = {0.0, 0.0, 0.0, 0.0}, L;
+        for (int c = 0; c < D; ++c) {
+          const Lanes dx = lanes::load(w_.x[c] + q) - xo[c];
+          r2 += dx * dx;
+        }
+        Mask intact, water, weak;
+        for (int t = 0; t < kL; ++t) {
+          const std::uint8_t st = w_.state[bt[t] + s];
+          L[t] = w_.l0[bt[t] + s];
+          intact[t] = (st & kSpringIntact) ? -1 : 0;
+          water[t] = (st & kWaterIntact) ? -1 : 0;
+          weak[t] = (st & kWeak) ? -1 : 0;
+        }
+        const Lanes r = sqrt_lanes(r2), un = r - L, zero = {0.0, 0.0, 0.0, 0.0};
+        Lanes F = w_.kn * un;
+        F = (intact | (un < zero)) ? F : zero;  // broken: compression-only contact
+        if (Water) F = (intact & water) ? F + kne_ * L : F;  // eq 9a
+        const Lanes g = F / r;
+        std::memcpy(&ring_.at(s, i), &g, sizeof g);
+        if (Check) {
+          // shear_law_at's failure tests, lane by lane: air entry (eqs 10-12), spring (eq 13).
+          const Lanes one = {1.0, 1.0, 1.0, 1.0}, kappa = {w_.kappa, w_.kappa, w_.kappa, w_.kappa};
+          Mask air = {0, 0, 0, 0}, snap = {0, 0, 0, 0};
+          if (Water) air = water & (un + eps_s_ * L >= w_.air_entry * L * (weak ? kappa : one));
+          if (w_.spring_failure) snap = intact & (un >= w_.fail * L);
+          const Mask hit = air | snap;
+          if (hit[0] | hit[1] | hit[2] | hit[3])
+            for (int t = 0; t < kL; ++t) {
+              if (air[t]) pend_->emplace_back(bt[t] + s, 1);
+              if (snap[t]) pend_->emplace_back(bt[t] + s, 2);
+            }
+        }
+      }
+      return i + kL;
+    }
+    double xi[D], dx[D], un;
+    for (int c = 0; c < D; ++c) xi[c] = w_.x[c][i];
+    for (int s = 0; s < m; ++s) {
+      const int b = b0 + s;
+      const double r = bond_geometry<D>(w_, xi, jj_[b], dx);
+      ring_.at(s, i) = tension_over_length<Water>(w_.kn, w_.l0[b], w_.state[b], r, eps_s_, &un);
+      if (Check) check(b, un);
+    }
+    return i + 1;
+  }
+
+  /// Gather of particle p (and p + 1 .. p + 3 where they share its offsets, rotation and
+  /// slots): its bond forces from the ring, summed in block_start_entry's order, handed to
+  /// sink.one(p, f) or sink.four(p, f). Returns the next particle.
+  template <class Sink>
+  int gather_unit(int p, int hi, Sink& sink) {
+    const int k0 = row_[p], k1 = block_start_entry(row_, nbr_, p, block_), k2 = row_[p + 1];
+    const int lo[2] = {k1, k0}, hi_[2] = {k2, k1};
+    if (gather_lane_[p] && p + kL <= hi) {
+      Lanes f[D], xp[D];
+      for (int c = 0; c < D; ++c) { f[c] = Lanes{0.0, 0.0, 0.0, 0.0}; xp[c] = lanes::load(w_.x[c] + p); }
+      for (int part = 0; part < 2; ++part)
+        for (int k = lo[part]; k < hi_[part]; ++k) {
+          const int q = nbr_[k];
+          const Lanes g = lanes::load(ring_.row(slot_[k], std::min(p, q)));
+          for (int c = 0; c < D; ++c) f[c] += g * (lanes::load(w_.x[c] + q) - xp[c]);
+        }
+      sink.four(p, f);
+      return p + kL;
+    }
+    double f[D] = {}, xp[D];
+    for (int c = 0; c < D; ++c) xp[c] = w_.x[c][p];
+    for (int part = 0; part < 2; ++part)
+      for (int k = lo[part]; k < hi_[part]; ++k) {
+        const int q = nbr_[k];
+        const double g = ring_.at(slot_[k], std::min(p, q));
+        for (int c = 0; c < D; ++c) f[c] += g * (w_.x[c][q] - xp[c]);
+      }
+    sink.one(p, f);
+    return p + 1;
+  }
+
+ private:
+  void check(int b, double un) {
+    double unused[D];
+    shear_law_at<D, false, Water, true>(w_, nullptr, b, eps_s_, un, unused, pend_);
+  }
+
+  const View<D> w_;  // a copy: the ring stores cannot alias it (no reloads)
+  const std::int32_t *up_, *jj_, *row_, *nbr_;
+  const std::uint8_t *up_lane_, *gather_lane_, *slot_;
+  const Ring ring_;
+  const double eps_s_, kne_;
+  const int block_;
+  Pending* pend_;
+};
+
+/// Both passes over all particles on `threads` threads: thread t takes particles
+/// [n t / T, n (t + 1) / T); first the bond pass (no checks) of the `reach` particles below,
+/// whose bonds reach into its range; then, chunk by chunk, the bond pass and the gather. The
+/// sums do not depend on the split. after(t, lo, hi) runs once every thread has gathered.
+template <int D, bool Water, bool Check, class MakeSink, class After>
+void central_sweep(const View<D>& w, const BondNetwork& bn, const GatherPlan& plan,
+                   std::vector<std::vector<double>>& rings, int threads, double eps_s,
+                   std::vector<Pending>* pending, MakeSink&& make_sink, After&& after) {
+  const int n = static_cast<int>(bn.n_particles());
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const int lo = static_cast<int>(static_cast<long long>(n) * t / nt);
+    const int hi = static_cast<int>(static_cast<long long>(n) * (t + 1) / nt);
+    const Ring ring{rings[t].data(), plan.ring_len};
+    Pending* pend = pending ? &(*pending)[t] : nullptr;
+    auto sink = make_sink(lo);
+    CentralSweep<D, Water, false> halo(w, bn, plan, ring, eps_s, nullptr);
+    for (int i = std::max(0, lo - bn.reach); i < lo;) i = halo.bond_unit(i, lo);
+    CentralSweep<D, Water, Check> sweep(w, bn, plan, ring, eps_s, pend);
+    for (int c = lo; c < hi; c += GatherPlan::kChunk) {
+      const int ce = std::min(hi, c + GatherPlan::kChunk);
+      for (int i = c; i < ce;) i = sweep.bond_unit(i, ce);
+      for (int p = c; p < ce;) p = sweep.gather_unit(p, ce, sink);
+    }
+#pragma omp barrier
+    after(t, lo, hi);
+  }
+}
+
+}  // namespace dlsm::detail_
