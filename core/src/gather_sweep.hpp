@@ -62,14 +62,14 @@ class CentralSweep {
           const Lanes dx = lanes::load(w_.x[c] + q) - xo[c];
           r2 += dx * dx;
         }
-        Mask intact, water, weak;
+        Mask st;
         for (int t = 0; t < kL; ++t) {
-          const std::uint8_t st = w_.state[bt[t] + s];
           L[t] = w_.l0[bt[t] + s];
-          intact[t] = (st & kSpringIntact) ? -1 : 0;
-          water[t] = (st & kWaterIntact) ? -1 : 0;
-          weak[t] = (st & kWeak) ? -1 : 0;
+          st[t] = w_.state[bt[t] + s];
         }
+        const Mask zero_m = {0, 0, 0, 0};
+        const auto bit = [&](long long b) { return reinterpret_cast<Mask>((st & b) != zero_m); };
+        const Mask intact = bit(kSpringIntact), water = bit(kWaterIntact), weak = bit(kWeak);
         const Lanes r = sqrt_lanes(r2), un = r - L, zero = {0.0, 0.0, 0.0, 0.0};
         Lanes F = w_.kn * un;
         F = (intact | (un < zero)) ? F : zero;  // broken: compression-only contact
