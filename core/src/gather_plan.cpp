@@ -7,14 +7,20 @@
 
 namespace dlsm {
 
+bool GatherPlan::fits(const BondNetwork& bn) {
+  for (std::size_t i = 0; i < bn.n_particles(); ++i)
+    if (bn.up[i + 1] - bn.up[i] > kMaxSlots) return false;
+  return true;
+}
+
 GatherPlan::GatherPlan(const BondNetwork& bn) {
   const int n = static_cast<int>(bn.n_particles()), B = bn.block, L = kLanes;
   if (bn.n_blocks() > 1 && B < 2 * bn.reach)
     throw std::logic_error("sweep blocks narrower than twice the bond reach");
   ring_slots = 1;
   for (int i = 0; i < n; ++i) ring_slots = std::max(ring_slots, bn.up[i + 1] - bn.up[i]);
-  if (ring_slots > 255)
-    throw_invalid("bonds of one particle to higher-numbered ones", ring_slots, "<= 255");
+  if (ring_slots > kMaxSlots)
+    throw_invalid("bonds of one particle to higher-numbered ones", ring_slots, "<= 255 (GatherPlan::fits)");
   slot.resize(bn.nbr.size());
   for (int p = 0; p < n; ++p)
     for (int k = bn.row[p]; k < bn.row[p + 1]; ++k)

@@ -1,8 +1,9 @@
 // Central-force sweep (k_s = 0: bond pass + particle gather) against the fixed-block scatter
 // order it must reproduce bit for bit: every bond computed once from its lower end, +fb on i
 // and -fb on j, first the bonds inside each block in bond order, then the bonds between blocks
-// k and k + 1 (even k, then odd k). Checked on a cracked, drying 3D lattice of several blocks,
-// with 1 and 2 threads.
+// k and k + 1 (even k, then odd k). Checked on cracked, drying 3D and 2D lattices of several
+// blocks with 1, 2 and 3 threads, across thread changes, and on a lattice the gather plan does
+// not fit (the scatter sweep stays).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,7 +17,11 @@ namespace {
 
 Model drying_block(const Lattice& L) {
   ModelParameters p;
-  p.k_n = calibrate(1e5, 0.25, L.alpha(), Formulation::ThreeD).k_n;  // nu = 1/4: k_s = 0
+  // k_s = 0: nu = 1/4 in 3D, 1/3 in 2D plane stress.
+  const auto k = L.dim == 3 ? calibrate(1e5, 0.25, L.alpha(), Formulation::ThreeD)
+                            : calibrate(1e5, 1.0 / 3.0, L.alpha(), Formulation::PlaneStress);
+  p.k_n = k.k_n;
+  p.k_s = k.k_s;
   p.density = 1936.0;
   p.damping = 10.0;
   p.water_bonds = true;
@@ -30,22 +35,24 @@ Model drying_block(const Lattice& L) {
   p.drying_steps = 400;
   Restraints r;
   for (std::size_t q = 0; q < L.n_particles(); ++q)
-    if (L.x0[2][q] < 0.5e-3) r.add(static_cast<int>(q), 200.0, 1.0, 3);  // base
+    if (L.dim == 2 ? q % 3 == 0 : L.x0[2][q] < 0.5e-3)  // base (3D), every third particle (2D)
+      r.add(static_cast<int>(q), 200.0, 1.0, 3);
   return Model(L, p, r, choose_weak_bonds(L.n_bonds(), 0.3, 11));
 }
 
 /// The scatter sweep written out serially: the definition of the summation order.
-void scatter_reference(const Model& m, std::vector<double>* f) {
+void scatter_reference(const Model& m, std::vector<double>* f, int min_blocks = 3) {
   const BondNetwork& bn = m.bonds();
   const ModelParameters& p = m.parameters();
   const double eps_s = p.drying.shrinkage_strain(m.drying_time());
   const std::size_t n = m.n_particles();
-  for (int c = 0; c < 3; ++c) f[c].assign(n, 0.0);
+  const int D = m.dim();
+  for (int c = 0; c < 3; ++c) f[c].assign(c < D ? n : 0, 0.0);
   auto& model = const_cast<Model&>(m);
   const auto bond = [&](std::size_t b) {
     const int i = bn.i[b], j = bn.j[b];
     double dx[3], r2 = 0.0;
-    for (int c = 0; c < 3; ++c) {
+    for (int c = 0; c < D; ++c) {
       dx[c] = model.position(c)[j] - model.position(c)[i];
       r2 += dx[c] * dx[c];
     }
@@ -59,7 +66,7 @@ void scatter_reference(const Model& m, std::vector<double>* f) {
       F = un < 0.0 ? p.k_n * un : 0.0;
     }
     const double g = F / r;
-    for (int c = 0; c < 3; ++c) {
+    for (int c = 0; c < D; ++c) {
       const double fb = g * dx[c];
       f[c][i] += fb;
       f[c][j] -= fb;
@@ -71,11 +78,11 @@ void scatter_reference(const Model& m, std::vector<double>* f) {
   for (int parity : {0, 1})
     for (std::size_t b = 0; b < bn.size(); ++b)
       if (bn.i[b] / B != bn.j[b] / B && (bn.i[b] / B) % 2 == parity) bond(b);  // crosses
-  ASSERT_GT(nb, 2);  // both kinds of cross occur
+  ASSERT_GE(nb, min_blocks);  // with 3 or more, both kinds of cross occur
   const Restraints& rs = m.restraints();
   for (std::size_t r = 0; r < rs.size(); ++r) {
     const int q = rs.particle[r];
-    for (int c = 0; c < 3; ++c)
+    for (int c = 0; c < D; ++c)
       if (rs.mask[r] >> c & 1)
         f[c][q] -= rs.stiffness[r] * (model.position(c)[q] - m.reference_position(c)[q] - rs.anchor[c][r]);
   }
@@ -83,31 +90,76 @@ void scatter_reference(const Model& m, std::vector<double>* f) {
 
 }  // namespace
 
-TEST(CentralSweep, ReproducesTheScatterOrderBitwise) {
-  auto L = cubic_lattice(0.03, 0.03, 0.016, 0.001);  // 30 x 30 x 16: four sweep blocks
-  jitter(L, 0.2, 3);
+/// Drying, cracking steps, then the engine's forces against scatter_reference, 1-3 threads.
+static void expect_scatter_bits_after_cracking(const Lattice& L) {
   Model m = drying_block(L);
+  ASSERT_EQ(m.parameters().k_s, 0.0);
   m.advance(250);
   ASSERT_GT(m.count_broken_springs(), 0u);
   ASSERT_GT(m.count_failed_water_bonds(), 0u);
   std::vector<double> ref[3];
   scatter_reference(m, ref);
-  for (int threads : {1, 2}) {
+  for (int threads : {1, 2, 3}) {
     m.set_threads(threads);
     std::vector<double> f[3];
     m.compute_forces(f);
-    for (int c = 0; c < 3; ++c) EXPECT_EQ(f[c], ref[c]) << "component " << c << ", " << threads << " threads";
+    for (int c = 0; c < L.dim; ++c)
+      EXPECT_EQ(f[c], ref[c]) << "component " << c << ", " << threads << " threads";
   }
 }
 
-TEST(CentralSweep, StepsBitwiseEqualForOneAndTwoThreads) {
+TEST(CentralSweep, ReproducesTheScatterOrderBitwise) {
+  auto L = cubic_lattice(0.03, 0.03, 0.016, 0.001);  // 30 x 30 x 16: four sweep blocks
+  jitter(L, 0.2, 3);
+  expect_scatter_bits_after_cracking(L);
+}
+
+TEST(CentralSweep, ReproducesTheScatterOrderBitwiseIn2D) {
+  auto L = hexagonal_lattice(0.3, 0.06, 0.001, 0.004);  // 300 x 70: 6 sweep blocks
+  jitter(L, 0.2, 8);
+  expect_scatter_bits_after_cracking(L);
+}
+
+TEST(CentralSweep, KeepsTheScatterSweepWhereThePlanDoesNotFit) {
+  // Particle 0 bonded to all 299 others: more bonds to higher-numbered particles than the
+  // gather plan's slot bytes index.
+  Lattice L;
+  L.dim = 3;
+  L.spacing = 1e-3;
+  const int n = 300;
+  for (int q = 0; q < n; ++q) {
+    L.x0[0].push_back(q * 1e-3);
+    L.x0[1].push_back((q % 7) * 1e-4);
+    L.x0[2].push_back(0.0);
+  }
+  for (int q = 1; q < n; ++q) { L.bond_i.push_back(0); L.bond_j.push_back(q); }
+  for (int q = 1; q + 1 < n; ++q) { L.bond_i.push_back(q); L.bond_j.push_back(q + 1); }
+  L.volume = n * 1e-9;
+  ModelParameters p;
+  p.k_n = 1e3;
+  p.density = 2000;
+  Model m(L, p, Restraints{}, {});
+  SeededStream rng(2);
+  for (int c = 0; c < 2; ++c)
+    for (auto& x : m.position(c)) x += 1e-5 * (rng.uniform() - 0.5);
+  std::vector<double> ref[3], f[3];
+  scatter_reference(m, ref, 1);
+  m.compute_forces(f);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(f[c], ref[c]);
+  m.advance(20);
+  for (double v : m.position(0)) EXPECT_TRUE(std::isfinite(v));
+}
+
+TEST(CentralSweep, StepsBitwiseEqualForAnyThreadCount) {
   auto L = cubic_lattice(0.03, 0.03, 0.016, 0.001);
   jitter(L, 0.2, 3);
   Model a = drying_block(L), b = drying_block(L);
   a.set_threads(1);
-  b.set_threads(2);
   a.advance(300);
-  b.advance(300);
+  for (int threads : {2, 3, 1, 2}) {  // b changes its thread count every 75 steps
+    b.set_threads(threads);
+    b.advance(75);
+  }
   ASSERT_GT(a.events().size(), 0u);
   ASSERT_EQ(a.events().size(), b.events().size());
   for (std::size_t e = 0; e < a.events().size(); ++e) {

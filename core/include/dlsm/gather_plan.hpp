@@ -12,7 +12,8 @@ namespace dlsm {
 
 struct GatherPlan {
   static constexpr int kLanes = 4;    ///< particles per vector group
-  static constexpr int kChunk = 128;  ///< particles per bond pass + gather (ring rows in L1)
+  static constexpr int kChunk = 128;  ///< particles per bond pass + gather (a chunk's rows stay in cache)
+  static constexpr int kMaxSlots = 255;  ///< longest up-row a slot byte can index
 
   std::vector<std::uint8_t> slot;         ///< per half-bond: its bond's place in the lower end's up-row
   std::vector<std::uint8_t> up_lane;      ///< 1: i .. i + 3 share their up-row offsets j - i
@@ -21,7 +22,12 @@ struct GatherPlan {
   int ring_slots = 0;  ///< longest up-row
 
   GatherPlan() = default;
+  /// Requires fits(bn).
   explicit GatherPlan(const BondNetwork& bn);
+  /// Whether the plan can describe bn: no particle has more than kMaxSlots bonds to
+  /// higher-numbered ones (the built-in lattices have at most 9). Else the model keeps the
+  /// scatter sweep for k_s = 0 too.
+  static bool fits(const BondNetwork& bn);
   std::size_t bytes() const { return slot.size() + up_lane.size() + gather_lane.size(); }
   /// Doubles in one thread's ring.
   std::size_t ring_size() const { return static_cast<std::size_t>(ring_slots) * ring_len; }

@@ -75,7 +75,8 @@ class Model {
   /// Drying hold after spring failures (see ModelParameters::hold_steps), set once dt is known.
   void set_hold_steps(std::int64_t n);
   int threads() const { return threads_; }
-  /// Thread ids that worked on the last parallel loop, one entry per particle block.
+  /// For each particle block, the thread that swept its first particle in the last step (-1:
+  /// none); with more threads than blocks, some threads that worked are not listed.
   std::vector<int> last_thread_ids() const { return thread_ids_; }
 
   // State access (numpy views in Python).
@@ -141,7 +142,8 @@ class Model {
   std::vector<double> work_;  // bond forces of the step, dim x N
   std::vector<std::int32_t> restraint_order_;  // restraints by particle
   std::vector<std::int32_t> restraint_block_;  // their start per sweep block (n_blocks + 1)
-  GatherPlan gather_;                       // central sweep (k_s = 0) only
+  bool gather_on_ = false;                  // central sweep (k_s = 0, plan fits)
+  GatherPlan gather_;                       // its plan
   std::vector<std::vector<double>> rings_;  // its bond quantities, one ring per thread
 };
 
