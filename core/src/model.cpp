@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
-#include <stdexcept>
 
 #include "dlsm/errors.hpp"
 #include "gather_sweep.hpp"
