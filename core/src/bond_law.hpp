@@ -62,6 +62,24 @@ inline double bond_geometry(const View<D>& w, const double* xo, int q, double* d
   return std::sqrt(r2);
 }
 
+/// t = eps X for a symmetric eps (sym_size components) and returns sn = X . t / L^2: the parts
+/// of the DLSM shear direction u_s = t - sn X. T is double, or Lanes for four bonds at once (the
+/// same operations, so the same bits lane by lane).
+template <int D, class T>
+inline T strain_along(const T* e, const T* X, const T& L, T* t) {
+  if constexpr (D == 2) {
+    t[0] = e[0] * X[0] + e[2] * X[1];
+    t[1] = e[2] * X[0] + e[1] * X[1];
+  } else {
+    t[0] = e[0] * X[0] + e[3] * X[1] + e[4] * X[2];
+    t[1] = e[3] * X[0] + e[1] * X[1] + e[5] * X[2];
+    t[2] = e[4] * X[0] + e[5] * X[1] + e[2] * X[2];
+  }
+  T xt{};  // zero, then the sum (a sum started at X[0] t[0] could differ in the sign of zero)
+  for (int c = 0; c < D; ++c) xt += X[c] * t[c];
+  return xt / (L * L);
+}
+
 /// DLSM shear spring of bond b from o to q (x0o, eo: o's reference position and strain): the
 /// direction us = t - sn X of its force on o (times k_s / 2 in shear_law_at).
 /// u_s = l0 (eps_b n0 - (n0 . eps_b n0) n0) with n0 = X / l0, X = x0_q - x0_o, written as
@@ -73,19 +91,10 @@ inline void shear_direction(const View<D>& w, const double* x0o, const double* e
   constexpr int S = sym_size(D);
   const double L = w.l0[b];
   const double* eq = w.eps + static_cast<std::size_t>(q) * S;
-  double e[S], X[D], t[D], xt = 0.0;
+  double e[S], X[D], t[D];
   for (int k = 0; k < S; ++k) e[k] = eo[k] + eq[k];
   for (int c = 0; c < D; ++c) X[c] = w.x0[c][q] - x0o[c];
-  if constexpr (D == 2) {
-    t[0] = e[0] * X[0] + e[2] * X[1];
-    t[1] = e[2] * X[0] + e[1] * X[1];
-  } else {
-    t[0] = e[0] * X[0] + e[3] * X[1] + e[4] * X[2];
-    t[1] = e[3] * X[0] + e[1] * X[1] + e[5] * X[2];
-    t[2] = e[4] * X[0] + e[5] * X[1] + e[2] * X[2];
-  }
-  for (int c = 0; c < D; ++c) xt += X[c] * t[c];
-  const double sn = xt / (L * L);
+  const double sn = strain_along<D>(e, X, L, t);
   for (int c = 0; c < D; ++c) us[c] = t[c] - sn * X[c];
 }
 

@@ -1,11 +1,13 @@
-// The central-force sweep (k_s = 0) as a bond pass and a particle gather.
+// The force sweep as a bond pass and a particle gather.
 //
-// Without shear a bond's force on its lower end o is g dx with g = F / r and dx = x_q - x_o, and
-// on q exactly g (x_o - x_q) = -(g dx). So the bond pass computes g once per bond (from the lower
-// end, as the scatter sweep does) into a per-thread ring indexed by (slot in o's up-row, o), and
-// the gather then sums each particle's bonds itself, in the order in which the scatter sweep
-// adds them (so the same bits, see block_start_entry): no scatter stores, and four consecutive
-// particles with the same bond pattern run as vector lanes in both passes.
+// A bond's force fb on its lower end o is computed once; on q it is exactly -fb. The bond pass
+// computes each bond's quantity once (from the lower end, as the scatter sweep does) into a
+// per-thread ring indexed by (slot in o's up-row, o), and the gather then sums each particle's
+// bonds itself, in the order in which the scatter sweep adds them (so the same bits, see
+// block_start_entry): no scatter stores, and four consecutive particles with the same bond
+// pattern run as vector lanes in both passes. Without shear (k_s = 0) the quantity is g = F / r
+// (fb = g dx, and the gather forms g dx itself: one double per bond); with shear it is fb
+// itself (D doubles per bond: normal spring + water bond + DLSM shear spring).
 #pragma once
 #include <algorithm>
 #include <cstring>
@@ -24,7 +26,8 @@ using lanes::sqrt_lanes;
 constexpr int kL = lanes::kLanes;
 static_assert(kL == GatherPlan::kLanes, "the plan's lane groups are the vector width");
 
-/// The ring of one thread: g of bond slot s of lower end o at s * len + (o & (len - 1)).
+/// The ring of one thread: row s holds one double per lower end o, at s * len + (o & (len - 1)).
+/// Rows: without shear, g of bond slot s; with shear, component c of fb of slot s in row s D + c.
 struct Ring {
   double* g;
   int len;
@@ -32,35 +35,47 @@ struct Ring {
   const double* row(int s, int o) const { return &at(s, o); }
 };
 
-/// The two passes of the central sweep, one unit (four particles as lanes, or one) at a time.
-template <int D, bool Water, bool Check>
-class CentralSweep {
+/// Strain components k of particles q .. q + 3 as lanes (eps is particle-major, N x S).
+template <int S>
+inline void load_strain_lanes(const double* eps, int q, Lanes* e) {
+  const double* a = eps + static_cast<std::size_t>(q) * S;
+  for (int k = 0; k < S; ++k) e[k] = Lanes{a[k], a[S + k], a[2 * S + k], a[3 * S + k]};
+}
+
+/// The two passes of the gather sweep, one unit (four particles as lanes, or one) at a time.
+template <int D, bool Shear, bool Water, bool Check>
+class GatherSweep {
  public:
-  CentralSweep(const View<D>& w, const BondNetwork& bn, const GatherPlan& plan, const Ring& ring,
+  GatherSweep(const View<D>& w, const BondNetwork& bn, const GatherPlan& plan, const Ring& ring,
                double eps_s, Pending* pend)
       : w_(w), up_(bn.up.data()), jj_(bn.j.data()), row_(bn.row.data()), nbr_(bn.nbr.data()),
         up_lane_(plan.up_lane.data()), gather_lane_(plan.gather_lane.data()),
         slot_(plan.slot.data()), ring_(ring), eps_s_(eps_s),
-        kne_(w.kn * eps_s), block_(bn.block), pend_(pend) {}
+        kne_(w.kn * eps_s), hks_(0.5 * w.ks), block_(bn.block), pend_(pend) {}
 
   /// Bond pass of particle i's up-row (and i + 1 .. i + 3 with it where they share its offsets):
-  /// g = F / r of every bond into the ring, and (Check) the failure tests of paper eqs 10-13.
+  /// the ring quantity of every bond, and (Check) the failure tests of paper eqs 10-13.
   /// Returns the next particle.
   int bond_unit(int i, int hi) {
+    constexpr int S = sym_size(D);
     const int b0 = up_[i], m = up_[i + 1] - b0;
     if (up_lane_[i] && i + kL <= hi) {
-      // Same offsets j - i: every position load is contiguous (bond_geometry and
-      // tension_over_length, lane by lane).
-      Lanes xo[D];
+      // Same offsets j - i: every position load is contiguous (bond_geometry,
+      // tension_over_length, normal_law_at, shear_direction and shear_law_at, lane by lane).
+      Lanes xo[D], x0o[D], eo[S];
       for (int c = 0; c < D; ++c) xo[c] = lanes::load(w_.x[c] + i);
+      if (Shear) {
+        for (int c = 0; c < D; ++c) x0o[c] = lanes::load(w_.x0[c] + i);
+        load_strain_lanes<S>(w_.eps, i, eo);
+      }
       int bt[kL];
       for (int t = 0; t < kL; ++t) bt[t] = up_[i + t];
       for (int s = 0; s < m; ++s) {
         const int q = jj_[b0 + s];
-        Lanes r2 = {0.0, 0.0, 0.0, 0.0}, L;
+        Lanes r2 = {0.0, 0.0, 0.0, 0.0}, L, dx[D];
         for (int c = 0; c < D; ++c) {
-          const Lanes dx = lanes::load(w_.x[c] + q) - xo[c];
-          r2 += dx * dx;
+          dx[c] = lanes::load(w_.x[c] + q) - xo[c];
+          r2 += dx[c] * dx[c];
         }
         Mask st;
         for (int t = 0; t < kL; ++t) {
@@ -75,7 +90,22 @@ class CentralSweep {
         F = (intact | (un < zero)) ? F : zero;  // broken: compression-only contact
         if (Water) F = (intact & water) ? F + kne_ * L : F;  // eq 9a
         const Lanes g = F / r;
-        std::memcpy(&ring_.at(s, i), &g, sizeof g);
+        if (!Shear) {
+          std::memcpy(&ring_.at(s, i), &g, sizeof g);
+        } else {
+          // shear_direction: u_s = t - sn X with t = eps_b X, eps_b = eps_o + eps_q.
+          Lanes e[S], X[D], t[D];
+          load_strain_lanes<S>(w_.eps, q, e);
+          for (int k = 0; k < S; ++k) e[k] = eo[k] + e[k];
+          for (int c = 0; c < D; ++c) X[c] = lanes::load(w_.x0[c] + q) - x0o[c];
+          const Lanes sn = strain_along<D>(e, X, L, t);
+          // normal_law_at, then shear_law_at's k_s / 2 u_s on intact springs.
+          for (int c = 0; c < D; ++c) {
+            Lanes fb = g * dx[c];
+            fb = intact ? fb + hks_ * (t[c] - sn * X[c]) : fb;
+            std::memcpy(&ring_.at(s * D + c, i), &fb, sizeof fb);
+          }
+        }
         if (Check) {
           // shear_law_at's failure tests, lane by lane: air entry (eqs 10-12), spring (eq 13).
           const Lanes one = {1.0, 1.0, 1.0, 1.0}, kappa = {w_.kappa, w_.kappa, w_.kappa, w_.kappa};
@@ -94,11 +124,26 @@ class CentralSweep {
     }
     double xi[D], dx[D], un;
     for (int c = 0; c < D; ++c) xi[c] = w_.x[c][i];
-    for (int s = 0; s < m; ++s) {
-      const int b = b0 + s;
-      const double r = bond_geometry<D>(w_, xi, jj_[b], dx);
-      ring_.at(s, i) = tension_over_length<Water>(w_.kn, w_.l0[b], w_.state[b], r, eps_s_, &un);
-      if (Check) check(b, un);
+    if (!Shear) {
+      for (int s = 0; s < m; ++s) {
+        const int b = b0 + s;
+        const double r = bond_geometry<D>(w_, xi, jj_[b], dx);
+        ring_.at(s, i) = tension_over_length<Water>(w_.kn, w_.l0[b], w_.state[b], r, eps_s_, &un);
+        if (Check) check(b, un);
+      }
+      return i + 1;
+    }
+    double x0i[D];
+    for (int c = 0; c < D; ++c) x0i[c] = w_.x0[c][i];
+    const double* ei = w_.eps + static_cast<std::size_t>(i) * S;
+    for (int s = 0; s < m; ++s) {  // bond_force's parts
+      const int b = b0 + s, q = jj_[b];
+      double us[D], fb[D];
+      const double r = bond_geometry<D>(w_, xi, q, dx);
+      shear_direction<D>(w_, x0i, ei, q, b, us);
+      normal_law_at<D, Water>(w_, dx, r, b, eps_s_, fb, &un);
+      shear_law_at<D, true, Water, Check>(w_, us, b, eps_s_, un, fb, pend_);
+      for (int c = 0; c < D; ++c) ring_.at(s * D + c, i) = fb[c];
     }
     return i + 1;
   }
@@ -110,6 +155,7 @@ class CentralSweep {
   int gather_unit(int p, int hi, Sink& sink) {
     const int k0 = row_[p], k1 = block_start_entry(row_, nbr_, p, block_), k2 = row_[p + 1];
     const int lo[2] = {k1, k0}, hi_[2] = {k2, k1};
+    if (Shear) return gather_forces(p, hi, lo, hi_, sink);
     if (gather_lane_[p] && p + kL <= hi) {
       Lanes f[D], xp[D];
       for (int c = 0; c < D; ++c) { f[c] = Lanes{0.0, 0.0, 0.0, 0.0}; xp[c] = lanes::load(w_.x[c] + p); }
@@ -135,6 +181,37 @@ class CentralSweep {
   }
 
  private:
+  /// gather_unit with fb in the ring: +fb where p is the lower end, -fb where it is the upper
+  /// (the scatter sweep's fi += fb, f_j -= fb).
+  template <class Sink>
+  int gather_forces(int p, int hi, const int* lo, const int* hi_, Sink& sink) {
+    if (gather_lane_[p] && p + kL <= hi) {
+      Lanes f[D];
+      for (int c = 0; c < D; ++c) f[c] = Lanes{0.0, 0.0, 0.0, 0.0};
+      for (int part = 0; part < 2; ++part)
+        for (int k = lo[part]; k < hi_[part]; ++k) {
+          const int q = nbr_[k], row = slot_[k] * D;
+          if (q > p)
+            for (int c = 0; c < D; ++c) f[c] += lanes::load(ring_.row(row + c, p));
+          else
+            for (int c = 0; c < D; ++c) f[c] -= lanes::load(ring_.row(row + c, q));
+        }
+      sink.four(p, f);
+      return p + kL;
+    }
+    double f[D] = {};
+    for (int part = 0; part < 2; ++part)
+      for (int k = lo[part]; k < hi_[part]; ++k) {
+        const int q = nbr_[k], row = slot_[k] * D;
+        if (q > p)
+          for (int c = 0; c < D; ++c) f[c] += ring_.at(row + c, p);
+        else
+          for (int c = 0; c < D; ++c) f[c] -= ring_.at(row + c, q);
+      }
+    sink.one(p, f);
+    return p + 1;
+  }
+
   void check(int b, double un) {
     double unused[D];
     shear_law_at<D, false, Water, true>(w_, nullptr, b, eps_s_, un, unused, pend_);
@@ -144,7 +221,7 @@ class CentralSweep {
   const std::int32_t *up_, *jj_, *row_, *nbr_;
   const std::uint8_t *up_lane_, *gather_lane_, *slot_;
   const Ring ring_;
-  const double eps_s_, kne_;
+  const double eps_s_, kne_, hks_;
   const int block_;
   Pending* pend_;
 };
@@ -153,8 +230,8 @@ class CentralSweep {
 /// [n t / T, n (t + 1) / T); first the bond pass (no checks) of the `reach` particles below,
 /// whose bonds reach into its range; then, chunk by chunk, the bond pass and the gather. The
 /// sums do not depend on the split. after(t, lo, hi) runs once every thread has gathered.
-template <int D, bool Water, bool Check, class MakeSink, class After>
-void central_sweep(const View<D>& w, const BondNetwork& bn, const GatherPlan& plan,
+template <int D, bool Shear, bool Water, bool Check, class MakeSink, class After>
+void gather_sweep(const View<D>& w, const BondNetwork& bn, const GatherPlan& plan,
                    std::vector<std::vector<double>>& rings, int threads, double eps_s,
                    std::vector<Pending>* pending, MakeSink&& make_sink, After&& after) {
   const int n = static_cast<int>(bn.n_particles());
@@ -166,9 +243,9 @@ void central_sweep(const View<D>& w, const BondNetwork& bn, const GatherPlan& pl
     const Ring ring{rings[t].data(), plan.ring_len};
     Pending* pend = pending ? &(*pending)[t] : nullptr;
     auto sink = make_sink(lo);
-    CentralSweep<D, Water, false> halo(w, bn, plan, ring, eps_s, nullptr);
+    GatherSweep<D, Shear, Water, false> halo(w, bn, plan, ring, eps_s, nullptr);
     for (int i = std::max(0, lo - bn.reach); i < lo;) i = halo.bond_unit(i, lo);
-    CentralSweep<D, Water, Check> sweep(w, bn, plan, ring, eps_s, pend);
+    GatherSweep<D, Shear, Water, Check> sweep(w, bn, plan, ring, eps_s, pend);
     for (int c = lo; c < hi; c += GatherPlan::kChunk) {
       const int ce = std::min(hi, c + GatherPlan::kChunk);
       for (int i = c; i < ce;) i = sweep.bond_unit(i, ce);

@@ -110,13 +110,15 @@ void Model::set_threads(int n) {
   threads_ = n;
   pending_.assign(n, {});
   // One ring of bond quantities per thread (gather sweep).
-  rings_.assign(gather_on_ ? n : 0, std::vector<double>(gather_.ring_size(), 0.0));
+  rings_.assign(gather_on_ ? n : 0, std::vector<double>(gather_.ring_size(ring_width()), 0.0));
 }
 
 void Model::prepare_sweep() {
-  // Without shear the gather sweep, where its plan fits the lattice; the scatter sweep needs the
+  // The gather sweep where its plan fits the lattice, except for shear in 3D: there its ring of
+  // bond forces (3 doubles per bond) outgrows L2 and it measured 1.04x on a 50^3 cube and 0.92x
+  // on a 24 x 24 x 200 bar, against 1.16-1.23x for shear in 2D. The scatter sweep needs the
   // bond forces of the step, the gather keeps its own.
-  gather_on_ = !shear_on() && GatherPlan::fits(bonds_);
+  gather_on_ = GatherPlan::fits(bonds_) && (!shear_on() || dim_ == 2);
   if (gather_on_) gather_ = GatherPlan(bonds_);
   work_.assign(gather_on_ ? 0 : n_particles() * dim_, 0.0);
   // Restraints by particle, cut at the sweep blocks: each block applies its own after its forces.
@@ -183,7 +185,7 @@ void Model::step_kernel(double eps_s) {
   double* x[D];
   for (int c = 0; c < D; ++c) { v[c] = v_[c].data(); x[c] = x_[c].data(); }
   thread_ids_.assign(bonds_.n_blocks(), -1);
-  if constexpr (!Shear) {
+  if constexpr (!Shear || D == 2) {  // prepare_sweep: no shear gather in 3D
     if (gather_on_) {
       // Bond pass + gather: a particle's force is final after its gather, so its velocity and its
       // restraint springs follow at once; positions move once every thread has gathered.
@@ -214,7 +216,7 @@ void Model::step_kernel(double eps_s) {
             std::partition_point(order.begin(), order.end(), [&](int r) { return rp[r] < lo; }) -
             order.begin());
       };
-      central_sweep<D, Water, Check>(
+      gather_sweep<D, Shear, Water, Check>(
           w, bonds_, gather_, rings_, threads_, eps_s,
           &pending_,
           [&](int lo) { return Sink{this, v, x, a1, a2, first_restraint(lo), n_restraints, &rp}; },
@@ -320,7 +322,7 @@ void Model::force_kernel(const std::vector<double>* x, double eps_s, std::vector
   const std::size_t n = n_particles();
   double* fp[D];
   for (int c = 0; c < D; ++c) { f[c].assign(n, 0.0); fp[c] = f[c].data(); }
-  if constexpr (!Shear) {
+  if constexpr (!Shear || D == 2) {
     if (gather_on_) {
       struct Store {
         double* const* f;
@@ -329,9 +331,10 @@ void Model::force_kernel(const std::vector<double>* x, double eps_s, std::vector
           for (int c = 0; c < D; ++c) std::memcpy(f[c] + p, &fs[c], sizeof fs[c]);
         }
       };
-      std::vector<std::vector<double>> rings(threads_, std::vector<double>(gather_.ring_size(), 0.0));
-      central_sweep<D, Water, false>(w, bonds_, gather_, rings, threads_, eps_s, nullptr,
-                                     [&](int) { return Store{fp}; }, [](int, int, int) {});
+      std::vector<std::vector<double>> rings(threads_,
+                                             std::vector<double>(gather_.ring_size(ring_width()), 0.0));
+      gather_sweep<D, Shear, Water, false>(w, bonds_, gather_, rings, threads_, eps_s, nullptr,
+                                           [&](int) { return Store{fp}; }, [](int, int, int) {});
       return;
     }
   }

@@ -1,5 +1,6 @@
-// The fixed-block scatter sweep (used with shear springs): each bond computed once from its
-// lower end and added to both ends, in an order fixed by the lattice alone.
+// The fixed-block scatter sweep (3D with shear springs, and lattices the gather plan does not
+// fit): each bond computed once from its lower end and added to both ends, in an order fixed by
+// the lattice alone. The gather sweep (gather_sweep.hpp) reproduces this order bit for bit.
 #pragma once
 #include <algorithm>
 #include <vector>

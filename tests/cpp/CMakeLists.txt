@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 add_executable(dlsm_core_tests
   test_calibration.cpp
-  test_central_sweep.cpp
+  test_gather_sweep.cpp
   test_lattice.cpp
   test_local_strain.cpp
   test_model.cpp

@@ -1,4 +1,4 @@
-// What the central-force sweep (bond pass + particle gather) needs to know about the bond
+// What the gather sweep (bond pass + particle gather) needs to know about the bond
 // network, worked out once: where each bond's quantity lives in the per-thread ring, and which
 // groups of four consecutive particles can run as vector lanes.
 #pragma once
@@ -26,11 +26,13 @@ struct GatherPlan {
   explicit GatherPlan(const BondNetwork& bn);
   /// Whether the plan can describe bn: no particle has more than kMaxSlots bonds to
   /// higher-numbered ones (the built-in lattices have at most 9). Else the model keeps the
-  /// scatter sweep for k_s = 0 too.
+  /// scatter sweep.
   static bool fits(const BondNetwork& bn);
   std::size_t bytes() const { return slot.size() + up_lane.size() + gather_lane.size(); }
-  /// Doubles in one thread's ring.
-  std::size_t ring_size() const { return static_cast<std::size_t>(ring_slots) * ring_len; }
+  /// Doubles in one thread's ring of `per_bond` doubles per bond (1: g = F / r; D: the force).
+  std::size_t ring_size(int per_bond) const {
+    return static_cast<std::size_t>(ring_slots) * per_bond * ring_len;
+  }
 };
 
 /// The scatter sweep's order of p's bond forces as a rotation of p's CSR row (sorted by

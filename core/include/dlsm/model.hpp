@@ -123,6 +123,8 @@ class Model {
   void check_health() const;
   bool shear_on() const { return p_.k_s != 0.0; }
   bool check_on() const { return p_.water_bonds || p_.spring_failure; }
+  /// Doubles per bond in a gather ring: g = F / r, or with shear the bond force itself.
+  int ring_width() const { return shear_on() ? dim_ : 1; }
 
   int dim_;
   ModelParameters p_;
@@ -142,7 +144,7 @@ class Model {
   std::vector<double> work_;  // bond forces of the step, dim x N
   std::vector<std::int32_t> restraint_order_;  // restraints by particle
   std::vector<std::int32_t> restraint_block_;  // their start per sweep block (n_blocks + 1)
-  bool gather_on_ = false;                  // central sweep (k_s = 0, plan fits)
+  bool gather_on_ = false;                  // gather sweep (prepare_sweep says where)
   GatherPlan gather_;                       // its plan
   std::vector<std::vector<double>> rings_;  // its bond quantities, one ring per thread
 };

@@ -1,25 +1,28 @@
-// Central-force sweep (k_s = 0: bond pass + particle gather) against the fixed-block scatter
-// order it must reproduce bit for bit: every bond computed once from its lower end, +fb on i
-// and -fb on j, first the bonds inside each block in bond order, then the bonds between blocks
-// k and k + 1 (even k, then odd k). Checked on cracked, drying 3D and 2D lattices of several
-// blocks with 1, 2 and 3 threads, across thread changes, and on a lattice the gather plan does
-// not fit (the scatter sweep stays).
+// Gather sweep (bond pass + particle gather) against the fixed-block scatter order it must
+// reproduce bit for bit: every bond computed once from its lower end, +fb on i and -fb on j,
+// first the bonds inside each block in bond order, then the bonds between blocks k and k + 1
+// (even k, then odd k). Checked on cracked, drying 3D and 2D lattices of several blocks, without
+// shear (k_s = 0) and with the DLSM shear spring in 2D, with 1, 2 and 3 threads, across thread
+// changes, and where the scatter sweep stays (shear in 3D; a lattice the gather plan does not
+// fit), which must give the same bits too.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "dlsm/calibration.hpp"
+#include "dlsm/local_strain.hpp"
 #include "dlsm/model.hpp"
 
 using namespace dlsm;
 
 namespace {
 
-Model drying_block(const Lattice& L) {
+/// A drying, cracking block; shear = false: k_s = 0 (nu = 1/4 in 3D, 1/3 in 2D plane stress),
+/// true: the DLSM shear spring (nu = 0.2 in 3D, 0.3 in 2D plane stress, as the paper's scenes).
+Model drying_block(const Lattice& L, bool shear = false) {
   ModelParameters p;
-  // k_s = 0: nu = 1/4 in 3D, 1/3 in 2D plane stress.
-  const auto k = L.dim == 3 ? calibrate(1e5, 0.25, L.alpha(), Formulation::ThreeD)
-                            : calibrate(1e5, 1.0 / 3.0, L.alpha(), Formulation::PlaneStress);
+  const auto k = L.dim == 3 ? calibrate(1e5, shear ? 0.2 : 0.25, L.alpha(), Formulation::ThreeD)
+                            : calibrate(1e5, shear ? 0.3 : 1.0 / 3.0, L.alpha(), Formulation::PlaneStress);
   p.k_n = k.k_n;
   p.k_s = k.k_s;
   p.density = 1936.0;
@@ -40,6 +43,20 @@ Model drying_block(const Lattice& L) {
   return Model(L, p, r, choose_weak_bonds(L.n_bonds(), 0.3, 11));
 }
 
+/// 30 x 30 x 16 jittered cubic lattice: four sweep blocks.
+Lattice cube_of_four_blocks() {
+  auto L = cubic_lattice(0.03, 0.03, 0.016, 0.001);
+  jitter(L, 0.2, 3);
+  return L;
+}
+
+/// 300 x 70 jittered hexagonal lattice: six sweep blocks.
+Lattice strip_of_six_blocks() {
+  auto L = hexagonal_lattice(0.3, 0.06, 0.001, 0.004);
+  jitter(L, 0.2, 8);
+  return L;
+}
+
 /// The scatter sweep written out serially: the definition of the summation order.
 void scatter_reference(const Model& m, std::vector<double>* f, int min_blocks = 3) {
   const BondNetwork& bn = m.bonds();
@@ -49,6 +66,15 @@ void scatter_reference(const Model& m, std::vector<double>* f, int min_blocks = 
   const int D = m.dim();
   for (int c = 0; c < 3; ++c) f[c].assign(c < D ? n : 0, 0.0);
   auto& model = const_cast<Model&>(m);
+  // Local strains from a fresh operator on the current bond states (its own tests check it).
+  std::vector<double> x0[3], eps;
+  for (int c = 0; c < 3; ++c) x0[c] = m.reference_position(c);
+  const int S = sym_size(D);
+  if (p.k_s != 0.0) {
+    std::vector<double> x[3];
+    for (int c = 0; c < D; ++c) x[c] = model.position(c);
+    LocalStrainOperator(D, x0, bn).compute(x, bn, eps, 1);
+  }
   const auto bond = [&](std::size_t b) {
     const int i = bn.i[b], j = bn.j[b];
     double dx[3], r2 = 0.0;
@@ -66,10 +92,29 @@ void scatter_reference(const Model& m, std::vector<double>* f, int min_blocks = 
       F = un < 0.0 ? p.k_n * un : 0.0;
     }
     const double g = F / r;
+    double fb[3];
+    for (int c = 0; c < D; ++c) fb[c] = g * dx[c];
+    if (p.k_s != 0.0 && (s & kSpringIntact)) {
+      // DLSM shear spring: u_s = eps_b X - (X . eps_b X / l0^2) X, eps_b = eps_i + eps_j (the
+      // 1/2 in k_s), X = x0_j - x0_i.
+      double e[6], X[3], t[3], xt = 0.0;
+      for (int k = 0; k < S; ++k) e[k] = eps[i * S + k] + eps[j * S + k];
+      for (int c = 0; c < D; ++c) X[c] = x0[c][j] - x0[c][i];
+      if (D == 2) {
+        t[0] = e[0] * X[0] + e[2] * X[1];
+        t[1] = e[2] * X[0] + e[1] * X[1];
+      } else {
+        t[0] = e[0] * X[0] + e[3] * X[1] + e[4] * X[2];
+        t[1] = e[3] * X[0] + e[1] * X[1] + e[5] * X[2];
+        t[2] = e[4] * X[0] + e[5] * X[1] + e[2] * X[2];
+      }
+      for (int c = 0; c < D; ++c) xt += X[c] * t[c];
+      const double sn = xt / (L * L);
+      for (int c = 0; c < D; ++c) fb[c] += 0.5 * p.k_s * (t[c] - sn * X[c]);
+    }
     for (int c = 0; c < D; ++c) {
-      const double fb = g * dx[c];
-      f[c][i] += fb;
-      f[c][j] -= fb;
+      f[c][i] += fb[c];
+      f[c][j] -= fb[c];
     }
   };
   const int B = bn.block, nb = bn.n_blocks();
@@ -91,9 +136,9 @@ void scatter_reference(const Model& m, std::vector<double>* f, int min_blocks = 
 }  // namespace
 
 /// Drying, cracking steps, then the engine's forces against scatter_reference, 1-3 threads.
-static void expect_scatter_bits_after_cracking(const Lattice& L) {
-  Model m = drying_block(L);
-  ASSERT_EQ(m.parameters().k_s, 0.0);
+static void expect_scatter_bits_after_cracking(const Lattice& L, bool shear = false) {
+  Model m = drying_block(L, shear);
+  ASSERT_EQ(m.parameters().k_s != 0.0, shear);
   m.advance(250);
   ASSERT_GT(m.count_broken_springs(), 0u);
   ASSERT_GT(m.count_failed_water_bonds(), 0u);
@@ -108,19 +153,27 @@ static void expect_scatter_bits_after_cracking(const Lattice& L) {
   }
 }
 
-TEST(CentralSweep, ReproducesTheScatterOrderBitwise) {
-  auto L = cubic_lattice(0.03, 0.03, 0.016, 0.001);  // 30 x 30 x 16: four sweep blocks
-  jitter(L, 0.2, 3);
+TEST(GatherSweep, ReproducesTheScatterOrderBitwise) {
+  const Lattice L = cube_of_four_blocks();
   expect_scatter_bits_after_cracking(L);
 }
 
-TEST(CentralSweep, ReproducesTheScatterOrderBitwiseIn2D) {
-  auto L = hexagonal_lattice(0.3, 0.06, 0.001, 0.004);  // 300 x 70: 6 sweep blocks
-  jitter(L, 0.2, 8);
+TEST(GatherSweep, ReproducesTheScatterOrderBitwiseIn2D) {
+  const Lattice L = strip_of_six_blocks();
   expect_scatter_bits_after_cracking(L);
 }
 
-TEST(CentralSweep, KeepsTheScatterSweepWhereThePlanDoesNotFit) {
+TEST(GatherSweep, ReproducesTheScatterOrderBitwiseWithShearIn2D) {
+  const Lattice L = strip_of_six_blocks();
+  expect_scatter_bits_after_cracking(L, true);
+}
+
+TEST(GatherSweep, ShearIn3DKeepsTheScatterSweepWithTheSameBits) {
+  const Lattice L = cube_of_four_blocks();
+  expect_scatter_bits_after_cracking(L, true);
+}
+
+TEST(GatherSweep, KeepsTheScatterSweepWhereThePlanDoesNotFit) {
   // Particle 0 bonded to all 299 others: more bonds to higher-numbered particles than the
   // gather plan's slot bytes index.
   Lattice L;
@@ -150,10 +203,9 @@ TEST(CentralSweep, KeepsTheScatterSweepWhereThePlanDoesNotFit) {
   for (double v : m.position(0)) EXPECT_TRUE(std::isfinite(v));
 }
 
-TEST(CentralSweep, StepsBitwiseEqualForAnyThreadCount) {
-  auto L = cubic_lattice(0.03, 0.03, 0.016, 0.001);
-  jitter(L, 0.2, 3);
-  Model a = drying_block(L), b = drying_block(L);
+/// Steps with 1 thread against a run that changes its thread count (2, 3, 1, 2).
+static void expect_same_steps_for_any_thread_count(const Lattice& L, bool shear) {
+  Model a = drying_block(L, shear), b = drying_block(L, shear);
   a.set_threads(1);
   a.advance(300);
   for (int threads : {2, 3, 1, 2}) {  // b changes its thread count every 75 steps
@@ -170,4 +222,14 @@ TEST(CentralSweep, StepsBitwiseEqualForAnyThreadCount) {
     EXPECT_EQ(a.position(c), b.position(c));
     EXPECT_EQ(a.velocity(c), b.velocity(c));
   }
+}
+
+TEST(GatherSweep, StepsBitwiseEqualForAnyThreadCount) {
+  const Lattice L = cube_of_four_blocks();
+  expect_same_steps_for_any_thread_count(L, false);
+}
+
+TEST(GatherSweep, StepsBitwiseEqualForAnyThreadCountWithShearIn2D) {
+  const Lattice L = strip_of_six_blocks();
+  expect_same_steps_for_any_thread_count(L, true);
 }
