@@ -109,3 +109,6 @@ def test_bench_json_has_the_figures():
     assert out["n_particles"] == 1000
     assert out["n_bonds"] == 3 * 10 * 10 * 9 + 6 * 10 * 9 * 9  # 3 axes + 6 face diagonals
     assert out["laws_central"] == "normal"
+    # the 2D drying step of the paper's DLSM scenes, on about as many particles
+    assert out["laws_dlsm_2d"] == out["laws_dlsm"] == "normal+shear+water+failure"
+    assert out["bond_updates_per_s_dlsm_2d"] > 0 and 0.8 < out["n_particles_2d"] / 1000 < 1.25

@@ -1,4 +1,4 @@
-"""`dlsm bench`: throughput of the engine on a 3D lattice (bond updates per second, bytes per bond)."""
+"""`dlsm bench`: throughput of the engine on a 3D lattice and a 2D plate (bond updates per second, bytes per bond)."""
 from __future__ import annotations
 
 import resource
@@ -29,6 +29,18 @@ def bench_scene(n_side: int, water: bool) -> dict:
     return scene
 
 
+def bench_scene_2d(n_side: int) -> dict:
+    """The full drying step in 2D, the paper's DLSM scenes (plane stress, nu = 0.3: shear springs,
+    water bonds, failure checks): a square hexagonal plate of about n_side^3 particles."""
+    d = 1e-3
+    side = round((n_side**3 * 3**0.5 / 2) ** 0.5) * d  # rows are d sqrt(3) / 2 apart
+    scene = bench_scene(n_side, water=True)
+    scene["name"] = "bench-dlsm-2d"
+    scene["geometry"] = {"model": "2d", "length": side, "width": side, "thickness": 4 * d, "spacing": d}
+    scene["material"].update(nu=0.3, formulation="plane_stress")
+    return scene
+
+
 def measure(scene: dict, steps: int, repeats: int, threads: int | None) -> dict:
     sim = build(scene, threads=threads)
     m = sim.model
@@ -51,6 +63,7 @@ def measure(scene: dict, steps: int, repeats: int, threads: int | None) -> dict:
 def run_bench(n_side: int = 50, steps: int = 100, repeats: int = 5, threads: int | None = None) -> dict:
     central = measure(bench_scene(n_side, water=False), steps, repeats, threads)
     full = measure(bench_scene(n_side, water=True), steps, repeats, threads)
+    flat = measure(bench_scene_2d(n_side), steps, repeats, threads)
     return {
         "n_particles": central["n_particles"],
         "n_bonds": central["n_bonds"],
@@ -59,9 +72,13 @@ def run_bench(n_side: int = 50, steps: int = 100, repeats: int = 5, threads: int
         "repeats": repeats,
         "bond_updates_per_s_central": central["bond_updates_per_s"],
         "bond_updates_per_s_dlsm": full["bond_updates_per_s"],
+        "bond_updates_per_s_dlsm_2d": flat["bond_updates_per_s"],
+        "n_particles_2d": flat["n_particles"],
+        "n_bonds_2d": flat["n_bonds"],
         "bytes_per_bond": full["bytes_per_bond"],
         "bytes_per_bond_central": central["bytes_per_bond"],
         "laws_central": central["laws"],
         "laws_dlsm": full["laws"],
+        "laws_dlsm_2d": flat["laws"],
         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
     }

@@ -22,7 +22,7 @@ def _parser() -> argparse.ArgumentParser:
     c = sub.add_parser("check", help="validate a scene and print it with its defaults filled in")
     c.add_argument("scene")
     c.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE")
-    b = sub.add_parser("bench", help="engine throughput on a 3D lattice")
+    b = sub.add_parser("bench", help="engine throughput on a 3D lattice (and a 2D DLSM plate)")
     b.add_argument("--json", action="store_true", help="print one JSON object")
     b.add_argument("--size", type=int, default=50, help="particles per cube side (default 50: 125,000)")
     b.add_argument("--steps", type=int, default=100)
