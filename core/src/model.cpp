@@ -128,6 +128,19 @@ void Model::prepare_sweep() {
   std::stable_sort(restraint_order_.begin(), restraint_order_.end(), [&](int a, int b) {
     return restraints_.particle[a] < restraints_.particle[b];
   });
+  const auto& rp = restraints_.particle;
+  const int nq = static_cast<int>(restraints_.size());
+  restraint_lane_.assign(nq, 0);
+  constexpr int kLanes = lanes::kLanes;
+  for (int q = 0; q + kLanes <= nq; ++q) {
+    const int r0 = restraint_order_[q];
+    bool same = q + kLanes == nq || rp[restraint_order_[q + kLanes]] != rp[r0] + kLanes - 1;
+    for (int t = 1; t < kLanes && same; ++t) {
+      const int r = restraint_order_[q + t];
+      same = r == r0 + t && rp[r] == rp[r0] + t && restraints_.mask[r] == restraints_.mask[r0];
+    }
+    restraint_lane_[q] = same;
+  }
   restraint_block_.assign(nb + 1, 0);
   for (std::size_t r = 0; r < restraints_.size(); ++r)
     ++restraint_block_[restraints_.particle[r] / bonds_.block + 1];
@@ -173,6 +186,31 @@ inline void Model::restrain(int q, const double* const* x, double a2, double* co
   for (int c = 0; c < D; ++c) v[c][p] += a2 * fr[c];
 }
 
+template <int D>
+inline bool Model::restrain_four(int q, const double* const* x, double a2, double* const* v) {
+  // restrain<D> of restraints q .. q + 3 (restraint_lane_[q]) as lanes, the same operations lane
+  // by lane; false, with nothing written, if any of them slips (then restrain<D> runs them).
+  using lanes::load;
+  const int r = restraint_order_[q], p = restraints_.particle[r];
+  const std::uint8_t mask = restraints_.mask[r];
+  const Lanes kr = load(restraints_.stiffness.data() + r), cap = load(restraints_.capacity.data() + r);
+  Lanes fr[D], f2 = {0.0, 0.0, 0.0, 0.0};
+  for (int c = 0; c < D; ++c) {
+    fr[c] = Lanes{0.0, 0.0, 0.0, 0.0};
+    if (!(mask >> c & 1)) continue;
+    const Lanes du = load(x[c] + p) - load(x0_[c].data() + p) - load(restraints_.anchor[c].data() + r);
+    fr[c] = -kr * du;
+    f2 += fr[c] * fr[c];
+  }
+  const Mask slip = f2 > cap * cap;
+  if (slip[0] | slip[1] | slip[2] | slip[3]) return false;
+  for (int c = 0; c < D; ++c) {
+    const Lanes vn = load(v[c] + p) + a2 * fr[c];
+    std::memcpy(v[c] + p, &vn, sizeof vn);
+  }
+  return true;
+}
+
 template <int D, bool Shear, bool Water, bool Check>
 void Model::step_kernel(double eps_s) {
   const View<D> w = view<D>(x_, eps_);
@@ -205,6 +243,11 @@ void Model::step_kernel(double eps_s) {
           for (int c = 0; c < D; ++c) {
             const Lanes vn = a1 * lanes::load(v[c] + p) + a2 * f[c];
             std::memcpy(v[c] + p, &vn, sizeof vn);
+          }
+          if (q < nq && m->restraint_lane_[q] && (*rp)[m->restraint_order_[q]] == p &&
+              m->restrain_four<D>(q, x, a2, v)) {
+            q += kL;
+            return;
           }
           for (int t = 0; t < kL; ++t) restraints_of(p + t);
         }

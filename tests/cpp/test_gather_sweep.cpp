@@ -19,7 +19,7 @@ namespace {
 
 /// A drying, cracking block; shear = false: k_s = 0 (nu = 1/4 in 3D, 1/3 in 2D plane stress),
 /// true: the DLSM shear spring (nu = 0.2 in 3D, 0.3 in 2D plane stress, as the paper's scenes).
-Model drying_block(const Lattice& L, bool shear = false) {
+Model drying_block(const Lattice& L, bool shear = false, const Restraints* restraints = nullptr) {
   ModelParameters p;
   const auto k = L.dim == 3 ? calibrate(1e5, shear ? 0.2 : 0.25, L.alpha(), Formulation::ThreeD)
                             : calibrate(1e5, shear ? 0.3 : 1.0 / 3.0, L.alpha(), Formulation::PlaneStress);
@@ -40,7 +40,7 @@ Model drying_block(const Lattice& L, bool shear = false) {
   for (std::size_t q = 0; q < L.n_particles(); ++q)
     if (L.dim == 2 ? q % 3 == 0 : L.x0[2][q] < 0.5e-3)  // base (3D), every third particle (2D)
       r.add(static_cast<int>(q), 200.0, 1.0, 3);
-  return Model(L, p, r, choose_weak_bonds(L.n_bonds(), 0.3, 11));
+  return Model(L, p, restraints ? *restraints : r, choose_weak_bonds(L.n_bonds(), 0.3, 11));
 }
 
 /// 30 x 30 x 16 jittered cubic lattice: four sweep blocks.
@@ -232,4 +232,36 @@ TEST(GatherSweep, StepsBitwiseEqualForAnyThreadCount) {
 TEST(GatherSweep, StepsBitwiseEqualForAnyThreadCountWithShearIn2D) {
   const Lattice L = strip_of_six_blocks();
   expect_same_steps_for_any_thread_count(L, true);
+}
+
+/// A restraint on every particle, weak enough to slip, on both in-plane axes except for a band
+/// of x only; added in particle order (four consecutive ones run as lanes) or in reverse
+/// (never as lanes: their storage is not consecutive). Each spring acts on its own particle
+/// alone, so both orders must give the same bits.
+static void expect_restraint_lanes_give_the_scalar_bits(const Lattice& L, bool shear) {
+  Restraints fwd, rev;
+  const int n = static_cast<int>(L.n_particles());
+  const auto mask = [&](int q) -> std::uint8_t { return q % 97 < 10 ? 1 : 3; };
+  for (int q = 0; q < n; ++q) fwd.add(q, 200.0, 2e-3, mask(q));
+  for (int q = n - 1; q >= 0; --q) rev.add(q, 200.0, 2e-3, mask(q));
+  Model a = drying_block(L, shear, &fwd), b = drying_block(L, shear, &rev);
+  a.set_threads(2);
+  b.set_threads(2);
+  a.advance(300);
+  b.advance(300);
+  int slipped = 0;
+  for (int q = 0; q < n; ++q) slipped += a.restraints().anchor[0][q] != 0.0;
+  ASSERT_GT(slipped, 0);
+  ASSERT_LT(slipped, n);
+  ASSERT_GT(a.events().size(), 0u);
+  ASSERT_EQ(a.events().size(), b.events().size());
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_EQ(a.position(c), b.position(c));
+    EXPECT_EQ(a.velocity(c), b.velocity(c));
+  }
+}
+
+TEST(GatherSweep, RestraintLanesGiveTheScalarBits) {
+  expect_restraint_lanes_give_the_scalar_bits(cube_of_four_blocks(), false);
+  expect_restraint_lanes_give_the_scalar_bits(strip_of_six_blocks(), true);
 }

@@ -118,6 +118,8 @@ class Model {
   void prepare_sweep();
   template <int D>
   void restrain(int q, const double* const* x, double a2, double* const* v);
+  template <int D>
+  bool restrain_four(int q, const double* const* x, double a2, double* const* v);
   void one_step();
   void apply_failures();
   void check_health() const;
@@ -144,6 +146,9 @@ class Model {
   std::vector<double> work_;  // bond forces of the step, dim x N
   std::vector<std::int32_t> restraint_order_;  // restraints by particle
   std::vector<std::int32_t> restraint_block_;  // their start per sweep block (n_blocks + 1)
+  // 1: restraints q .. q + 3 (in restraint_order_) are the only ones of four consecutive
+  // particles, stored consecutively, with one mask (restrain_four may run them as lanes)
+  std::vector<std::uint8_t> restraint_lane_;
   bool gather_on_ = false;                  // gather sweep (prepare_sweep says where)
   GatherPlan gather_;                       // its plan
   std::vector<std::vector<double>> rings_;  // its bond quantities, one ring per thread
