@@ -15,9 +15,9 @@ enum BondState : std::uint8_t {
 };
 
 /// Bonds stored once (i < j, sorted by i, then j) plus a CSR list of half-bonds per particle (local
-/// strain, particle stress). The force sweep goes over the bonds in order and scatters each
-/// bond to both ends, in fixed particle blocks (model.cpp): deterministic for any thread count,
-/// no atomics.
+/// strain, particle stress, the gather sweep). The force sweeps compute each bond once and sum
+/// every particle's bonds in an order fixed by the fixed particle blocks below (scatter_sweep.hpp,
+/// gather_sweep.hpp): deterministic for any thread count, no atomics.
 struct BondNetwork {
   std::vector<std::int32_t> i, j;     ///< bond end particles
   std::vector<double> l0;             ///< rest length [m]

@@ -18,7 +18,7 @@ struct GatherPlan {
   std::vector<std::uint8_t> slot;         ///< per half-bond: its bond's place in the lower end's up-row
   std::vector<std::uint8_t> up_lane;      ///< 1: i .. i + 3 share their up-row offsets j - i
   std::vector<std::uint8_t> gather_lane;  ///< 1: p .. p + 3 share offsets, rotation and slots
-  int ring_len = 0;    ///< ring length: a power of two > reach + kChunk
+  int ring_len = 0;    ///< ring length: a power of two >= reach + kChunk + kLanes
   int ring_slots = 0;  ///< longest up-row
 
   GatherPlan() = default;

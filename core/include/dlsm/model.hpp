@@ -143,7 +143,7 @@ class Model {
   std::vector<Event> events_;
   std::vector<std::vector<std::pair<std::int32_t, std::int8_t>>> pending_;  // per thread
   std::vector<int> thread_ids_;
-  std::vector<double> work_;  // bond forces of the step, dim x N
+  std::vector<double> work_;  // bond forces of the step, dim x N (scatter sweep; else empty)
   std::vector<std::int32_t> restraint_order_;  // restraints by particle
   std::vector<std::int32_t> restraint_block_;  // their start per sweep block (n_blocks + 1)
   // 1: restraints q .. q + 3 (in restraint_order_) are the only ones of four consecutive
