@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include "dlsm/bond_network.hpp"
+#include "dlsm/build_target.hpp"
 #include "dlsm/calibration.hpp"
 #include "dlsm/drying_schedule.hpp"
 #include "dlsm/errors.hpp"
@@ -36,6 +37,7 @@ std::vector<T> to_vector(py::array_t<T, py::array::c_style | py::array::forcecas
 PYBIND11_MODULE(_core, m) {
   m.doc() = "DLSM engine (C++17 core)";
   m.attr("__version__") = DLSM_VERSION;
+  m.attr("build_target") = build_target();  // compiler and instruction set of the engine
 #ifdef DLSM_HAVE_OPENMP
   m.attr("openmp") = true;
 #else

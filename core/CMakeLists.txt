@@ -1,5 +1,6 @@
 # The engine: plain C++17, no Python, no files, no YAML.
 add_library(dlsm_core STATIC
+  src/build_target.cpp
   src/calibration.cpp
   src/drying_schedule.cpp
   src/lattice.cpp

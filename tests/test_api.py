@@ -70,8 +70,11 @@ def test_run_scene_dataset_has_design_section_6_content():
                 "event_kind"):
         assert var in ds, var
     for attr in ("scene_json", "seed", "git_commit", "dlsm_version", "threads", "wall_time_s",
-                 "scene.material.E", "k_n", "alpha", "dt", "laws"):
+                 "scene.material.E", "k_n", "alpha", "dt", "laws", "engine_build"):
         assert attr in ds.attrs or f"scene.{attr}" in ds.attrs, attr
+    # the engine's compiler and instruction set (shear bits can differ between them)
+    compiler, _, isa = ds.attrs["engine_build"].partition(";")
+    assert compiler.split()[0] in ("gcc", "clang") and isa.strip()
     assert ds.x0.attrs["units"] == "m"
     assert ds.w.values[0] == pytest.approx(0.319) and ds.w.values[-1] == pytest.approx(0.22)
     # Event log and per-bond failure steps agree.

@@ -1,4 +1,4 @@
-"""Provenance stored with every result: code version, git commit, host, time."""
+"""Provenance stored with every result: code version, git commit, engine build, host, time."""
 from __future__ import annotations
 
 import datetime
@@ -30,6 +30,8 @@ def provenance() -> dict:
         "dlsm_version": _core.__version__,
         "git_commit": git_commit(),
         "openmp": int(_core.openmp),
+        # shear scenes can differ in the last bits between instruction sets (README, known limits)
+        "engine_build": _core.build_target,
         "host": platform.node(),
         "python": platform.python_version(),
         "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
