@@ -155,7 +155,7 @@ class GatherSweep {
   int gather_unit(int p, int hi, Sink& sink) {
     const int k0 = row_[p], k1 = block_start_entry(row_, nbr_, p, block_), k2 = row_[p + 1];
     const int lo[2] = {k1, k0}, hi_[2] = {k2, k1};
-    if (Shear) return gather_forces(p, hi, lo, hi_, sink);
+    if constexpr (Shear) return gather_forces(p, hi, lo, hi_, sink);
     if (gather_lane_[p] && p + kL <= hi) {
       Lanes f[D], xp[D];
       for (int c = 0; c < D; ++c) { f[c] = Lanes{0.0, 0.0, 0.0, 0.0}; xp[c] = lanes::load(w_.x[c] + p); }

@@ -128,13 +128,14 @@ void Model::prepare_sweep() {
   std::stable_sort(restraint_order_.begin(), restraint_order_.end(), [&](int a, int b) {
     return restraints_.particle[a] < restraints_.particle[b];
   });
+  // Lane groups of restraints (each particle has at most one: Restraints::validate).
   const auto& rp = restraints_.particle;
   const int nq = static_cast<int>(restraints_.size());
   restraint_lane_.assign(nq, 0);
   constexpr int kLanes = lanes::kLanes;
   for (int q = 0; q + kLanes <= nq; ++q) {
     const int r0 = restraint_order_[q];
-    bool same = q + kLanes == nq || rp[restraint_order_[q + kLanes]] != rp[r0] + kLanes - 1;
+    bool same = true;
     for (int t = 1; t < kLanes && same; ++t) {
       const int r = restraint_order_[q + t];
       same = r == r0 + t && rp[r] == rp[r0] + t && restraints_.mask[r] == restraints_.mask[r0];
@@ -524,7 +525,7 @@ std::size_t Model::count_failed_water_bonds() const {
 
 std::size_t Model::bytes() const {
   std::size_t b = bonds_.bytes() + restraints_.bytes() + eps_.size() * 8 + work_.size() * 8 +
-                  (restraint_order_.size() + restraint_block_.size()) * 4 +
+                  (restraint_order_.size() + restraint_block_.size()) * 4 + restraint_lane_.size() +
                   strain_op_.bytes() + events_.size() * sizeof(Event) + gather_.bytes();
   for (const auto& r : rings_) b += r.size() * 8;
   for (int c = 0; c < 3; ++c) b += (x0_[c].size() + x_[c].size() + v_[c].size()) * 8;

@@ -146,8 +146,8 @@ class Model {
   std::vector<double> work_;  // bond forces of the step, dim x N (scatter sweep; else empty)
   std::vector<std::int32_t> restraint_order_;  // restraints by particle
   std::vector<std::int32_t> restraint_block_;  // their start per sweep block (n_blocks + 1)
-  // 1: restraints q .. q + 3 (in restraint_order_) are the only ones of four consecutive
-  // particles, stored consecutively, with one mask (restrain_four may run them as lanes)
+  // 1: restraints q .. q + 3 (in restraint_order_) belong to four consecutive particles, are
+  // stored consecutively and have one mask (restrain_four may run them as lanes)
   std::vector<std::uint8_t> restraint_lane_;
   bool gather_on_ = false;                  // gather sweep (prepare_sweep says where)
   GatherPlan gather_;                       // its plan
