@@ -1,8 +1,8 @@
 #include "dlsm/local_strain.hpp"
 
 #include "lanes.hpp"
+#include "strain_inverse.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -10,40 +10,6 @@
 namespace dlsm {
 
 namespace {
-
-constexpr double kMinConditioning = 0.2;
-
-template <int D>
-void invert_particle(int p, const std::vector<double>* x0, const BondNetwork& bn, double* out) {
-  using Mat = Eigen::Matrix<double, D, D>;
-  Mat A = Mat::Zero();
-  for (int k = bn.row[p]; k < bn.row[p + 1]; ++k) {
-    if (!(bn.state[bn.bond[k]] & kSpringIntact)) continue;
-    Eigen::Matrix<double, D, 1> X;
-    for (int c = 0; c < D; ++c) X[c] = x0[c][bn.nbr[k]] - x0[c][p];
-    A += X * X.transpose();
-  }
-  Eigen::SelfAdjointEigenSolver<Mat> es(A);
-  const auto ev = es.eigenvalues();
-  const double lmax = ev.maxCoeff(), lmin = ev.minCoeff();
-  constexpr int S = sym_size(D);
-  // A neighbourhood that does not span the space, or spans it badly, gets no strain (never NaN).
-  // Badly means lambda_min < kMinConditioning lambda_max: a near-colinear pair of bonds left by
-  // cracking would otherwise amplify noise by lambda_max / lambda_min into the shear forces and
-  // push omega_max past the step chosen at the start (found by tests/test_hard_cases.py). Intact
-  // neighbourhoods pass: hexagonal interior 1, edge 0.6, corner 1/3; cubic faces, edges, corners.
-  if (!(lmax > 0.0) || lmin < kMinConditioning * lmax) {
-    for (int s = 0; s < S; ++s) out[s] = 0.0;
-    return;
-  }
-  const Mat inv = es.eigenvectors() * ev.cwiseInverse().asDiagonal() * es.eigenvectors().transpose();
-  if constexpr (D == 2) {
-    out[0] = inv(0, 0); out[1] = inv(1, 1); out[2] = inv(0, 1);
-  } else {
-    out[0] = inv(0, 0); out[1] = inv(1, 1); out[2] = inv(2, 2);
-    out[3] = inv(0, 1); out[4] = inv(0, 2); out[5] = inv(1, 2);
-  }
-}
 
 // (Tried: AVX2 over the 3 columns or over 4 half-bonds; both slower than this scalar loop.)
 /// H_p = sum_j (u_j - u_p) X_pj^T over the intact bonds of p, each element summed in row order.
@@ -197,8 +163,8 @@ LocalStrainOperator::LocalStrainOperator(int dim, const std::vector<double>* x0,
 
 void LocalStrainOperator::update_particle(int p, const BondNetwork& bonds) {
   double* out = &a_inv_[static_cast<std::size_t>(p) * sym_size(dim_)];
-  if (dim_ == 2) invert_particle<2>(p, x0_, bonds, out);
-  else invert_particle<3>(p, x0_, bonds, out);
+  if (dim_ == 2) detail_::invert_particle<2>(p, x0_, bonds, out);
+  else detail_::invert_particle<3>(p, x0_, bonds, out);
   if (!item_kind_.empty()) {
     const auto it = std::upper_bound(item_start_.begin(), item_start_.end(), p) - 1;
     refresh_item(static_cast<int>(it - item_start_.begin()), bonds);

@@ -1,0 +1,84 @@
+// Fingerprint of the engine's arithmetic: runs three small drying, cracking scenes and prints a
+// hash of every bit of their final state (positions, velocities, failure events). The test
+// `cross_build_bits` (CMakeLists.txt) builds this program twice, against the engine tuned for the
+// build machine (-march=native) and against a generic x86-64 build, and requires the same output:
+// results must not depend on the instruction set the engine was compiled for.
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+
+#include "dlsm/calibration.hpp"
+#include "dlsm/model.hpp"
+
+using namespace dlsm;
+
+namespace {
+
+/// FNV-1a over raw bytes.
+struct Hash {
+  std::uint64_t h = 1469598103934665603ull;
+  void add(const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t k = 0; k < n; ++k) { h ^= b[k]; h *= 1099511628211ull; }
+  }
+};
+
+/// A jittered block drying with water bonds, weak bonds, spring failure and restraints on every
+/// third particle; shear: the DLSM shear spring (nu = 0.3 in 2D plane stress, 0.2 in 3D), else
+/// k_s = 0 (nu = 1/4 in 3D).
+std::uint64_t run(Lattice L, bool shear, std::int64_t steps) {
+  jitter(L, 0.2, 5);
+  ModelParameters p;
+  const auto k = L.dim == 3 ? calibrate(1e5, shear ? 0.2 : 0.25, L.alpha(), Formulation::ThreeD)
+                            : calibrate(1e5, 0.3, L.alpha(), Formulation::PlaneStress);
+  p.k_n = k.k_n;
+  p.k_s = k.k_s;
+  p.density = 1936.0;
+  p.damping = 10.0;
+  p.water_bonds = true;
+  p.air_entry_strain = 0.02;
+  p.weak_factor = 0.3;
+  p.spring_failure = true;
+  p.failure_strain = 0.002;
+  p.drying.a = exponent_from_volumetric_strain(0.145);
+  p.drying.w0 = 0.319;
+  p.drying.w_final = 0.22;
+  p.drying_steps = steps / 2;
+  Restraints r;
+  for (std::size_t q = 0; q < L.n_particles(); q += 3) r.add(static_cast<int>(q), 200.0, 1.0, 3);
+  Model m(L, p, r, choose_weak_bonds(L.n_bonds(), 0.3, 11));
+  m.advance(steps);
+  Hash h;
+  for (int c = 0; c < m.dim(); ++c) {
+    h.add(m.position(c).data(), m.position(c).size() * sizeof(double));
+    h.add(m.velocity(c).data(), m.velocity(c).size() * sizeof(double));
+  }
+  for (const Event& e : m.events()) {
+    h.add(&e.step, sizeof e.step);
+    h.add(&e.w, sizeof e.w);
+    h.add(&e.bond, sizeof e.bond);
+    h.add(&e.kind, sizeof e.kind);
+  }
+  std::printf("  %zu events", m.events().size());
+  return h.h;
+}
+
+}  // namespace
+
+int main() {
+  const struct {
+    const char* name;
+    Lattice lattice;
+    bool shear;
+  } scenes[] = {
+      {"2d_shear", hexagonal_lattice(0.12, 0.04, 0.001, 0.004), true},
+      {"3d_shear", cubic_lattice(0.016, 0.016, 0.008, 0.001), true},
+      {"3d_central", cubic_lattice(0.016, 0.016, 0.008, 0.001), false},
+  };
+  for (const auto& s : scenes) {
+    std::printf("%s:", s.name);
+    const std::uint64_t h = run(s.lattice, s.shear, 1200);
+    std::printf("  hash %016llx\n", static_cast<unsigned long long>(h));
+  }
+  return 0;
+}
