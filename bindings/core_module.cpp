@@ -11,6 +11,7 @@
 #include "dlsm/errors.hpp"
 #include "dlsm/lattice.hpp"
 #include "dlsm/model.hpp"
+#include "dlsm/portable_math.hpp"
 #include "dlsm/restraint.hpp"
 
 namespace py = pybind11;
@@ -68,6 +69,10 @@ PYBIND11_MODULE(_core, m) {
   m.def("max_poisson_ratio", &max_poisson_ratio);
   m.def("exponent_from_volumetric_strain", &exponent_from_volumetric_strain,
         "a = -ln(1 - eps_v^f / 3) (paper eq 14)");
+  m.def("expm1_portable", &expm1_portable, py::arg("x"),
+        "e^x - 1, with the same bits on every machine (the engine's drying law, eq 5)");
+  m.def("log1p_portable", &log1p_portable, py::arg("y"),
+        "ln(1 + y), with the same bits on every machine (eq 14)");
 
   py::enum_<DryingLaw>(m, "DryingLaw")
       .value("exponential", DryingLaw::Exponential)

@@ -9,6 +9,7 @@ function(dlsm_core_library name native)
     src/lattice.cpp
     src/bond_network.cpp
     src/local_strain.cpp
+    src/portable_math.cpp
     src/strain_inverse.cpp
     src/restraint.cpp
     src/gather_plan.cpp

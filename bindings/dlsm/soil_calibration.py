@@ -13,8 +13,6 @@ Anchors (each with its source in config/config.yaml):
 """
 from __future__ import annotations
 
-import math
-
 from . import _core
 
 GS = 27.1 / 9.81  # specific gravity of Bioley silt, from Table 1 (unit weight of solids / gamma_w)
@@ -26,9 +24,10 @@ def saturation_w0(eps_v_final: float, w_final: float, gs: float = GS) -> float:
 
 
 def shrinkage_at(w: float, a: float, w0: float, w_final: float) -> float:
-    """eps_s of eq 5 at water content w (w falls linearly with t; extended past t = tau)."""
+    """eps_s of eq 5 at water content w (w falls linearly with t; extended past t = tau). The
+    engine's expm1, not math.expm1: the C library's differs by machine in the last bit."""
     s = (w0 - w) / (w0 - w_final)
-    return -math.expm1(-a * s)
+    return -_core.expm1_portable(-a * s)
 
 
 def calibrate_soil(anchors: dict) -> dict:

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dlsm/errors.hpp"
+#include "dlsm/portable_math.hpp"
 
 namespace dlsm {
 
@@ -20,7 +21,7 @@ void DryingSchedule::validate() const {
 
 double DryingSchedule::shrinkage_strain(double t) const {
   const double s = std::min(std::max(t / tau, 0.0), 1.0);
-  if (law == DryingLaw::Exponential) return -std::expm1(-a * s);  // eq 5: 1 - exp(-a t/tau)
+  if (law == DryingLaw::Exponential) return -expm1_portable(-a * s);  // eq 5: 1 - exp(-a t/tau)
   return eps_v_final / 3.0 * s;                                   // eq 6, per direction
 }
 
@@ -31,7 +32,7 @@ double DryingSchedule::water_content(double t) const {
 
 double exponent_from_volumetric_strain(double eps_v_final) {
   require_range("eps_v_final (final volumetric strain)", eps_v_final, 0.0, 3.0);
-  return -std::log1p(-eps_v_final / 3.0);  // eq 14
+  return -log1p_portable(-eps_v_final / 3.0);  // eq 14
 }
 
 }  // namespace dlsm

@@ -21,6 +21,12 @@ add_test(NAME cross_build_bits
          COMMAND ${CMAKE_COMMAND} -DA=$<TARGET_FILE:dlsm_fingerprint>
                  -DB=$<TARGET_FILE:dlsm_fingerprint_generic>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake)
+# cross_cpu_libm_bits: the same with glibc's FMA and AVX2 code paths off (glibc.cpu.hwcaps), as
+# on a CPU without them; where neither is present, or without glibc, both runs are alike anyway.
+add_test(NAME cross_cpu_libm_bits
+         COMMAND ${CMAKE_COMMAND} -DA=$<TARGET_FILE:dlsm_fingerprint>
+                 -DB=$<TARGET_FILE:dlsm_fingerprint> -DENV_B=GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake)
 
 # no_fused_multiply_add: the engine compiled for this machine holds no fused multiply-add
 # instruction (compilers may emit them even under -ffp-contract=off: GCC's vectoriser did in the

@@ -2,12 +2,17 @@
 // hash of every bit of their final state (positions, velocities, failure events). The test
 // `cross_build_bits` (CMakeLists.txt) builds this program twice, against the engine tuned for the
 // build machine (-march=native) and against a generic x86-64 build, and requires the same output:
-// results must not depend on the instruction set the engine was compiled for.
+// results must not depend on the instruction set the engine was compiled for. The test
+// `cross_cpu_libm_bits` runs it again with glibc's FMA and AVX2 code paths switched off (as on a
+// CPU without them): results must not depend on the C library's choice of code path either.
+// The first line hashes the drying law's transcendental functions over many arguments (eqs 5,
+// 14): the C library's expm1 differs between those paths for about 1 argument in 1,400.
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 
 #include "dlsm/calibration.hpp"
+#include "dlsm/drying_schedule.hpp"
 #include "dlsm/model.hpp"
 
 using namespace dlsm;
@@ -65,7 +70,28 @@ std::uint64_t run(Lattice L, bool shear, std::int64_t steps) {
 
 }  // namespace
 
+/// eps_s(t) of eq 5 at 200,001 times for three exponents a (eq 14, from three eps_v^f).
+std::uint64_t drying_law() {
+  Hash h;
+  for (double eps_v : {0.145, 0.3, 1.7}) {
+    DryingSchedule d;
+    d.a = exponent_from_volumetric_strain(eps_v);
+    d.tau = 1.0;
+    h.add(&d.a, sizeof d.a);
+    for (int k = 0; k <= 200000; ++k) {
+      const double e = d.shrinkage_strain(k * 5e-6);
+      h.add(&e, sizeof e);
+    }
+  }
+  for (int k = 1; k <= 100000; ++k) {
+    const double a = exponent_from_volumetric_strain(k * 2.9e-5);
+    h.add(&a, sizeof a);
+  }
+  return h.h;
+}
+
 int main() {
+  std::printf("drying_law:  hash %016llx\n", static_cast<unsigned long long>(drying_law()));
   const struct {
     const char* name;
     Lattice lattice;
