@@ -25,7 +25,9 @@ function(dlsm_core_library name native)
       TARGET_DIRECTORY ${name} PROPERTIES COMPILE_OPTIONS "-fno-tree-vectorize")
   endif()
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/include)
-  target_link_libraries(${name} PUBLIC Eigen3::Eigen)
+  # PRIVATE: Eigen is for strain_inverse.cpp alone, built with EIGEN_DONT_VECTORIZE; another file
+  # instantiating the same Eigen templates vectorised could have the linker keep that copy.
+  target_link_libraries(${name} PRIVATE Eigen3::Eigen)
   # -fno-math-errno: sqrt need not set errno, so it compiles to one instruction without a
   # branch; results are unchanged (IEEE sqrt is exactly rounded either way). -ffp-contract=off:
   # no fused multiply-adds, so the vector lanes and the scalar loops give the same bits on every

@@ -72,7 +72,7 @@ def test_run_scene_dataset_has_design_section_6_content():
     for attr in ("scene_json", "seed", "git_commit", "dlsm_version", "threads", "wall_time_s",
                  "scene.material.E", "k_n", "alpha", "dt", "laws", "engine_build"):
         assert attr in ds.attrs or f"scene.{attr}" in ds.attrs, attr
-    # the engine's compiler and instruction set (shear bits can differ between them)
+    # the engine's compiler and instruction set (provenance; the bits do not depend on them)
     compiler, _, isa = ds.attrs["engine_build"].partition(";")
     assert compiler.split()[0] in ("gcc", "clang") and isa.strip()
     assert ds.x0.attrs["units"] == "m"

@@ -29,6 +29,8 @@ def arguments(lo: float, hi: float, n: int, seed: int) -> list[float]:
 def test_expm1_is_correctly_rounded():
     # the engine's range: -a t/tau in (-1, 0]; beyond it, the halving and doubling steps
     xs = arguments(-1.0, 0.0, 8000, 1) + arguments(-40.0, 40.0, 2000, 2) + [-700.0, 700.0, 1e-320]
+    # near overflow (e^x - 1 is e^x there; DBL_MAX = e^709.7827128933840)
+    xs += arguments(700.0, 709.78, 300, 5) + [709.7827128784829, 709.782712893384]
     bad = [x for x in xs if _core.expm1_portable(x) != nearest_double(mpmath.expm1(mpmath.mpf(x)))]
     assert not bad, f"{len(bad)} of {len(xs)} not correctly rounded, e.g. {bad[:3]}"
 
@@ -36,12 +38,18 @@ def test_expm1_is_correctly_rounded():
 def test_log1p_is_correctly_rounded():
     # the engine's range: -eps_v^f / 3 in (-1, 0]
     ys = arguments(-0.999, 0.0, 8000, 3) + arguments(0.0, 1e6, 1000, 4)
+    ys += [10.0 ** e for e in range(290, 309)] + [2.0**1000, 1.7976931348623157e308]
+    ys += [-1 + k * 2.0**-53 for k in range(1, 200)]
     bad = [y for y in ys if _core.log1p_portable(y) != nearest_double(mpmath.log1p(mpmath.mpf(y)))]
     assert not bad, f"{len(bad)} of {len(ys)} not correctly rounded, e.g. {bad[:3]}"
 
 
 def test_special_values():
-    assert _core.expm1_portable(0.0) == 0.0 and _core.log1p_portable(0.0) == 0.0
+    for zero in (0.0, -0.0):  # e^x - 1 and ln(1 + y) keep the sign of zero
+        assert math.copysign(1, _core.expm1_portable(zero)) == math.copysign(1, zero)
+        assert math.copysign(1, _core.log1p_portable(zero)) == math.copysign(1, zero)
+    assert _core.expm1_portable(709.7827128933841) == math.inf  # just above DBL_MAX
+    assert _core.expm1_portable(709.79) == math.inf
     assert _core.expm1_portable(-1000.0) == -1.0
     assert _core.expm1_portable(1000.0) == math.inf
     assert _core.log1p_portable(-1.0) == -math.inf
@@ -57,3 +65,4 @@ def test_drying_law_uses_them(eps_v):
     d.a, d.tau = a, 2.0
     for t in (0.1, 0.7, 1.3, 2.0):
         assert d.shrinkage_strain(t) == -_core.expm1_portable(-a * t / 2.0)  # eq 5
+    assert math.copysign(1, d.shrinkage_strain(0.0)) == 1.0  # +0, not -0, before drying

@@ -30,7 +30,7 @@ def provenance() -> dict:
         "dlsm_version": _core.__version__,
         "git_commit": git_commit(),
         "openmp": int(_core.openmp),
-        # shear scenes can differ in the last bits between instruction sets (README, known limits)
+        # the results do not depend on it (README, Reproducibility); kept to show where they ran
         "engine_build": _core.build_target,
         "host": platform.node(),
         "python": platform.python_version(),

@@ -7,6 +7,7 @@
 // CPU without them): results must not depend on the C library's choice of code path either.
 // The first line hashes the drying law's transcendental functions over many arguments (eqs 5,
 // 14): the C library's expm1 differs between those paths for about 1 argument in 1,400.
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -90,7 +91,23 @@ std::uint64_t drying_law() {
   return h.h;
 }
 
-int main() {
+/// The C library's expm1 and log1p over the arguments of drying_law (--libm-probe): shows that
+/// GLIBC_TUNABLES did switch glibc's code path, so cross_cpu_libm_bits tested something.
+std::uint64_t libm_probe() {
+  Hash h;
+  for (int k = 0; k <= 200000; ++k) {
+    const double e = std::expm1(-0.05 * k * 5e-6), l = std::log1p(-k * 4e-6);
+    h.add(&e, sizeof e);
+    h.add(&l, sizeof l);
+  }
+  return h.h;
+}
+
+int main(int argc, char** argv) {
+  if (argc > 1 && std::strcmp(argv[1], "--libm-probe") == 0) {
+    std::printf("C library expm1, log1p:  hash %016llx\n", static_cast<unsigned long long>(libm_probe()));
+    return 0;
+  }
   std::printf("drying_law:  hash %016llx\n", static_cast<unsigned long long>(drying_law()));
   const struct {
     const char* name;

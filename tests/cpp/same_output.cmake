@@ -1,11 +1,22 @@
-# cmake -DA=prog_a -DB=prog_b [-DENV_B=NAME=value] -P same_output.cmake: fails unless both
-# programs succeed and print the same output (B run with the environment variable ENV_B set).
+# cmake -DA=prog_a -DB=prog_b [-DENV_B=NAME=value] [-DPROBE=arg] -P same_output.cmake: fails
+# unless both programs succeed and print the same output (B run with the environment variable
+# ENV_B set). With PROBE, "A PROBE" and "B PROBE" must first print different outputs (the
+# environment does change what they compute), else it prints "switch had no effect" and stops.
 # Used by cross_build_bits and cross_cpu_libm_bits.
 set(cmd_A ${A})
 if(ENV_B)
   set(cmd_B ${CMAKE_COMMAND} -E env ${ENV_B} ${B})
 else()
   set(cmd_B ${B})
+endif()
+if(PROBE)
+  execute_process(COMMAND ${cmd_A} ${PROBE} OUTPUT_VARIABLE probe_A)
+  execute_process(COMMAND ${cmd_B} ${PROBE} OUTPUT_VARIABLE probe_B)
+  message(STATUS "probe:\n${probe_A}${probe_B}")
+  if(probe_A STREQUAL probe_B)
+    message(STATUS "switch had no effect: ${ENV_B} changes nothing here")
+    return()
+  endif()
 endif()
 foreach(prog A B)
   execute_process(COMMAND ${cmd_${prog}} OUTPUT_VARIABLE out_${prog} RESULT_VARIABLE rc)
