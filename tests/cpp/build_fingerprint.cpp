@@ -12,9 +12,8 @@
 #include <cstdio>
 #include <cstring>
 
-#include "dlsm/calibration.hpp"
+#include "cracking_drying.hpp"
 #include "dlsm/drying_schedule.hpp"
-#include "dlsm/model.hpp"
 
 using namespace dlsm;
 
@@ -29,30 +28,14 @@ struct Hash {
   }
 };
 
-/// A jittered block drying with water bonds, weak bonds, spring failure and restraints on every
-/// third particle; shear: the DLSM shear spring (nu = 0.3 in 2D plane stress, 0.2 in 3D), else
-/// k_s = 0 (nu = 1/4 in 3D).
+/// The jittered lattice L drying and cracking (cracking_drying.hpp) with restraints on every third
+/// particle, for steps steps: the hash of its final state.
 std::uint64_t run(Lattice L, bool shear, std::int64_t steps) {
   jitter(L, 0.2, 5);
-  ModelParameters p;
-  const auto k = L.dim == 3 ? calibrate(1e5, shear ? 0.2 : 0.25, L.alpha(), Formulation::ThreeD)
-                            : calibrate(1e5, 0.3, L.alpha(), Formulation::PlaneStress);
-  p.k_n = k.k_n;
-  p.k_s = k.k_s;
-  p.density = 1936.0;
-  p.damping = 10.0;
-  p.water_bonds = true;
-  p.air_entry_strain = 0.02;
-  p.weak_factor = 0.3;
-  p.spring_failure = true;
-  p.failure_strain = 0.002;
-  p.drying.a = exponent_from_volumetric_strain(0.145);
-  p.drying.w0 = 0.319;
-  p.drying.w_final = 0.22;
-  p.drying_steps = steps / 2;
+  const ModelParameters p = testing_::cracking_drying(L, shear, steps / 2);
   Restraints r;
   for (std::size_t q = 0; q < L.n_particles(); q += 3) r.add(static_cast<int>(q), 200.0, 1.0, 3);
-  Model m(L, p, r, choose_weak_bonds(L.n_bonds(), 0.3, 11));
+  Model m(L, p, r, testing_::cracking_weak_bonds(L));
   m.advance(steps);
   Hash h;
   for (int c = 0; c < m.dim(); ++c) {

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "cracking_drying.hpp"
 #include "dlsm/calibration.hpp"
 #include "dlsm/local_strain.hpp"
 #include "dlsm/model.hpp"
@@ -17,30 +18,15 @@ using namespace dlsm;
 
 namespace {
 
-/// A drying, cracking block; shear = false: k_s = 0 (nu = 1/4 in 3D, 1/3 in 2D plane stress),
-/// true: the DLSM shear spring (nu = 0.2 in 3D, 0.3 in 2D plane stress, as the paper's scenes).
+/// A drying, cracking block (cracking_drying.hpp), restrained at its base (3D) or on every
+/// third particle (2D).
 Model drying_block(const Lattice& L, bool shear = false, const Restraints* restraints = nullptr) {
-  ModelParameters p;
-  const auto k = L.dim == 3 ? calibrate(1e5, shear ? 0.2 : 0.25, L.alpha(), Formulation::ThreeD)
-                            : calibrate(1e5, shear ? 0.3 : 1.0 / 3.0, L.alpha(), Formulation::PlaneStress);
-  p.k_n = k.k_n;
-  p.k_s = k.k_s;
-  p.density = 1936.0;
-  p.damping = 10.0;
-  p.water_bonds = true;
-  p.air_entry_strain = 0.02;
-  p.weak_factor = 0.3;
-  p.spring_failure = true;
-  p.failure_strain = 0.002;
-  p.drying.a = exponent_from_volumetric_strain(0.145);
-  p.drying.w0 = 0.319;
-  p.drying.w_final = 0.22;
-  p.drying_steps = 400;
+  const ModelParameters p = testing_::cracking_drying(L, shear, 400);
   Restraints r;
   for (std::size_t q = 0; q < L.n_particles(); ++q)
     if (L.dim == 2 ? q % 3 == 0 : L.x0[2][q] < 0.5e-3)  // base (3D), every third particle (2D)
       r.add(static_cast<int>(q), 200.0, 1.0, 3);
-  return Model(L, p, restraints ? *restraints : r, choose_weak_bonds(L.n_bonds(), 0.3, 11));
+  return Model(L, p, restraints ? *restraints : r, testing_::cracking_weak_bonds(L));
 }
 
 /// 30 x 30 x 16 jittered cubic lattice: four sweep blocks.
