@@ -17,14 +17,28 @@ GatherPlan::GatherPlan(const BondNetwork& bn) {
   const int n = static_cast<int>(bn.n_particles()), B = bn.block, L = kLanes;
   if (bn.n_blocks() > 1 && B < 2 * bn.reach)
     throw std::logic_error("sweep blocks narrower than twice the bond reach");
-  ring_slots = 1;
-  for (int i = 0; i < n; ++i) ring_slots = std::max(ring_slots, bn.up[i + 1] - bn.up[i]);
-  if (ring_slots > kMaxSlots)
-    throw_invalid("bonds of one particle to higher-numbered ones", ring_slots, "<= 255 (GatherPlan::fits)");
+  // Ring rows by bond offset where few distinct offsets exist, else by place in the up-row.
+  std::vector<int> offsets(bn.size());
+  for (std::size_t b = 0; b < bn.size(); ++b) offsets[b] = bn.j[b] - bn.i[b];
+  std::sort(offsets.begin(), offsets.end());
+  offsets.erase(std::unique(offsets.begin(), offsets.end()), offsets.end());
+  ring_row.resize(bn.size());
+  if (offsets.size() <= kMaxSlots) {
+    ring_slots = std::max<int>(1, static_cast<int>(offsets.size()));
+    for (std::size_t b = 0; b < bn.size(); ++b) {
+      const auto it = std::lower_bound(offsets.begin(), offsets.end(), bn.j[b] - bn.i[b]);
+      ring_row[b] = static_cast<std::uint8_t>(it - offsets.begin());
+    }
+  } else {
+    ring_slots = 1;
+    for (int i = 0; i < n; ++i) ring_slots = std::max(ring_slots, bn.up[i + 1] - bn.up[i]);
+    if (ring_slots > kMaxSlots)
+      throw_invalid("bonds of one particle to higher-numbered ones", ring_slots, "<= 255 (GatherPlan::fits)");
+    for (int i = 0; i < n; ++i)
+      for (int b = bn.up[i]; b < bn.up[i + 1]; ++b) ring_row[b] = static_cast<std::uint8_t>(b - bn.up[i]);
+  }
   slot.resize(bn.nbr.size());
-  for (int p = 0; p < n; ++p)
-    for (int k = bn.row[p]; k < bn.row[p + 1]; ++k)
-      slot[k] = static_cast<std::uint8_t>(bn.bond[k] - bn.up[std::min(p, bn.nbr[k])]);
+  for (std::size_t k = 0; k < bn.nbr.size(); ++k) slot[k] = ring_row[bn.bond[k]];
   // The ring holds the rows of every particle the gather of a chunk still needs.
   ring_len = L;
   while (ring_len < bn.reach + kChunk + L) ring_len *= 2;

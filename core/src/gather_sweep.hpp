@@ -2,7 +2,7 @@
 //
 // A bond's force fb on its lower end o is computed once; on q it is exactly -fb. The bond pass
 // computes each bond's quantity once (from the lower end, as the scatter sweep does) into a
-// per-thread ring indexed by (slot in o's up-row, o), and the gather then sums each particle's
+// per-thread ring indexed by (the bond's ring row, o), and the gather then sums each particle's
 // bonds itself, in the order in which the scatter sweep adds them (so the same bits, see
 // block_start_entry): no scatter stores, and four consecutive particles with the same bond
 // pattern run as vector lanes in both passes. Without shear (k_s = 0) the quantity is g = F / r
@@ -26,12 +26,13 @@ using lanes::sqrt_lanes;
 constexpr int kL = lanes::kLanes;
 static_assert(kL == GatherPlan::kLanes, "the plan's lane groups are the vector width");
 
-/// The ring of one thread: row s holds one double per lower end o, at s * len + (o & (len - 1)).
-/// Rows: without shear, g of bond slot s; with shear, component c of fb of slot s in row s D + c.
+/// The ring of one thread: row s holds one double per lower end o, at
+/// s * stride + (o & (len - 1)). Rows: without shear, g of the bonds in ring row s
+/// (GatherPlan::ring_row); with shear, component c of their fb in row s D + c.
 struct Ring {
   double* g;
-  int len;
-  double& at(int s, int o) const { return g[static_cast<std::size_t>(s) * len + (o & (len - 1))]; }
+  int len, stride;
+  double& at(int s, int o) const { return g[static_cast<std::size_t>(s) * stride + (o & (len - 1))]; }
   const double* row(int s, int o) const { return &at(s, o); }
 };
 
@@ -50,7 +51,7 @@ class GatherSweep {
                double eps_s, Pending* pend)
       : w_(w), up_(bn.up.data()), jj_(bn.j.data()), row_(bn.row.data()), nbr_(bn.nbr.data()),
         up_lane_(plan.up_lane.data()), gather_lane_(plan.gather_lane.data()),
-        slot_(plan.slot.data()), ring_(ring), eps_s_(eps_s),
+        slot_(plan.slot.data()), ring_row_(plan.ring_row.data()), ring_(ring), eps_s_(eps_s),
         kne_(w.kn * eps_s), hks_(0.5 * w.ks), block_(bn.block), pend_(pend) {}
 
   /// Bond pass of particle i's up-row (and i + 1 .. i + 3 with it where they share its offsets):
@@ -71,7 +72,7 @@ class GatherSweep {
       int bt[kL];
       for (int t = 0; t < kL; ++t) bt[t] = up_[i + t];
       for (int s = 0; s < m; ++s) {
-        const int q = jj_[b0 + s];
+        const int q = jj_[b0 + s], row = ring_row_[b0 + s];  // the lanes' too (same offsets)
         Lanes r2 = {0.0, 0.0, 0.0, 0.0}, L, dx[D];
         for (int c = 0; c < D; ++c) {
           dx[c] = lanes::load(w_.x[c] + q) - xo[c];
@@ -91,7 +92,7 @@ class GatherSweep {
         if (Water) F = (intact & water) ? F + kne_ * L : F;  // eq 9a
         const Lanes g = F / r;
         if (!Shear) {
-          std::memcpy(&ring_.at(s, i), &g, sizeof g);
+          std::memcpy(&ring_.at(row, i), &g, sizeof g);
         } else {
           // shear_direction: u_s = t - sn X with t = eps_b X, eps_b = eps_o + eps_q.
           Lanes e[S], X[D], t[D];
@@ -103,7 +104,7 @@ class GatherSweep {
           for (int c = 0; c < D; ++c) {
             Lanes fb = g * dx[c];
             fb = intact ? fb + hks_ * (t[c] - sn * X[c]) : fb;
-            std::memcpy(&ring_.at(s * D + c, i), &fb, sizeof fb);
+            std::memcpy(&ring_.at(row * D + c, i), &fb, sizeof fb);
           }
         }
         if (Check) {
@@ -128,7 +129,7 @@ class GatherSweep {
       for (int s = 0; s < m; ++s) {
         const int b = b0 + s;
         const double r = bond_geometry<D>(w_, xi, jj_[b], dx);
-        ring_.at(s, i) = tension_over_length<Water>(w_.kn, w_.l0[b], w_.state[b], r, eps_s_, &un);
+        ring_.at(ring_row_[b], i) = tension_over_length<Water>(w_.kn, w_.l0[b], w_.state[b], r, eps_s_, &un);
         if (Check) check(b, un);
       }
       return i + 1;
@@ -143,7 +144,7 @@ class GatherSweep {
       shear_direction<D>(w_, x0i, ei, q, b, us);
       normal_law_at<D, Water>(w_, dx, r, b, eps_s_, fb, &un);
       shear_law_at<D, true, Water, Check>(w_, us, b, eps_s_, un, fb, pend_);
-      for (int c = 0; c < D; ++c) ring_.at(s * D + c, i) = fb[c];
+      for (int c = 0; c < D; ++c) ring_.at(ring_row_[b] * D + c, i) = fb[c];
     }
     return i + 1;
   }
@@ -219,7 +220,7 @@ class GatherSweep {
 
   const View<D> w_;  // a copy: the ring stores cannot alias it (no reloads)
   const std::int32_t *up_, *jj_, *row_, *nbr_;
-  const std::uint8_t *up_lane_, *gather_lane_, *slot_;
+  const std::uint8_t *up_lane_, *gather_lane_, *slot_, *ring_row_;
   const Ring ring_;
   const double eps_s_, kne_, hks_;
   const int block_;
@@ -240,7 +241,7 @@ void gather_sweep(const View<D>& w, const BondNetwork& bn, const GatherPlan& pla
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const int lo = static_cast<int>(static_cast<long long>(n) * t / nt);
     const int hi = static_cast<int>(static_cast<long long>(n) * (t + 1) / nt);
-    const Ring ring{rings[t].data(), plan.ring_len};
+    const Ring ring{rings[t].data(), plan.ring_len, plan.ring_stride()};
     Pending* pend = pending ? &(*pending)[t] : nullptr;
     auto sink = make_sink(lo);
     GatherSweep<D, Shear, Water, false> halo(w, bn, plan, ring, eps_s, nullptr);

@@ -13,13 +13,18 @@ namespace dlsm {
 struct GatherPlan {
   static constexpr int kLanes = 4;    ///< particles per vector group
   static constexpr int kChunk = 128;  ///< particles per bond pass + gather (a chunk's rows stay in cache)
-  static constexpr int kMaxSlots = 255;  ///< longest up-row a slot byte can index
+  static constexpr int kMaxSlots = 255;  ///< most ring rows a slot byte can index
 
-  std::vector<std::uint8_t> slot;         ///< per half-bond: its bond's place in the lower end's up-row
+  /// Per bond: its row in the ring. Where the network has at most kMaxSlots distinct offsets
+  /// j - i (the built-in lattices have 9 in 3D, 4 in 2D) the row is the offset's index, so every
+  /// bond in one direction shares a row and particles next to a surface still share slots with
+  /// their neighbours (vector lanes); otherwise the bond's place in i's up-row.
+  std::vector<std::uint8_t> ring_row;
+  std::vector<std::uint8_t> slot;         ///< per half-bond: ring_row of its bond
   std::vector<std::uint8_t> up_lane;      ///< 1: i .. i + 3 share their up-row offsets j - i
   std::vector<std::uint8_t> gather_lane;  ///< 1: p .. p + 3 share offsets, rotation and slots
   int ring_len = 0;    ///< ring length: a power of two >= reach + kChunk + kLanes
-  int ring_slots = 0;  ///< longest up-row
+  int ring_slots = 0;  ///< rows of the ring (distinct offsets, or the longest up-row)
 
   GatherPlan() = default;
   /// Requires fits(bn).
@@ -28,10 +33,16 @@ struct GatherPlan {
   /// higher-numbered ones (the built-in lattices have at most 9). Else the model keeps the
   /// scatter sweep.
   static bool fits(const BondNetwork& bn);
-  std::size_t bytes() const { return slot.size() + up_lane.size() + gather_lane.size(); }
+  std::size_t bytes() const {
+    return ring_row.size() + slot.size() + up_lane.size() + gather_lane.size();
+  }
+  /// Doubles from one ring row to the next: one cache line more than the row, so the rows (a
+  /// power of two long, 4 KiB or more) do not all fall on the same L1 cache sets. Measured:
+  /// 2-5 % faster steps (3D central and 2D DLSM bench scenes) than rows packed end to end.
+  int ring_stride() const { return ring_len + 8; }
   /// Doubles in one thread's ring of `per_bond` doubles per bond (1: g = F / r; D: the force).
   std::size_t ring_size(int per_bond) const {
-    return static_cast<std::size_t>(ring_slots) * per_bond * ring_len;
+    return static_cast<std::size_t>(ring_slots) * per_bond * ring_stride();
   }
 };
 
