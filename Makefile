@@ -51,7 +51,7 @@ bench: setup
 # The sweep-ceiling probe (tests/bench/sweep_ceiling.cpp): how fast an idealised kernel of the
 # bond sweep runs on this machine, each variant with 1 and 2 threads, one JSON line each.
 ceiling: test-cpp
-	@for v in exact no-bond-data no-divider; do for s in "" --shear; do for t in 1 2; do \
+	@for v in exact lane-major no-bond-data no-divider; do for s in "" --shear; do for t in 1 2; do \
 	  build-cpp/tests/bench/dlsm_sweep_ceiling --variant $$v $$s --threads $$t; done; done; done
 
 paper: setup

@@ -1,4 +1,5 @@
-# Benchmark probes: built with the C++ tests, never run by ctest (timings are not tests).
+# Benchmark probes: built with the C++ tests. ctest runs only their force checks (timings are not
+# tests): the probe must compute the model's forces bitwise, or its figures mean nothing.
 add_executable(dlsm_sweep_ceiling sweep_ceiling.cpp)
 target_link_libraries(dlsm_sweep_ceiling PRIVATE dlsm_core)
 # The engine's own flags (core/CMakeLists.txt), so the probe and the engine compile alike.
@@ -7,3 +8,12 @@ target_compile_options(dlsm_sweep_ceiling PRIVATE -Wall -Wextra -Wno-psabi -O3 -
 if(DLSM_NATIVE AND DLSM_HAS_MARCH_NATIVE)
   target_compile_options(dlsm_sweep_ceiling PRIVATE -march=native)
 endif()
+foreach(variant exact lane-major)
+  foreach(law central shear)
+    set(args --variant ${variant} --steps 1 --threads 2)
+    if(law STREQUAL "shear")
+      list(APPEND args --shear)
+    endif()
+    add_test(NAME sweep_ceiling_forces_${variant}_${law} COMMAND dlsm_sweep_ceiling ${args})
+  endforeach()
+endforeach()

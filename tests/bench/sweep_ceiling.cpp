@@ -14,9 +14,11 @@
 // compared with the force law written out half-bond by half-bond (exact_force_check_rel_diff:
 // 0 means bitwise equal), so the figures are for the real arithmetic.
 //
-// Variants (--variant): exact (sqrt and division, per-bond rest length and state), no-bond-data
-// (rest length and state constant: no per-bond memory), no-divider (also no sqrt or division:
-// r = r^2, F * r; wrong forces, timing only). The spread between them says what bounds the step.
+// Variants (--variant): exact (sqrt and division, per-bond rest length and state), lane-major
+// (exact, with the rest lengths and states stored in groups of four particles, so the four lanes
+// read each with one contiguous load instead of four strided ones), no-bond-data (rest length
+// and state constant: no per-bond memory), no-divider (also no sqrt or division: r = r^2, F * r;
+// wrong forces, timing only). The spread between them says what bounds the step.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -63,7 +65,7 @@ inline Lanes sqrt_lanes(Lanes a) {
 #endif
 }
 
-enum class Variant { Exact, NoBondData, NoDivider };
+enum class Variant { Exact, LaneMajor, NoBondData, NoDivider };
 
 struct Setup {
   int n = 0, pad = 0, np = 0;   // particles, padding each side, padded count
@@ -74,9 +76,18 @@ struct Setup {
   std::vector<int> csr_sign;    // +1: own bond (p is its lower end), -1: incoming
   std::vector<double> x[3], x0[3], v[3], l0, eps[6];
   std::vector<std::uint8_t> state;
+  // lane-major: bond k of particle i at ((g m + k) 4 + i - 4 g - lane0, g = (i - lane0) / 4; every
+  // lane group of the sweep starts at lane0 modulo 4.
+  std::vector<double> l0_lanes;
+  std::vector<std::uint8_t> state_lanes;
+  int lane0 = 0;
   std::size_t n_bonds = 0;
   double a1 = 0.999, a2 = 1e-9;  // velocity update v = a1 v + a2 f (a1 = 0, a2 = 1: v = f)
   dlsm::BondNetwork bonds;       // the real lattice's bonds, for the check
+  std::size_t lane_at(int i, int k) const {
+    const std::size_t g = static_cast<std::size_t>(i - lane0) / 4;
+    return (g * m + k) * 4 + (i - lane0) % 4;
+  }
 };
 
 Setup make_setup(double size, double spacing) {
@@ -124,6 +135,15 @@ Setup make_setup(double size, double spacing) {
       }
       s.l0[static_cast<std::size_t>(i) * s.m + k] = std::sqrt(r2);
     }
+  s.lane0 = s.pad % 4;  // the sweep's lane groups start at pad + 4 k (run, chunk)
+  s.l0_lanes.assign(static_cast<std::size_t>(s.m) * (s.np + 4), 0.0);
+  s.state_lanes.assign(s.l0_lanes.size(), 0);
+  for (int i = s.lane0; i < s.np; ++i)
+    for (int k = 0; k < s.m; ++k) {
+      const std::size_t at = s.lane_at(i, k), b = static_cast<std::size_t>(i) * s.m + k;
+      s.l0_lanes[at] = s.l0[b];
+      s.state_lanes[at] = s.state[b];
+    }
   for (auto& e : s.eps) e.assign(s.np, 1e-4);
   return s;
 }
@@ -152,6 +172,15 @@ void chunk(const Setup& s, double* __restrict g, double* __restrict us, int lo, 
       const Lanes r2 = dx * dx + dy * dy + dz * dz;
       Lanes L = {lconst, lconst, lconst, lconst};
       Mask intact = {-1, -1, -1, -1};
+      if (V == Variant::LaneMajor) {  // the four lanes' rest lengths and states, contiguous
+        const std::size_t b = s.lane_at(i, k);
+        using Bytes = std::uint8_t __attribute__((vector_size(4)));
+        Bytes st;
+        std::memcpy(&st, s.state_lanes.data() + b, sizeof st);
+        L = load(s.l0_lanes.data() + b);
+        const Mask zero_m = {0, 0, 0, 0};
+        intact = reinterpret_cast<Mask>((__builtin_convertvector(st, Mask) & 1) != zero_m);
+      }
       if (V == Variant::Exact) {
         // Per-bond data in the engine's layout (bonds of a particle together): lane t reads
         // bond k of particle i + t.
@@ -211,7 +240,7 @@ void chunk(const Setup& s, double* __restrict g, double* __restrict us, int lo, 
 /// The probe's forces on every particle with the interior bond pattern, against the force law
 /// written out half-bond by half-bond on the real lattice: the largest difference over the
 /// largest force (0 when bitwise equal). Proves the probe does the model's arithmetic.
-template <bool Shear>
+template <Variant V, bool Shear>
 double check_forces(Setup& s, int threads, int chunk_size, int* checked);
 
 template <Variant V, bool Shear>
@@ -230,8 +259,9 @@ double run(Setup& s, int threads, int chunk_size, int steps) {
 #pragma omp parallel num_threads(threads)
     {
       const int t = omp_get_thread_num();
-      const long lo = s.pad + static_cast<long>(s.n) * t / threads;
-      const long hi = s.pad + static_cast<long>(s.n) * (t + 1) / threads;
+      // Ranges cut at multiples of 4, so every lane group starts at pad + 4 k (lane_at).
+      const long lo = s.pad + static_cast<long>(s.n) * t / threads / 4 * 4;
+      const long hi = t + 1 == threads ? s.pad + s.n : s.pad + static_cast<long>(s.n) * (t + 1) / threads / 4 * 4;
       double* g = gbuf[t].data();
       double* us = Shear ? ubuf[t].data() : nullptr;
       const int halo = static_cast<int>(lo - (reach + 3) / 4 * 4);  // whole groups of 4
@@ -261,12 +291,12 @@ double run(Setup& s, int threads, int chunk_size, int steps) {
   return static_cast<double>(s.n_bonds) * steps / times[2];
 }
 
-template <bool Shear>
+template <Variant V, bool Shear>
 double check_forces(Setup& s, int threads, int chunk_size, int* checked) {
   std::vector<double> v0[3];
   for (int d = 0; d < 3; ++d) { v0[d] = s.v[d]; std::fill(s.v[d].begin(), s.v[d].end(), 0.0); }
   s.a1 = 0.0; s.a2 = 1.0;
-  run<Variant::Exact, Shear>(s, threads, chunk_size, 0);  // one force evaluation: v = f
+  run<V, Shear>(s, threads, chunk_size, 0);  // one force evaluation: v = f
   s.a1 = 0.999; s.a2 = 1e-9;
   const dlsm::BondNetwork& bn = s.bonds;
   double worst = 0.0, fmax = 0.0;
@@ -336,19 +366,31 @@ int main(int argc, char** argv) {
     if (threads < 1 || threads > 64) throw std::invalid_argument("--threads must be in 1..64");
     if (chunk_size < 4 || chunk_size % 4) throw std::invalid_argument("--chunk must be a positive multiple of 4");
     if (steps < 1) throw std::invalid_argument("--steps must be >= 1");
-    if (variant != "exact" && variant != "no-bond-data" && variant != "no-divider")
-      throw std::invalid_argument("--variant must be exact, no-bond-data or no-divider, not " + variant);
+    if (variant != "exact" && variant != "lane-major" && variant != "no-bond-data" &&
+        variant != "no-divider")
+      throw std::invalid_argument(
+          "--variant must be exact, lane-major, no-bond-data or no-divider, not " + variant);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sweep_ceiling: %s\n", e.what());
     return 2;
   }
   Setup s = make_setup(0.05, 0.001);  // the bench lattice: 50^3 particles
   int checked = 0;
-  const double check = shear ? check_forces<true>(s, threads, chunk_size, &checked)
-                             : check_forces<false>(s, threads, chunk_size, &checked);
+  // The exact variants are checked themselves; the others, which do not compute the model's
+  // forces, by the exact kernel they simplify.
+  double check = 0.0;
+  if (variant == "lane-major")
+    check = shear ? check_forces<Variant::LaneMajor, true>(s, threads, chunk_size, &checked)
+                  : check_forces<Variant::LaneMajor, false>(s, threads, chunk_size, &checked);
+  else
+    check = shear ? check_forces<Variant::Exact, true>(s, threads, chunk_size, &checked)
+                  : check_forces<Variant::Exact, false>(s, threads, chunk_size, &checked);
   double rate = 0.0;
   if (variant == "exact") rate = shear ? run<Variant::Exact, true>(s, threads, chunk_size, steps)
                                        : run<Variant::Exact, false>(s, threads, chunk_size, steps);
+  else if (variant == "lane-major")
+    rate = shear ? run<Variant::LaneMajor, true>(s, threads, chunk_size, steps)
+                 : run<Variant::LaneMajor, false>(s, threads, chunk_size, steps);
   else if (variant == "no-bond-data")
     rate = shear ? run<Variant::NoBondData, true>(s, threads, chunk_size, steps)
                  : run<Variant::NoBondData, false>(s, threads, chunk_size, steps);
@@ -361,5 +403,5 @@ int main(int argc, char** argv) {
               "\"exact_force_check_rel_diff\": %.3g, \"checked_particles\": %d}\n",
               variant.c_str(), shear ? "true" : "false", threads, chunk_size, s.n, s.n_bonds, rate,
               check, checked);
-  return 0;
+  return check == 0.0 && checked > 0 ? 0 : 1;  // a probe that does not do the model's arithmetic
 }
