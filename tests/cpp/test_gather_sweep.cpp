@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "cracking_drying.hpp"
 #include "dlsm/calibration.hpp"
@@ -121,22 +122,27 @@ void scatter_reference(const Model& m, std::vector<double>* f, int min_blocks = 
 
 }  // namespace
 
-/// Drying, cracking steps, then the engine's forces against scatter_reference, 1-3 threads.
-static void expect_scatter_bits_after_cracking(const Lattice& L, bool shear = false) {
-  Model m = drying_block(L, shear);
-  ASSERT_EQ(m.parameters().k_s != 0.0, shear);
-  m.advance(250);
-  ASSERT_GT(m.count_broken_springs(), 0u);
-  ASSERT_GT(m.count_failed_water_bonds(), 0u);
+/// The engine's forces against scatter_reference, 1-3 threads.
+static void expect_scatter_bits(Model& m) {
   std::vector<double> ref[3];
   scatter_reference(m, ref);
   for (int threads : {1, 2, 3}) {
     m.set_threads(threads);
     std::vector<double> f[3];
     m.compute_forces(f);
-    for (int c = 0; c < L.dim; ++c)
+    for (int c = 0; c < m.dim(); ++c)
       EXPECT_EQ(f[c], ref[c]) << "component " << c << ", " << threads << " threads";
   }
+}
+
+/// Drying, cracking steps, then expect_scatter_bits.
+static void expect_scatter_bits_after_cracking(const Lattice& L, bool shear = false) {
+  Model m = drying_block(L, shear);
+  ASSERT_EQ(m.parameters().k_s != 0.0, shear);
+  m.advance(250);
+  ASSERT_GT(m.count_broken_springs(), 0u);
+  ASSERT_GT(m.count_failed_water_bonds(), 0u);
+  expect_scatter_bits(m);
 }
 
 TEST(GatherSweep, ReproducesTheScatterOrderBitwise) {
@@ -187,6 +193,51 @@ TEST(GatherSweep, KeepsTheScatterSweepWhereThePlanDoesNotFit) {
   for (int c = 0; c < 3; ++c) EXPECT_EQ(f[c], ref[c]);
   m.advance(20);
   for (double v : m.position(0)) EXPECT_TRUE(std::isfinite(v));
+}
+
+TEST(GatherPlan, OneRingRowPerBondOffset) {
+  // Bonds with the same offset j - i share a ring row and bonds with different offsets do not,
+  // so lanes of particles next to a surface read the same rows as their neighbours.
+  const BondNetwork bn(cube_of_four_blocks(), true);
+  const GatherPlan plan(bn);
+  EXPECT_EQ(plan.ring_slots, 9);  // the 9 upper neighbours of the cubic lattice
+  std::map<int, int> row_of_offset, offset_of_row;
+  for (std::size_t b = 0; b < bn.size(); ++b) {
+    const int off = bn.j[b] - bn.i[b], row = plan.ring_row[b];
+    EXPECT_EQ(row_of_offset.emplace(off, row).first->second, row) << "bond " << b;
+    EXPECT_EQ(offset_of_row.emplace(row, off).first->second, off) << "bond " << b;
+  }
+  for (std::size_t k = 0; k < bn.nbr.size(); ++k) ASSERT_EQ(plan.slot[k], plan.ring_row[bn.bond[k]]);
+}
+
+TEST(GatherSweep, ReproducesTheScatterOrderWithRowsByPlaceWhereOffsetsAreMany) {
+  // A chain of 9,000 particles (3 sweep blocks), each bonded to the next and to one 2 .. 291
+  // places on: 291 distinct offsets, more than a slot byte indexes, but at most 2 bonds to
+  // higher-numbered particles. The ring rows fall back to the bond's place in its up-row.
+  Lattice L;
+  L.dim = 3;
+  L.spacing = 1e-3;
+  const int n = 9000;
+  SeededStream rng(5);
+  for (int q = 0; q < n; ++q) {
+    L.x0[0].push_back(q * 1e-3 + 2e-4 * (rng.uniform() - 0.5));
+    L.x0[1].push_back(1e-3 * std::sin(0.37 * q));
+    L.x0[2].push_back(0.0);
+  }
+  for (int q = 0; q + 1 < n; ++q) {
+    L.bond_i.push_back(q);
+    L.bond_j.push_back(q + 1);
+    if (q + 2 + q % 290 < n) { L.bond_i.push_back(q); L.bond_j.push_back(q + 2 + q % 290); }
+  }
+  L.volume = n * 1e-9;
+  Model m = drying_block(L);
+  const GatherPlan plan(m.bonds());
+  ASSERT_EQ(plan.ring_slots, 2);  // rows by place, not by offset
+  SeededStream jolt(6);
+  for (int c = 0; c < 2; ++c)
+    for (auto& x : m.position(c)) x += 1e-6 * (jolt.uniform() - 0.5);
+  m.advance(100);
+  expect_scatter_bits(m);
 }
 
 /// Steps with 1 thread against a run that changes its thread count (2, 3, 1, 2).
