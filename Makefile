@@ -52,7 +52,7 @@ bench: setup
 # bond sweep runs on this machine, each variant with 1 and 2 threads, one JSON line each.
 ceiling: test-cpp
 	@for v in exact lane-major no-bond-data no-divider; do for s in "" --shear; do for t in 1 2; do \
-	  build-cpp/tests/bench/dlsm_sweep_ceiling --variant $$v $$s --threads $$t; done; done; done
+	  build-cpp/tests/bench/dlsm_sweep_ceiling --variant $$v $$s --threads $$t || exit 1; done; done; done
 
 paper: setup
 	PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/snakemake -s workflow/Snakefile --cores $(JOBS) --rerun-incomplete

@@ -17,21 +17,23 @@ GatherPlan::GatherPlan(const BondNetwork& bn) {
   const int n = static_cast<int>(bn.n_particles()), B = bn.block, L = kLanes;
   if (bn.n_blocks() > 1 && B < 2 * bn.reach)
     throw std::logic_error("sweep blocks narrower than twice the bond reach");
-  // Ring rows by bond offset where few distinct offsets exist, else by place in the up-row.
+  // Ring rows by bond offset where few distinct offsets exist (at most twice the longest up-row,
+  // so the ring stays small), else by place in the up-row.
+  int longest = 1;
+  for (int i = 0; i < n; ++i) longest = std::max(longest, bn.up[i + 1] - bn.up[i]);
   std::vector<int> offsets(bn.size());
   for (std::size_t b = 0; b < bn.size(); ++b) offsets[b] = bn.j[b] - bn.i[b];
   std::sort(offsets.begin(), offsets.end());
   offsets.erase(std::unique(offsets.begin(), offsets.end()), offsets.end());
   ring_row.resize(bn.size());
-  if (offsets.size() <= kMaxSlots) {
+  if (offsets.size() <= static_cast<std::size_t>(std::min(kMaxSlots, 2 * longest))) {
     ring_slots = std::max<int>(1, static_cast<int>(offsets.size()));
     for (std::size_t b = 0; b < bn.size(); ++b) {
       const auto it = std::lower_bound(offsets.begin(), offsets.end(), bn.j[b] - bn.i[b]);
       ring_row[b] = static_cast<std::uint8_t>(it - offsets.begin());
     }
   } else {
-    ring_slots = 1;
-    for (int i = 0; i < n; ++i) ring_slots = std::max(ring_slots, bn.up[i + 1] - bn.up[i]);
+    ring_slots = longest;
     if (ring_slots > kMaxSlots)
       throw_invalid("bonds of one particle to higher-numbered ones", ring_slots, "<= 255 (GatherPlan::fits)");
     for (int i = 0; i < n; ++i)

@@ -10,7 +10,8 @@
 // cache-sized chunks, a bond pass (F / r of each bond once, paper eqs 8-9, from the bond's rest
 // length and state read in the engine's particle-major layout; with --shear also the shear
 // direction u_s) and at once a particle gather (+/- bond forces in CSR order, velocity update);
-// positions move after a barrier. Before timing, the forces of every interior particle are
+// positions move after a barrier. One bond in 8 has a broken spring (contact only, no shear), so
+// the states matter. Before timing, the forces of every interior particle are
 // compared with the force law written out half-bond by half-bond (exact_force_check_rel_diff:
 // 0 means bitwise equal), so the figures are for the real arithmetic.
 //
@@ -122,10 +123,14 @@ Setup make_setup(double size, double spacing) {
     s.v[d].assign(s.np, 0.0);
   }
   for (int i = 0; i < s.np; ++i) s.x[0][i] *= 1.0 + 1e-4 * std::sin(0.37 * i);  // some strain
-  // Rest lengths and states from the interior pattern (every bond intact), particle-major as in
-  // the engine's BondNetwork (bond k of particle i at i m + k).
+  // Rest lengths and states from the interior pattern, particle-major as in the engine's
+  // BondNetwork (bond k of particle i at i m + k). One bond in 8 (a fixed hash) has a broken
+  // spring: compression-only contact, no shear.
   s.l0.assign(static_cast<std::size_t>(s.m) * s.np, 0.0);
   s.state.assign(static_cast<std::size_t>(s.m) * s.np, dlsm::kSpringIntact | dlsm::kWaterIntact);
+  for (std::size_t b = 0; b < s.state.size(); ++b)
+    if ((b * 2654435761u) >> 7 & 1 && (b * 40503u) >> 5 & 1 && (b * 2246822519u) >> 9 & 1)
+      s.state[b] = dlsm::kWaterIntact;
   for (int k = 0; k < s.m; ++k)
     for (int i = 0; i + s.up_off[k] < s.np; ++i) {
       double r2 = 0.0;
@@ -204,9 +209,10 @@ void chunk(const Setup& s, double* __restrict g, double* __restrict us, int lo, 
         const Lanes t2 = e[4] * X0[0] + e[5] * X0[1] + e[2] * X0[2];
         const Lanes xt = X0[0] * t0 + X0[1] * t1 + X0[2] * t2;
         const Lanes sn = V == Variant::NoDivider ? xt * (L * L) : xt / (L * L);
-        store(us + at, t0 - sn * X0[0]);
-        store(us + span + at, t1 - sn * X0[1]);
-        store(us + 2 * span + at, t2 - sn * X0[2]);
+        // The shear spring acts on intact springs only (shear_law_at).
+        store(us + at, intact ? t0 - sn * X0[0] : zero);
+        store(us + span + at, intact ? t1 - sn * X0[1] : zero);
+        store(us + 2 * span + at, intact ? t2 - sn * X0[2] : zero);
       }
     }
   }
@@ -318,9 +324,15 @@ double check_forces(Setup& s, int threads, int chunk_size, int* checked) {
         X0[d] = s.x0[d][Q] - s.x0[d][P];
         l2 += X0[d] * X0[d];
       }
-      const double r = std::sqrt(r2), L = std::sqrt(l2), g = kn * (r - L) / r;
+      // The bond's state, stored at its lower end's up slot.
+      const int lower = std::min(P, Q);
+      const int slot = static_cast<int>(
+          std::find(s.up_off.begin(), s.up_off.end(), std::abs(Q - P)) - s.up_off.begin());
+      const bool intact = s.state[static_cast<std::size_t>(lower) * s.m + slot] & dlsm::kSpringIntact;
+      const double r = std::sqrt(r2), L = std::sqrt(l2);
+      const double g = intact || r < L ? kn * (r - L) / r : 0.0;  // broken: contact only
       double us[3] = {0.0, 0.0, 0.0};
-      if (Shear) {
+      if (Shear && intact) {
         double e[6];
         for (int j = 0; j < 6; ++j) e[j] = s.eps[j][P] + s.eps[j][Q];
         const double t0 = e[0] * X0[0] + e[3] * X0[1] + e[4] * X0[2];
@@ -364,6 +376,9 @@ int main(int argc, char** argv) {
       else throw std::invalid_argument("unknown argument " + arg);
     }
     if (threads < 1 || threads > 64) throw std::invalid_argument("--threads must be in 1..64");
+#ifndef DLSM_HAVE_OPENMP
+    if (threads != 1) throw std::invalid_argument("built without OpenMP: --threads must be 1");
+#endif
     if (chunk_size < 4 || chunk_size % 4) throw std::invalid_argument("--chunk must be a positive multiple of 4");
     if (steps < 1) throw std::invalid_argument("--steps must be >= 1");
     if (variant != "exact" && variant != "lane-major" && variant != "no-bond-data" &&

@@ -210,34 +210,53 @@ TEST(GatherPlan, OneRingRowPerBondOffset) {
   for (std::size_t k = 0; k < bn.nbr.size(); ++k) ASSERT_EQ(plan.slot[k], plan.ring_row[bn.bond[k]]);
 }
 
-TEST(GatherSweep, ReproducesTheScatterOrderWithRowsByPlaceWhereOffsetsAreMany) {
-  // A chain of 9,000 particles (3 sweep blocks), each bonded to the next and to one 2 .. 291
-  // places on: 291 distinct offsets, more than a slot byte indexes, but at most 2 bonds to
-  // higher-numbered particles. The ring rows fall back to the bond's place in its up-row.
+/// A chain of 9,000 particles (3 sweep blocks), each bonded to the next and to one 2 .. 291
+/// places on (the same for runs of 8 particles, so four of them can share their offsets as
+/// lanes): 291 distinct offsets, more than a slot byte indexes, but at most 2 bonds to
+/// higher-numbered particles. 3D, or 2D (with the DLSM shear spring in the gather).
+static Lattice chain_with_many_offsets(int dim) {
   Lattice L;
-  L.dim = 3;
+  L.dim = dim;
   L.spacing = 1e-3;
   const int n = 9000;
   SeededStream rng(5);
   for (int q = 0; q < n; ++q) {
     L.x0[0].push_back(q * 1e-3 + 2e-4 * (rng.uniform() - 0.5));
     L.x0[1].push_back(1e-3 * std::sin(0.37 * q));
-    L.x0[2].push_back(0.0);
+    if (dim == 3) L.x0[2].push_back(0.0);
   }
   for (int q = 0; q + 1 < n; ++q) {
     L.bond_i.push_back(q);
     L.bond_j.push_back(q + 1);
-    if (q + 2 + q % 290 < n) { L.bond_i.push_back(q); L.bond_j.push_back(q + 2 + q % 290); }
+    const int far = q + 2 + (q / 8) % 290;
+    if (far < n) { L.bond_i.push_back(q); L.bond_j.push_back(far); }
   }
+  if (dim == 2) L.thickness = 1e-3;
   L.volume = n * 1e-9;
-  Model m = drying_block(L);
+  return L;
+}
+
+static void expect_scatter_bits_with_rows_by_place(int dim, bool shear) {
+  Model m = drying_block(chain_with_many_offsets(dim), shear);
   const GatherPlan plan(m.bonds());
   ASSERT_EQ(plan.ring_slots, 2);  // rows by place, not by offset
+  int two_bond_lanes = 0;  // lane groups whose second bond sits in row 1
+  for (std::size_t i = 0; i + 1 < m.bonds().up.size(); ++i)
+    two_bond_lanes += plan.up_lane[i] && m.bonds().up[i + 1] - m.bonds().up[i] == 2;
+  ASSERT_GT(two_bond_lanes, 1000);
   SeededStream jolt(6);
   for (int c = 0; c < 2; ++c)
     for (auto& x : m.position(c)) x += 1e-6 * (jolt.uniform() - 0.5);
   m.advance(100);
   expect_scatter_bits(m);
+}
+
+TEST(GatherSweep, ReproducesTheScatterOrderWithRowsByPlaceWhereOffsetsAreMany) {
+  expect_scatter_bits_with_rows_by_place(3, false);
+}
+
+TEST(GatherSweep, ReproducesTheScatterOrderWithRowsByPlaceWithShearIn2D) {
+  expect_scatter_bits_with_rows_by_place(2, true);
 }
 
 /// Steps with 1 thread against a run that changes its thread count (2, 3, 1, 2).

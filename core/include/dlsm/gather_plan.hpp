@@ -15,10 +15,11 @@ struct GatherPlan {
   static constexpr int kChunk = 128;  ///< particles per bond pass + gather (a chunk's rows stay in cache)
   static constexpr int kMaxSlots = 255;  ///< most ring rows a slot byte can index
 
-  /// Per bond: its row in the ring. Where the network has at most kMaxSlots distinct offsets
-  /// j - i (the built-in lattices have 9 in 3D, 4 in 2D) the row is the offset's index, so every
-  /// bond in one direction shares a row and particles next to a surface still share slots with
-  /// their neighbours (vector lanes); otherwise the bond's place in i's up-row.
+  /// Per bond: its row in the ring. Where the network has few distinct offsets j - i (at most
+  /// kMaxSlots and twice the longest up-row; the built-in lattices have 9 in 3D, 4 in 2D) the
+  /// row is the offset's index, so every bond in one direction shares a row and particles next
+  /// to a surface still share slots with their neighbours (vector lanes); otherwise the bond's
+  /// place in i's up-row.
   std::vector<std::uint8_t> ring_row;
   std::vector<std::uint8_t> slot;         ///< per half-bond: ring_row of its bond
   std::vector<std::uint8_t> up_lane;      ///< 1: i .. i + 3 share their up-row offsets j - i
@@ -38,7 +39,8 @@ struct GatherPlan {
   }
   /// Doubles from one ring row to the next: one cache line more than the row, so the rows (a
   /// power of two long, 4 KiB or more) do not all fall on the same L1 cache sets. Measured:
-  /// 2-5 % faster steps (3D central and 2D DLSM bench scenes) than rows packed end to end.
+  /// 3-7 % faster steps (3D central and 2D DLSM bench scenes, 2 threads) than rows packed end
+  /// to end.
   int ring_stride() const { return ring_len + 8; }
   /// Doubles in one thread's ring of `per_bond` doubles per bond (1: g = F / r; D: the force).
   std::size_t ring_size(int per_bond) const {
