@@ -114,11 +114,11 @@ void Model::set_threads(int n) {
 }
 
 void Model::prepare_sweep() {
-  // The gather sweep where its plan fits the lattice, except for shear in 3D: there its ring of
-  // bond forces (3 doubles per bond) outgrows L2 and it measured 1.04x on a 50^3 cube and 0.92x
-  // on a 24 x 24 x 200 bar, against 1.16-1.23x for shear in 2D. The scatter sweep needs the
-  // bond forces of the step, the gather keeps its own.
-  gather_on_ = GatherPlan::fits(bonds_) && (!shear_on() || dim_ == 2);
+  // The gather sweep where its plan fits the lattice. (With shear in 3D, where its ring holds 3
+  // doubles per bond, it measured 1.04x the scatter on a 50^3 cube and 0.92x on a 24 x 24 x 200
+  // bar while the ring rows shared L1 sets; with padded rows, 1.05-1.07x and 1.00x.) The
+  // scatter sweep needs the bond forces of the step, the gather keeps its own.
+  gather_on_ = GatherPlan::fits(bonds_);
   if (gather_on_) gather_ = GatherPlan(bonds_);
   work_.assign(gather_on_ ? 0 : n_particles() * dim_, 0.0);
   // Restraints by particle, cut at the sweep blocks: each block applies its own after its forces.
@@ -224,7 +224,7 @@ void Model::step_kernel(double eps_s) {
   double* x[D];
   for (int c = 0; c < D; ++c) { v[c] = v_[c].data(); x[c] = x_[c].data(); }
   thread_ids_.assign(bonds_.n_blocks(), -1);
-  if constexpr (!Shear || D == 2) {  // prepare_sweep: no shear gather in 3D
+  {
     if (gather_on_) {
       // Bond pass + gather: a particle's force is final after its gather, so its velocity and its
       // restraint springs follow at once; positions move once every thread has gathered.
@@ -366,7 +366,7 @@ void Model::force_kernel(const std::vector<double>* x, double eps_s, std::vector
   const std::size_t n = n_particles();
   double* fp[D];
   for (int c = 0; c < D; ++c) { f[c].assign(n, 0.0); fp[c] = f[c].data(); }
-  if constexpr (!Shear || D == 2) {
+  {
     if (gather_on_) {
       struct Store {
         double* const* f;

@@ -2,9 +2,9 @@
 // reproduce bit for bit: every bond computed once from its lower end, +fb on i and -fb on j,
 // first the bonds inside each block in bond order, then the bonds between blocks k and k + 1
 // (even k, then odd k). Checked on cracked, drying 3D and 2D lattices of several blocks, without
-// shear (k_s = 0) and with the DLSM shear spring in 2D, with 1, 2 and 3 threads, across thread
-// changes, and where the scatter sweep stays (shear in 3D; a lattice the gather plan does not
-// fit), which must give the same bits too.
+// shear (k_s = 0) and with the DLSM shear spring, with 1, 2 and 3 threads, across thread
+// changes, and where the scatter sweep stays (a lattice the gather plan does not fit), which
+// must give the same bits too.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -160,7 +160,7 @@ TEST(GatherSweep, ReproducesTheScatterOrderBitwiseWithShearIn2D) {
   expect_scatter_bits_after_cracking(L, true);
 }
 
-TEST(GatherSweep, ShearIn3DKeepsTheScatterSweepWithTheSameBits) {
+TEST(GatherSweep, ReproducesTheScatterOrderBitwiseWithShearIn3D) {
   const Lattice L = cube_of_four_blocks();
   expect_scatter_bits_after_cracking(L, true);
 }
@@ -290,6 +290,11 @@ TEST(GatherSweep, StepsBitwiseEqualForAnyThreadCountWithShearIn2D) {
   expect_same_steps_for_any_thread_count(L, true);
 }
 
+TEST(GatherSweep, StepsBitwiseEqualForAnyThreadCountWithShearIn3D) {
+  const Lattice L = cube_of_four_blocks();
+  expect_same_steps_for_any_thread_count(L, true);
+}
+
 /// A restraint on every particle, weak enough to slip, on both in-plane axes except for a band
 /// of x only; added in particle order (four consecutive ones run as lanes) or in reverse
 /// (never as lanes: their storage is not consecutive). Each spring acts on its own particle
@@ -320,4 +325,5 @@ static void expect_restraint_lanes_give_the_scalar_bits(const Lattice& L, bool s
 TEST(GatherSweep, RestraintLanesGiveTheScalarBits) {
   expect_restraint_lanes_give_the_scalar_bits(cube_of_four_blocks(), false);
   expect_restraint_lanes_give_the_scalar_bits(strip_of_six_blocks(), true);
+  expect_restraint_lanes_give_the_scalar_bits(cube_of_four_blocks(), true);
 }
