@@ -114,12 +114,18 @@ void Model::set_threads(int n) {
 }
 
 void Model::prepare_sweep() {
-  // The gather sweep where its plan fits the lattice. (With shear in 3D, where its ring holds 3
-  // doubles per bond, it measured 1.04x the scatter on a 50^3 cube and 0.92x on a 24 x 24 x 200
-  // bar while the ring rows shared L1 sets; with padded rows, 1.05-1.07x and 1.00x.) The
-  // scatter sweep needs the bond forces of the step, the gather keeps its own.
+  // The gather sweep where its plan fits the lattice; the scatter sweep needs the bond forces of
+  // the step, the gather keeps its own. With shear in 3D each thread's ring holds 3 doubles per
+  // bond over about 2 x-y layers, and the gather pays only while that ring stays small: 1.04-1.08x
+  // the scatter on the 50^3 bench cube (0.9 MB ring), 1.00x on a 24 x 24 x 200 bar (0.2 MB),
+  // 0.98-0.99x on a 100 x 100 x 12 slab (3.5 MB). So there, the gather only up to kMaxShearRing.
+  constexpr std::size_t kMaxShearRing = std::size_t(1) << 20;  // bytes per thread
   gather_on_ = GatherPlan::fits(bonds_);
   if (gather_on_) gather_ = GatherPlan(bonds_);
+  if (gather_on_ && shear_on() && dim_ == 3 && gather_.ring_size(ring_width()) * 8 > kMaxShearRing) {
+    gather_on_ = false;
+    gather_ = GatherPlan();
+  }
   work_.assign(gather_on_ ? 0 : n_particles() * dim_, 0.0);
   // Restraints by particle, cut at the sweep blocks: each block applies its own after its forces.
   const int nb = bonds_.n_blocks();

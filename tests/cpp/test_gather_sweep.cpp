@@ -136,8 +136,10 @@ static void expect_scatter_bits(Model& m) {
 }
 
 /// Drying, cracking steps, then expect_scatter_bits.
-static void expect_scatter_bits_after_cracking(const Lattice& L, bool shear = false) {
+static void expect_scatter_bits_after_cracking(const Lattice& L, bool shear = false,
+                                               bool gather = true) {
   Model m = drying_block(L, shear);
+  ASSERT_EQ(m.gather_sweep_on(), gather);
   ASSERT_EQ(m.parameters().k_s != 0.0, shear);
   m.advance(250);
   ASSERT_GT(m.count_broken_springs(), 0u);
@@ -165,6 +167,14 @@ TEST(GatherSweep, ReproducesTheScatterOrderBitwiseWithShearIn3D) {
   expect_scatter_bits_after_cracking(L, true);
 }
 
+TEST(GatherSweep, ShearIn3DKeepsTheScatterSweepWhereTheRingIsLarge) {
+  // 70 x 70 x 8: each thread's ring of 3D shear forces would be 1.8 MB, above
+  // Model::prepare_sweep's limit, so the scatter sweep runs, with the same bits.
+  auto L = cubic_lattice(0.07, 0.07, 0.008, 0.001);
+  jitter(L, 0.2, 4);
+  expect_scatter_bits_after_cracking(L, true, false);
+}
+
 TEST(GatherSweep, KeepsTheScatterSweepWhereThePlanDoesNotFit) {
   // Particle 0 bonded to all 299 others: more bonds to higher-numbered particles than the
   // gather plan's slot bytes index.
@@ -184,6 +194,7 @@ TEST(GatherSweep, KeepsTheScatterSweepWhereThePlanDoesNotFit) {
   p.k_n = 1e3;
   p.density = 2000;
   Model m(L, p, Restraints{}, {});
+  ASSERT_FALSE(m.gather_sweep_on());
   SeededStream rng(2);
   for (int c = 0; c < 2; ++c)
     for (auto& x : m.position(c)) x += 1e-5 * (rng.uniform() - 0.5);

@@ -88,6 +88,8 @@ class Model {
   const std::vector<Event>& events() const { return events_; }
   const ModelParameters& parameters() const { return p_; }
   int dim() const { return dim_; }
+  /// Whether the forces come from the gather sweep (else the block scatter; prepare_sweep).
+  bool gather_sweep_on() const { return gather_on_; }
   std::int64_t step() const { return step_; }
   double time() const { return step_ * p_.dt; }
   /// Time of the drying schedule: the physical time less the steps held after failures [s].
