@@ -230,53 +230,51 @@ void Model::step_kernel(double eps_s) {
   double* x[D];
   for (int c = 0; c < D; ++c) { v[c] = v_[c].data(); x[c] = x_[c].data(); }
   thread_ids_.assign(bonds_.n_blocks(), -1);
-  {
-    if (gather_on_) {
-      // Bond pass + gather: a particle's force is final after its gather, so its velocity and its
-      // restraint springs follow at once; positions move once every thread has gathered.
-      const auto& rp = restraints_.particle;
-      const int n_restraints = static_cast<int>(restraint_order_.size());
-      struct Sink {
-        Model* m; double* const* v; double* const* x; double a1, a2; int q, nq;
-        const std::vector<std::int32_t>* rp;
-        void restraints_of(int p) {
-          while (q < nq && (*rp)[m->restraint_order_[q]] == p) m->restrain<D>(q++, x, a2, v);
+  if (gather_on_) {
+    // Bond pass + gather: a particle's force is final after its gather, so its velocity and its
+    // restraint springs follow at once; positions move once every thread has gathered.
+    const auto& rp = restraints_.particle;
+    const int n_restraints = static_cast<int>(restraint_order_.size());
+    struct Sink {
+      Model* m; double* const* v; double* const* x; double a1, a2; int q, nq;
+      const std::vector<std::int32_t>* rp;
+      void restraints_of(int p) {
+        while (q < nq && (*rp)[m->restraint_order_[q]] == p) m->restrain<D>(q++, x, a2, v);
+      }
+      void one(int p, const double* f) {
+        for (int c = 0; c < D; ++c) v[c][p] = a1 * v[c][p] + a2 * f[c];
+        restraints_of(p);
+      }
+      void four(int p, const Lanes* f) {
+        for (int c = 0; c < D; ++c) {
+          const Lanes vn = a1 * lanes::load(v[c] + p) + a2 * f[c];
+          std::memcpy(v[c] + p, &vn, sizeof vn);
         }
-        void one(int p, const double* f) {
-          for (int c = 0; c < D; ++c) v[c][p] = a1 * v[c][p] + a2 * f[c];
-          restraints_of(p);
+        if (q < nq && m->restraint_lane_[q] && (*rp)[m->restraint_order_[q]] == p &&
+            m->restrain_four<D>(q, x, a2, v)) {
+          q += kL;
+          return;
         }
-        void four(int p, const Lanes* f) {
-          for (int c = 0; c < D; ++c) {
-            const Lanes vn = a1 * lanes::load(v[c] + p) + a2 * f[c];
-            std::memcpy(v[c] + p, &vn, sizeof vn);
-          }
-          if (q < nq && m->restraint_lane_[q] && (*rp)[m->restraint_order_[q]] == p &&
-              m->restrain_four<D>(q, x, a2, v)) {
-            q += kL;
-            return;
-          }
-          for (int t = 0; t < kL; ++t) restraints_of(p + t);
-        }
-      };
-      const auto first_restraint = [&](int lo) {
-        // restraint_order_ is sorted by particle: the first restraint of a particle >= lo.
-        const auto& order = restraint_order_;
-        return static_cast<int>(
-            std::partition_point(order.begin(), order.end(), [&](int r) { return rp[r] < lo; }) -
-            order.begin());
-      };
-      gather_sweep<D, Shear, Water, Check>(
-          w, bonds_, gather_, rings_, threads_, eps_s,
-          &pending_,
-          [&](int lo) { return Sink{this, v, x, a1, a2, first_restraint(lo), n_restraints, &rp}; },
-          [&](int t, int lo, int hi) {
-            for (int c = 0; c < D; ++c)
-              for (int i = lo; i < hi; ++i) x[c][i] += dt * v[c][i];
-            for (int k = (lo + B - 1) / B; k * B < hi; ++k) thread_ids_[k] = t;
-          });
-      return;
-    }
+        for (int t = 0; t < kL; ++t) restraints_of(p + t);
+      }
+    };
+    const auto first_restraint = [&](int lo) {
+      // restraint_order_ is sorted by particle: the first restraint of a particle >= lo.
+      const auto& order = restraint_order_;
+      return static_cast<int>(
+          std::partition_point(order.begin(), order.end(), [&](int r) { return rp[r] < lo; }) -
+          order.begin());
+    };
+    gather_sweep<D, Shear, Water, Check>(
+        w, bonds_, gather_, rings_, threads_, eps_s,
+        &pending_,
+        [&](int lo) { return Sink{this, v, x, a1, a2, first_restraint(lo), n_restraints, &rp}; },
+        [&](int t, int lo, int hi) {
+          for (int c = 0; c < D; ++c)
+            for (int i = lo; i < hi; ++i) x[c][i] += dt * v[c][i];
+          for (int k = (lo + B - 1) / B; k * B < hi; ++k) thread_ids_[k] = t;
+        });
+    return;
   }
   double* f[D];
   for (int c = 0; c < D; ++c) f[c] = work_.data() + std::size_t(c) * n;
@@ -372,21 +370,19 @@ void Model::force_kernel(const std::vector<double>* x, double eps_s, std::vector
   const std::size_t n = n_particles();
   double* fp[D];
   for (int c = 0; c < D; ++c) { f[c].assign(n, 0.0); fp[c] = f[c].data(); }
-  {
-    if (gather_on_) {
-      struct Store {
-        double* const* f;
-        void one(int p, const double* fs) { for (int c = 0; c < D; ++c) f[c][p] = fs[c]; }
-        void four(int p, const Lanes* fs) {
-          for (int c = 0; c < D; ++c) std::memcpy(f[c] + p, &fs[c], sizeof fs[c]);
-        }
-      };
-      std::vector<std::vector<double>> rings(threads_,
-                                             std::vector<double>(gather_.ring_size(ring_width()), 0.0));
-      gather_sweep<D, Shear, Water, false>(w, bonds_, gather_, rings, threads_, eps_s, nullptr,
-                                           [&](int) { return Store{fp}; }, [](int, int, int) {});
-      return;
-    }
+  if (gather_on_) {
+    struct Store {
+      double* const* f;
+      void one(int p, const double* fs) { for (int c = 0; c < D; ++c) f[c][p] = fs[c]; }
+      void four(int p, const Lanes* fs) {
+        for (int c = 0; c < D; ++c) std::memcpy(f[c] + p, &fs[c], sizeof fs[c]);
+      }
+    };
+    std::vector<std::vector<double>> rings(threads_,
+                                           std::vector<double>(gather_.ring_size(ring_width()), 0.0));
+    gather_sweep<D, Shear, Water, false>(w, bonds_, gather_, rings, threads_, eps_s, nullptr,
+                                         [&](int) { return Store{fp}; }, [](int, int, int) {});
+    return;
   }
   sweep_forces<D, Shear, Water, false>(w, bonds_, threads_, eps_s, fp, nullptr, nullptr,
                                        [](int, int) {});

@@ -39,7 +39,7 @@ struct GatherPlan {
   }
   /// Doubles from one ring row to the next: one cache line more than the row, so the rows (a
   /// power of two long, 4 KiB or more) do not all fall on the same L1 cache sets. Measured:
-  /// 3-7 % faster steps (3D central and 2D DLSM bench scenes, 2 threads) than rows packed end
+  /// 2-7 % faster steps (3D central and 2D DLSM bench scenes, 2 threads) than rows packed end
   /// to end.
   int ring_stride() const { return ring_len + 8; }
   /// Doubles in one thread's ring of `per_bond` doubles per bond (1: g = F / r; D: the force).
