@@ -46,7 +46,7 @@ DIFFERENCES = [
 
 def scene_values(studies: dict, key: str) -> str:
     """The values a dotted scene key takes in the studies' scenes (after each study's `set`)."""
-    from ..pipeline import scene_for_case
+    from ..workflow.steps import scene_for_case
 
     found = []
     for spec in studies.values():
@@ -118,7 +118,7 @@ def make_report(inputs, outputs, params) -> None:
         figures[stem.name] = [Path(f"{stem}.png"), Path(f"{stem}.pdf")]
     notes = {"differences": differences(calibration), "captions": {}}
     if params.speed_error:
-        from ..pipeline import scene_for_case
+        from ..workflow.steps import scene_for_case
         from .numerics_report import KNOBS, PURPOSES, cost_section, defaults_section, quasi_static_section
 
         def defaults_of(study):

@@ -4,7 +4,7 @@ Two kinds of error per setting:
 - crack statistics (count, density, first-crack w and position, pieces) against a reference run
   set: the finest setting of the same study, or a point of another study (the time knobs are all
   measured against the slowest, quasi-static drying of the tau study);
-- accuracy probes (dlsm.accuracy: modulus, wave speed, free shrinkage) against analytic truths.
+- accuracy probes (dlsm.studies.accuracy: modulus, wave speed, free shrinkage) against analytic truths.
 
 The seed-to-seed standard error of the reference mean is stored with every statistic, so an
 error below it is read as "not resolved by this many seeds", not as zero.

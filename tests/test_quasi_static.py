@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import dlsm
-from dlsm import accuracy
+from dlsm.studies import accuracy
 from scenes import drying, elastic_2d
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from dlsm.simplifications import plan_view_vs_3d, simplification_table, skipped_laws, sparse_output
+from dlsm.studies.simplifications import plan_view_vs_3d, simplification_table, skipped_laws, sparse_output
 from scenes import drying, elastic_2d
 
 

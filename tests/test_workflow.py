@@ -15,7 +15,7 @@ import yaml
 
 from dlsm import _core
 from dlsm.soil_calibration import GS, calibrate_soil, shrinkage_at
-from dlsm.study import expand_study
+from dlsm.workflow.study import expand_study
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", "workflow/Snakefile"]

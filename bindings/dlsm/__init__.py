@@ -3,8 +3,14 @@
     import dlsm
     ds = dlsm.run_scene("config/scenes/demo.yaml")   # an xarray.Dataset
 """
-from . import _core
-from ._core import NumericalInstabilityError
+import os
+
+# HDF5 refuses to open a NetCDF file another process holds (a running workflow job, a notebook)
+# unless file locking is off; set once here for every reader and writer of the package.
+os.environ.setdefault("HDF5_USE_FILE_LOCKING", "FALSE")
+
+from . import _core  # noqa: E402
+from ._core import NumericalInstabilityError  # noqa: E402
 from .api import run_scene
 from .errors import SceneError
 from .scene import load_scene

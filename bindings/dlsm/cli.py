@@ -56,7 +56,7 @@ def main(argv: list[str] | None = None) -> int:
 
             print(yaml.safe_dump(_scene_with_overrides(args.scene, args.set), sort_keys=False))
         elif args.command == "bench":
-            from .bench import run_bench
+            from .studies.bench import run_bench
 
             res = run_bench(args.size, args.steps, args.repeats, args.threads)
             if args.json:

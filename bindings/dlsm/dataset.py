@@ -3,12 +3,12 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
+from .atomic import atomic_write
 from .provenance import provenance
 from .simulation import Simulation
 
@@ -99,16 +99,15 @@ def to_dataset(sim: Simulation, result: dict) -> xr.Dataset:
 
 
 def write_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:
-    """Write to a temporary file beside `path` and rename it only when complete, so an interrupted
-    job never leaves a file that looks finished."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
-        ds.to_netcdf(tmp, engine="netcdf4")
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    """Write a run (or any dataset) as NetCDF through the one atomic write (dlsm.atomic): an
+    interrupted job never leaves a file that looks finished."""
+    return atomic_write(path, lambda tmp: ds.to_netcdf(tmp, engine="netcdf4"))
+
+
+def load_run(source: str | os.PathLike | xr.Dataset) -> xr.Dataset:
+    """The one run loader: a NetCDF run (or study dataset) read fully into memory and closed, so
+    no file handle outlives the call. A Dataset is returned as it is."""
+    if isinstance(source, xr.Dataset):
+        return source
+    with xr.open_dataset(source, engine="netcdf4") as ds:
+        return ds.load()

@@ -1,9 +1,10 @@
 """Scene description: load from YAML or a dict, fill numerical defaults, validate.
 
-A scene has the sections geometry, packing, material, drying, heterogeneity, restraint, solver and
-output (SI units throughout: m, kg, s, Pa). Physical parameters never get defaults; numerical knobs
-(time-step safety, damping, number of steps, output sampling) do. Every error names the parameter
-by its dotted path, its value and the allowed range.
+Every key, type, unit, range and default is in `dlsm.scene_schema`; this module applies that table
+to a scene. A scene has the sections geometry, packing, material, drying, heterogeneity, restraint,
+solver and output (SI units throughout: m, kg, s, Pa). Unknown keys at any depth are refused with a
+"did you mean" suggestion. Every error names the parameter by its dotted path, its value and the
+allowed range.
 """
 from __future__ import annotations
 
@@ -14,32 +15,9 @@ from typing import Any
 
 import yaml
 
+from . import scene_schema as schema
 from .errors import SceneError, bad
-
-# Numerical knobs only: the defaults a researcher would not need to think about.
-NUMERICAL_DEFAULTS: dict[str, Any] = {
-    "packing": {"jitter": 0.0},
-    "heterogeneity": {"random_ratio": 0.0, "kappa": 1.0},
-    "solver": {
-        "steps": 20000,        # drying duration tau in time steps (pseudo-time)
-        "relax_steps": 0,      # steps after tau with the drying held
-        "tau_periods": None,   # tau in fundamental periods T1 = 2 L / c (overrides steps)
-        "relax_periods": None, # relaxation in T1 (overrides relax_steps)
-        "hold_periods": 0.0,   # hold the drying this long (in T1) after each spring failure
-        "dt_safety": 0.5,      # fraction of the stability limit 2/omega_max
-        "dt": None,            # explicit step [s]; None = dt_safety x limit
-        "damping_ratio": 0.5,  # fraction of critical damping of the fundamental mode
-        "threads": None,
-    },
-    "output": {"samples": 100, "frames": 2, "frame_dtype": "float32"},
-    "restraint": {},
-    "seed": 0,
-}
-
-MODELS = ("2d", "3d")
-FORMULATIONS = ("3d", "plane_stress", "plane_strain")
-LAWS = ("exponential", "linear")
-REGIONS = ("none", "all", "notches", "ends")
+from .scene_schema import OPTIONAL, REQUIRED, Key, Section
 
 
 def read_scene_file(source: str | Path) -> dict:
@@ -58,20 +36,30 @@ def read_scene_file(source: str | Path) -> dict:
 
 def load_scene(source: str | Path | dict) -> dict:
     """Read a scene from a YAML file or a dict and return the validated, completed scene."""
-    raw = copy.deepcopy(source) if isinstance(source, dict) else read_scene_file(source)
-    return validate_scene(raw)
+    if isinstance(source, dict):
+        return validate_scene(copy.deepcopy(source))
+    return validate_scene(read_scene_file(source), place=f"scene file {str(source)!r}")
 
 
-def set_path(scene: dict, dotted: str, value: Any) -> None:
-    """Set scene['a']['b'] = value for dotted = 'a.b' (used by `--set` and sweeps)."""
+def check_key(dotted: str, place: str) -> None:
+    """Refuse a dotted key the schema does not know (with a suggestion)."""
+    msg = schema.unknown_key_message(dotted, place)
+    if msg is not None:
+        raise SceneError(msg)
+
+
+def set_path(scene: dict, dotted: str, value: Any, place: str = "--set") -> None:
+    """Set scene['a']['b'] = value for dotted = 'a.b' (used by `--set` and sweeps); the key must
+    be a scene parameter."""
     keys = dotted.split(".")
     if not all(keys):
-        raise SceneError(f"--set key {dotted!r} is not a dotted path like solver.steps")
+        raise SceneError(f"{place}: key {dotted!r} is not a dotted path like solver.steps")
+    check_key(dotted, place)
     node = scene
     for k in keys[:-1]:
         node = node.setdefault(k, {})
         if not isinstance(node, dict):
-            raise SceneError(f"--set key {dotted!r}: {k!r} is not a section")
+            raise SceneError(f"{place}: key {dotted!r}: {k!r} is not a section")
     node[keys[-1]] = value
 
 
@@ -83,26 +71,42 @@ def parse_assignment(text: str) -> tuple[str, Any]:
     return key.strip(), yaml.safe_load(value)
 
 
+def _refuse_unknown(node: dict, section: Section, prefix: str, place: str) -> None:
+    for name, value in node.items():
+        path = f"{prefix}{name}"
+        if name not in section.keys:
+            raise SceneError(schema.unknown_key_message(path, place))
+        entry = section.keys[name]
+        if isinstance(entry, Section):
+            if value is None:
+                continue
+            if not isinstance(value, dict):
+                raise bad(path, value, "a mapping of parameters (" + ", ".join(entry.keys) + ")")
+            _refuse_unknown(value, entry, path + ".", place)
+
+
 def _merge_defaults(raw: dict) -> dict:
     scene = copy.deepcopy(raw)
-    for key, default in NUMERICAL_DEFAULTS.items():
-        if isinstance(default, dict):
-            section = scene.setdefault(key, {})
-            if not isinstance(section, dict):
-                raise bad(key, section, "a mapping of parameters")
-            for k, v in default.items():
-                section.setdefault(k, v)
-        else:
-            scene.setdefault(key, default)
+
+    def fill(into: dict, section: Section, defaults: dict):
+        for name, entry in section.keys.items():
+            if isinstance(entry, Section):
+                if into.get(name) is None:
+                    if not entry.required:
+                        continue  # an optional section stays absent
+                    into[name] = {}
+                fill(into[name], entry, defaults.get(name, {}))
+            elif name in defaults:
+                into.setdefault(name, copy.deepcopy(defaults[name]))
+
+    fill(scene, schema.SCENE, schema.defaults())
     return scene
 
 
-def _get(scene: dict, path: str, required: bool = True):
+def _get(scene: dict, path: str):
     node: Any = scene
     for k in path.split("."):
         if not isinstance(node, dict) or k not in node or node[k] is None:
-            if required:
-                raise SceneError(f"{path} is missing: it is a physical parameter and has no default")
             return None
         node = node[k]
     return node
@@ -116,114 +120,91 @@ def _put(scene: dict, path: str, value) -> None:
     node[keys[-1]] = value
 
 
-def _number(scene, path, lo=-math.inf, hi=math.inf, lo_open=True, hi_open=True, required=True,
-            integer=False):
-    v = _get(scene, path, required)
+def _check(scene: dict, path: str, key: Key, required: bool):
+    """Type and range of one key; returns the (normalised) value or None when absent."""
+    v = _get(scene, path)
     if v is None:
+        if required:
+            raise SceneError(f"{path} is missing: it is a physical parameter and has no default")
         return None
+    if key.kind == "text":
+        if not isinstance(v, str):
+            raise bad(path, v, "text")
+        return v
+    if key.kind == "choice" or (key.kind == "number_or_choice" and isinstance(v, str) and v in key.choices):
+        if v not in key.choices:
+            raise bad(path, v, key.range_text())
+        return v
     if isinstance(v, str):  # YAML 1.1 reads 1.0e5 (no sign in the exponent) as a string
         try:
             v = float(v)
         except ValueError:
-            raise bad(path, v, "a number") from None
+            raise bad(path, v, key.range_text()) from None
         _put(scene, path, v)
     if isinstance(v, bool) or not isinstance(v, (int, float)):
-        raise bad(path, v, "a number")
-    if integer and int(v) != v:
-        raise bad(path, v, "an integer")
-    ok_lo = v > lo if lo_open else v >= lo
-    ok_hi = v < hi if hi_open else v <= hi
+        raise bad(path, v, key.range_text())
+    if key.kind == "integer" and int(v) != v:
+        raise bad(path, v, key.range_text())
+    ok_lo = v > key.lo if key.lo_open else v >= key.lo
+    ok_hi = v < key.hi if key.hi_open else v <= key.hi
     if not (ok_lo and ok_hi) or math.isnan(v):
-        rng = f"{'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
-        raise bad(path, v, rng)
-    return int(v) if integer else float(v)
-
-
-def _choice(scene, path, options, required=True):
-    v = _get(scene, path, required)
-    if v is None:
-        return None
-    if v not in options:
-        raise bad(path, v, "one of " + ", ".join(map(str, options)))
+        raise bad(path, v, key.range_text())
+    v = int(v) if key.kind == "integer" else float(v)
+    _put(scene, path, v)
     return v
 
 
-KNOWN = {
-    "name", "description", "seed", "geometry", "packing", "material", "drying", "heterogeneity",
-    "restraint", "solver", "output", "source",
-}
-
-
-def validate_scene(raw: dict) -> dict:
-    """Fill numerical defaults and check every parameter; returns a new dict."""
-    unknown = set(raw) - KNOWN
-    if unknown:
-        raise bad(sorted(unknown)[0], raw[sorted(unknown)[0]], "a section among " + ", ".join(sorted(KNOWN)))
+def validate_scene(raw: dict, place: str = "scene") -> dict:
+    """Refuse unknown keys, fill numerical defaults and check every parameter; returns a new dict."""
+    if not isinstance(raw, dict):
+        raise SceneError(f"{place} must be a mapping of sections")
+    _refuse_unknown(raw, schema.SCENE, "", place)
     s = _merge_defaults(raw)
-    _number(s, "seed", 0, 2**63, lo_open=False, integer=True)
-    model = _choice(s, "geometry.model", MODELS)
-    _number(s, "geometry.length", 0, 100)
-    _number(s, "geometry.width", 0, 100)
-    _number(s, "geometry.thickness", 0, 100)
-    d = _number(s, "geometry.spacing", 0, 1)
-    for k in ("length", "width") + (("thickness",) if model == "3d" else ()):
-        if s["geometry"][k] < d:
-            raise bad(f"geometry.{k}", s["geometry"][k], f">= geometry.spacing = {d}")
-    _number(s, "packing.jitter", 0, 0.5, lo_open=False)
-    _number(s, "packing.seed", 0, 2**63, lo_open=False, required=False, integer=True)
+    has_drying = isinstance(s.get("drying"), dict)
+    if s.get("drying", {}) is None:
+        s.pop("drying")
+    # Type and range of every key the table describes; REQUIRED keys of present sections must be
+    # given (the drying section's keys only when it is present).
+    for path, entry in schema.walk():
+        if isinstance(entry, Section):
+            continue
+        top = path.split(".")[0]
+        if top == "drying" and not has_drying:
+            continue
+        if path.startswith("restraint.") and _get(s, ".".join(path.split(".")[:2])) is None:
+            continue
+        _check(s, path, entry, required=entry.default is REQUIRED)
+    _cross_rules(s, has_drying)
+    return s
 
-    _number(s, "material.E", 0, math.inf)
-    _number(s, "material.density", 0, math.inf)
-    form = _choice(s, "material.formulation", FORMULATIONS, required=model == "2d")
+
+def _cross_rules(s: dict, has_drying: bool) -> None:
+    """The rules of scene_schema.CROSS_RULES."""
+    g, mat = s["geometry"], s["material"]
+    model, d = g["model"], g["spacing"]
+    for k in ("length", "width") + (("thickness",) if model == "3d" else ()):
+        if g[k] < d:
+            raise bad(f"geometry.{k}", g[k], f">= geometry.spacing = {d}")
+    form = mat.get("formulation")
     if model == "3d":
         if form not in (None, "3d"):
             raise bad("material.formulation", form, "3d for geometry.model = 3d")
-        s["material"]["formulation"] = "3d"
+        mat["formulation"] = "3d"
+    elif form is None:
+        raise SceneError("material.formulation is missing: geometry.model = 2d needs plane_stress or plane_strain")
     elif form == "3d":
         raise bad("material.formulation", form, "plane_stress or plane_strain for geometry.model = 2d")
-    nu_max = 1 / 3 if s["material"]["formulation"] == "plane_stress" else 0.25
-    _number(s, "material.nu", -1, nu_max, hi_open=False)
-    drying = s.get("drying")
-    if drying is not None:
-        _choice(s, "drying.law", LAWS)
-        _number(s, "drying.eps_v_final", 0, 1)
-        a = _get(s, "drying.a", required=False)
-        if a is None or a == "exact":
-            s["drying"]["a"] = "exact"
-        elif a != "paper":
-            _number(s, "drying.a", 0, 1)
-        w0 = _number(s, "drying.w0", 0, 10)
-        _number(s, "drying.w_final", 0, w0, lo_open=False)
-        _number(s, "material.air_entry_stress", 0, math.inf)
-        _number(s, "heterogeneity.random_ratio", 0, 1, lo_open=False, hi_open=False)
-        _number(s, "heterogeneity.kappa", 0, 1, hi_open=False)
-        _number(s, "heterogeneity.seed", 0, 2**63, lo_open=False, required=False, integer=True)
-    _number(s, "material.tensile_strength", 0, math.inf, required=False)
-
-    for part in ("base", "walls"):
-        r = s["restraint"].get(part)
-        if r is None:
-            continue
-        if not isinstance(r, dict):
-            raise bad(f"restraint.{part}", r, "a mapping with stiffness, strength, region")
-        _number(s, f"restraint.{part}.stiffness", 0, math.inf, lo_open=False)
-        _number(s, f"restraint.{part}.strength", 0, math.inf, lo_open=False, hi_open=False)
-        if part == "base":
-            _choice(s, "restraint.base.components", ("x", "xy"), required=False)
-            region = _choice(s, "restraint.base.region", REGIONS)
-            if region == "notches":
-                _number(s, "restraint.base.notch_spacing", 0, math.inf)
-                _number(s, "restraint.base.notch_width", 0, math.inf)
-    _number(s, "solver.steps", 0, 1e10, integer=True)
-    _number(s, "solver.relax_steps", 0, 1e10, lo_open=False, integer=True)
-    _number(s, "solver.tau_periods", 0, 1e6, required=False)
-    _number(s, "solver.relax_periods", 0, 1e6, lo_open=False, required=False)
-    _number(s, "solver.hold_periods", 0, 1e3, lo_open=False)
-    _number(s, "solver.dt_safety", 0, 1, hi_open=False)
-    _number(s, "solver.dt", 0, math.inf, required=False)
-    _number(s, "solver.damping_ratio", 0, 100, lo_open=False)
-    _number(s, "solver.threads", 1, 1024, lo_open=False, required=False, integer=True)
-    _number(s, "output.samples", 1, 1e6, lo_open=False, integer=True)
-    _number(s, "output.frames", 1, 1000, lo_open=False, integer=True)
-    _choice(s, "output.frame_dtype", ("float32", "float64"))
-    return s
+    nu_max = 1 / 3 if mat["formulation"] == "plane_stress" else 0.25
+    if mat["nu"] > nu_max:
+        raise bad("material.nu", mat["nu"], f"(-1, {nu_max:g}] for material.formulation = {mat['formulation']}")
+    if has_drying:
+        if mat.get("air_entry_stress") is None:
+            raise SceneError("material.air_entry_stress is missing: it is a physical parameter and has no default")
+        dry = s["drying"]
+        if dry["w_final"] > dry["w0"]:
+            raise bad("drying.w_final", dry["w_final"], f"[0, {dry['w0']:g}] (at most drying.w0)")
+    base = s["restraint"].get("base")
+    if isinstance(base, dict) and base.get("region") == "notches":
+        for k in ("notch_spacing", "notch_width"):
+            if base.get(k) is None:
+                raise SceneError(f"restraint.base.{k} is missing: restraint.base.region = notches needs it")

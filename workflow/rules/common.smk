@@ -36,7 +36,7 @@ def probes_of(study):
 
 def plate_spacing():
     """Particle spacing of the 3D plate study (fig10), for the 2D-against-3D comparison."""
-    from dlsm.pipeline import scene_for_case
+    from dlsm.workflow.steps import scene_for_case
 
     spec = config["studies"][config["paper"]["fig10"]]
     return scene_for_case(spec["scene"], None, spec.get("set") or {})["geometry"]["spacing"]

@@ -1,5 +1,5 @@
 rule probe:
-    """Accuracy probes of one knob setting (dlsm.accuracy): modulus, wave speed and free
+    """Accuracy probes of one knob setting (dlsm.studies.accuracy): modulus, wave speed and free
     shrinkage against their analytic values, one JSON per sweep point."""
     input:
         scene=scene_of,

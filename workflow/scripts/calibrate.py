@@ -1,3 +1,3 @@
-from dlsm.pipeline import write_calibration
+from dlsm.workflow.steps import write_calibration
 
 write_calibration(snakemake.params.anchors, snakemake.output[0])

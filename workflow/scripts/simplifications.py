@@ -1,4 +1,4 @@
-from dlsm.pipeline import simplifications_case
+from dlsm.workflow.steps import simplifications_case
 
 simplifications_case(snakemake.input.scene, snakemake.input.calibration, snakemake.params.overrides,
                      snakemake.input.plate_3d, snakemake.input.plate_2d, snakemake.params.spacing,

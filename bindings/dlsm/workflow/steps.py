@@ -5,9 +5,9 @@ from pathlib import Path
 
 import yaml
 
-from .api import run_scene
-from .scene import load_scene, read_scene_file, set_path
-from .soil_calibration import calibrate_soil
+from ..api import run_scene
+from ..scene import load_scene, read_scene_file, set_path
+from ..soil_calibration import calibrate_soil
 
 
 def write_calibration(anchors: dict, output) -> dict:
@@ -42,7 +42,7 @@ def probe_case(scene_path, calibration_path, case, output) -> dict:
     """Accuracy probes (dlsm.accuracy) of a study's sweep point, written atomically as JSON."""
     import json
 
-    from .accuracy import probe
+    from ..studies.accuracy import probe
 
     scene = scene_for_case(scene_path, calibration_path, case.overrides)
     value = case.params[0][1] if case.params else None
@@ -62,7 +62,7 @@ def simplifications_case(scene_path, calibration_path, overrides: dict, plate_3d
 
     import xarray as xr
 
-    from .simplifications import simplification_table
+    from ..studies.simplifications import simplification_table
 
     scene = scene_for_case(scene_path, calibration_path, overrides)
     with xr.open_dataset(plate_3d) as d3, xr.open_dataset(plate_2d) as d2:

@@ -7,7 +7,7 @@ import time
 
 import numpy as np
 
-from .simulation import build
+from ..simulation import build
 
 
 def bench_scene(n_side: int, water: bool) -> dict:

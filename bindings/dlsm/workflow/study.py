@@ -4,7 +4,7 @@ from __future__ import annotations
 import itertools
 from dataclasses import dataclass, field
 
-from .errors import SceneError
+from ..errors import SceneError
 
 
 @dataclass(frozen=True)

@@ -18,8 +18,8 @@ import time
 
 import numpy as np
 
-from .scene import load_scene
-from .simulation import build
+from ..scene import load_scene
+from ..simulation import build
 
 def _elastic(scene: dict, damping_ratio: float | None = None) -> dict:
     """Only the elastic parts of a scene: no drying, no failure, no restraint."""

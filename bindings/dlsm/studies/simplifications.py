@@ -20,10 +20,10 @@ from pathlib import Path
 
 import numpy as np
 
-from . import _core
-from .dataset import to_dataset, write_atomic
-from .scene import load_scene
-from .simulation import build, restraint_arrays, run
+from .. import _core
+from ..dataset import to_dataset, write_atomic
+from ..scene import load_scene
+from ..simulation import build, restraint_arrays, run
 
 
 def _timed_run(scene: dict, repeats: int, mutate=None):
