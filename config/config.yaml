@@ -15,40 +15,44 @@ calibration:
   air_entry_w: 0.21           # bulk air entry below w_f; w still above 20 % at air entry (Hu et al. 2008)
   tensile_strength_ratio: 1.0 # sigma_t* / first_crack_stress (assumption: the measured stress is the strength)
 
+# The crack studies' numerical scheme, stated once and merged into every study (a study's `set:`
+# and swept values win). These are the cheapest settings within tolerance on the
+# speed-against-error front (se_* studies below; the report's section "Speed against error: the
+# defaults" shows the numbers): dry in 3 fundamental periods T1 = 2 L / c, hold the drying for
+# 0.1 T1 after each spring failure, relax 1.2 T1, step at 0.3 of the stability limit (0.5 changes
+# the crack count by 11 %). Durations in T1 are physical time: the same for every spacing and step.
+numerics:
+  solver.dt_safety: 0.3
+  solver.tau_periods: 3
+  solver.hold_periods: 0.1
+  solver.relax_periods: 1.2
+
 # Studies: a base scene, scene overrides (`set`), a sweep (lists, product) or a `table` of
 # parameter rows, and seeds (a count or a list). One simulation per (point, seed).
-# Drying and relaxation are given in fundamental periods T1 = 2 L / c (physical time, the same
-# for every spacing and time step). The numerical defaults are the cheapest settings within
-# tolerance on the speed-against-error front (se_* studies below; the report's section "Speed
-# against error: the defaults" shows the numbers): crack studies dry in 3 T1, hold the drying
-# for 0.1 T1 after each spring failure and step at dt_safety 0.3 (0.5 changes the crack count by
-# 11 %); the free bar (a drying curve, no cracks, dt-insensitive) dries in 12 T1 at 0.5.
 studies:
   free_bar:                   # Figs 3 and 8
     scene: config/scenes/free_bar.yaml
     seeds: 3
-    set: {solver.tau_periods: 12, output.frames: 30}
+    # a drying curve with no cracks: nothing to hold, dt-insensitive; dries slowly instead
+    set: {solver.tau_periods: 12, solver.dt_safety: 0.5, solver.hold_periods: 0.0, solver.relax_periods: null, output.frames: 30}
   bar:                        # Fig 9: random ratio sweep on the notched (constrained) bar
     scene: config/scenes/restrained_bar.yaml
     seeds: 10
-    set: {solver.dt_safety: 0.3, solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2}
     sweep:
       heterogeneity.random_ratio: [0.0, 0.05, 0.10, 0.30, 0.50]
   plate:                      # Fig 10: 3D plate in its mould, r = 10 %, four runs as in the paper
     scene: config/scenes/plate_3d.yaml
     seeds: 4
-    set: {solver.dt_safety: 0.3, solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2}
   sizes:                      # Fig 11: particle size sweep on the plate (2D plan view)
     scene: config/scenes/plate_2d.yaml
     seeds: 10
-    set: {solver.dt_safety: 0.3, solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2}
     sweep:
       geometry.spacing: [0.006, 0.003, 0.002, 0.001]
 
   kappa:                      # "Add a sweep" example: the weak-bond air-entry factor kappa
     scene: config/scenes/restrained_bar.yaml
     seeds: 5
-    set: {solver.dt_safety: 0.3, solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    set: {heterogeneity.random_ratio: 0.10}
     sweep:
       heterogeneity.kappa: [0.6, 0.73, 0.9]
 
@@ -58,31 +62,31 @@ studies:
   se_tau:                     # drying duration tau: how slow must the drying be to be quasi-static?
     scene: config/scenes/restrained_bar.yaml
     seeds: 10
-    set: {solver.dt_safety: 0.3, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    set: {solver.hold_periods: 0.0, heterogeneity.random_ratio: 0.10}   # plain drying, no hold
     sweep:
       solver.tau_periods: [3, 6, 12, 24, 48, 96]
   se_hold:                    # adaptive: hold the drying after each spring failure, at tau = 3 T1
     scene: config/scenes/restrained_bar.yaml
     seeds: 10
-    set: {solver.dt_safety: 0.3, solver.tau_periods: 3, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    set: {heterogeneity.random_ratio: 0.10}
     sweep:
       solver.hold_periods: [0.0, 0.1, 0.25, 0.5, 1.0]
   se_dt:                      # time-step safety factor (fraction of 2 / omega_max), tau fixed
     scene: config/scenes/restrained_bar.yaml
     seeds: 20
-    set: {solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    set: {heterogeneity.random_ratio: 0.10}
     sweep:
       solver.dt_safety: [0.15, 0.3, 0.5, 0.8]
   se_damping:                 # fraction of critical damping of the fundamental mode
     scene: config/scenes/restrained_bar.yaml
     seeds: 10
-    set: {solver.dt_safety: 0.3, solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    set: {heterogeneity.random_ratio: 0.10}
     sweep:
       solver.damping_ratio: [0.1, 0.25, 0.5, 1.0, 2.0]
   se_spacing:                 # particle spacing d (the bar's resolution)
     scene: config/scenes/restrained_bar.yaml
     seeds: 3
-    set: {solver.dt_safety: 0.3, solver.tau_periods: 3, solver.hold_periods: 0.1, solver.relax_periods: 1.2, heterogeneity.random_ratio: 0.10}
+    set: {heterogeneity.random_ratio: 0.10}
     sweep:
       geometry.spacing: [0.004, 0.003, 0.002, 0.0015, 0.001]
 

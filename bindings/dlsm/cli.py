@@ -6,6 +6,7 @@ import json
 import sys
 
 from ._core import NumericalInstabilityError
+from .atomic import OutputPathError, prepare_folder
 from .errors import SceneError
 
 
@@ -37,7 +38,7 @@ def _scene_with_overrides(path: str, sets: list[str]) -> dict:
     raw = read_scene_file(path)
     for text in sets:
         set_path(raw, *parse_assignment(text))
-    return validate_scene(raw)
+    return validate_scene(raw, place=f"scene file {path!r}" + (" with --set" if sets else ""))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -49,6 +50,7 @@ def main(argv: list[str] | None = None) -> int:
             if args.threads is not None and args.threads < 1:
                 raise SceneError(f"--threads = {args.threads} is invalid: allowed >= 1")
             scene = _scene_with_overrides(args.scene, args.set)
+            prepare_folder(args.output)  # a bad path fails now, before the run, in one line
             run_scene(scene, threads=args.threads, progress=not args.quiet, output=args.output)
             print(f"wrote {args.output}", file=sys.stderr)
         elif args.command == "check":
@@ -64,7 +66,7 @@ def main(argv: list[str] | None = None) -> int:
             else:
                 for k, v in res.items():
                     print(f"{k:28s} {v}")
-    except (SceneError, ValueError, NumericalInstabilityError) as err:
+    except (SceneError, ValueError, NumericalInstabilityError, OutputPathError) as err:
         print(f"dlsm: error: {err}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

@@ -8,6 +8,14 @@ properties:
   figures: {type: string, description: folder of the figure files}
   report: {type: string, pattern: "\\.md$", description: report path (Markdown)}
   threads: {type: integer, minimum: 1, maximum: 1024}
+  numerics:
+    type: object
+    description: scene overrides merged into every study (a study's set and sweep win)
+  only_studies:
+    type: array
+    description: run only these studies (a reduced config merged over the full one)
+    items: {type: string}
+    uniqueItems: true
   calibration:
     type: object
     additionalProperties: false

@@ -1,0 +1,129 @@
+"""The workflow config: checks beyond its JSON schema, and the settings of each study.
+
+The JSON schema (config/schemas/config.schema.yaml) checks the workflow's own keys. The scene keys
+a study writes (`numerics:`, a study's `set:`, `sweep:` and `table:`) are checked here against the
+scene schema (dlsm.scene_schema), so a typo refuses the whole workflow before anything runs,
+naming the key, where it was written and the closest known key.
+
+`numerics:` states the crack studies' numerical scheme once; it is merged into every study
+(the study's `set:` and swept values win), so 14 studies do not repeat the same four settings.
+"""
+from __future__ import annotations
+
+import difflib
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+from .. import scene_schema
+from ..errors import SceneError
+
+TOP_LEVEL = ("results", "figures", "report", "threads", "calibration", "numerics", "studies",
+             "only_studies", "paper", "extra", "speed_error")
+STUDY_KEYS = ("scene", "seeds", "set", "sweep", "table")
+SCHEMA_FILE = "config/schemas/config.schema.yaml"
+
+
+def config_schema(root: str | Path = ".") -> dict:
+    """The workflow config's JSON schema, with the scene keys a study may set taken from the scene
+    schema (so the two cannot drift apart)."""
+    schema = yaml.safe_load((Path(root) / SCHEMA_FILE).read_text())
+    scene_keys = {"enum": scene_schema.key_paths()}
+    schema["properties"]["numerics"]["propertyNames"] = scene_keys
+    study = schema["properties"]["studies"]["additionalProperties"]["properties"]
+    study["set"]["propertyNames"] = scene_keys
+    study["sweep"]["propertyNames"] = scene_keys
+    study["table"]["items"]["propertyNames"] = scene_keys
+    return schema
+
+
+def _suggest(name: str, options) -> str:
+    close = difflib.get_close_matches(str(name), list(options), n=1, cutoff=0.6)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+def _scene_keys(keys, place: str) -> None:
+    for key in keys:
+        msg = scene_schema.unknown_key_message(str(key), place)
+        if msg is not None:
+            raise SceneError(msg)
+
+
+def active_studies(config: dict) -> dict:
+    """The studies the workflow runs: all of `studies`, or those named in `only_studies` (a
+    reduced config such as ci.yaml merges into the full one and names what it keeps)."""
+    studies = config["studies"]
+    only = config.get("only_studies")
+    if only is None:
+        return dict(studies)
+    return {name: studies[name] for name in only}
+
+
+def check_config(config: dict, root: str | Path = ".") -> None:
+    """Refuse unknown keys anywhere in the workflow config, with a suggestion (SceneError), then
+    check it against its JSON schema (jsonschema.ValidationError)."""
+    for key in config:
+        if key not in TOP_LEVEL:
+            raise SceneError(f"workflow config: unknown key {key!r}{_suggest(key, TOP_LEVEL)}; "
+                             f"known: {', '.join(TOP_LEVEL)}")
+    numerics = config.get("numerics") or {}
+    if not isinstance(numerics, dict):
+        raise SceneError("workflow config: numerics must be a mapping of scene keys to values")
+    _scene_keys(numerics, "workflow config numerics")
+    studies = config.get("studies") or {}
+    for name, spec in studies.items():
+        if not isinstance(spec, dict):
+            raise SceneError(f"workflow config: study {name!r} must be a mapping with scene, seeds, set, sweep")
+        for key in spec:
+            if key not in STUDY_KEYS:
+                raise SceneError(f"workflow config: study {name!r}: unknown key {key!r}"
+                                 f"{_suggest(key, STUDY_KEYS)}; known: {', '.join(STUDY_KEYS)}")
+        for part in ("set", "sweep"):
+            _scene_keys((spec.get(part) or {}), f"study {name!r} {part}")
+        for i, row in enumerate(spec.get("table") or []):
+            _scene_keys(row, f"study {name!r} table row {i + 1}")
+        scene = Path(root) / spec.get("scene", "")
+        if "scene" in spec and not scene.is_file():
+            raise SceneError(f"study {name!r}: scene file {spec['scene']!r} does not exist")
+    only = list(config.get("only_studies") or [])
+    uses = list((config.get("paper") or {}).values()) + list(config.get("extra") or [])
+    for knob, ref in speed_error_knobs(config).items():
+        uses.append(knob)
+        if isinstance(ref, dict):
+            uses.append(ref.get("study"))
+    for name in only + uses:
+        if name not in studies:
+            raise SceneError(f"workflow config: study {name!r} is not defined{_suggest(name, studies)}")
+    active = active_studies(config)
+    for name in uses:
+        if name not in active:
+            raise SceneError(f"workflow config: study {name!r} is used (paper, extra or speed_error) "
+                             "but not in only_studies")
+    jsonschema.validate(config, config_schema(root))
+
+
+def speed_error_knobs(config: dict) -> dict:
+    """The speed-against-error knob studies among the active studies, with their references."""
+    only = config.get("only_studies")
+    return {knob: ref for knob, ref in (config.get("speed_error") or {}).items()
+            if only is None or knob in only}
+
+
+def study_settings(config: dict, study: str) -> dict:
+    """The scene overrides every run of a study shares: `numerics:`, then the study's `set:`."""
+    out = dict(config.get("numerics") or {})
+    out.update(config["studies"][study].get("set") or {})
+    return out
+
+
+def resolved_config(config: dict) -> dict:
+    """The config the rules use: only the active studies, each study's `set:` with `numerics:`
+    merged under it (so every rule and the report see the settings a run really has), and the
+    speed-against-error knobs among the active studies."""
+    out = dict(config)
+    out["studies"] = {name: {**spec, "set": study_settings(config, name)}
+                      for name, spec in active_studies(config).items()}
+    if "speed_error" in config:
+        out["speed_error"] = speed_error_knobs(config)
+    return out
