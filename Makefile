@@ -54,11 +54,12 @@ ceiling: test-cpp
 	@for v in exact lane-major no-bond-data no-divider; do for s in "" --shear; do for t in 1 2; do \
 	  build-cpp/tests/bench/dlsm_sweep_ceiling --variant $$v $$s --threads $$t || exit 1; done; done; done
 
+# Both resume where they stopped when run again, after a hard kill too (workflow/run_resumable.sh).
 paper: setup
-	PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/snakemake -s workflow/Snakefile --cores $(JOBS) --rerun-incomplete
+	PATH=$(abspath $(VENV))/bin:$$PATH workflow/run_resumable.sh --cores $(JOBS)
 
 paper-ci: setup
-	PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/snakemake -s workflow/Snakefile --cores $(JOBS) --rerun-incomplete --configfile config/ci.yaml
+	PATH=$(abspath $(VENV))/bin:$$PATH workflow/run_resumable.sh --cores $(JOBS) --configfile config/ci.yaml
 
 clean:
 	rm -rf build build-cpp build-cpp.log results .snakemake
