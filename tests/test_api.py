@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 import xarray as xr
 
 import dlsm
@@ -76,7 +77,8 @@ def test_run_scene_dataset_has_design_section_6_content():
     compiler, _, isa = ds.attrs["engine_build"].partition(";")
     assert compiler.split()[0] in ("gcc", "clang") and isa.strip()
     assert ds.x0.attrs["units"] == "m"
-    assert ds.w.values[0] == pytest.approx(0.319) and ds.w.values[-1] == pytest.approx(0.22)
+    scene = yaml.safe_load(DEMO.read_text()) if hasattr(DEMO, "read_text") else yaml.safe_load(open(DEMO))
+    assert ds.w.values[0] == pytest.approx(scene["drying"]["w0"]) and ds.w.values[-1] == pytest.approx(0.22)
     # Event log and per-bond failure steps agree.
     sf = ds.spring_fail_step.values
     assert (sf >= 0).sum() == (ds.event_kind.values == 2).sum() == ds.bond_broken.values.sum()

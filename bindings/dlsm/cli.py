@@ -23,6 +23,7 @@ def _parser() -> argparse.ArgumentParser:
     c = sub.add_parser("check", help="validate a scene and print it with its defaults filled in")
     c.add_argument("scene")
     c.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE")
+    sub.add_parser("keys", help="print the reference of every scene key (Markdown, docs/scene-keys.md)")
     b = sub.add_parser("bench", help="engine throughput on a 3D lattice (and a 2D DLSM plate)")
     b.add_argument("--json", action="store_true", help="print one JSON object")
     b.add_argument("--size", type=int, default=50, help="particles per cube side (default 50: 125,000)")
@@ -57,6 +58,10 @@ def main(argv: list[str] | None = None) -> int:
             import yaml
 
             print(yaml.safe_dump(_scene_with_overrides(args.scene, args.set), sort_keys=False))
+        elif args.command == "keys":
+            from .scene_schema import markdown
+
+            print(markdown(), end="")
         elif args.command == "bench":
             from .studies.bench import run_bench
 

@@ -2,7 +2,7 @@
 
 Everything else derives from this table: validation (`dlsm.scene.validate_scene`), the refusal of
 unknown keys with a "did you mean" suggestion, `dlsm check`, the key reference
-`docs/scene-keys.md` (`python -m dlsm.scene_schema > docs/scene-keys.md`, kept equal by a test) and
+`docs/scene-keys.md` (`dlsm keys > docs/scene-keys.md`, kept equal by a test) and
 the scene keys a workflow study may `set:`, `sweep:` or `table:` (`dlsm.workflow.config`).
 
 Physical parameters never get defaults; numerical knobs (time-step safety, damping, duration in
@@ -53,7 +53,7 @@ class Key:
         if self.default is REQUIRED:
             return "required"
         if self.default is OPTIONAL:
-            return "optional (absent: not used)"
+            return "optional"
         return repr(self.default)
 
 
@@ -216,9 +216,13 @@ def unknown_key_message(path: str, place: str) -> str | None:
             known = ", ".join(node.keys)
             full = ".".join(parts[: depth + 1])
             # A full-path suggestion catches a key given in the wrong section too.
+            elsewhere = [p for p in key_paths() if p.split(".")[-1] == part]  # right key, wrong section
             close = difflib.get_close_matches(part, list(node.keys), n=1, cutoff=0.6)
-            hint = f" (did you mean {'.'.join(parts[:depth] + [close[0]])!r}?)" if close else ""
-            if not hint:
+            if elsewhere:
+                hint = f" (did you mean {elsewhere[0]!r}?)"
+            elif close:
+                hint = f" (did you mean {'.'.join(parts[:depth] + [close[0]])!r}?)"
+            else:
                 hint = suggestion(full, key_paths())
             return f"{place}: unknown key {full!r}{hint}; {within} has: {known}"
         node = node.keys[part]
@@ -246,9 +250,9 @@ def defaults() -> dict:
 def markdown() -> str:
     """The key reference (docs/scene-keys.md), generated from this table."""
     lines = ["# Scene keys", "",
-             "Generated from `bindings/dlsm/scene_schema.py` (`python -m dlsm.scene_schema > docs/scene-keys.md`);"
+             "Generated from `bindings/dlsm/scene_schema.py` (`dlsm keys > docs/scene-keys.md`);"
              " a test keeps the two equal. Units are SI. `required`: a physical parameter with no default;"
-             " `optional`: absent means the feature is not used. Unknown keys are refused with a suggestion.", ""]
+             " `optional`: absent means the feature is not used or takes the value the meaning gives. Unknown keys are refused with a suggestion.", ""]
     for path, entry in walk():
         if isinstance(entry, Section):
             lines += [f"## `{path}`" + ("" if entry.required else " (optional section)"), "", entry.doc, "",
@@ -265,7 +269,3 @@ def markdown() -> str:
     # Section tables must be separated by a blank line after their rows.
     text = "\n".join(lines)
     return text.replace("|\n## ", "|\n\n## ")
-
-
-if __name__ == "__main__":
-    print(markdown(), end="")

@@ -4,14 +4,14 @@ seed: 1
 geometry: {model: 2d, length: 0.300, width: 0.300, thickness: 0.004, spacing: 0.003}
 packing: {jitter: 0.05}
 material:
-  E: 1.0e5
+  E: 95528.54603823538       # Pa; this and the values marked (cal) are the `calibrate` rule's output
   nu: 0.3
   density: 1936.0
   formulation: plane_stress
-  air_entry_stress: 4.65e3
-  tensile_strength: 1.5e3
-drying: {law: exponential, eps_v_final: 0.145, a: exact, w0: 0.319, w_final: 0.22}
-heterogeneity: {random_ratio: 0.10, kappa: 0.8}
+  air_entry_stress: 5072.378314883568  # Pa, sigma_s* (eq 12) (cal)
+  tensile_strength: 3700.0   # Pa, sigma_t* (eq 13) (cal)
+drying: {law: exponential, eps_v_final: 0.145, a: exact, w0: 0.31870050279450174, w_final: 0.22}
+heterogeneity: {random_ratio: 0.10, kappa: 0.7294408599499207}   # kappa (cal)
 restraint:
   base: {region: all, stiffness: 2.0e6, strength: 500.0}
   walls: {stiffness: 1.0e9, strength: 1.0e6}

@@ -1,0 +1,165 @@
+"""One schema for every input: a typo at any depth of any input (scene file, --set, a study's
+set:/sweep:/table:, numerics:, the workflow's own keys) is refused before anything runs, naming
+the key, where it was written and the key meant; the key reference is generated from the schema."""
+import copy
+import os
+import stat
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from dlsm import scene_schema
+from dlsm.errors import SceneError
+from dlsm.scene import load_scene, validate_scene
+from dlsm.workflow.config import check_config, resolved_config
+
+ROOT = Path(__file__).resolve().parents[1]
+DEMO = ROOT / "config" / "scenes" / "demo.yaml"
+FULL = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+
+
+def misspelt(path: str) -> str:
+    """The key with its last letter doubled (jitter -> jitterr), as a hurried user types it."""
+    return path + path[-1]
+
+
+LEAF_KEYS = scene_schema.key_paths()
+
+
+def test_the_key_reference_is_generated_from_the_schema():
+    assert (ROOT / "docs" / "scene-keys.md").read_text() == scene_schema.markdown(), \
+        "docs/scene-keys.md is stale: dlsm keys > docs/scene-keys.md"
+    for path in LEAF_KEYS:
+        assert f"`{path}`" in scene_schema.markdown() or "." not in path
+
+
+@pytest.mark.parametrize("path", LEAF_KEYS)
+def test_a_typo_of_any_key_is_refused_with_the_key_meant(path):
+    msg = scene_schema.unknown_key_message(misspelt(path), "here")
+    assert msg is not None and misspelt(path) in msg and f"did you mean {path!r}" in msg
+
+
+@pytest.mark.parametrize("path", ["packing.jitter", "heterogeneity.random_ratio", "solver.steps",
+                                  "output.samples", "restraint.base.notch_width", "geometry"])
+def test_a_typo_in_a_scene_file_is_refused(tmp_path, path):
+    raw = yaml.safe_load(DEMO.read_text())
+    node = raw
+    parts = path.split(".")
+    for k in parts[:-1]:
+        node = node.setdefault(k, {})
+    node[misspelt(parts[-1])] = node.pop(parts[-1], 1)
+    f = tmp_path / "scene.yaml"
+    f.write_text(yaml.safe_dump(raw))
+    with pytest.raises(SceneError, match=r"did you mean '" + path.replace(".", r"\.") + "'"):
+        load_scene(f)
+
+
+def test_a_key_in_the_wrong_section_gets_the_right_place():
+    msg = scene_schema.unknown_key_message("solver.random_ratio", "--set")
+    assert "heterogeneity.random_ratio" in msg
+
+
+def test_parameters_are_not_sections_and_sections_are_not_parameters():
+    assert "is a parameter, not a section" in scene_schema.unknown_key_message("solver.steps.x", "p")
+    assert "is a section, not a parameter" in scene_schema.unknown_key_message("solver", "p")
+
+
+def test_defaults_live_in_the_schema_and_fill_the_scene():
+    raw = yaml.safe_load(DEMO.read_text())
+    raw.pop("output")
+    raw["solver"] = {}
+    s = validate_scene(raw)
+    for path, entry in scene_schema.walk():
+        if isinstance(entry, scene_schema.Key) and path.split(".")[0] in ("solver", "output"):
+            node = s
+            for k in path.split("."):
+                node = node[k]
+            assert node == entry.default, path
+
+
+@pytest.mark.parametrize("where", ["numerics", "set", "sweep", "table", "study", "top"])
+def test_a_typo_in_the_workflow_config_is_refused(where):
+    cfg = copy.deepcopy(FULL)
+    bar = cfg["studies"]["bar"]
+    if where == "numerics":
+        cfg["numerics"]["solver.hold_period"] = 0.1
+        meant = "solver.hold_periods"
+    elif where == "set":
+        bar.setdefault("set", {})["solver.dt_safty"] = 0.3
+        meant = "solver.dt_safety"
+    elif where == "sweep":
+        bar["sweep"] = {"heterogeneity.random_ratioo": [0.1]}
+        meant = "heterogeneity.random_ratio"
+    elif where == "table":
+        bar.pop("sweep")
+        bar["table"] = [{"geometry.spacingg": 0.002}]
+        meant = "geometry.spacing"
+    elif where == "study":
+        bar["seed"] = 3
+        meant = "seeds"
+    else:
+        cfg["studes"] = {}
+        meant = "studies"
+    with pytest.raises(SceneError, match=f"did you mean '{meant}'"):
+        check_config(cfg, ROOT)
+
+
+def test_numerics_are_merged_into_every_study_and_a_study_set_wins():
+    cfg = resolved_config(FULL)
+    for name, spec in cfg["studies"].items():
+        for key, value in FULL["numerics"].items():
+            own = (FULL["studies"][name].get("set") or {})
+            assert spec["set"][key] == own.get(key, value), (name, key)
+    assert cfg["studies"]["free_bar"]["set"]["solver.tau_periods"] == 12  # its own, not numerics'
+    assert cfg["studies"]["bar"]["set"]["solver.tau_periods"] == FULL["numerics"]["solver.tau_periods"]
+
+
+def test_the_reduced_config_merges_over_the_full_one():
+    from snakemake.utils import update_config
+
+    cfg = copy.deepcopy(FULL)
+    ci = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())
+    update_config(cfg, ci)
+    check_config(cfg, ROOT)
+    res = resolved_config(cfg)
+    assert list(res["studies"]) == ci["only_studies"]
+    assert set(res["speed_error"]) <= set(ci["only_studies"])
+    assert res["calibration"] == FULL["calibration"]  # not copied: taken from the full config
+    assert res["studies"]["bar"]["set"]["solver.relax_periods"] == ci["numerics"]["solver.relax_periods"]
+    assert res["studies"]["bar"]["sweep"] == FULL["studies"]["bar"]["sweep"]
+
+
+def _dlsm(*args, cwd, umask=None):
+    def pre():
+        if umask is not None:
+            os.umask(umask)
+    return subprocess.run([sys.executable, "-m", "dlsm.cli", *args], cwd=cwd, capture_output=True,
+                          text=True, preexec_fn=pre, timeout=300)
+
+
+def test_cli_typo_exits_2_and_writes_nothing(tmp_path):
+    out = tmp_path / "run.nc"
+    res = _dlsm("run", str(DEMO), "-o", str(out), "--quiet", "--set", "solver.dt_safty=0.3", cwd=tmp_path)
+    assert res.returncode == 2
+    assert "did you mean 'solver.dt_safety'" in res.stderr and "Traceback" not in res.stderr
+    assert list(tmp_path.iterdir()) == []
+    check = _dlsm("check", str(DEMO), "--set", "output.sampless=3", cwd=tmp_path)
+    assert check.returncode == 2 and "did you mean 'output.samples'" in check.stderr
+
+
+def test_cli_bad_output_path_is_one_line(tmp_path):
+    (tmp_path / "afile").write_text("x")
+    res = _dlsm("run", str(DEMO), "-o", str(tmp_path / "afile" / "run.nc"), "--quiet", cwd=tmp_path)
+    assert res.returncode == 2
+    assert res.stderr.strip().count("\n") == 0 and "is a file, not a folder" in res.stderr
+
+
+def test_outputs_follow_the_umask(tmp_path):
+    out = tmp_path / "run.nc"
+    res = _dlsm("run", str(DEMO), "-o", str(out), "--quiet", "--set", "solver.steps=20",
+                "--set", "solver.relax_steps=0", cwd=tmp_path, umask=0o027)
+    assert res.returncode == 0, res.stderr
+    assert stat.S_IMODE(out.stat().st_mode) == 0o640
