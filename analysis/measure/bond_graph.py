@@ -39,7 +39,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from ._validation import (
+from dlsm.analysis.measure._validation import (
     as_bond_flags,
     as_bonds,
     as_domain,
@@ -48,7 +48,7 @@ from ._validation import (
     non_negative_int,
     positive,
 )
-from .bond_lookup import BondLookup
+from dlsm.analysis.measure.bond_lookup import BondLookup
 
 
 @dataclass(frozen=True)

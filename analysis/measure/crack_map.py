@@ -7,11 +7,11 @@ from dataclasses import dataclass
 import numpy as np
 from skimage.measure import label
 
-from ._validation import as_positions, positive
-from .crack_raster import CrackRaster, rasterize_cracks
-from .junction_angles import JunctionAngles, junction_angles
-from .skeleton_network import SkeletonNetwork, skeleton_network
-from .top_layer import top_layer
+from dlsm.analysis.measure._validation import as_positions, positive
+from dlsm.analysis.measure.crack_raster import CrackRaster, rasterize_cracks
+from dlsm.analysis.measure.junction_angles import JunctionAngles, junction_angles
+from dlsm.analysis.measure.skeleton_network import SkeletonNetwork, skeleton_network
+from dlsm.analysis.measure.top_layer import top_layer
 
 
 @dataclass(frozen=True)

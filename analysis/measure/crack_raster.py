@@ -25,9 +25,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from ._validation import as_bond_flags, as_bonds, as_domain, as_positions, positive
-from .bond_graph import find_clods
-from .bond_lookup import BondLookup
+from dlsm.analysis.measure._validation import as_bond_flags, as_bonds, as_domain, as_positions, positive
+from dlsm.analysis.measure.bond_graph import find_clods
+from dlsm.analysis.measure.bond_lookup import BondLookup
 
 # Broken bonds processed per batch when collecting candidate pixels (bounds memory).
 _BATCH = 65536

@@ -2,18 +2,16 @@
 
 Event log contract: a mapping (dict, xarray Dataset, ...) with equal-length
 1D arrays ``step`` (K,), ``w`` (K,) water content (fraction), ``bond`` (K,)
-bond index and ``kind`` (K,): 1 = water-bond failure (air entry), 2 = spring
-failure.
+bond index and ``kind`` (K,): ``WATER_BOND_FAILURE`` (air entry) or ``SPRING_FAILURE``
+(dlsm.analysis.measure.events).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ._validation import as_bond_steps, as_bonds, as_domain, as_positions
-
-WATER_BOND_FAILURE = 1
-SPRING_FAILURE = 2
+from dlsm.analysis.measure._validation import as_bond_steps, as_bonds, as_domain, as_positions
+from dlsm.analysis.measure.events import SPRING_FAILURE, WATER_BOND_FAILURE
 
 
 def _as_events(events, n_bonds: int) -> dict:
@@ -40,7 +38,8 @@ def _as_events(events, n_bonds: int) -> dict:
         wrong = ~np.isin(out["kind"], (WATER_BOND_FAILURE, SPRING_FAILURE))
         if wrong.any():
             raise ValueError(
-                f"events['kind']: expected 1 (water bond) or 2 (spring), got {int(out['kind'][wrong][0])}"
+                f"events['kind']: expected {WATER_BOND_FAILURE} (water bond) or {SPRING_FAILURE} (spring), "
+                f"got {int(out['kind'][wrong][0])}"
             )
         if out["step"].min() < 0:
             raise ValueError(f"events['step']: steps must be >= 0, got {int(out['step'].min())}")

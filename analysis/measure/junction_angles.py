@@ -16,8 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import positive
-from .skeleton_network import SkeletonNetwork
+from dlsm.analysis.measure._validation import positive
+from dlsm.analysis.measure.skeleton_network import SkeletonNetwork
 
 
 @dataclass(frozen=True)

@@ -4,12 +4,19 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import as_bond_flags, as_bond_steps, as_bonds, as_domain, as_positions, positive
-from .bond_graph import bond_graph_metrics
-from .crack_map import crack_map
-from .first_crack import failure_steps_from_events, first_crack, spring_after_water
-from .raster_metrics import raster_metrics
-from .top_layer import top_layer
+from dlsm.analysis.measure._validation import (
+    as_bond_flags,
+    as_bond_steps,
+    as_bonds,
+    as_domain,
+    as_positions,
+    positive,
+)
+from dlsm.analysis.measure.bond_graph import bond_graph_metrics
+from dlsm.analysis.measure.crack_map import crack_map
+from dlsm.analysis.measure.first_crack import failure_steps_from_events, first_crack, spring_after_water
+from dlsm.analysis.measure.raster_metrics import raster_metrics
+from dlsm.analysis.measure.top_layer import top_layer
 
 #: Unit and meaning of every key returned by :func:`crack_metrics`.
 METRIC_UNITS: dict[str, tuple[str, str]] = {

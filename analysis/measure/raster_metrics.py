@@ -13,9 +13,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import positive
-from .crack_map import CrackMap
-from .junction_angles import junction_angle_summary
+from dlsm.analysis.measure._validation import positive
+from dlsm.analysis.measure.crack_map import CrackMap
+from dlsm.analysis.measure.junction_angles import junction_angle_summary
 
 
 def raster_metrics(cmap: CrackMap, min_clod_area: float) -> dict:

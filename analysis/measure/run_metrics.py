@@ -2,30 +2,40 @@
 from __future__ import annotations
 
 import json
-import os
-from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
-from .metrics import crack_metrics
+from dlsm.analysis.measure.metrics import crack_metrics
+from dlsm.atomic import write_text_atomic
+from dlsm.dataset import load_run
 
 
-def open_run(path) -> xr.Dataset:
-    os.environ.setdefault("HDF5_USE_FILE_LOCKING", "FALSE")
-    return xr.open_dataset(path, engine="netcdf4")
+def run_bonds(ds: xr.Dataset) -> np.ndarray:
+    """Bonds of a run as (M, 2) int64 particle index pairs."""
+    return np.stack([ds.bond_i.values, ds.bond_j.values], axis=1).astype(np.int64)
+
+
+def run_events(ds: xr.Dataset) -> dict:
+    """A run's event log as the mapping first_crack and crack_metrics take (step, w, bond, kind)."""
+    return {"step": ds.event_step.values, "w": ds.event_w.values, "bond": ds.event_bond.values,
+            "kind": ds.event_kind.values}
+
+
+def run_domain(ds: xr.Dataset) -> tuple[float, float]:
+    """Plan size (length, width) of a run, m."""
+    return float(ds.attrs["domain_length"]), float(ds.attrs["domain_width"])
 
 
 def run_arrays(ds: xr.Dataset) -> dict:
     """The arrays crack_metrics needs, from a run dataset."""
     return {
         "x0": ds.x0.values,
-        "bonds": np.stack([ds.bond_i.values, ds.bond_j.values], axis=1).astype(np.int64),
+        "bonds": run_bonds(ds),
         "broken": ds.bond_broken.values.astype(bool),
         "d": float(ds.attrs["spacing"]),
-        "domain": (float(ds.attrs["domain_length"]), float(ds.attrs["domain_width"])),
-        "events": {"step": ds.event_step.values, "w": ds.event_w.values,
-                   "bond": ds.event_bond.values, "kind": ds.event_kind.values},
+        "domain": run_domain(ds),
+        "events": run_events(ds),
         "spring_fail_step": ds.spring_fail_step.values,
         "water_fail_step": ds.water_fail_step.values,
     }
@@ -34,37 +44,34 @@ def run_arrays(ds: xr.Dataset) -> dict:
 def analyze_run(path) -> dict:
     """All crack metrics of a run plus its drying-curve error and cost.
 
-    Extra keys: ``crack_length_mean_m`` (graph crack length per crack, C3), ``shrinkage_error_max`` (max |strain_length - eps_s| over the time series, C1),
-    ``n_broken_final``, ``wall_time_s``, ``n_particles``, ``total_steps``, ``held_steps`` (steps the
-    drying clock stood still), ``first_crack_corner_distance`` (distance
-    of the first crack to the nearest corner of the plan, over half the diagonal; C5).
+    Extra keys: ``crack_length_mean_m`` (graph crack length per crack, C3), ``shrinkage_error_max``
+    (max |strain_length - eps_s| over the time series, C1), ``n_broken_final``, ``wall_time_s``,
+    ``n_particles``, ``total_steps``, ``held_steps`` (steps the drying clock stood still),
+    ``first_crack_corner_distance`` (distance of the first crack to the nearest corner of the plan,
+    over half the diagonal; C5).
     """
-    with open_run(path) as ds:
-        a = run_arrays(ds)
-        m = crack_metrics(a["x0"], a["bonds"], a["broken"], a["d"], a["domain"], events=a["events"],
-                          spring_fail_step=a["spring_fail_step"], water_fail_step=a["water_fail_step"])
-        m["shrinkage_error_max"] = float(np.nanmax(np.abs(ds.strain_length.values - ds.eps_s.values)))
-        m["n_broken_final"] = int(ds.bond_broken.values.sum())
-        n_cracks = m.get("graph_n_cracks", 0)
-        m["crack_length_mean_m"] = m["graph_crack_length_m"] / n_cracks if n_cracks else float("nan")
-        m["wall_time_s"] = float(ds.attrs["wall_time_s"])
-        m["n_particles"] = int(ds.attrs["n_particles"])
-        m["total_steps"] = int(ds.attrs["total_steps"])
-        m["held_steps"] = int(ds.attrs.get("held_steps", 0))
-        lx, ly = a["domain"]
-        fx, fy = m.get("first_crack_x_m", np.nan), m.get("first_crack_y_m", np.nan)
-        corners = np.array([[0, 0], [lx, 0], [0, ly], [lx, ly]])
-        dist = np.min(np.hypot(corners[:, 0] - fx, corners[:, 1] - fy))
-        m["first_crack_corner_distance"] = float(dist / (0.5 * np.hypot(lx, ly)))
+    ds = load_run(path)
+    a = run_arrays(ds)
+    m = crack_metrics(a["x0"], a["bonds"], a["broken"], a["d"], a["domain"], events=a["events"],
+                      spring_fail_step=a["spring_fail_step"], water_fail_step=a["water_fail_step"])
+    m["shrinkage_error_max"] = float(np.nanmax(np.abs(ds.strain_length.values - ds.eps_s.values)))
+    m["n_broken_final"] = int(ds.bond_broken.values.sum())
+    n_cracks = m.get("graph_n_cracks", 0)
+    m["crack_length_mean_m"] = m["graph_crack_length_m"] / n_cracks if n_cracks else float("nan")
+    m["wall_time_s"] = float(ds.attrs["wall_time_s"])
+    m["n_particles"] = int(ds.attrs["n_particles"])
+    m["total_steps"] = int(ds.attrs["total_steps"])
+    m["held_steps"] = int(ds.attrs.get("held_steps", 0))
+    lx, ly = a["domain"]
+    fx, fy = m.get("first_crack_x_m", np.nan), m.get("first_crack_y_m", np.nan)
+    corners = np.array([[0, 0], [lx, 0], [0, ly], [lx, ly]])
+    dist = np.min(np.hypot(corners[:, 0] - fx, corners[:, 1] - fy))
+    m["first_crack_corner_distance"] = float(dist / (0.5 * np.hypot(lx, ly)))
     return {k: (float(v) if isinstance(v, (int, float, np.integer, np.floating)) else v)
             for k, v in m.items()}
 
 
 def write_metrics(path, metrics: dict, params: dict) -> None:
     """JSON file of one run's metrics, written atomically."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(json.dumps({"params": params, "metrics": metrics}, indent=1, sort_keys=True,
-                              default=float))
-    os.replace(tmp, path)
+    write_text_atomic(path, json.dumps({"params": params, "metrics": metrics}, indent=1, sort_keys=True,
+                                       default=float))

@@ -28,9 +28,9 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components, dijkstra
 from skimage.morphology import skeletonize
 
-from ._validation import positive
-from .skeleton_graph import skeleton_graph
-from .skeleton_pruning import prune_spurs, remove_specks
+from dlsm.analysis.measure._validation import positive
+from dlsm.analysis.measure.skeleton_graph import skeleton_graph
+from dlsm.analysis.measure.skeleton_pruning import prune_spurs, remove_specks
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,7 @@ from scipy import ndimage
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from .skeleton_graph import corner_free_degree, neighbour_table
+from dlsm.analysis.measure.skeleton_graph import corner_free_degree, neighbour_table
 
 _EIGHT = np.ones((3, 3), dtype=bool)
 

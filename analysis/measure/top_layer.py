@@ -6,7 +6,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ._validation import as_bond_flags, as_bonds, as_positions, positive
+from dlsm.analysis.measure._validation import as_bond_flags, as_bonds, as_positions, positive
 
 
 class TopLayer(NamedTuple):

@@ -2,14 +2,14 @@
 
 Every function takes run files (NetCDF, one per simulation) and/or an aggregated study dataset
 (dims (<param>, seed), one variable per crack metric), writes ``out_stem.pdf`` and
-``out_stem.png`` and returns both paths. Plan views show the particles at their final (deformed)
+``out_stem.png`` and returns both paths; ``draw_figNN`` builds the same figure without saving it
+(what the tests inspect). Plan views show the particles at their final (deformed)
 positions, the top layer of 3D runs, with the broken springs drawn as red segments between their
 deformed end particles, so open cracks appear as gaps crossed by red lines.
 """
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
@@ -17,94 +17,19 @@ import xarray as xr
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 
-from ..soil_calibration import GS
-from .crack_map import crack_map
-from .first_crack import first_crack
-from .statistics import mean_confidence_interval, trend_test
-from .top_layer import top_layer
+from dlsm.analysis.measure.crack_map import crack_map
+from dlsm.analysis.measure.first_crack import first_crack
+from dlsm.analysis.measure.run_metrics import run_bonds, run_domain, run_events
+from dlsm.analysis.measure.top_layer import top_layer
+from dlsm.analysis.present.figure_io import save_figure
+from dlsm.analysis.study.aggregate import listed_runs, study_param_dim
+from dlsm.analysis.study.statistics import mean_confidence_interval, trend_test
+from dlsm.dataset import load_run
+from dlsm.soil_calibration import GS
 
 MM = 1e3  # m -> mm
 PERCENT = 100.0
-DPI = 150
 STRAIN_COLORS = {"length": "C0", "width": "C1", "height": "C2", "volume": "C3"}
-
-
-def load_run(source) -> xr.Dataset:
-    """Read a run file or study dataset fully into memory and close the file.
-
-    Parameters
-    ----------
-    source : str, Path or xarray.Dataset
-        NetCDF file (read with the netcdf4 engine), or a dataset returned as is.
-
-    Returns
-    -------
-    xarray.Dataset
-
-    Notes
-    -----
-    Sets ``HDF5_USE_FILE_LOCKING=FALSE`` unless already set (shared and network file systems).
-    """
-    if isinstance(source, xr.Dataset):
-        return source
-    os.environ.setdefault("HDF5_USE_FILE_LOCKING", "FALSE")
-    with xr.open_dataset(source, engine="netcdf4") as ds:
-        return ds.load()
-
-
-def save_figure(fig: Figure, out_stem) -> list[Path]:
-    """Write ``out_stem.pdf`` and ``out_stem.png`` (each under a temporary name, then renamed).
-
-    Parameters
-    ----------
-    fig : matplotlib.figure.Figure
-    out_stem : str or Path
-        Output path without suffix; its folder is created.
-
-    Returns
-    -------
-    list of Path
-        [pdf, png].
-    """
-    stem = Path(out_stem)
-    stem.parent.mkdir(parents=True, exist_ok=True)
-    _fit_particle_markers(fig)
-    paths = []
-    for fmt in ("pdf", "png"):
-        path = stem.with_name(f"{stem.name}.{fmt}")
-        tmp = stem.with_name(f".{stem.name}.tmp.{fmt}")
-        fig.savefig(tmp, format=fmt, dpi=DPI)
-        os.replace(tmp, path)
-        paths.append(path)
-    return paths
-
-
-def _bonds(ds: xr.Dataset) -> np.ndarray:
-    return np.stack([ds.bond_i.values, ds.bond_j.values], axis=1).astype(np.int64)
-
-
-def _events(ds: xr.Dataset) -> dict:
-    return {"step": ds.event_step.values, "w": ds.event_w.values, "bond": ds.event_bond.values,
-            "kind": ds.event_kind.values}
-
-
-def _domain(ds: xr.Dataset) -> tuple[float, float]:
-    return float(ds.attrs["domain_length"]), float(ds.attrs["domain_width"])
-
-
-def _fit_particle_markers(fig: Figure, fraction: float = 0.7) -> None:
-    """Size the particle markers of every plan view to ``fraction`` of the spacing on the page.
-
-    Particle scatters carry the gid ``particles:<d in data units>``; the final layout is computed
-    first so the axis scale is the one printed.
-    """
-    fig.draw_without_rendering()
-    for ax in fig.axes:
-        scale = ax.get_window_extent().width / fig.dpi * 72.0 / abs(np.diff(ax.get_xlim())[0])  # pt / unit
-        for coll in ax.collections:
-            gid = coll.get_gid() or ""
-            if gid.startswith("particles:"):
-                coll.set_sizes([max(fraction * float(gid.split(":")[1]) * scale, 0.3) ** 2])
 
 
 def draw_plan(ax, ds: xr.Dataset, mark_first_crack: bool = False) -> int:
@@ -123,9 +48,9 @@ def draw_plan(ax, ds: xr.Dataset, mark_first_crack: bool = False) -> int:
     int
         Broken springs drawn.
     """
-    x0, u, bonds = ds.x0.values, ds.displacement.values, _bonds(ds)
+    x0, u, bonds = ds.x0.values, ds.displacement.values, run_bonds(ds)
     broken = ds.bond_broken.values.astype(bool)
-    d, (lx, ly) = float(ds.attrs["spacing"]), _domain(ds)
+    d, (lx, ly) = float(ds.attrs["spacing"]), run_domain(ds)
     layer = top_layer(x0, bonds, broken, d)
     xy = (x0 + u)[layer.particle_index, :2] * MM
     ax.scatter(xy[:, 0], xy[:, 1], s=1.0, c="0.75", lw=0, rasterized=True, gid=f"particles:{d * MM!r}")
@@ -135,7 +60,7 @@ def draw_plan(ax, ds: xr.Dataset, mark_first_crack: bool = False) -> int:
     ax.plot(np.array([0, lx, lx, 0, 0]) * MM, np.array([0, 0, ly, ly, 0]) * MM, ":", color="0.3",
             lw=0.6, label="initial outline")
     if mark_first_crack:
-        fc = first_crack(_events(ds), x0, bonds, (lx, ly))
+        fc = first_crack(run_events(ds), x0, bonds, (lx, ly))
         if fc["first_crack_bond"] >= 0:
             mid = (x0 + u)[bonds[fc["first_crack_bond"]], :2].mean(axis=0) * MM
             ax.plot(mid[0], mid[1], "*", ms=12, mfc="gold", mec="k", label="first crack")
@@ -143,14 +68,6 @@ def draw_plan(ax, ds: xr.Dataset, mark_first_crack: bool = False) -> int:
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
     return int(layer.broken.sum())
-
-
-def study_param_dim(ds: xr.Dataset) -> str:
-    """Name of the swept dimension of a study dataset with dims (<param>, seed)."""
-    dims = [k for k in ds.dims if k != "seed"]
-    if len(dims) != 1:
-        raise ValueError(f"dataset: expected dims (<param>, seed), got {list(ds.dims)}")
-    return dims[0]
 
 
 def draw_seed_trend(ax, ds: xr.Dataset, metric: str, scale: float, xlabel: str, ylabel: str,
@@ -224,7 +141,13 @@ def fig03(run_paths, out_stem, w0=None) -> list[Path]:
     Returns
     -------
     list of Path
+        [pdf, png].
     """
+    return save_figure(draw_fig03(run_paths, w0), out_stem)
+
+
+def draw_fig03(run_paths, w0=None) -> Figure:
+    """The figure of :func:`fig03`, not saved."""
     runs = [load_run(p) for p in run_paths]
     if not runs:
         raise ValueError("run_paths: expected at least one run")
@@ -248,7 +171,7 @@ def fig03(run_paths, out_stem, w0=None) -> list[Path]:
     ax.set_title(f"Paper Fig. 3: free drying strains against water content ({len(runs)} runs)")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    return save_figure(fig, out_stem)
+    return fig
 
 
 def fig08(run_path, out_stem, exaggeration: float = 5.0) -> list[Path]:
@@ -269,7 +192,13 @@ def fig08(run_path, out_stem, exaggeration: float = 5.0) -> list[Path]:
     Returns
     -------
     list of Path
+        [pdf, png].
     """
+    return save_figure(draw_fig08(run_path, exaggeration), out_stem)
+
+
+def draw_fig08(run_path, exaggeration: float = 5.0) -> Figure:
+    """The figure of :func:`fig08`, not saved."""
     ds = load_run(run_path)
     x0 = ds.x0.values
     frames = ds.frame_displacement.values.astype(np.float64)
@@ -298,7 +227,7 @@ def fig08(run_path, out_stem, exaggeration: float = 5.0) -> list[Path]:
     fig.colorbar(sc, ax=axes, label="|displacement| (mm), true scale", shrink=0.8)
     fig.suptitle(f"Paper Fig. 8: free shrinking bar, first and last frame\n(positions x0 + {exaggeration:g} x "
                  f"displacement; {int(ds.bond_broken.values.sum())} broken springs)", fontsize=10)
-    return save_figure(fig, out_stem)
+    return fig
 
 
 def _map_panels(fig: Figure, runs: dict, titles: dict, specs: list, mark_first_crack: bool = False) -> None:
@@ -333,7 +262,13 @@ def fig09(run_paths_by_ratio: dict, dataset_path, out_stem) -> list[Path]:
     Returns
     -------
     list of Path
+        [pdf, png].
     """
+    return save_figure(draw_fig09(run_paths_by_ratio, dataset_path), out_stem)
+
+
+def draw_fig09(run_paths_by_ratio: dict, dataset_path) -> Figure:
+    """The figure of :func:`fig09`, not saved."""
     keys = sorted(r for r in run_paths_by_ratio if r > 0) + [r for r in run_paths_by_ratio if r == 0]
     runs = {r: load_run(run_paths_by_ratio[r]) for r in keys}
     titles = {r: f"({_letter(k)}) r = {r * PERCENT:g} %" for k, r in enumerate(keys)}
@@ -346,7 +281,7 @@ def fig09(run_paths_by_ratio: dict, dataset_path, out_stem) -> list[Path]:
                     "number of cracks (graph_n_cracks)", where=lambda x: x > 0)
     ax.set_title(f"({_letter(n)}) cracks against random ratio (trend test over r > 0)", fontsize=9)
     fig.suptitle("Paper Fig. 9: constrained bar, crack maps by random ratio", fontsize=11)
-    return save_figure(fig, out_stem)
+    return fig
 
 
 def _pooled_angles(sources) -> tuple[np.ndarray, np.ndarray]:
@@ -354,8 +289,8 @@ def _pooled_angles(sources) -> tuple[np.ndarray, np.ndarray]:
     every, smallest = [np.zeros(0)], [np.zeros(0)]
     for src in sources:
         ds = load_run(src)
-        cm = crack_map(ds.x0.values, _bonds(ds), ds.bond_broken.values.astype(bool),
-                       float(ds.attrs["spacing"]), _domain(ds))
+        cm = crack_map(ds.x0.values, run_bonds(ds), ds.bond_broken.values.astype(bool),
+                       float(ds.attrs["spacing"]), run_domain(ds))
         every.append(cm.angles.flat())
         if cm.angles.angles_deg.shape[1]:
             smallest.append(cm.angles.angles_deg[:, 0])
@@ -364,9 +299,7 @@ def _pooled_angles(sources) -> tuple[np.ndarray, np.ndarray]:
 
 def _dataset_runs(ds: xr.Dataset) -> list[str]:
     """Existing run files listed in a study dataset's run_path."""
-    if "run_path" not in ds:
-        return []
-    return [p for p in np.asarray(ds.run_path.values).ravel().astype(str) if p and Path(p).is_file()]
+    return [p for p in listed_runs(ds) if Path(p).is_file()]
 
 
 def fig10(run_paths, dataset_path, out_stem) -> list[Path]:
@@ -388,7 +321,13 @@ def fig10(run_paths, dataset_path, out_stem) -> list[Path]:
     Returns
     -------
     list of Path
+        [pdf, png].
     """
+    return save_figure(draw_fig10(run_paths, dataset_path), out_stem)
+
+
+def draw_fig10(run_paths, dataset_path) -> Figure:
+    """The figure of :func:`fig10`, not saved."""
     runs = {k: load_run(p) for k, p in enumerate(list(run_paths)[:4])}
     titles = {k: f"({_letter(k)}) run {k + 1}" for k in runs}
     fig = Figure(figsize=(12.0, 6.4), layout="constrained")
@@ -409,7 +348,7 @@ def fig10(run_paths, dataset_path, out_stem) -> list[Path]:
     ax.set_title(f"({_letter(len(runs))}) junction angles pooled over {len(pooled)} runs", fontsize=9)
     ax.legend(fontsize=7)
     fig.suptitle("Paper Fig. 10: plate crack patterns (top surface), first crack marked", fontsize=11)
-    return save_figure(fig, out_stem)
+    return fig
 
 
 def fig11(run_paths_by_spacing: dict, dataset_path, out_stem) -> list[Path]:
@@ -427,7 +366,13 @@ def fig11(run_paths_by_spacing: dict, dataset_path, out_stem) -> list[Path]:
     Returns
     -------
     list of Path
+        [pdf, png].
     """
+    return save_figure(draw_fig11(run_paths_by_spacing, dataset_path), out_stem)
+
+
+def draw_fig11(run_paths_by_spacing: dict, dataset_path) -> Figure:
+    """The figure of :func:`fig11`, not saved."""
     keys = sorted(run_paths_by_spacing, reverse=True)
     runs = {d: load_run(run_paths_by_spacing[d]) for d in keys}
     titles = {d: f"({_letter(k)}) d = {d * MM:g} mm" for k, d in enumerate(keys)}
@@ -442,4 +387,4 @@ def fig11(run_paths_by_spacing: dict, dataset_path, out_stem) -> list[Path]:
         draw_seed_trend(ax, ds, metric, MM, "particle spacing d (mm)", label)
         ax.set_title(f"({_letter(len(keys) + k)}) {label.split(' (')[0]} against particle size", fontsize=9)
     fig.suptitle("Paper Fig. 11: plate cracks for different particle sizes", fontsize=11)
-    return save_figure(fig, out_stem)
+    return fig

@@ -1,38 +1,29 @@
 """Report sections on the numerics: defaults chosen from the speed-against-error front, the
-quasi-static question, the cost exponent, and the simplifications (issue 4)."""
+quasi-static question, the cost exponent, and the simplifications (issue 4).
+
+The numbers (the table's rows, the front's choice, the cost exponent) come from the study layer
+(dlsm.analysis.study.speed_error, .cost_scaling); this module only words and tabulates them.
+"""
 from __future__ import annotations
 
 import csv
 import math
 from pathlib import Path
 
-from .cost_scaling import cost_exponent
-from .report import _table
-from .speed_error import ABSOLUTE, METRICS, PROBES, TOLERANCE, choose_settings, meets
-
-#: Knobs of the speed-error studies, as scene keys.
-KNOBS = ("solver.tau_periods", "solver.hold_periods", "solver.dt_safety", "solver.damping_ratio",
-         "geometry.spacing")
-
-
-def _rows(table_path) -> list[dict]:
-    rows = []
-    for r in csv.DictReader(Path(table_path).open()):
-        for k in ("value", "wall_time_s", "particle_steps", "reference_value", "mean", "error", "reference_sem"):
-            if k in r:
-                r[k] = float(r[k]) if r[k] not in ("", None) else math.nan
-        r["is_reference"] = r["is_reference"] == "True"
-        rows.append(r)
-    return rows
-
-
-def _at(rows, knob, value, metric=None):
-    """The row of (knob, value, metric); any metric's row of that setting when metric is None."""
-    for r in rows:
-        if (r["knob"] == knob and (metric is None or r["metric"] == metric)
-                and math.isclose(r["value"], value, rel_tol=1e-9)):
-            return r
-    return None
+from dlsm.analysis.present.report import markdown_table
+from dlsm.analysis.study.cost_scaling import cost_exponent
+from dlsm.analysis.study.speed_error import (
+    ABSOLUTE,
+    METRICS,
+    PROBES,
+    PURPOSES,
+    TOLERANCE,
+    choose_settings,
+    meets,
+    read_table,
+    row_at,
+    setting_work,
+)
 
 
 def _fmt(x, pct=False) -> str:
@@ -41,19 +32,11 @@ def _fmt(x, pct=False) -> str:
     return f"{100 * x:.1f} %" if pct else f"{x:.3g}"
 
 
-#: Which tolerances each kind of study answers to: crack studies (Figs 9-11) to the crack
-#: statistics, the drying curve (Figs 3, 8: the free bar) to the free-shrinkage strain.
-PURPOSES = {
-    "crack": {k: v for k, v in TOLERANCE.items() if k in METRICS},
-    "drying curve": {k: v for k, v in TOLERANCE.items() if k in PROBES},
-}
-
-
 def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, note: str = "",
                      knobs=None) -> list[str]:
     """Per knob (all in the table, or `knobs`): the config default, the front's choice (cheapest
     setting within `tolerance`), the default's errors and cost, and whether the two agree."""
-    rows = _rows(table_path)
+    rows = read_table(table_path)
     if knobs is not None:
         rows = [r for r in rows if r["knob"] in knobs]
     tolerance = TOLERANCE if tolerance is None else tolerance
@@ -71,16 +54,16 @@ def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, 
         if d is not None:
             for m in ("graph_n_cracks", "graph_crack_density_per_m", "first_crack_w",
                       "first_crack_offset_from_middle", "free_shrinkage_error", "wave_speed_error"):
-                r = _at(rows, knob, float(d), m)
+                r = row_at(rows, knob, float(d), m)
                 if r is not None:
                     errs.append(f"{PROBES.get(m, METRICS.get(m, m))} {_fmt(r['error'], pct=m not in ABSOLUTE)}")
-        at_d = _at(rows, knob, float(d)) if d is not None else None
+        at_d = row_at(rows, knob, float(d)) if d is not None else None
         wall_d = at_d["wall_time_s"] if at_d else math.nan
         agree = c.get("value") is not None and d is not None and math.isclose(float(d), c["value"], rel_tol=1e-9)
         body.append([knob, "n/a" if d is None else f"{d:g}", "none" if c.get("value") is None else f"{c['value']:g}",
                      _fmt(wall_d), "; ".join(errs) or "not measured at the default",
                      "yes" if agree else ("n/a" if not errs else _why_not(knob, defaults, choice, rows, tolerance))])
-    out += _table(["knob", "config default", "front's choice", "default: s per run", "default: errors",
+    out += markdown_table(["knob", "config default", "front's choice", "default: s per run", "default: errors",
                    "default = choice"], body)
     return out
 
@@ -100,13 +83,13 @@ def _why_not(knob, defaults, choice, rows, tolerance) -> str:
 
 def quasi_static_section(table_path, tau_knob="solver.tau_periods", hold_knob="solver.hold_periods") -> list[str]:
     """How long tau must be, and whether the drying hold gets there faster (numbers from the table)."""
-    rows = _rows(table_path)
+    rows = read_table(table_path)
     stats = ("graph_crack_density_per_m", "graph_n_cracks")
 
     def series(knob, values):
         parts = []
         for v in values:
-            rs = [_at(rows, knob, v, m) for m in stats]
+            rs = [row_at(rows, knob, v, m) for m in stats]
             if any(rs):
                 wall = next(r for r in rs if r)["wall_time_s"]
                 parts.append(f"{v:g}: {' / '.join(_fmt(r['error'], True) if r else 'n/a' for r in rs)} ({wall:.1f} s)")
@@ -115,7 +98,7 @@ def quasi_static_section(table_path, tau_knob="solver.tau_periods", hold_knob="s
     lines = []
     tau = sorted({r["value"] for r in rows if r["knob"] == tau_knob})
     if tau:
-        ref = [_at(rows, tau_knob, tau[-1], m) for m in stats]
+        ref = [row_at(rows, tau_knob, tau[-1], m) for m in stats]
         lines.append("Crack density / crack count against the slowest drying (tau = " + f"{tau[-1]:g} T1), "
                      "by tau in T1: " + series(tau_knob, tau) +
                      (f"; the reference's seed standard errors are "
@@ -132,7 +115,7 @@ def quasi_static_section(table_path, tau_knob="solver.tau_periods", hold_knob="s
         lines.append(f"For the crack statistics, plain drying meets the tolerances from tau = {t2['value']:g} T1 "
                      f"({_work(rows, tau_knob, t2['value'])}).")
     if t2.get("value") is not None and h2.get("value") is not None:
-        wt, wh = _cost(rows, tau_knob, t2["value"]), _cost(rows, hold_knob, h2["value"])
+        wt, wh = setting_work(rows, tau_knob, t2["value"]), setting_work(rows, hold_knob, h2["value"])
         wins = wh < wt and h2["value"] > 0
         lines.append(f"The short drying with a hold of {h2['value']:g} T1 meets them with "
                      f"{_work(rows, hold_knob, h2['value'])}: "
@@ -144,7 +127,7 @@ def quasi_static_section(table_path, tau_knob="solver.tau_periods", hold_knob="s
     c3 = choose_settings(rows, PURPOSES["drying curve"])
     t3 = c3.get(tau_knob, {})
     if t3.get("value") is not None:
-        fs = _at(rows, tau_knob, t3["value"], "free_shrinkage_error")
+        fs = row_at(rows, tau_knob, t3["value"], "free_shrinkage_error")
         lines.append(f"The drying curve (free shrinkage lagging eps_s(t) by at most "
                      f"{_fmt(PURPOSES['drying curve'].get('free_shrinkage_error'), True)}) needs tau = {t3['value']:g} T1"
                      + (f" (lag {_fmt(fs['error'], True)})" if fs else "") + "; a hold cannot shorten it, as "
@@ -152,17 +135,8 @@ def quasi_static_section(table_path, tau_knob="solver.tau_periods", hold_knob="s
     return [" ".join(lines)] if lines else []
 
 
-def _cost(rows, knob, value) -> float:
-    """Work of a setting: particle-steps where known, else wall time."""
-    r = _at(rows, knob, value)
-    if r is None:
-        return math.nan
-    c = r.get("particle_steps", math.nan)
-    return c if math.isfinite(c) else r["wall_time_s"]
-
-
 def _work(rows, knob, value) -> str:
-    r = _at(rows, knob, value)
+    r = row_at(rows, knob, value)
     if r is None:
         return "n/a"
     ps = r.get("particle_steps", math.nan)
@@ -181,7 +155,8 @@ def cost_section(datasets: dict) -> list[str]:
         return []
     return (["Least-squares slopes of log(wall time) against log(N) over all runs of each study in which N "
              "varies: per step (the engine's own scaling) and per run (with tau fixed in T1 the step count also "
-             "grows, as dt ~ d)."] + [""] + _table(["study", "N (particles)", "exponent per step", "exponent per run"], rows))
+             "grows, as dt ~ d)."] + [""]
+            + markdown_table(["study", "N (particles)", "exponent per step", "exponent per run"], rows))
 
 
 def simplifications_section(table_path) -> list[str]:
@@ -189,7 +164,7 @@ def simplifications_section(table_path) -> list[str]:
     if not rows:
         return []
     head = [k for k in rows[0] if k]
-    return _table(head, [[(_fmt(float(r[k])) if _is_number(r[k]) else r[k]) for k in head] for r in rows])
+    return markdown_table(head, [[(_fmt(float(r[k])) if _is_number(r[k]) else r[k]) for k in head] for r in rows])
 
 
 def _is_number(s) -> bool:
@@ -198,3 +173,21 @@ def _is_number(s) -> bool:
         return True
     except (TypeError, ValueError):
         return False
+
+
+def speed_error_caption(table_path, defaults: dict) -> str:
+    """What the figure shows and, per knob, the default's cost and errors."""
+    rows = list(csv.DictReader(Path(table_path).open()))
+    parts = []
+    for knob in sorted({r["knob"] for r in rows}):
+        default = defaults.get(knob)
+        at = [r for r in rows if r["knob"] == knob and default is not None
+              and math.isclose(float(r["value"]), float(default))]
+        if not at:
+            continue
+        ref = at[0]["reference"]
+        errs = ", ".join(f"{r['metric']} {float(r['error']):.3g}" for r in at)
+        parts.append(f"{knob} = {default:g} ({float(at[0]['wall_time_s']):.1f} s per run; against {ref}): {errs}")
+    return ("Wall time against error, one point per setting: crack statistics against each knob's reference "
+            "(relative; first-crack w and position absolute), accuracy probes against analytic values. "
+            + "; ".join(parts) + ".")

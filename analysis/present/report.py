@@ -13,8 +13,10 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from .claims import holds_text
-from .figures import load_run
+from dlsm.analysis.study.aggregate import listed_runs
+from dlsm.analysis.study.claims import holds_text
+from dlsm.atomic import write_text_atomic
+from dlsm.dataset import load_run
 
 CAPTIONS = {
     "fig03": "Shrinkage strains of the free bar against water content, with the saturation line and the "
@@ -33,15 +35,10 @@ def _cell(value) -> str:
     return str(value).replace("|", "\\|").replace("\n", " ")
 
 
-def _table(header: list[str], rows: list[list]) -> list[str]:
+def markdown_table(header: list[str], rows: list[list]) -> list[str]:
+    """Lines of a Markdown table."""
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     return lines + ["| " + " | ".join(_cell(v) for v in row) + " |" for row in rows]
-
-
-def _run_paths(ds: xr.Dataset) -> list[str]:
-    if "run_path" not in ds:
-        return []
-    return [p for p in np.asarray(ds.run_path.values).ravel().astype(str) if p]
 
 
 def _commits(datasets: dict[str, xr.Dataset]) -> list[str]:
@@ -50,7 +47,7 @@ def _commits(datasets: dict[str, xr.Dataset]) -> list[str]:
     for ds in datasets.values():
         commit = ds.attrs.get("git_commit")
         if commit is None:
-            path = next((p for p in _run_paths(ds) if Path(p).is_file()), None)
+            path = next((p for p in listed_runs(ds) if Path(p).is_file()), None)
             commit = load_run(path).attrs.get("git_commit") if path else None
         if commit and str(commit) not in found:
             found.append(str(commit))
@@ -62,7 +59,7 @@ def _run_statistics(datasets: dict[str, xr.Dataset]) -> list[str]:
     rows, n_total, t_total = [], 0, 0.0
     for key, ds in datasets.items():
         wall = np.asarray(ds["wall_time_s"].values, dtype=np.float64).ravel() if "wall_time_s" in ds else np.zeros(0)
-        paths = _run_paths(ds)
+        paths = listed_runs(ds)
         n = len(paths) if paths else int(np.isfinite(wall).sum())
         t = float(wall[np.isfinite(wall)].sum())
         n_seeds = ds.sizes.get("seed", 0)
@@ -70,7 +67,7 @@ def _run_statistics(datasets: dict[str, xr.Dataset]) -> list[str]:
         n_total += n
         t_total += t
     rows.append(["all", "", "", n_total, "", f"{t_total:.1f}"])
-    return _table(["dataset", "study", "swept parameter", "runs", "seeds", "total wall time (s)"], rows)
+    return markdown_table(["dataset", "study", "swept parameter", "runs", "seeds", "total wall time (s)"], rows)
 
 
 def _figure_section(fid: str, paths: list[Path], out_dir: Path, claims: list[dict], captions: dict) -> list[str]:
@@ -101,7 +98,7 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
     figures : dict of str -> list of Path
         Files of each figure (e.g. ``{"fig09": [pdf, png]}``), in report order.
     claims : list of dict
-        Rows of :func:`dlsm.analysis.claims.evaluate_claims`.
+        Rows of :func:`dlsm.analysis.study.claims.evaluate_claims`.
     parameters : list of dict
         Rows with ``name``, ``value``, ``unit``, ``source``.
     datasets : dict of str -> xarray.Dataset
@@ -119,7 +116,6 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
     """
     out_md = Path(out_md)
     out_dir = out_md.parent
-    out_dir.mkdir(parents=True, exist_ok=True)
     commits = [notes["git_commit"]] if notes.get("git_commit") else _commits(datasets)
     date = notes.get("date") or datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     lines = [f"# {notes.get('title', 'Reproduction report: desiccation cracking with the DLSM')}", ""]
@@ -137,16 +133,13 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
     for title, body in notes.get("sections", []):
         lines += [f"## {title}", ""] + list(body) + [""]
     lines += ["## Parameters", ""]
-    lines += _table(["name", "value", "unit", "source"],
+    lines += markdown_table(["name", "value", "unit", "source"],
                     [[p["name"], p["value"], p.get("unit", ""), p.get("source", "")] for p in parameters]) + [""]
     lines += ["## Claims", ""]
-    lines += _table(["claim", "statement", "measured", "holds", "figure"],
+    lines += markdown_table(["claim", "statement", "measured", "holds", "figure"],
                     [[c["claim"], c["statement"], c["measured"], holds_text(c["holds"]), c.get("figure") or "(none)"]
                      for c in claims]) + [""]
     lines += ["## Where this reproduction differs from the paper", ""]
     lines += [f"- {d}" for d in notes.get("differences", [])] + [""]
     lines += ["## Run statistics", ""] + _run_statistics(datasets) + [""]
-    tmp = out_md.with_name(f".{out_md.name}.tmp")
-    tmp.write_text("\n".join(lines))
-    os.replace(tmp, out_md)
-    return out_md
+    return write_text_atomic(out_md, "\n".join(lines))

@@ -1,15 +1,27 @@
-"""The workflow's last step: claims C1-C7, claims.csv and the Markdown report from workflow outputs."""
+"""The workflow's last step: claims C1-C7, claims.csv and the Markdown report from workflow outputs.
+
+Everything comes in as plain paths and values: the workflow script (workflow/scripts/report.py)
+turns Snakemake's objects into them and passes the studies' scenes already resolved, so nothing
+here reads a scene file.
+"""
 from __future__ import annotations
 
 import math
 from pathlib import Path
 
-import xarray as xr
 import yaml
 
-from .claims import evaluate_claims, write_claims_csv
-from .report import build_report
-
+from dlsm.analysis.present.numerics_report import (
+    cost_section,
+    defaults_section,
+    quasi_static_section,
+    simplifications_section,
+    speed_error_caption,
+)
+from dlsm.analysis.present.report import build_report
+from dlsm.analysis.study.claims import evaluate_claims, write_claims_csv
+from dlsm.analysis.study.speed_error import KNOBS, PURPOSES
+from dlsm.dataset import load_run
 
 def differences(calibration: dict) -> list[str]:
     """The list of differences, with every number computed from the calibration file."""
@@ -44,24 +56,26 @@ DIFFERENCES = [
 ]
 
 
-def scene_values(studies: dict, key: str) -> str:
-    """The values a dotted scene key takes in the studies' scenes (after each study's `set`)."""
-    from ..workflow.steps import scene_for_case
-
+def scene_values(scenes: dict, sweeps: dict, key: str) -> str:
+    """The values a dotted scene key takes over the studies: in each study's scene
+    ({study: scene dict}) or, where the study sweeps the key ({study: sweep dict}), its swept values."""
     found = []
-    for spec in studies.values():
-        scene = scene_for_case(spec["scene"], None, spec.get("set") or {})
+    for name, scene in scenes.items():
         node = scene
         for k in key.split("."):
             node = node.get(k) if isinstance(node, dict) else None
-        swept = (spec.get("sweep") or {}).get(key)
+        swept = (sweeps.get(name) or {}).get(key)
         for v in (swept if swept else [node]):
             if v is not None and v not in found:
                 found.append(v)
     return ", ".join(f"{v:g}" if isinstance(v, float) else str(v) for v in found) or "see scenes"
 
 
-def parameter_rows(calibration: dict, sources_path: Path, studies: dict | None = None) -> list[dict]:
+def parameter_rows(calibration: dict, sources_path: Path, scenes: dict | None = None,
+                   sweeps: dict | None = None) -> list[dict]:
+    """Rows (name, value, unit, source) of the parameter table: the calibrated values, then the
+    keys of the sources file that are not calibrated (their values from `scenes`, see
+    :func:`scene_values`), then the calibration anchors."""
     sources = yaml.safe_load(Path(sources_path).read_text()) if Path(sources_path).exists() else {}
     rows = []
     derivation = calibration.get("_derivation", {})
@@ -73,61 +87,59 @@ def parameter_rows(calibration: dict, sources_path: Path, studies: dict | None =
                      "source": f"{sources.get(key, '')} [{derivation.get(key, 'anchor')}]"})
     for key, src in sources.items():
         if key not in calibration:
-            dotted = " " not in key and studies is not None
-            value = scene_values(studies, key) if dotted else "see config/scenes"
+            dotted = " " not in key and scenes is not None
+            value = scene_values(scenes, sweeps or {}, key) if dotted else "see config/scenes"
             rows.append({"name": key, "value": value, "unit": "", "source": src})
     for key, value in calibration.get("_anchors", {}).items():
         rows.append({"name": f"anchor: {key}", "value": f"{value:g}", "unit": "", "source": "config/config.yaml"})
     return rows
 
 
-def speed_error_caption(table_path, defaults: dict) -> str:
-    """What the figure shows and, per knob, the default's cost and errors."""
-    import csv
+def make_report(report_path, claims_path, dataset_paths, calibration_path, figure_paths, paper: dict,
+                scenes: dict, sweeps: dict, parameter_sources_path, speed_error_table=None,
+                simplifications_table=None) -> Path:
+    """Decide the claims, write claims.csv and the report.
 
-    rows = list(csv.DictReader(Path(table_path).open()))
-    parts = []
-    for knob in sorted({r["knob"] for r in rows}):
-        default = defaults.get(knob)
-        at = [r for r in rows if r["knob"] == knob and default is not None
-              and math.isclose(float(r["value"]), float(default))]
-        if not at:
-            continue
-        ref = at[0]["reference"]
-        errs = ", ".join(f"{r['metric']} {float(r['error']):.3g}" for r in at)
-        parts.append(f"{knob} = {default:g} ({float(at[0]['wall_time_s']):.1f} s per run; against {ref}): {errs}")
-    return ("Wall time against error, one point per setting: crack statistics against each knob's reference "
-            "(relative; first-crack w and position absolute), accuracy probes against analytic values. "
-            + "; ".join(parts) + ".")
-
-
-def make_report(inputs, outputs, params) -> None:
-    datasets = {Path(p).stem: xr.open_dataset(p).load() for p in inputs.datasets}
-    paper = params.paper
+    Parameters
+    ----------
+    report_path, claims_path : path
+        The report (Markdown) and the claims table (CSV) to write.
+    dataset_paths : sequence of path
+        The study datasets, one per study, each named by its study (the file's stem).
+    calibration_path : path
+        The calibration YAML.
+    figure_paths : sequence of path
+        The PNG of every figure, in report order (its PDF beside it).
+    paper : dict
+        Paper figure id (fig03, ...) -> study name.
+    scenes : dict
+        Study name -> the study's scene (base scene with the study's ``set``, as a dict).
+    sweeps : dict
+        Study name -> the study's ``sweep`` ({dotted key: values}; {} when none).
+    parameter_sources_path : path
+        YAML of the parameters' sources.
+    speed_error_table, simplifications_table : path, optional
+        The speed-error and simplifications CSV tables; their sections are left out when None.
+    """
+    datasets = {Path(p).stem: load_run(p) for p in dataset_paths}
     runs = lambda study: [str(p) for p in datasets[study].run_path.values.ravel() if str(p)]  # noqa: E731
     claims = evaluate_claims(
         datasets.get(paper["fig03"]), datasets.get(paper["fig09"]), datasets.get(paper["fig10"]),
         datasets.get(paper["fig11"]), free_runs=[Path(p) for p in runs(paper["fig03"])],
         all_datasets=list(datasets.values()))
-    write_claims_csv(claims, outputs.claims)
-    calibration = yaml.safe_load(Path(inputs.calibration).read_text())
-    sources = Path("config/parameter_sources.yaml")
+    write_claims_csv(claims, claims_path)
+    calibration = yaml.safe_load(Path(calibration_path).read_text())
     figures = {}
-    for png in inputs.figures:
+    for png in figure_paths:
         stem = Path(png).with_suffix("")
         figures[stem.name] = [Path(f"{stem}.png"), Path(f"{stem}.pdf")]
     notes = {"differences": differences(calibration), "captions": {}}
-    if params.speed_error:
-        from ..workflow.steps import scene_for_case
-        from .numerics_report import KNOBS, PURPOSES, cost_section, defaults_section, quasi_static_section
-
+    if speed_error_table is not None:
         def defaults_of(study):
-            spec = params.studies[paper[study]]
-            scene = scene_for_case(spec["scene"], None, spec.get("set") or {})
-            return {k: _get(scene, k) for k in KNOBS}
+            return {k: _get(scenes[paper[study]], k) for k in KNOBS}
 
         crack, curve = defaults_of("fig09"), defaults_of("fig03")
-        table = inputs.speed_error[0]
+        table = speed_error_table
         notes["captions"]["speed_error"] = speed_error_caption(table, crack)
         notes["sections"] = [
             ("Speed against error: the defaults",
@@ -141,17 +153,16 @@ def make_report(inputs, outputs, params) -> None:
             ("Is the drying quasi-static?", quasi_static_section(table)),
             ("Cost against the number of particles", cost_section(datasets)),
         ]
-    if getattr(inputs, "simplifications", None):
-        from .numerics_report import simplifications_section
-
+    if simplifications_table is not None:
         notes.setdefault("sections", []).append(
             ("Model only what a scene needs", [
                 "Cost saved and error paid by each simplification the workflow uses (wall times in s "
                 "on one thread; differences in m for displacements, relative for float32 frames; for "
                 "the plan view, means over the runs of the fig10 and fig11 studies at the same spacing, "
                 "which also differ in jitter and nu as the scenes say)."] + [""]
-             + simplifications_section(inputs.simplifications[0])))
-    build_report(Path(outputs.report), figures, claims, parameter_rows(calibration, sources, params.studies), datasets, notes)
+             + simplifications_section(simplifications_table)))
+    rows = parameter_rows(calibration, parameter_sources_path, scenes, sweeps)
+    return build_report(Path(report_path), figures, claims, rows, datasets, notes)
 
 
 def _get(scene: dict, dotted: str):

@@ -3,24 +3,30 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import xarray as xr  # noqa: E402
-
-from .statistics import mean_confidence_interval, trend_test  # noqa: E402
+from dlsm.analysis.present.figure_io import save_figure
+from dlsm.analysis.study.aggregate import study_param_dim
+from dlsm.analysis.study.statistics import mean_confidence_interval, trend_test
+from dlsm.dataset import load_run
 
 PANELS = [("graph_n_cracks", "cracks"), ("graph_n_broken_bonds", "broken springs"),
           ("graph_clod_area_mean_m2", "mean clod area [m$^2$]"), ("first_crack_w", "w at first crack")]
 
 
 def sweep_figure(dataset_path, out_stem) -> list[Path]:
-    with xr.open_dataset(dataset_path) as ds:
-        ds = ds.load()
-    dim = [d for d in ds.dims if d != "seed"][0]
+    """One panel per statistic of PANELS: every seed as a dot, mean with its 95 % CI, and the
+    Spearman trend in the title; written as ``out_stem.pdf`` and ``out_stem.png``. Returns [pdf, png]."""
+    return save_figure(draw_sweep_figure(dataset_path), out_stem)
+
+
+def draw_sweep_figure(dataset_path) -> Figure:
+    """The figure of :func:`sweep_figure`, not saved."""
+    ds = load_run(dataset_path)
+    dim = study_param_dim(ds)
     x = ds[dim].values
-    fig, axes = plt.subplots(1, len(PANELS), figsize=(4 * len(PANELS), 3.4))
+    fig = Figure(figsize=(4 * len(PANELS), 3.4))
+    axes = fig.subplots(1, len(PANELS))
     for ax, (var, label) in zip(axes, PANELS):
         vals = ds[var].values
         stats = mean_confidence_interval(vals, axis=1)
@@ -33,9 +39,4 @@ def sweep_figure(dataset_path, out_stem) -> list[Path]:
     axes[0].legend(fontsize=8)
     fig.suptitle(f"Sweep '{ds.attrs.get('study', '')}': {ds.attrs.get('swept', dim)}")
     fig.tight_layout()
-    out = [Path(f"{out_stem}.pdf"), Path(f"{out_stem}.png")]
-    out[0].parent.mkdir(parents=True, exist_ok=True)
-    for p in out:
-        fig.savefig(p, dpi=150)
-    plt.close(fig)
-    return out
+    return fig

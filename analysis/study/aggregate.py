@@ -1,4 +1,8 @@
-"""Collect per-run metrics of a study into one xarray Dataset with dims (swept parameter, seed)."""
+"""Collect per-run metrics of a study into one xarray Dataset with dims (swept parameter, seed).
+
+The study dataset is what every study-level number and figure reads: one float variable per crack
+metric, dims (<param>, seed), and ``run_path`` naming each run's file ('' where none).
+"""
 from __future__ import annotations
 
 import json
@@ -7,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from ..dataset import write_atomic
+from dlsm.dataset import write_atomic
 
 
 def aggregate_study(study: str, metric_files: list, run_files: list, swept: list[str]) -> xr.Dataset:
@@ -52,3 +56,18 @@ def aggregate_study(study: str, metric_files: list, run_files: list, swept: list
 
 def write_dataset(ds: xr.Dataset, path) -> None:
     write_atomic(ds, path)
+
+
+def study_param_dim(ds: xr.Dataset) -> str:
+    """Name of the swept dimension of a study dataset with dims (<param>, seed)."""
+    dims = [k for k in ds.dims if k != "seed"]
+    if len(dims) != 1:
+        raise ValueError(f"dataset: expected dims (<param>, seed), got {list(ds.dims)}")
+    return dims[0]
+
+
+def listed_runs(ds: xr.Dataset) -> list[str]:
+    """The run files a study dataset names in its ``run_path`` (empty cells left out)."""
+    if "run_path" not in ds:
+        return []
+    return [p for p in np.asarray(ds.run_path.values).ravel().astype(str) if p]

@@ -10,14 +10,15 @@ per crack metric) and, for C1, the free-drying run files.
 from __future__ import annotations
 
 import csv
-import os
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
-from .figures import load_run, study_param_dim
-from .statistics import mean_confidence_interval, trend_test
+from dlsm.analysis.study.aggregate import study_param_dim
+from dlsm.analysis.study.statistics import mean_confidence_interval, trend_test
+from dlsm.atomic import atomic_write
+from dlsm.dataset import load_run
 
 #: Thresholds of the decision rules.
 C1_MAX_STRAIN_ERROR = 0.005  # max |strain_length - eps_s| over the drying, free runs
@@ -328,13 +329,11 @@ def write_claims_csv(rows: list[dict], path) -> Path:
     -------
     Path
     """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    with open(tmp, "w", newline="") as fh:
-        writer = csv.writer(fh)
-        writer.writerow(["claim", "holds", "figure", "measured"])
-        for row in rows:
-            writer.writerow([row["claim"], holds_text(row["holds"]), row["figure"], row["measured"]])
-    os.replace(tmp, path)
-    return path
+    def write(tmp: Path) -> None:
+        with open(tmp, "w", newline="") as fh:
+            writer = csv.writer(fh)
+            writer.writerow(["claim", "holds", "figure", "measured"])
+            for row in rows:
+                writer.writerow([row["claim"], holds_text(row["holds"]), row["figure"], row["measured"]])
+
+    return atomic_write(path, write)

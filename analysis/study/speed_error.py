@@ -7,7 +7,9 @@ Two kinds of error per setting:
 - accuracy probes (dlsm.studies.accuracy: modulus, wave speed, free shrinkage) against analytic truths.
 
 The seed-to-seed standard error of the reference mean is stored with every statistic, so an
-error below it is read as "not resolved by this many seeds", not as zero.
+error below it is read as "not resolved by this many seeds", not as zero. The table's rows are
+numbers only; the figure is dlsm.analysis.present.speed_error_figure, the report's sections on
+them dlsm.analysis.present.numerics_report.
 """
 from __future__ import annotations
 
@@ -16,12 +18,12 @@ import json
 import math
 from pathlib import Path
 
-import matplotlib
+import numpy as np
+import xarray as xr
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import xarray as xr  # noqa: E402
+from dlsm.analysis.study.aggregate import study_param_dim
+from dlsm.atomic import atomic_write
+from dlsm.dataset import load_run
 
 #: Crack statistics (dataset variables) and their labels.
 METRICS = {
@@ -45,10 +47,15 @@ PROBES = {
 #: bar splits into 1 or 2, a count with no 5 % resolution.
 TOLERANCE = {"graph_n_cracks": 0.05, "graph_crack_density_per_m": 0.05, "first_crack_w": 0.002,
              "first_crack_offset_from_middle": 0.05, "free_shrinkage_error": 0.02}
-
-
-def _dim(ds: xr.Dataset) -> str:
-    return [d for d in ds.dims if d != "seed"][0]
+#: Which tolerances each kind of study answers to: crack studies (Figs 9-11) to the crack
+#: statistics, the drying curve (Figs 3, 8: the free bar) to the free-shrinkage strain.
+PURPOSES = {
+    "crack": {k: v for k, v in TOLERANCE.items() if k in METRICS},
+    "drying curve": {k: v for k, v in TOLERANCE.items() if k in PROBES},
+}
+#: Knobs of the speed-error studies, as scene keys.
+KNOBS = ("solver.tau_periods", "solver.hold_periods", "solver.dt_safety", "solver.damping_ratio",
+         "geometry.spacing")
 
 
 def _reference(ds: xr.Dataset, spec, datasets: dict) -> tuple[xr.Dataset, float, str]:
@@ -60,9 +67,9 @@ def _reference(ds: xr.Dataset, spec, datasets: dict) -> tuple[xr.Dataset, float,
         label = f"{spec['study']} "
     else:
         ref_ds, end, label = ds, spec, ""
-    values = ref_ds[_dim(ref_ds)].values
+    values = ref_ds[study_param_dim(ref_ds)].values
     ref = float(values.min() if end == "min" else values.max())
-    return ref_ds, ref, f"{label}{ref_ds.attrs.get('swept', _dim(ref_ds))}={ref:g}"
+    return ref_ds, ref, f"{label}{ref_ds.attrs.get('swept', study_param_dim(ref_ds))}={ref:g}"
 
 
 def knob_rows(ds: xr.Dataset, spec, datasets: dict | None = None, probes: dict | None = None) -> list[dict]:
@@ -74,10 +81,10 @@ def knob_rows(ds: xr.Dataset, spec, datasets: dict | None = None, probes: dict |
     probes: {swept value: probe dict} of this study (error = the probe's value itself).
     """
     datasets = datasets or {}
-    dim = _dim(ds)
+    dim = study_param_dim(ds)
     knob = ds.attrs.get("swept", dim)
     ref_ds, ref, ref_label = _reference(ds, spec, datasets)
-    rdim = _dim(ref_ds)
+    rdim = study_param_dim(ref_ds)
     own = not isinstance(spec, dict)
     rows = []
     for v in ds[dim].values:
@@ -144,58 +151,44 @@ def choose_settings(rows: list[dict], tolerance: dict = TOLERANCE) -> dict:
 
 
 def write_table(rows: list[dict], path) -> Path:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    with tmp.open("w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    tmp.replace(path)
-    return path
+    """The speed-error table as CSV (one row per knob setting and statistic), atomically."""
+    def write(tmp: Path) -> None:
+        with tmp.open("w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0]))
+            w.writeheader()
+            w.writerows(rows)
+
+    return atomic_write(path, write)
 
 
-def plot(rows: list[dict], out_stem) -> list[Path]:
-    """Wall time against error, one point per setting, one panel per metric, one colour per knob;
-    the grey band is 2 x the seed standard error of the reference (errors inside it are noise)."""
-    panels = {**METRICS, **PROBES}
-    panels = {k: v for k, v in panels.items() if any(r["metric"] == k for r in rows)}
-    ncol = 4
-    nrow = math.ceil(len(panels) / ncol)
-    fig, axes = plt.subplots(nrow, ncol, figsize=(4.0 * ncol, 3.3 * nrow), squeeze=False)
-    knobs = sorted({r["knob"] for r in rows})
-    for ax, (metric, label) in zip(axes.ravel(), panels.items()):
-        for k, knob in enumerate(knobs):
-            pts = [r for r in rows if r["knob"] == knob and r["metric"] == metric and not r["is_reference"]]
-            if not pts:
-                continue
-            pts.sort(key=lambda p: p["wall_time_s"])
-            ax.plot([p["wall_time_s"] for p in pts], [max(p["error"], 1e-4) for p in pts], "o-",
-                    color=f"C{k}", label=knob, ms=4)
-            for p in pts:
-                ax.annotate(f"{p['value']:g}", (p["wall_time_s"], max(p["error"], 1e-4)), fontsize=6)
-            sems = [2 * p["reference_sem"] for p in pts if np.isfinite(p["reference_sem"]) and p["reference_sem"] > 0]
-            if sems:
-                ax.axhline(max(sems), color=f"C{k}", lw=0.6, ls=":")
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlabel("wall time per run (s)")
-        ax.set_ylabel("error")
-        ax.set_title(label, fontsize=9)
-    for ax in axes.ravel()[len(panels):]:
-        ax.axis("off")
-    axes[0, 0].legend(fontsize=6)
-    fig.suptitle("Speed against error, one point per setting (dotted: 2 x seed standard error of the "
-                 "reference; errors below 1e-4 drawn at 1e-4)", fontsize=9)
-    fig.tight_layout()
-    out = [Path(f"{out_stem}.pdf"), Path(f"{out_stem}.png")]
-    out[0].parent.mkdir(parents=True, exist_ok=True)
-    for p in out:
-        tmp = p.with_name(f".{p.stem}.tmp{p.suffix}")
-        fig.savefig(tmp, dpi=150)
-        tmp.replace(p)
-    plt.close(fig)
-    return out
+def read_table(table_path) -> list[dict]:
+    """Rows of a table written by :func:`write_table`, numbers as floats (NaN where empty)."""
+    rows = []
+    for r in csv.DictReader(Path(table_path).open()):
+        for k in ("value", "wall_time_s", "particle_steps", "reference_value", "mean", "error", "reference_sem"):
+            if k in r:
+                r[k] = float(r[k]) if r[k] not in ("", None) else math.nan
+        r["is_reference"] = r["is_reference"] == "True"
+        rows.append(r)
+    return rows
+
+
+def row_at(rows, knob, value, metric=None):
+    """The row of (knob, value, metric); any metric's row of that setting when metric is None."""
+    for r in rows:
+        if (r["knob"] == knob and (metric is None or r["metric"] == metric)
+                and math.isclose(r["value"], value, rel_tol=1e-9)):
+            return r
+    return None
+
+
+def setting_work(rows, knob, value) -> float:
+    """Work of a setting: particle-steps where known, else wall time."""
+    r = row_at(rows, knob, value)
+    if r is None:
+        return math.nan
+    c = r.get("particle_steps", math.nan)
+    return c if math.isfinite(c) else r["wall_time_s"]
 
 
 def load_probes(paths) -> dict:
@@ -207,15 +200,12 @@ def load_probes(paths) -> dict:
     return out
 
 
-def speed_error(dataset_paths: dict, references: dict, table_path, out_stem, probe_paths=()) -> list[dict]:
-    datasets = {}
-    for study, path in dataset_paths.items():
-        with xr.open_dataset(path) as ds:
-            datasets[study] = ds.load()
+def speed_error_rows(dataset_paths: dict, references: dict, probe_paths=()) -> list[dict]:
+    """The rows of every knob study: {study: dataset file}, {study: reference spec} (see
+    :func:`knob_rows`), and the workflow's probe JSON files."""
+    datasets = {study: load_run(path) for study, path in dataset_paths.items()}
     probes = load_probes(probe_paths)
     rows = []
     for study, spec in references.items():
         rows += knob_rows(datasets[study], spec, datasets, probes.get(study))
-    write_table(rows, table_path)
-    plot(rows, out_stem)
     return rows

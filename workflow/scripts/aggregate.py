@@ -1,4 +1,4 @@
-from dlsm.analysis.aggregate import aggregate_study, write_dataset
+from dlsm.analysis.study.aggregate import aggregate_study, write_dataset
 
 ds = aggregate_study(snakemake.wildcards.study, snakemake.input.metrics, snakemake.input.runs,
                      snakemake.params.swept)

@@ -1,4 +1,4 @@
-from dlsm.analysis.run_metrics import analyze_run, write_metrics
+from dlsm.analysis.measure.run_metrics import analyze_run, write_metrics
 
 case = snakemake.params.case
 params = {**dict(case.params), "seed": case.seed, "run": case.id}

@@ -1,6 +1,6 @@
 from pathlib import Path
 
-from dlsm.analysis import figures
+from dlsm.analysis.present import figures
 
 name = snakemake.rule
 out_stem = Path(snakemake.output[0]).with_suffix("")

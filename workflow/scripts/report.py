@@ -1,3 +1,21 @@
-from dlsm.analysis.reproduction_report import make_report
+from pathlib import Path
 
-make_report(snakemake.input, snakemake.output, snakemake.params)
+from dlsm.analysis.present.reproduction_report import make_report
+from dlsm.workflow.steps import scene_for_case
+
+# Snakemake's objects as plain paths and values; each study's scene as its runs start from (the
+# base scene with the study's `set`, before calibration), for the parameter table and the defaults.
+studies = snakemake.params.studies
+make_report(
+    report_path=snakemake.output.report,
+    claims_path=snakemake.output.claims,
+    dataset_paths=list(snakemake.input.datasets),
+    calibration_path=snakemake.input.calibration,
+    figure_paths=list(snakemake.input.figures),
+    paper=dict(snakemake.params.paper),
+    scenes={name: scene_for_case(spec["scene"], None, spec.get("set") or {}) for name, spec in studies.items()},
+    sweeps={name: spec.get("sweep") or {} for name, spec in studies.items()},
+    parameter_sources_path=Path("config/parameter_sources.yaml"),
+    speed_error_table=snakemake.input.speed_error[0] if snakemake.params.speed_error else None,
+    simplifications_table=snakemake.input.simplifications[0] if snakemake.input.simplifications else None,
+)

@@ -1,8 +1,10 @@
 from pathlib import Path
 
-from dlsm.analysis.speed_error import speed_error
+from dlsm.analysis.present.speed_error_figure import plot
+from dlsm.analysis.study.speed_error import speed_error_rows, write_table
 
 studies = list(snakemake.params.references)
-speed_error(dict(zip(studies, snakemake.input.datasets)), snakemake.params.references,
-            snakemake.output.table, Path(snakemake.output.figure[0]).with_suffix(""),
-            probe_paths=snakemake.input.probes)
+rows = speed_error_rows(dict(zip(studies, snakemake.input.datasets)), snakemake.params.references,
+                        probe_paths=snakemake.input.probes)
+write_table(rows, snakemake.output.table)
+plot(rows, Path(snakemake.output.figure[0]).with_suffix(""))
