@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from dlsm.analysis import bond_graph_metrics, find_clods, find_cracks, top_layer
-from test_analysis_helpers import broken_by_lines, cubic_lattice, hex_lattice
+from .lattices import broken_by_lines, cubic_lattice, hex_lattice
 
 D = 1e-3
 

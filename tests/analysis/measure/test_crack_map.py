@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from dlsm.analysis import crack_map, junction_angle_summary, raster_metrics, rasterize_cracks
-from test_analysis_helpers import broken_by_lines, hex_lattice
+from .lattices import broken_by_lines, hex_lattice
 
 D = 1e-3
 

@@ -4,6 +4,8 @@ import numpy as np
 import pytest
 
 from dlsm.analysis import failure_steps_from_events, first_crack, spring_after_water
+from dlsm.analysis.measure.events import SPRING_FAILURE as SPRING
+from dlsm.analysis.measure.events import WATER_BOND_FAILURE as WATER
 
 # Five particles on a line along a bar of length 4 mm; bonds 0..3 join neighbours.
 X0 = np.array([[0.0, 0.5], [1.0, 0.5], [2.0, 0.5], [3.0, 0.5], [4.0, 0.5]]) * 1e-3
@@ -16,7 +18,7 @@ EVENTS = {
     "step": np.array([1, 2, 2, 3, 5]),
     "w": np.array([0.30, 0.29, 0.29, 0.28, 0.25]),
     "bond": np.array([0, 1, 1, 2, 0]),
-    "kind": np.array([1, 1, 2, 2, 2]),
+    "kind": np.array([WATER, WATER, SPRING, SPRING, SPRING]),
 }
 
 
@@ -33,12 +35,12 @@ def test_first_spring_failure_time_and_place():
 
 
 def test_ties_go_to_the_earlier_log_entry():
-    ev = {"step": [4, 4], "w": [0.2, 0.2], "bond": [3, 0], "kind": [2, 2]}
+    ev = {"step": [4, 4], "w": [0.2, 0.2], "bond": [3, 0], "kind": [SPRING, SPRING]}
     assert first_crack(ev, X0, BONDS, DOMAIN)["first_crack_bond"] == 3
 
 
 def test_no_spring_failure():
-    ev = {"step": [7], "w": [0.27], "bond": [2], "kind": [1]}
+    ev = {"step": [7], "w": [0.27], "bond": [2], "kind": [WATER]}
     r = first_crack(ev, X0, BONDS, DOMAIN)
     assert r["first_crack_step"] == -1 and r["first_crack_bond"] == -1
     assert np.isnan(r["first_crack_w"]) and np.isnan(r["first_crack_offset_from_middle"])

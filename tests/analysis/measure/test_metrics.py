@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from dlsm.analysis import METRIC_UNITS, crack_map, crack_metrics
-from test_analysis_helpers import broken_by_lines, cubic_lattice, hex_lattice
+from dlsm.analysis.measure.events import SPRING_FAILURE, WATER_BOND_FAILURE
+from .lattices import broken_by_lines, cubic_lattice, hex_lattice
 
 D = 1e-3
 
@@ -60,7 +61,7 @@ def test_failure_log_fills_first_crack_and_c7():
         "step": np.r_[np.full(idx.size, 10), spring_steps],
         "w": np.r_[np.full(idx.size, 0.25), np.full(idx.size, 0.24)],
         "bond": np.r_[idx, idx],
-        "kind": np.r_[np.ones(idx.size, int), np.full(idx.size, 2)],
+        "kind": np.r_[np.full(idx.size, WATER_BOND_FAILURE), np.full(idx.size, SPRING_FAILURE)],
     }
     order = np.argsort(events["step"], kind="stable")
     events = {k: v[order] for k, v in events.items()}

@@ -5,7 +5,7 @@ import time
 import numpy as np
 
 from dlsm.analysis import bond_graph_metrics, crack_metrics
-from test_analysis_helpers import broken_by_lines, hex_lattice
+from .lattices import broken_by_lines, hex_lattice
 
 D = 1e-3
 

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from dlsm.analysis import skeleton_network
-from dlsm.analysis.skeleton_graph import skeleton_graph
-from dlsm.analysis.skeleton_pruning import prune_spurs, remove_specks
+from dlsm.analysis.measure.skeleton_graph import skeleton_graph
+from dlsm.analysis.measure.skeleton_pruning import prune_spurs, remove_specks
 
 
 def _image(rows):

@@ -13,12 +13,15 @@ from dlsm.analysis import (
     summarize_over_seeds,
     top_layer,
 )
-from test_analysis_helpers import hex_lattice
+from dlsm.analysis.measure.events import SPRING_FAILURE, WATER_BOND_FAILURE
+
+from .lattices import hex_lattice
 
 D = 1e-3
 X, B, DOM = hex_lattice(6, 5, D)
 BR = np.zeros(len(B), bool)
-EV = {"step": [1], "w": [0.3], "bond": [0], "kind": [2]}
+UNKNOWN_KIND = max(WATER_BOND_FAILURE, SPRING_FAILURE) + 1
+EV = {"step": [1], "w": [0.3], "bond": [0], "kind": [SPRING_FAILURE]}
 
 
 @pytest.mark.parametrize(
@@ -59,10 +62,12 @@ def test_crack_metrics_rejects(kwargs, match):
     "events, match",
     [
         ({"step": [1], "w": [0.3], "bond": [0]}, r"events: missing array 'kind'"),
-        ({"step": [1, 2], "w": [0.3], "bond": [0, 1], "kind": [2, 2]}, r"events\['w'\]: expected 2 entries"),
-        ({"step": [1], "w": [0.3], "bond": [999], "kind": [2]}, r"events\['bond'\]: bond index 999 out of range \[0, %d\]" % (len(B) - 1)),
-        ({"step": [1], "w": [0.3], "bond": [0], "kind": [3]}, r"events\['kind'\]: expected 1 \(water bond\) or 2 \(spring\), got 3"),
-        ({"step": [-4], "w": [0.3], "bond": [0], "kind": [1]}, r"events\['step'\]: steps must be >= 0"),
+        ({"step": [1, 2], "w": [0.3], "bond": [0, 1], "kind": [SPRING_FAILURE] * 2}, r"events\['w'\]: expected 2 entries"),
+        ({"step": [1], "w": [0.3], "bond": [999], "kind": [SPRING_FAILURE]}, r"events\['bond'\]: bond index 999 out of range \[0, %d\]" % (len(B) - 1)),
+        ({"step": [1], "w": [0.3], "bond": [0], "kind": [UNKNOWN_KIND]},
+         rf"events\['kind'\]: expected {WATER_BOND_FAILURE} \(water bond\) or {SPRING_FAILURE} \(spring\), "
+         rf"got {UNKNOWN_KIND}"),
+        ({"step": [-4], "w": [0.3], "bond": [0], "kind": [WATER_BOND_FAILURE]}, r"events\['step'\]: steps must be >= 0"),
     ],
 )
 def test_bad_event_logs(events, match):

@@ -1,0 +1,78 @@
+"""The Markdown report: every number in it from its inputs; the workflow's last step from plain
+paths and values."""
+from __future__ import annotations
+
+import re
+
+import yaml
+
+from dlsm.analysis.present.report import build_report
+from dlsm.analysis.present.reproduction_report import make_report
+from dlsm.dataset import load_run, write_atomic
+
+
+def _numbers(text: str) -> set[str]:
+    return set(re.findall(r"\d+(?:\.\d+)?(?:e[-+]?\d+)?", text))
+
+
+def test_report_links_claims_parameters_and_numbers(data, figures, claims, tmp_path):
+    parameters = [{"name": "material.E", "value": 1.0e5, "unit": "Pa", "source": "config/scenes/demo.yaml"},
+                  {"name": "drying.a", "value": 0.04954, "unit": "1", "source": "eq 14, -ln(1 - 0.145/3)"}]
+    notes = {"differences": ["The paper prints a = 0.0483 (= eps_v/3); we use the exact 0.04954.",
+                             "The paper gives no E, nu, sigma_s*, sigma_t* or kappa."],
+             "date": "2026-01-02", "how": "pytest run of tests/analysis/present/test_report.py"}
+    out = build_report(tmp_path / "paper" / "report.md", figures, claims, parameters, data.datasets, notes)
+    text = out.read_text()
+    assert not list(out.parent.glob(".*tmp"))
+    for name, (pdf, png) in figures.items():
+        rel = re.search(rf"!\[{name}\]\(([^)]+)\)", text)
+        assert rel and (out.parent / rel.group(1)).resolve() == png.resolve()
+    for c in claims:
+        assert f"| {c['claim']} |" in text
+        assert c["measured"].replace("|", "\\|") in text
+    for p in parameters:
+        assert f"| {p['name']} | {p['value']} |" in text
+    for d in notes["differences"]:
+        assert f"- {d}" in text
+    assert "## Where this reproduction differs from the paper" in text
+    n_runs = sum(int((ds.run_path.values != "").sum()) for ds in data.datasets.values())
+    wall = sum(float(ds.wall_time_s.sum()) for ds in data.datasets.values())
+    assert f"| all |  |  | {n_runs} |  | {wall:.1f} |" in text
+    # No number that is not in the inputs (claims, parameters, notes, paths, datasets).
+    commits = {load_run(data.free[0]).attrs["git_commit"]}
+    sources = [str(v) for c in claims for v in c.values()] + [str(v) for p in parameters for v in p.values()]
+    sources += [*notes["differences"], notes["date"], notes["how"], *commits, *map(str, data.datasets)]
+    sources += [str(p) for ps in figures.values() for p in ps] + [str(tmp_path)]
+    for ds in data.datasets.values():
+        sources += [str(v) for v in ds.attrs.values()] + [str(ds.sizes["seed"]), str(int((ds.run_path.values != "").sum())),
+                                                           f"{float(ds.wall_time_s.sum()):.1f}"]
+    sources += [str(n_runs), f"{wall:.1f}"]
+    corpus = " ".join(sources)
+    missing = {n for n in _numbers(text) if n not in corpus}
+    assert not missing, f"numbers in the report not found in its inputs: {sorted(missing)}"
+
+
+def test_make_report_takes_plain_paths_and_values(data, figures, tmp_path):
+    """The workflow's last step: claims.csv and the report from files and plain dicts; the scene
+    values of the parameter table come from the scenes passed in (nothing reads a scene file)."""
+    names = {"fig03": "free", "fig08": "free", "fig09": "bar", "fig10": "plate", "fig11": "sizes"}
+    datasets = [write_atomic(ds, tmp_path / "datasets" / f"{key}.nc") for key, ds in data.datasets.items()]
+    calibration = tmp_path / "calibration.yaml"
+    calibration.write_text(yaml.safe_dump({"drying.eps_v_final": 0.145, "material.E": 1.0e5,
+                                           "_derivation": {"material.E": "restrained-test anchor"}}))
+    sources = tmp_path / "sources.yaml"
+    sources.write_text(yaml.safe_dump({"material.E": "anchor", "material.nu": "assumed",
+                                       "packing jitter": "chosen"}))
+    scenes = {"free": {"material": {"nu": 0.25}}, "bar": {"material": {"nu": 0.3}},
+              "plate": {"material": {"nu": 0.25}}, "sizes": {"material": {"nu": 0.3}}}
+    out = make_report(tmp_path / "paper" / "report.md", tmp_path / "paper" / "claims.csv", datasets, calibration,
+                      [png for _, png in figures.values()], names, scenes, {"bar": {"material.nu": [0.2, 0.3]}},
+                      sources)
+    text = out.read_text()
+    assert (tmp_path / "paper" / "claims.csv").read_text().startswith("claim,holds,figure,measured")
+    assert "| material.nu | 0.25, 0.2, 0.3 |  | assumed |" in text  # the bar sweeps nu
+    assert "| packing jitter | see config/scenes |" in text
+    assert "| material.E | 100000 | Pa | anchor [restrained-test anchor] |" in text
+    for fid in names:
+        assert f"![{fid}](" in text
+    assert "Speed against error" not in text  # no table given: no section

@@ -1,0 +1,39 @@
+"""The trend figure of a sweep draws every seed and the mean of each statistic against the swept value."""
+import numpy as np
+from matplotlib.container import ErrorbarContainer
+
+from dlsm.analysis.present.sweep_figure import PANELS, draw_sweep_figure, sweep_figure
+from dlsm.dataset import write_atomic
+
+from ..runs import crafted
+
+
+def _sweep(tmp_path):
+    ds = crafted("kappa", [0.6, 0.7, 0.8], 3,
+                 graph_n_cracks=[[3, 4, 5], [2, 3, 3], [1, 1, 2]],
+                 graph_n_broken_bonds=[[30, 40, 50], [20, 30, 30], [10, 10, 20]],
+                 graph_clod_area_mean_m2=[[1e-4, 2e-4, 1e-4], [2e-4, 3e-4, 2e-4], [4e-4, 4e-4, 3e-4]],
+                 first_crack_w=[[0.26, 0.25, 0.26], [0.25, 0.25, 0.24], [0.24, 0.23, 0.24]])
+    ds.attrs.update(study="kappa", swept="heterogeneity.kappa")
+    return ds, write_atomic(ds, tmp_path / "kappa.nc")
+
+
+def test_each_panel_draws_the_seeds_and_their_mean(tmp_path):
+    ds, path = _sweep(tmp_path)
+    fig = draw_sweep_figure(path)
+    assert len(fig.axes) == len(PANELS)
+    for ax, (var, label) in zip(fig.axes, PANELS):
+        seeds = next(ln for ln in ax.get_lines() if ln.get_label() == "seeds")
+        np.testing.assert_allclose(seeds.get_xdata(), ds.kappa.values.repeat(3))
+        np.testing.assert_allclose(seeds.get_ydata(), ds[var].values.ravel())
+        (bars,) = [c for c in ax.containers if isinstance(c, ErrorbarContainer)]
+        np.testing.assert_allclose(bars.lines[0].get_ydata(), ds[var].mean("seed").values)
+        assert ax.get_title().startswith(f"{label}\nSpearman rho = ") and ax.get_xlabel() == "kappa"
+    assert fig.texts[0].get_text() == "Sweep 'kappa': heterogeneity.kappa"
+
+
+def test_sweep_figure_writes_pdf_and_png(tmp_path):
+    _, path = _sweep(tmp_path)
+    pdf, png = sweep_figure(path, tmp_path / "figs" / "sweep_kappa")
+    assert pdf.read_bytes()[:5] == b"%PDF-" and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert not list(pdf.parent.glob(".*tmp*"))
