@@ -10,7 +10,7 @@ from matplotlib.figure import Figure
 from dlsm.analysis.present.figure_io import save_figure
 from dlsm.analysis.study.speed_error import METRICS, PROBES
 
-#: Errors below this are drawn at it (log axis).
+#: Errors below this are drawn at it (log axis; the title says 1e-4).
 ERROR_FLOOR = 1e-4
 
 
@@ -53,6 +53,6 @@ def draw_speed_error(rows: list[dict]) -> Figure:
         ax.axis("off")
     axes[0, 0].legend(fontsize=6)
     fig.suptitle("Speed against error, one point per setting (dotted: 2 x seed standard error of the "
-                 f"reference; errors below {ERROR_FLOOR:g} drawn at {ERROR_FLOOR:g})", fontsize=9)
+                 "reference; errors below 1e-4 drawn at 1e-4)", fontsize=9)
     fig.tight_layout()
     return fig
