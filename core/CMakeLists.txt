@@ -13,7 +13,13 @@ function(dlsm_core_library name native)
     src/strain_inverse.cpp
     src/restraint.cpp
     src/gather_plan.cpp
+    src/parameters.cpp
     src/model.cpp
+    src/sweep_choice.cpp
+    src/integrator.cpp
+    src/failure_events.cpp
+    src/forces.cpp
+    src/diagnostics.cpp
     src/stable_step.cpp
   )
   list(TRANSFORM DLSM_CORE_SOURCES PREPEND ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dlsm/bond_network.hpp"
+#include "dlsm/events.hpp"
 #include "dlsm/local_strain.hpp"
 
 namespace dlsm::detail_ {
@@ -23,7 +24,7 @@ struct View {
   bool spring_failure;
 };
 
-using Pending = std::vector<std::pair<std::int32_t, std::int8_t>>;
+using Pending = std::vector<std::pair<std::int32_t, EventKind>>;
 
 // The bond law, in parts: the force fb on particle o from bond b to particle q > o (normal
 // spring + water bond, paper eqs 8-9; DLSM shear spring from the local strain). The force on q
@@ -115,9 +116,10 @@ inline void shear_law_at(const View<D>& w, const double* us, int b, double eps_s
   if constexpr (Check) {
     if (Water && (s & kWaterIntact)) {
       const double limit = w.air_entry * L * ((s & kWeak) ? w.kappa : 1.0);
-      if (un + eps_s * L >= limit) pend->emplace_back(b, 1);
+      if (un + eps_s * L >= limit) pend->emplace_back(b, EventKind::water_bond_failure);
     }
-    if (w.spring_failure && intact && un >= w.fail * L) pend->emplace_back(b, 2);
+    if (w.spring_failure && intact && un >= w.fail * L)
+      pend->emplace_back(b, EventKind::spring_failure);
   }
 }
 

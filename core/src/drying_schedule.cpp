@@ -9,14 +9,20 @@
 namespace dlsm {
 
 void DryingSchedule::validate() const {
-  require_range("drying.tau (drying duration, s)", tau, 0.0, INFINITY);
+  const auto check = [](const char* name, double v, double lo, double hi, bool closed_lo,
+                        bool closed_hi) {
+    require_set(name, v);
+    require_range(name, v, lo, hi, closed_lo, closed_hi);
+  };
+  check("DryingSchedule.tau (drying duration, s)", tau, 0.0, INFINITY, false, false);
   if (law == DryingLaw::Exponential) {
-    require_range("drying.a (exponent of eq 5)", a, 0.0, 1.0, true, false);
+    check("DryingSchedule.a (exponent of eq 5)", a, 0.0, 1.0, true, false);
   } else {
-    require_range("drying.eps_v_final (final volumetric strain)", eps_v_final, 0.0, 1.0, true);
+    check("DryingSchedule.eps_v_final (final volumetric strain, eq 6)", eps_v_final, 0.0, 1.0,
+          true, false);
   }
-  require_range("drying.w0 (initial water content)", w0, 0.0, 10.0, true);
-  require_range("drying.w_final (final water content)", w_final, 0.0, w0, true, true);
+  check("DryingSchedule.w0 (initial water content)", w0, 0.0, 10.0, true, false);
+  check("DryingSchedule.w_final (final water content)", w_final, 0.0, w0, true, true);
 }
 
 double DryingSchedule::shrinkage_strain(double t) const {

@@ -116,8 +116,8 @@ class GatherSweep {
           const Mask hit = air | snap;
           if (hit[0] | hit[1] | hit[2] | hit[3])
             for (int t = 0; t < kL; ++t) {
-              if (air[t]) pend_->emplace_back(bt[t] + s, 1);
-              if (snap[t]) pend_->emplace_back(bt[t] + s, 2);
+              if (air[t]) pend_->emplace_back(bt[t] + s, EventKind::water_bond_failure);
+              if (snap[t]) pend_->emplace_back(bt[t] + s, EventKind::spring_failure);
             }
         }
       }

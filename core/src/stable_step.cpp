@@ -14,25 +14,25 @@ double Model::omega_max_squared(int iterations) const {
   const std::size_t n = n_particles();
   std::vector<double> v[3], xs[3], f[3];
   SeededStream rng(12345);
-  for (int c = 0; c < dim_; ++c) {
+  for (int c = 0; c < laws_.dim; ++c) {
     v[c].resize(n);
     for (auto& q : v[c]) q = rng.uniform() - 0.5;
   }
   double lambda = 0.0;
   for (int it = 0; it < iterations; ++it) {
     double vmax = 0.0, vv = 0.0;
-    for (int c = 0; c < dim_; ++c)
+    for (int c = 0; c < laws_.dim; ++c)
       for (double q : v[c]) { vmax = std::max(vmax, std::abs(q)); vv += q * q; }
     const double h = 1e-7 * spacing_ / vmax;
-    for (int c = 0; c < dim_; ++c) {
+    for (int c = 0; c < laws_.dim; ++c) {
       xs[c].resize(n);
       for (std::size_t i = 0; i < n; ++i) xs[c][i] = x0_[c][i] + h * v[c][i];
     }
-    for (int c = dim_; c < 3; ++c) xs[c].clear();
+    for (int c = laws_.dim; c < 3; ++c) xs[c].clear();
     forces_at(xs, 0.0, false, f);
     restraint_forces(xs, f);
     double vKv = 0.0, yy = 0.0;
-    for (int c = 0; c < dim_; ++c)
+    for (int c = 0; c < laws_.dim; ++c)
       for (std::size_t i = 0; i < n; ++i) {
         const double y = -f[c][i] / (h * mass_);
         vKv += v[c][i] * y;
@@ -42,7 +42,7 @@ double Model::omega_max_squared(int iterations) const {
     lambda = std::max(lambda, vKv / vv);  // Rayleigh quotient: a lower bound that converges up
     const double norm = std::sqrt(yy);
     if (!(norm > 0.0)) break;
-    for (int c = 0; c < dim_; ++c)
+    for (int c = 0; c < laws_.dim; ++c)
       for (std::size_t i = 0; i < n; ++i) v[c][i] = f[c][i] / norm;
   }
   return lambda;

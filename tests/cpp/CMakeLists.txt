@@ -1,10 +1,14 @@
 find_package(GTest REQUIRED)
 add_executable(dlsm_core_tests
   test_calibration.cpp
+  test_failure_events.cpp
+  test_forces.cpp
   test_gather_sweep.cpp
+  test_integrator.cpp
   test_lattice.cpp
   test_local_strain.cpp
-  test_model.cpp
+  test_parameters.cpp
+  test_stable_step.cpp
 )
 target_link_libraries(dlsm_core_tests PRIVATE dlsm_core GTest::gtest_main)
 include(GoogleTest)

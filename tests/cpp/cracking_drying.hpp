@@ -7,18 +7,16 @@
 
 #include "dlsm/calibration.hpp"
 #include "dlsm/model.hpp"
+#include "parameters_for_tests.hpp"
 
 namespace dlsm::testing_ {
 
 /// shear = false: k_s = 0 (nu = 1/4 in 3D, 1/3 in 2D plane stress); true: the DLSM shear spring
 /// (nu = 0.2 in 3D, 0.3 in 2D plane stress, as the paper's scenes). Drying lasts drying_steps.
 inline ModelParameters cracking_drying(const Lattice& L, bool shear, std::int64_t drying_steps) {
-  ModelParameters p;
   const auto k = L.dim == 3 ? calibrate(1e5, shear ? 0.2 : 0.25, L.alpha(), Formulation::ThreeD)
                             : calibrate(1e5, shear ? 0.3 : 1.0 / 3.0, L.alpha(), Formulation::PlaneStress);
-  p.k_n = k.k_n;
-  p.k_s = k.k_s;
-  p.density = 1936.0;
+  ModelParameters p = elastic(k.k_n, k.k_s, 1936.0);
   p.damping = 10.0;
   p.water_bonds = true;
   p.air_entry_strain = 0.02;

@@ -48,7 +48,7 @@ Lattice strip_of_six_blocks() {
 void scatter_reference(const Model& m, std::vector<double>* f, int min_blocks = 3) {
   const BondNetwork& bn = m.bonds();
   const ModelParameters& p = m.parameters();
-  const double eps_s = p.drying.shrinkage_strain(m.drying_time());
+  const double eps_s = *p.water_bonds ? p.drying.shrinkage_strain(m.drying_time()) : 0.0;
   const std::size_t n = m.n_particles();
   const int D = m.dim();
   for (int c = 0; c < 3; ++c) f[c].assign(c < D ? n : 0, 0.0);
@@ -190,10 +190,7 @@ TEST(GatherSweep, KeepsTheScatterSweepWhereThePlanDoesNotFit) {
   for (int q = 1; q < n; ++q) { L.bond_i.push_back(0); L.bond_j.push_back(q); }
   for (int q = 1; q + 1 < n; ++q) { L.bond_i.push_back(q); L.bond_j.push_back(q + 1); }
   L.volume = n * 1e-9;
-  ModelParameters p;
-  p.k_n = 1e3;
-  p.density = 2000;
-  Model m(L, p, Restraints{}, {});
+  Model m(L, testing_::elastic(1e3, 0.0, 2000), Restraints{}, {});
   ASSERT_FALSE(m.gather_sweep_on());
   SeededStream rng(2);
   for (int c = 0; c < 2; ++c)

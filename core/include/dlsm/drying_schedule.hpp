@@ -1,5 +1,6 @@
 // Drying schedule: linear shrinkage strain eps_s(t) per bond direction and water content w(t).
 #pragma once
+#include "dlsm/errors.hpp"
 
 namespace dlsm {
 
@@ -10,11 +11,11 @@ enum class DryingLaw { Exponential = 0, Linear = 1 };
 /// (the system may relax further).
 struct DryingSchedule {
   DryingLaw law = DryingLaw::Exponential;
-  double a = 0.0;           ///< exponent of eq 5 [-]
-  double eps_v_final = 0.0; ///< final volumetric strain of eq 6 [-]
-  double tau = 1.0;         ///< drying duration [s] (pseudo-time)
-  double w0 = 0.0;          ///< initial water content [-]
-  double w_final = 0.0;     ///< final water content [-]
+  double a = kUnset;            ///< exponent of eq 5 [-] (exponential law)
+  double eps_v_final = kUnset;  ///< final volumetric strain of eq 6 [-] (linear law)
+  double tau = kUnset;          ///< drying duration [s] (in a Model: set from its durations)
+  double w0 = kUnset;           ///< initial water content [-]
+  double w_final = kUnset;      ///< final water content [-]
 
   void validate() const;
   double shrinkage_strain(double t) const;

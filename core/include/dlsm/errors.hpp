@@ -1,6 +1,8 @@
 // Errors raised by the engine. Invariants are checked once, in constructors, and reported
 // with the parameter name, its value and the allowed range (mapped to ValueError in Python).
 #pragma once
+#include <cstdint>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -36,6 +38,20 @@ inline void require_range(const std::string& name, double value, double lo, doub
     range << (closed_lo ? "[" : "(") << lo << ", " << hi << (closed_hi ? "]" : ")");
     throw_invalid(name, value, range.str());
   }
+}
+
+/// The value of a double parameter that was never set.
+inline constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+/// The value of a step count that was never set.
+inline constexpr std::int64_t kUnsetSteps = std::numeric_limits<std::int64_t>::min();
+
+inline bool is_set(double v) { return v == v; }
+inline bool is_set(std::int64_t n) { return n != kUnsetSteps; }
+
+/// Refuse an unset value, naming it.
+template <class T>
+inline void require_set(const std::string& name, const T& value) {
+  if (!is_set(value)) throw InvalidParameter(name + " is not set: the engine has no defaults");
 }
 
 }  // namespace dlsm

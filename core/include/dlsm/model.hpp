@@ -5,50 +5,34 @@
 #include <vector>
 
 #include "dlsm/bond_network.hpp"
-#include "dlsm/gather_plan.hpp"
 #include "dlsm/drying_schedule.hpp"
+#include "dlsm/events.hpp"
+#include "dlsm/gather_plan.hpp"
 #include "dlsm/lattice.hpp"
 #include "dlsm/local_strain.hpp"
+#include "dlsm/parameters.hpp"
 #include "dlsm/restraint.hpp"
 
 namespace dlsm {
 
 namespace detail_ {
 template <int D>
-struct View;  // raw pointers of the force sweep (model.cpp)
+struct View;  // raw pointers of the force sweep (bond_law.hpp)
 }
 
-/// Physical and numerical constants of a model (SI units).
-struct ModelParameters {
-  double k_n = 0.0;            ///< normal stiffness [N/m]
-  double k_s = 0.0;            ///< shear stiffness [N/m]; 0 skips the shear law entirely
-  double density = 0.0;        ///< [kg/m^3]; particle mass = density V / N
-  double damping = 0.0;        ///< mass-proportional damping coefficient c [1/s] (dt-independent)
-  double dt = 0.0;             ///< time step [s]; 0 = take safety * 2 / omega_max
-  double dt_safety = 0.5;      ///< fraction of the stability limit used when dt = 0
-  bool water_bonds = false;    ///< suction force law (eqs 8-10); false skips it entirely
-  double air_entry_strain = 0.0;  ///< sigma_s* / E (eq 12): u_w* = this x l0
-  double weak_factor = 1.0;       ///< kappa: weak water bonds fail at kappa u_w*
-  bool spring_failure = false;    ///< tension failure of springs (eq 13)
-  double failure_strain = 0.0;    ///< sigma_t* / E: u* = this x l0
-  DryingSchedule drying;
-  std::int64_t drying_steps = 0;  ///< if > 0: tau = drying_steps x dt (tau in pseudo-time steps)
-  /// Adaptive quasi-static drying: after a step with a spring failure the drying clock stops for
-  /// this many steps (restarted by every new failure), so the lattice relaxes before drying on.
-  std::int64_t hold_steps = 0;
-};
-
-/// One failure event.
-struct Event {
-  std::int64_t step;
-  double t;
-  double w;
-  std::int32_t bond;
-  std::int8_t kind;  ///< 1 = water bond failure (air entry), 2 = spring failure
+/// Which laws a model runs: picks the compiled kernel (dispatch.hpp).
+struct Laws {
+  int dim;
+  bool shear;    ///< k_s != 0
+  bool water;    ///< water bonds (eqs 8-12)
+  bool failure;  ///< spring failure (eq 13)
+  bool check() const { return water || failure; }  ///< failure checks in the sweep
 };
 
 class Model {
  public:
+  /// Validates every parameter (an unset one is refused, naming it), resolves dt and converts
+  /// the durations into step counts.
   Model(const Lattice& lattice, const ModelParameters& params, const Restraints& restraints,
         const std::vector<std::int32_t>& weak_bonds);
 
@@ -69,11 +53,9 @@ class Model {
 
   /// Largest eigenvalue of M^-1 K at the reference state, by power iteration [1/s^2].
   double omega_max_squared(int iterations = 200) const;
-  double stable_dt() const;  ///< 2 / omega_max
+  double stable_dt() const;  ///< 2 / omega_max, less a margin (stable_step.cpp)
 
   void set_threads(int n);
-  /// Drying hold after spring failures (see ModelParameters::hold_steps), set once dt is known.
-  void set_hold_steps(std::int64_t n);
   int threads() const { return threads_; }
   /// For each particle block, the thread that swept its first particle in the last step (-1:
   /// none); with more threads than blocks, some threads that worked are not listed.
@@ -86,9 +68,15 @@ class Model {
   const BondNetwork& bonds() const { return bonds_; }
   const Restraints& restraints() const { return restraints_; }
   const std::vector<Event>& events() const { return events_; }
+  /// The parameters as given, with dt and drying.tau resolved (a Model built from them is the same).
   const ModelParameters& parameters() const { return p_; }
-  int dim() const { return dim_; }
-  /// Whether the forces come from the gather sweep (else the block scatter; prepare_sweep).
+  int dim() const { return laws_.dim; }
+  double dt() const { return p_.dt; }
+  /// Durations in steps (parameters.hpp: step_counts): drying phase, relaxation, drying hold.
+  std::int64_t drying_steps() const { return steps_.drying; }
+  std::int64_t relax_steps() const { return steps_.relax; }
+  std::int64_t hold_steps() const { return steps_.hold; }
+  /// Whether the forces come from the gather sweep (else the block scatter; sweep_choice.cpp).
   bool gather_sweep_on() const { return gather_on_; }
   std::int64_t step() const { return step_; }
   double time() const { return step_ * p_.dt; }
@@ -106,32 +94,41 @@ class Model {
   std::string laws() const;  ///< which force laws this scene runs, e.g. "normal+shear+water"
 
  private:
-  template <int D>
-  detail_::View<D> view(const std::vector<double>* x, const std::vector<double>& eps) const;
+  // integrator.cpp
   template <int D, bool Shear, bool Water, bool Check>
   void step_kernel(double eps_s);
-  template <int D, bool Shear, bool Water>
-  void stress_of(int p, std::vector<double>& sigma) const;
-  template <int D, bool Shear, bool Water>
-  void force_kernel(const std::vector<double>* x, double eps_s, std::vector<double>* f) const;
-  void forces_at(const std::vector<double>* x, double eps_s, bool water,
-                 std::vector<double>* f) const;
-  void restraint_forces(const std::vector<double>* x, std::vector<double>* f) const;
-  void prepare_sweep();
   template <int D>
   void restrain(int q, const double* const* x, double a2, double* const* v);
   template <int D>
   bool restrain_four(int q, const double* const* x, double a2, double* const* v);
   void one_step();
-  void apply_failures();
   void check_health() const;
-  bool shear_on() const { return p_.k_s != 0.0; }
-  bool check_on() const { return p_.water_bonds || p_.spring_failure; }
+  // failure_events.cpp
+  void apply_failures();
+  void hold_drying(std::size_t first_new_event);
+  // forces.cpp
+  template <int D>
+  detail_::View<D> view(const std::vector<double>* x, const std::vector<double>& eps) const;
+  template <int D, bool Shear, bool Water>
+  void force_kernel(const std::vector<double>* x, double eps_s, std::vector<double>* f) const;
+  void forces_at(const std::vector<double>* x, double eps_s, bool water,
+                 std::vector<double>* f) const;
+  void restraint_forces(const std::vector<double>* x, std::vector<double>* f) const;
+  // diagnostics.cpp
+  template <int D, bool Shear, bool Water>
+  void stress_of(int p, std::vector<double>& sigma) const;
+  // sweep_choice.cpp
+  void prepare_sweep();
   /// Doubles per bond in a gather ring: g = F / r, or with shear the bond force itself.
-  int ring_width() const { return shear_on() ? dim_ : 1; }
+  int ring_width() const { return laws_.shear ? laws_.dim : 1; }
+  /// eps_s(t) on the drying clock (eqs 5-6), 0 without water bonds.
+  double shrinkage_strain() const {
+    return laws_.water ? p_.drying.shrinkage_strain(drying_time()) : 0.0;
+  }
 
-  int dim_;
+  Laws laws_;
   ModelParameters p_;
+  StepCounts steps_;
   double mass_ = 0.0, cell_volume_ = 0.0, spacing_ = 0.0;
   int threads_ = 1;
   std::int64_t step_ = 0;
@@ -143,7 +140,7 @@ class Model {
   std::vector<double> eps_;  // per-particle local strain (shear law only)
   Restraints restraints_;
   std::vector<Event> events_;
-  std::vector<std::vector<std::pair<std::int32_t, std::int8_t>>> pending_;  // per thread
+  std::vector<std::vector<std::pair<std::int32_t, EventKind>>> pending_;  // per thread
   std::vector<int> thread_ids_;
   std::vector<double> work_;  // bond forces of the step, dim x N (scatter sweep; else empty)
   std::vector<std::int32_t> restraint_order_;  // restraints by particle
@@ -151,7 +148,7 @@ class Model {
   // 1: restraints q .. q + 3 (in restraint_order_) belong to four consecutive particles, are
   // stored consecutively and have one mask (restrain_four may run them as lanes)
   std::vector<std::uint8_t> restraint_lane_;
-  bool gather_on_ = false;                  // gather sweep (prepare_sweep says where)
+  bool gather_on_ = false;                  // gather sweep (sweep_choice.cpp says where)
   GatherPlan gather_;                       // its plan
   std::vector<std::vector<double>> rings_;  // its bond quantities, one ring per thread
 };

@@ -1,0 +1,156 @@
+// Diagnostics of the state: energies, the virial stress of a particle, counts of failed bonds.
+// They read the state only, deterministically for any thread count.
+#include <algorithm>
+#include <cmath>
+
+#include "dispatch.hpp"
+#include "dlsm/errors.hpp"
+#include "dlsm/model.hpp"
+#include "bond_law.hpp"
+#include "parallel.hpp"
+#include "restraint_law.hpp"
+
+namespace dlsm {
+
+using namespace detail_;
+
+namespace {
+
+constexpr int kBlock = 4096;  // fixed reduction blocks: sums independent of the thread count
+
+/// Deterministic parallel sum of term(p) over p in [0, n): fixed blocks, then a serial sum.
+template <class Term>
+double block_sum(std::size_t n, int threads, Term term) {
+  const std::size_t nb = (n + kBlock - 1) / kBlock;
+  std::vector<double> part(nb, 0.0);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t b = 0; b < nb; ++b) {
+    double s = 0.0;
+    const std::size_t hi = std::min(n, (b + 1) * kBlock);
+    for (std::size_t p = b * kBlock; p < hi; ++p) s += term(p);
+    part[b] = s;
+  }
+  double s = 0.0;
+  for (double v : part) s += v;
+  return s;
+}
+
+template <int D>
+inline void load_sym(const double* e, double E[D][D]) {
+  if constexpr (D == 2) {
+    E[0][0] = e[0]; E[1][1] = e[1]; E[0][1] = E[1][0] = e[2];
+  } else {
+    E[0][0] = e[0]; E[1][1] = e[1]; E[2][2] = e[2];
+    E[0][1] = E[1][0] = e[3]; E[0][2] = E[2][0] = e[4]; E[1][2] = E[2][1] = e[5];
+  }
+}
+
+}  // namespace
+
+double Model::kinetic_energy() const {
+  return block_sum(n_particles(), threads_, [&](std::size_t p) {
+    double s = 0.0;
+    for (int c = 0; c < laws_.dim; ++c) s += v_[c][p] * v_[c][p];
+    return 0.5 * mass_ * s;
+  });
+}
+
+double Model::elastic_energy() const {
+  const BondNetwork& bn = bonds_;
+  const int D = laws_.dim;
+  // Normal springs, 1/2 k_n u_n^2 (eq 8); a broken one only in compression.
+  double e = block_sum(n_bonds(), threads_, [&](std::size_t b) {
+    double r2 = 0.0;
+    for (int c = 0; c < D; ++c) {
+      const double dx = x_[c][bn.j[b]] - x_[c][bn.i[b]];
+      r2 += dx * dx;
+    }
+    const double un = std::sqrt(r2) - bn.l0[b];
+    const bool intact = bn.state[b] & kSpringIntact;
+    return (intact || un < 0.0) ? 0.5 * p_.k_n * un * un : 0.0;
+  });
+  // DLSM shear springs, 1/2 k_s |u_s|^2 with u_s = l0 (eps_b n0 - (n0 . eps_b n0) n0).
+  if (laws_.shear) {
+    std::vector<double> eps;
+    strain_op_.compute(x_, bn, eps, threads_);
+    const int S = sym_size(D);
+    e += block_sum(n_bonds(), threads_, [&](std::size_t b) {
+      if (!(bn.state[b] & kSpringIntact)) return 0.0;
+      double n0[3], t[3] = {0, 0, 0}, sn = 0.0, E[3][3];
+      for (int c = 0; c < D; ++c) n0[c] = (x0_[c][bn.j[b]] - x0_[c][bn.i[b]]) / bn.l0[b];
+      double e2[6];
+      for (int s = 0; s < S; ++s)
+        e2[s] = 0.5 * (eps[bn.i[b] * S + s] + eps[bn.j[b] * S + s]);
+      if (D == 2) {
+        E[0][0] = e2[0]; E[1][1] = e2[1]; E[0][1] = E[1][0] = e2[2];
+      } else {
+        load_sym<3>(e2, E);
+      }
+      for (int a = 0; a < D; ++a) {
+        for (int c = 0; c < D; ++c) t[a] += E[a][c] * n0[c];
+        sn += n0[a] * t[a];
+      }
+      double us2 = 0.0;
+      for (int c = 0; c < D; ++c) {
+        const double us = bn.l0[b] * (t[c] - sn * n0[c]);
+        us2 += us * us;
+      }
+      return 0.5 * p_.k_s * us2;
+    });
+  }
+  // Restraint springs, in restraint order.
+  dispatch_dim(D, [&](auto d) {
+    constexpr int Dc = decltype(d)::value;
+    const double* xp[Dc];
+    for (int c = 0; c < Dc; ++c) xp[c] = x_[c].data();
+    for (std::size_t r = 0; r < restraints_.size(); ++r) {
+      double du[Dc], fr[Dc];
+      const int q = static_cast<int>(r);
+      restraint_trial<Dc>(restraints_, q, restraints_.particle[r], xp, x0_, du, fr);
+      e = add_restraint_energy<Dc>(restraints_, q, du, e);
+    }
+  });
+  return e;
+}
+
+template <int D, bool Shear, bool Water>
+void Model::stress_of(int p, std::vector<double>& sigma) const {
+  // The engine's own bond force law (bond_force), bond by bond, so the patch tests check it.
+  std::vector<double> eps;
+  if (Shear) strain_op_.compute(x_, bonds_, eps, threads_);
+  const View<D> w = view<D>(x_, eps);
+  const double eps_s = shrinkage_strain();
+  for (int k = bonds_.row[p]; k < bonds_.row[p + 1]; ++k) {
+    const int j = bonds_.nbr[k];
+    double f[D];  // force on p from this bond
+    bond_force<D, Shear, Water, false>(w, p, j, bonds_.bond[k], eps_s, f, nullptr);
+    for (int a = 0; a < D; ++a)
+      for (int c = 0; c < D; ++c)
+        sigma[a * 3 + c] += f[a] * (x0_[c][j] - x0_[c][p]) / (2.0 * cell_volume_);
+  }
+}
+
+std::vector<double> Model::particle_stress(int p) const {
+  if (p < 0 || static_cast<std::size_t>(p) >= n_particles())
+    throw_invalid("particle", p, "0 <= p < n_particles");
+  std::vector<double> sigma(9, 0.0);
+  Laws laws = laws_;
+  laws.failure = false;
+  dispatch(laws, [&](auto d, auto shear, auto water, auto) {
+    stress_of<decltype(d)::value, decltype(shear)::value, decltype(water)::value>(p, sigma);
+  });
+  return sigma;
+}
+
+std::size_t Model::count_broken_springs() const {
+  return std::count_if(bonds_.state.begin(), bonds_.state.end(),
+                       [](std::uint8_t s) { return !(s & kSpringIntact); });
+}
+
+std::size_t Model::count_failed_water_bonds() const {
+  if (!laws_.water) return 0;
+  return std::count_if(bonds_.state.begin(), bonds_.state.end(),
+                       [](std::uint8_t s) { return !(s & kWaterIntact); });
+}
+
+}  // namespace dlsm
