@@ -9,8 +9,10 @@
 #include "dlsm/calibration.hpp"
 #include "dlsm/drying_schedule.hpp"
 #include "dlsm/errors.hpp"
+#include "dlsm/events.hpp"
 #include "dlsm/lattice.hpp"
 #include "dlsm/model.hpp"
+#include "dlsm/parameters.hpp"
 #include "dlsm/portable_math.hpp"
 #include "dlsm/restraint.hpp"
 
@@ -136,6 +138,17 @@ PYBIND11_MODULE(_core, m) {
            py::arg("particle"), py::arg("stiffness"), py::arg("capacity"), py::arg("mask"))
       .def("__len__", &Restraints::size);
 
+  py::enum_<EventKind>(m, "EventKind")
+      .value("water_bond_failure", EventKind::water_bond_failure)
+      .value("spring_failure", EventKind::spring_failure);
+  py::enum_<BondState>(m, "BondState", py::arithmetic())
+      .value("spring_intact", kSpringIntact)
+      .value("water_intact", kWaterIntact)
+      .value("weak", kWeak);
+
+  // Every field starts unset (NaN, None, or kUnsetSteps for a step count): the Model refuses
+  // an unset value, naming it.
+  m.attr("UNSET_STEPS") = kUnsetSteps;
   py::class_<ModelParameters>(m, "ModelParameters")
       .def(py::init<>())
       .def_readwrite("k_n", &ModelParameters::k_n)
@@ -150,8 +163,11 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("spring_failure", &ModelParameters::spring_failure)
       .def_readwrite("failure_strain", &ModelParameters::failure_strain)
       .def_readwrite("drying", &ModelParameters::drying)
+      .def_readwrite("drying_duration", &ModelParameters::drying_duration)
       .def_readwrite("drying_steps", &ModelParameters::drying_steps)
-      .def_readwrite("hold_steps", &ModelParameters::hold_steps);
+      .def_readwrite("relax_duration", &ModelParameters::relax_duration)
+      .def_readwrite("relax_steps", &ModelParameters::relax_steps)
+      .def_readwrite("hold_duration", &ModelParameters::hold_duration);
 
   py::class_<Model>(m, "Model")
       .def(py::init([](const Lattice& L, const ModelParameters& p, const Restraints& r,
@@ -178,7 +194,6 @@ PYBIND11_MODULE(_core, m) {
       .def("omega_max_squared", &Model::omega_max_squared, py::arg("iterations") = 200)
       .def("stable_dt", &Model::stable_dt)
       .def("set_threads", &Model::set_threads, py::arg("n"))
-      .def("set_hold_steps", &Model::set_hold_steps, py::arg("n"))
       .def_property_readonly("threads", &Model::threads)
       .def("last_thread_ids", &Model::last_thread_ids)
       .def("position", [](py::object self, int c) {
@@ -205,7 +220,7 @@ PYBIND11_MODULE(_core, m) {
         for (py::ssize_t k = 0; k < n; ++k) {
           step.mutable_data()[k] = ev[k].step; t.mutable_data()[k] = ev[k].t;
           w.mutable_data()[k] = ev[k].w; bond.mutable_data()[k] = ev[k].bond;
-          kind.mutable_data()[k] = ev[k].kind;
+          kind.mutable_data()[k] = static_cast<std::int8_t>(ev[k].kind);
         }
         py::dict d; d["step"] = step; d["t"] = t; d["w"] = w; d["bond"] = bond; d["kind"] = kind;
         return d; })
@@ -214,7 +229,10 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("time", &Model::time)
       .def_property_readonly("drying_time", &Model::drying_time)
       .def_property_readonly("held_steps", &Model::held_steps)
-      .def_property_readonly("dt", [](const Model& M) { return M.parameters().dt; })
+      .def_property_readonly("dt", &Model::dt)
+      .def_property_readonly("drying_steps", &Model::drying_steps)
+      .def_property_readonly("relax_steps", &Model::relax_steps)
+      .def_property_readonly("hold_steps", &Model::hold_steps)
       .def_property_readonly("parameters", &Model::parameters)
       .def_property_readonly("particle_mass", &Model::particle_mass)
       .def_property_readonly("cell_volume", &Model::cell_volume)

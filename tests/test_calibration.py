@@ -52,8 +52,11 @@ def patch_moduli(lat, form, E, nu, particles=None, alpha=None):
     x0 = lat.x0
     ps = [interior_particle(lat)] if particles is None else list(particles)
     k = _core.calibrate(E, nu, local_alpha(lat, ps[0]) if alpha is None else alpha, form)
-    prm = _core.ModelParameters()
+    prm = _core.ModelParameters()  # every value explicit: the engine has no defaults
     prm.k_n, prm.k_s, prm.density = k.k_n, k.k_s, 1000.0
+    prm.damping, prm.dt, prm.dt_safety = 0.0, 0.0, 0.5
+    prm.water_bonds = prm.spring_failure = False
+    prm.drying_steps, prm.relax_steps, prm.hold_duration = 1, 0, 0.0
     m = _core.Model(lat, prm, _core.Restraints(), np.zeros(0, np.int32))
     dim, h = lat.dim, 1e-6
 

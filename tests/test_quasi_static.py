@@ -28,7 +28,7 @@ def test_tau_in_periods_is_physical_time_for_any_time_step():
         T1 = 2 * L / np.sqrt(s["material"]["E"] / s["material"]["density"])
         assert sim.period == pytest.approx(T1, rel=1e-12)
         assert m.parameters.drying.tau == pytest.approx(2.0 * T1, rel=1e-12)
-        steps = sim.scene["solver"]["steps"]
+        steps = sim.drying_steps
         assert steps == round(2.0 * T1 / m.dt)
         m.advance(steps)
         assert abs(m.drying_time - 2.0 * T1) <= 0.5 * m.dt * (1 + 1e-9)  # rounded to whole steps
@@ -44,7 +44,8 @@ def test_hold_stops_the_drying_clock_after_each_spring_failure():
     m = sim.model
     hold = round(0.02 * sim.period / m.dt)
     dry = [m.drying_time]
-    for _ in range(sim.scene["solver"]["steps"] + 3 * hold):
+    assert sim.hold_steps == hold
+    for _ in range(sim.drying_steps + 3 * hold):
         m.advance(1)
         dry.append(m.drying_time)
     dry = np.array(dry)
@@ -83,7 +84,7 @@ def test_run_with_hold_reaches_the_end_of_drying():
     assert held > 0
     s = dlsm.load_scene(strip(tau_periods=1.0, relax_periods=0.1))
     sim = dlsm.build(s)
-    n_dry, n_relax = sim.scene["solver"]["steps"], sim.scene["solver"]["relax_steps"]
+    n_dry, n_relax = sim.drying_steps, sim.relax_steps
     assert int(ds.attrs["total_steps"]) == n_dry + n_relax + held
     assert ds.eps_s.values[-1] == pytest.approx(0.145 / 3, rel=1e-3)
 

@@ -110,7 +110,7 @@ def free_shrinkage_error(scene) -> float:
     sim = build(s)
     m = sim.model
     sched = m.parameters.drying
-    n = sim.scene["solver"]["steps"]
+    n = sim.drying_steps
     gap = 0.0
     for target in np.linspace(0, n, 41).round().astype(int)[1:]:
         m.advance(int(target - m.step))

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _core
+from .errors import SceneError
 from .scene import load_scene
 
 FORMULATION = {
@@ -91,6 +92,39 @@ def restraint_arrays(scene: dict, lat: _core.Lattice):
             np.concatenate(mask))
 
 
+# Engine parameter names (as its error messages give them) -> the scene keys they come from.
+# Longer names first, so ModelParameters.dt_safety is not taken for ModelParameters.dt.
+SCENE_KEYS = {
+    "ModelParameters.dt_safety": "solver.dt_safety",
+    "ModelParameters.dt": "solver.dt",
+    "ModelParameters.k_n": "material.E, material.nu",
+    "ModelParameters.k_s": "material.nu",
+    "ModelParameters.density": "material.density",
+    "ModelParameters.damping": "solver.damping_ratio",
+    "ModelParameters.air_entry_strain": "material.air_entry_stress",
+    "ModelParameters.weak_factor": "heterogeneity.kappa",
+    "ModelParameters.failure_strain": "material.tensile_strength",
+    "ModelParameters.drying_duration": "solver.tau_periods",
+    "ModelParameters.drying_steps": "solver.steps",
+    "ModelParameters.relax_duration": "solver.relax_periods",
+    "ModelParameters.relax_steps": "solver.relax_steps",
+    "ModelParameters.hold_duration": "solver.hold_periods",
+    "DryingSchedule.eps_v_final": "drying.eps_v_final",
+    "DryingSchedule.w_final": "drying.w_final",
+    "DryingSchedule.w0": "drying.w0",
+    "DryingSchedule.a": "drying.a",
+}
+
+
+def scene_error(err: ValueError) -> ValueError:
+    """The engine's error with the scene key of the parameter it names put in front."""
+    msg = str(err)
+    for name, key in SCENE_KEYS.items():
+        if msg.startswith(name):
+            return SceneError(f"{key}: {msg}")
+    return err
+
+
 @dataclass
 class Simulation:
     """A scene built into an engine model, with its derived constants."""
@@ -103,6 +137,30 @@ class Simulation:
     k_n: float
     k_s: float
     weak_bonds: np.ndarray
+
+    # The durations as the engine converted them (ModelParameters -> step counts at its dt).
+    @property
+    def period_s(self) -> float:
+        return self.period
+
+    @property
+    def dt(self) -> float:
+        return self.model.dt
+
+    @property
+    def drying_steps(self) -> int:
+        """Steps of the drying phase (tau), on the drying clock."""
+        return self.model.drying_steps
+
+    @property
+    def relax_steps(self) -> int:
+        """Steps after tau with the drying held at its end."""
+        return self.model.relax_steps
+
+    @property
+    def hold_steps(self) -> int:
+        """Steps the drying clock stops after each spring failure."""
+        return self.model.hold_steps
 
     @property
     def displacement(self) -> np.ndarray:
@@ -123,7 +181,8 @@ class Simulation:
 
 
 def build(scene_source, threads: int | None = None) -> Simulation:
-    """Validate a scene and build its lattice, springs, water bonds and restraints."""
+    """Validate a scene and build its lattice, springs, water bonds and restraints. Every engine
+    parameter is set here from the scene (the engine has no defaults)."""
     scene = load_scene(scene_source)
     lat = build_lattice(scene)
     mat = scene["material"]
@@ -133,7 +192,7 @@ def build(scene_source, threads: int | None = None) -> Simulation:
     p.k_n, p.k_s, p.density = k.k_n, k.k_s, mat["density"]
     sol = scene["solver"]
     p.dt_safety = sol["dt_safety"]
-    p.dt = sol["dt"] or 0.0
+    p.dt = sol["dt"] or 0.0  # 0: dt_safety x the stability limit
     # Mass-proportional damping c = 2 zeta omega_1, with omega_1 = pi c_bar / L of the longest
     # side: a physical coefficient [1/s], independent of the time step.
     c_bar = math.sqrt(mat["E"] / mat["density"])
@@ -141,40 +200,40 @@ def build(scene_source, threads: int | None = None) -> Simulation:
     p.damping = 2.0 * sol["damping_ratio"] * omega_1
     period = 2.0 * math.pi / omega_1  # T1 = 2 L / c: the unit of tau_periods, hold_periods
     weak = np.zeros(0, np.int32)
-    if scene.get("drying") is not None:
+    drying = scene.get("drying") is not None
+    # Durations: in seconds where the scene gives periods, else in steps (pseudo-time); the
+    # engine turns them into step counts once it knows dt.
+    if drying and sol["tau_periods"] is not None:
+        p.drying_duration = sol["tau_periods"] * period
+    else:
+        p.drying_steps = sol["steps"]
+    if sol["relax_periods"] is not None:
+        p.relax_duration = sol["relax_periods"] * period
+    else:
+        p.relax_steps = sol["relax_steps"]
+    p.hold_duration = sol["hold_periods"] * period if sol["hold_periods"] else 0.0
+    p.water_bonds = drying
+    if drying:
         dry = scene["drying"]
         sched = _core.DryingSchedule()
         sched.law = _core.DryingLaw.exponential if dry["law"] == "exponential" else _core.DryingLaw.linear
         sched.a = drying_exponent(scene) if dry["law"] == "exponential" else 0.0
         sched.eps_v_final = dry["eps_v_final"]
         sched.w0, sched.w_final = dry["w0"], dry["w_final"]
-        if sol["tau_periods"] is None:
-            p.drying_steps = sol["steps"]  # the engine sets tau = steps x dt once dt is known
-        else:  # tau in physical time: independent of the time step
-            p.drying_steps = 0
-            sched.tau = sol["tau_periods"] * period
-        p.water_bonds = True
         p.air_entry_strain = mat["air_entry_stress"] / mat["E"]  # eq 12
         het = scene["heterogeneity"]
         p.weak_factor = het["kappa"]
         seed = het.get("seed", scene["seed"])
         weak = _core.choose_weak_bonds(lat.n_bonds, het["random_ratio"], 2 * int(seed) + 1)
         p.drying = sched
-    if mat.get("tensile_strength") is not None:
-        p.spring_failure = True
+    p.spring_failure = mat.get("tensile_strength") is not None
+    if p.spring_failure:
         p.failure_strain = mat["tensile_strength"] / mat["E"]  # eq 13
     restraints = restrained_particles(scene, lat)
-    model = _core.Model(lat, p, restraints, weak)
-    # Durations given in periods become step counts now that dt is known (written back, so the
-    # stored scene says how many steps ran).
-    dt = model.parameters.dt
-    if scene.get("drying") is not None and sol["tau_periods"] is not None:
-        sol["steps"] = max(1, round(sol["tau_periods"] * period / dt))
-    if sol["relax_periods"] is not None:
-        sol["relax_steps"] = round(sol["relax_periods"] * period / dt)
-    if sol["hold_periods"]:
-        model.set_hold_steps(max(1, round(sol["hold_periods"] * period / dt)))
-    sol["period_s"] = period
+    try:
+        model = _core.Model(lat, p, restraints, weak)
+    except ValueError as err:
+        raise scene_error(err) from err
     if threads or sol.get("threads"):
         model.set_threads(int(threads or sol["threads"]))
     return Simulation(scene, lat, model, alpha, period, k.k_n, k.k_s, weak)
@@ -186,14 +245,15 @@ def sample_schedule(total_steps: int, samples: int) -> np.ndarray:
 
 
 def run(sim: Simulation, progress: bool = False) -> dict:
-    """Run the drying (solver.steps) and relaxation (solver.relax_steps); return the raw results."""
+    """Run the drying (sim.drying_steps) and the relaxation (sim.relax_steps); return the raw
+    results."""
     from tqdm.auto import tqdm
 
     scene, m = sim.scene, sim.model
     # Samples and frames are placed on the drying clock (steps less those held after failures),
     # so a run with drying holds samples the same stages of drying as one without.
-    total = scene["solver"]["steps"] + scene["solver"]["relax_steps"]
-    drying_steps = scene["solver"]["steps"]
+    drying_steps = sim.drying_steps
+    total = drying_steps + sim.relax_steps
     at = sample_schedule(total, scene["output"]["samples"])
     nf = scene["output"]["frames"]
     frame_at = set(np.linspace(0, total, nf).round().astype(np.int64).tolist()) if nf > 1 else {total}
