@@ -58,7 +58,7 @@ BondNetwork::BondNetwork(const Lattice& lattice, bool water)
   }
   std::partial_sum(up.begin(), up.end(), up.begin());
   // Block size: a multiple of 4096 particles covering twice the reach, so that most bonds have
-  // both ends in one block (1x and 4x measured the same on the 50^3 bench); never more than the
+  // both ends in one block (a larger multiple buys nothing: the halo is already small); never more than the
   // whole lattice.
   constexpr std::int64_t kUnit = 4096;
   const auto up_to_unit = [](std::int64_t v) {

@@ -13,7 +13,7 @@ void Model::prepare_sweep() {
   // The gather sweep where its plan fits the lattice. It keeps the bond quantities of about
   // two x-y layers in one ring per thread; with shear in 3D that is 3 doubles per bond, and the
   // gather is faster than the scatter only while the ring stays in a core's cache, so there it
-  // runs only up to kMaxShearRing, where the measured crossover lies (commit 022281d).
+  // runs only up to kMaxShearRing, the crossover (docs/performance.md, "How the force sweeps work").
   constexpr std::size_t kMaxShearRing = std::size_t(1) << 20;  // bytes per thread
   gather_on_ = GatherPlan::fits(bonds_);
   if (gather_on_) gather_ = GatherPlan(bonds_);
