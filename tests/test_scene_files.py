@@ -52,3 +52,17 @@ def test_every_scene_file_runs_with_dlsm_run(path, tmp_path):
     with xr.open_dataset(out) as ds:
         assert float(ds.attrs["scene.material.E"]) == calibrate_soil(ANCHORS)["material.E"]
         assert int(ds.step.values[-1]) == 20
+
+
+def test_a_run_stores_the_frames_it_asks_for(tmp_path):
+    """Samples and frames have their own schedules (the free bar asks for 30 of each, which
+    share only their ends): every frame asked for is stored, at its own step."""
+    import dlsm
+
+    ds = dlsm.run_scene(ROOT / "config" / "scenes" / "free_bar.yaml",
+                        overrides={"solver.steps": 290, "geometry.length": 0.03, "geometry.width": 0.012,
+                                   "output.samples": 30, "output.frames": 30})
+    assert ds.sizes["frame"] == 30
+    assert ds.sizes["sample"] == 30 + 1
+    steps = ds.frame_step.values
+    assert len(set(steps.tolist())) == 30 and steps[0] == 0 and steps[-1] == 290

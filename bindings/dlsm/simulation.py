@@ -262,7 +262,10 @@ def run(sim: Simulation, progress: bool = False) -> dict:
     t0 = time.perf_counter()
     bar = tqdm(total=total, disable=not progress, unit="step", desc=scene.get("name", "run"))
     end_of_drying = None  # engine step at which the drying clock reached tau
-    for target in at:
+    sample_at = set(at.tolist())
+    # Stop at every sample and every frame (the two schedules differ: 30 samples and 30 frames
+    # share only their ends).
+    for target in sorted(sample_at | frame_at):
         while m.step - m.held_steps < min(target, drying_steps):
             m.advance(int(min(target, drying_steps) - (m.step - m.held_steps)))
         if target >= drying_steps and end_of_drying is None:
@@ -270,15 +273,16 @@ def run(sim: Simulation, progress: bool = False) -> dict:
         if target > drying_steps:  # relaxation: plain steps after the drying has ended
             m.advance(int(end_of_drying + target - drying_steps - m.step))
         bar.update(int(target) - bar.n)
-        t = m.time
-        td = m.drying_time
-        strains = sim.shrinkage_strains()
-        rows.append(
-            (m.step, t, sched.water_content(td) if sched else np.nan,
-             sched.shrinkage_strain(td) if sched else 0.0, *strains,
-             m.kinetic_energy(), m.elastic_energy(), m.count_broken_springs(),
-             m.count_failed_water_bonds())
-        )
+        if int(target) in sample_at:
+            t = m.time
+            td = m.drying_time
+            strains = sim.shrinkage_strains()
+            rows.append(
+                (m.step, t, sched.water_content(td) if sched else np.nan,
+                 sched.shrinkage_strain(td) if sched else 0.0, *strains,
+                 m.kinetic_energy(), m.elastic_energy(), m.count_broken_springs(),
+                 m.count_failed_water_bonds())
+            )
         if int(target) in frame_at:
             frames.append(sim.displacement.astype(scene["output"]["frame_dtype"]))
             frame_steps.append(m.step)
