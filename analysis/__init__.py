@@ -18,6 +18,7 @@ The names below are re-exported here so that ``from dlsm.analysis import crack_m
 from dlsm.analysis.measure.bond_graph import Clods, Cracks, bond_graph_metrics, find_clods, find_cracks
 from dlsm.analysis.measure.bond_lookup import BondLookup
 from dlsm.analysis.measure.crack_map import CrackMap, crack_map
+from dlsm.analysis.measure.crack_network import CrackNetwork, bond_openings, crack_network
 from dlsm.analysis.measure.crack_raster import CrackRaster, rasterize_cracks
 from dlsm.analysis.measure.events import SPRING_FAILURE, WATER_BOND_FAILURE
 from dlsm.analysis.measure.first_crack import failure_steps_from_events, first_crack, spring_after_water
@@ -35,6 +36,7 @@ from dlsm.analysis.study.statistics import (
 )
 
 __all__ = [
+    "CrackNetwork", "bond_openings", "crack_network",
     "METRIC_UNITS",
     "SPRING_FAILURE",
     "WATER_BOND_FAILURE",

@@ -1,0 +1,445 @@
+"""The crack network of a run, measured as a soil scientist measures a photograph of a drying
+layer (CIAS, Liu et al. 2013; fracture-network topology, Sanderson & Nixon 2015).
+
+The numbers are properties of the crack pattern, not of the lattice: every length in the
+analysis is physical (metres), never a multiple of the particle spacing d.
+
+1. Cracks from openings. A broken bond is part of a crack only where the material has opened:
+   its opening (the bond's stretch, current length less rest length) is at least
+   `opening_min_m`. Broken bonds that have not opened are damage, reported apart.
+2. A raster at a physical pixel size, drawn in the deformed configuration: each particle's
+   Voronoi cell moves with the particle, and a pixel is crack where it lies beyond the facet of
+   its nearest particle towards a neighbour across an opened bond, i.e. in the gap that opened
+   there. So a crack is drawn with its real opening (at least one pixel wide), and a band of
+   several broken bonds is one gap, not a chain of loops around detached particles. Holes in the
+   crack drawing smaller than `hole_max_m2` and gaps narrower than `close_m` are closed before
+   skeletonising.
+3. Skeleton graph and branch lengths from skan (scikit-image skeletonize, skan.Skeleton,
+   skan.summarize); spurs (junction-to-end branches) shorter than `spur_widths` local crack
+   widths are pruned, junctions closer than `merge_widths` local widths are merged into one node
+   (networkx). Junction angles come from each branch's direction fitted (principal axis) over its
+   first `angle_fit_m` from the node, not from one pixel.
+4. Junction types. Degree 4 or more: X. Degree 3: T when its largest angle is at least
+   `t_angle_deg` (a T has one pair of branches near 180 degrees), else Y. Ends: degree 1.
+   A crack segment is a branch between two nodes (the CIAS crack count); an isolated loop is one
+   segment. Connections per branch (Sanderson & Nixon 2015): with N_I ends, N_Y degree-3 and
+   N_X degree-4 nodes, N_B = (N_I + 3 N_Y + 4 N_X) / 2 and C_B = (3 N_Y + 4 N_X) / N_B.
+5. Widths and the crack intensity factor come from openings: the crack area is the sum over
+   opened bonds of opening x facet length (the Voronoi facet the bond crosses), CIF = crack
+   area / domain area, mean width = crack area / network length.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+
+import networkx as nx
+import numpy as np
+from scipy import ndimage
+from scipy.spatial import Voronoi, cKDTree
+from skimage import morphology
+
+#: Defaults of the crack-network analysis (also in config/config.yaml `analysis:`, fixed before
+#: the data are seen). Lengths in metres.
+DEFAULTS = {
+    # 0.1 mm: the finest crack width image-based measurements of drying soil resolve (CIAS at
+    # 0.1 mm per pixel); far above the elastic stretch of a bond at failure (sigma_t/E d, 0.08 mm
+    # at d = 2 mm for the calibrated soil).
+    "opening_min_m": 1.0e-4,
+    "pixel_m": 2.5e-4,         # raster pixel: 0.25 mm
+    "close_m": 1.0e-3,         # gaps along a crack narrower than 1 mm are bridged
+    "hole_max_m2": 2.5e-5,     # holes in the crack drawing below 25 mm^2 (detached particles) are filled
+    "min_cell_m2": 2.5e-5,     # a cell (clod) is at least 25 mm^2; smaller pieces are chips
+    "spur_widths": 3.0,        # spurs shorter than 3 local crack widths are pruned
+    "merge_widths": 2.0,       # junctions closer than 2 local crack widths are one node,
+    "merge_min_m": 4.0e-3,     # ... and junctions closer than 4 mm in any case
+    "angle_fit_m": 8.0e-3,     # branch direction fitted over its first 8 mm (at most half of it),
+    "angle_skip_m": 1.5e-3,    # ... leaving out the first 1.5 mm, where the skeleton bends into the node
+    "smooth_m": 5.0e-3,        # branch lengths measured along the path smoothed over 5 mm
+    "t_angle_deg": 150.0,      # degree-3 node is a T when its largest angle >= 150 deg
+}
+
+
+@dataclass
+class CrackNetwork:
+    """Metrics of one crack pattern (SI units). See the module docstring for the rules."""
+
+    n_cells: int
+    cell_areas_m2: np.ndarray
+    n_junctions: int
+    n_T: int
+    n_Y: int
+    n_X: int
+    n_ends: int
+    n_segments: int
+    total_length_m: float
+    density_per_m: float
+    mean_width_m: float
+    cif: float
+    junction_angles_deg: np.ndarray
+    connections_per_branch: float
+    junction_positions_m: np.ndarray   # (J, 2) nodes of degree >= 3
+    junction_degrees: np.ndarray       # (J,)
+    junction_angle_sets_deg: np.ndarray  # (J, 3) sorted angles of degree-3 nodes (NaN otherwise)
+    n_broken_bonds: int
+    n_crack_bonds: int
+    broken_fraction: float
+    damage_off_network_fraction: float
+    settings: dict = field(default_factory=dict)
+    images: dict = field(default_factory=dict, repr=False)
+
+    def as_dict(self) -> dict:
+        """Scalars only (per-run metrics files); arrays summarised by their size."""
+        out = {}
+        for f in dataclasses.fields(self):
+            v = getattr(self, f.name)
+            if f.name in ("settings", "images"):
+                continue
+            if isinstance(v, np.ndarray):
+                continue
+            out[f.name] = v
+        angles = self.junction_angles_deg
+        out["mean_junction_angle_deg"] = float(np.mean(angles)) if angles.size else math.nan
+        out["mean_cell_area_m2"] = float(np.mean(self.cell_areas_m2)) if self.cell_areas_m2.size else math.nan
+        return out
+
+
+def bond_openings(x0, displacement, bonds) -> np.ndarray:
+    """Opening of every bond: current length less rest length [m] (positive = opened)."""
+    x0 = np.asarray(x0, float)
+    u = np.asarray(displacement, float)
+    i, j = np.asarray(bonds, np.int64).T
+    rest = np.linalg.norm(x0[j] - x0[i], axis=1)
+    now = np.linalg.norm(x0[j] + u[j] - x0[i] - u[i], axis=1)
+    return now - rest
+
+
+def facet_lengths(x0, bonds) -> np.ndarray:
+    """Length of the Voronoi facet between the two particles of every bond (2D) [m]; bonds whose
+    facet is unbounded or absent (at the edge of the body) get the median facet length."""
+    x0 = np.asarray(x0, float)[:, :2]
+    vor = Voronoi(x0)
+    n = len(x0)
+    rp = np.sort(vor.ridge_points, axis=1).astype(np.int64)
+    rv = np.asarray(vor.ridge_vertices, dtype=object)
+    lengths = np.full(len(rp), np.nan)
+    for k, verts in enumerate(vor.ridge_vertices):
+        if -1 not in verts:
+            a, b = vor.vertices[verts[0]], vor.vertices[verts[1]]
+            lengths[k] = float(np.hypot(*(a - b)))
+    del rv
+    keys = rp[:, 0] * n + rp[:, 1]
+    order = np.argsort(keys)
+    b = np.sort(np.asarray(bonds, np.int64), axis=1)
+    bk = b[:, 0] * n + b[:, 1]
+    pos = np.clip(np.searchsorted(keys[order], bk), 0, len(keys) - 1)
+    hit = keys[order][pos] == bk
+    out = np.full(len(b), np.nan)
+    out[hit] = lengths[order][pos[hit]]
+    med = np.nanmedian(out) if np.isfinite(out).any() else 0.0
+    # Facets far longer than the bond are edge artefacts of the tessellation.
+    rest = np.linalg.norm(x0[b[:, 1]] - x0[b[:, 0]], axis=1)
+    bad = ~np.isfinite(out) | (out > 2.0 * rest)
+    out[bad] = med
+    return out
+
+
+def _crack_raster(x0, y, bonds, crack, opening, domain, pixel, debris):
+    """Crack pixels of the deformed body (see module docstring, step 2); the cells of debris
+    particles (no intact bond left) are crack too."""
+    lx, ly = domain
+    nx_, ny_ = max(1, int(math.ceil(lx / pixel))), max(1, int(math.ceil(ly / pixel)))
+    gx = (np.arange(nx_) + 0.5) * pixel
+    gy = (np.arange(ny_) + 0.5) * pixel
+    X, Y = np.meshgrid(gx, gy, indexing="xy")  # image rows = y, columns = x
+    pts = np.column_stack([X.ravel(), Y.ravel()])
+    n = len(x0)
+    # Opened bonds as half-bonds per particle: (particle, neighbour, opening).
+    ci = bonds[crack, 0]
+    cj = bonds[crack, 1]
+    w = opening[crack]
+    half_p = np.concatenate([ci, cj])
+    half_q = np.concatenate([cj, ci])
+    half_w = np.concatenate([w, w])
+    mask = np.zeros(len(pts), bool)
+    if half_p.size == 0 and not debris.any():
+        return mask.reshape(ny_, nx_)
+    order = np.argsort(half_p, kind="stable")
+    half_p, half_q, half_w = half_p[order], half_q[order], half_w[order]
+    start = np.searchsorted(half_p, np.arange(n + 1))
+    deg = np.diff(start)
+    _, nearest = cKDTree(y).query(pts)
+    mask |= debris[nearest]
+    has = deg[nearest] > 0
+    idx = np.flatnonzero(has)
+    p = nearest[idx]
+    r = pts[idx] - y[p]
+    for k in range(int(deg.max()) if deg.size else 0):
+        sel = deg[p] > k
+        if not sel.any():
+            continue
+        pk = p[sel]
+        h = start[pk] + k
+        q = half_q[h]
+        e = x0[q] - x0[pk]
+        ln = np.linalg.norm(e, axis=1)
+        beyond = np.einsum("ij,ij->i", r[sel], e) / ln - 0.5 * ln  # distance past p's facet
+        # Draw thin cracks 1.5 pixels wide, so a gap narrower than a pixel still hits pixel
+        # centres all along it.
+        pad = 0.5 * np.maximum(1.5 * pixel - half_w[h], 0.0)
+        mask[idx[sel]] |= beyond > -pad
+    return mask.reshape(ny_, nx_)
+
+
+def _closing(mask, radius):
+    """Binary closing with a disk; the image is extended by its edge values first, so cracks that
+    reach the edge of the body keep reaching it."""
+    padded = np.pad(mask, radius + 1, mode="edge")
+    closed = ndimage.binary_closing(padded, structure=morphology.disk(radius))
+    return closed[radius + 1:-radius - 1, radius + 1:-radius - 1]
+
+
+def _large_holes(mask, max_pixels):
+    """Holes of the crack drawing (solid regions enclosed by cracks) larger than max_pixels: the
+    ones to keep open (cells); smaller ones are filled."""
+    lab, n = ndimage.label(~mask)
+    if n == 0:
+        return np.zeros_like(mask)
+    sizes = np.bincount(lab.ravel())
+    keep = sizes > max_pixels
+    keep[0] = False
+    return keep[lab]
+
+
+def _smoothed_length(xy, window, pixel):
+    """Length of a skeleton path after a moving average over `window` of arc length (ends
+    kept): the pixel and lattice zigzag of a crack do not add to its length."""
+    seg = np.linalg.norm(np.diff(xy, axis=0), axis=1)
+    if len(xy) < 3 or seg.sum() == 0:
+        return float(seg.sum())
+    arc = np.concatenate([[0.0], np.cumsum(seg)])
+    t = np.linspace(0.0, arc[-1], max(3, int(math.ceil(arc[-1] / pixel)) + 1))
+    path = np.column_stack([np.interp(t, arc, xy[:, 0]), np.interp(t, arc, xy[:, 1])])
+    size = max(1, int(round(window / (t[1] - t[0]))))
+    smooth = ndimage.uniform_filter1d(path, size=size, axis=0, mode="nearest")
+    smooth[0], smooth[-1] = path[0], path[-1]
+    return float(np.linalg.norm(np.diff(smooth, axis=0), axis=1).sum())
+
+
+def _node_positions(skel, summary):
+    pos = {}
+    for _, row in summary.iterrows():
+        for end in ("src", "dst"):
+            node = int(row[f"node-id-{end}"])
+            pos[node] = np.array([row[f"coord-{end}-1"], row[f"coord-{end}-0"]])  # (x, y)
+    return pos
+
+
+def _branch_direction(coords_xy, node_xy, fit_len, skip_len):
+    """Unit direction of a branch leaving node_xy: principal axis of its points between arc
+    length skip_len and fit_len from the node (both at most half the branch)."""
+    c = coords_xy
+    if np.linalg.norm(c[0] - node_xy) > np.linalg.norm(c[-1] - node_xy):
+        c = c[::-1]
+    seg = np.linalg.norm(np.diff(c, axis=0), axis=1)
+    arc = np.concatenate([[0.0], np.cumsum(seg)])
+    hi = min(fit_len, 0.5 * arc[-1])
+    lo = min(skip_len, 0.5 * hi)
+    pts = c[(arc >= lo) & (arc <= hi)]
+    if len(pts) < 2:
+        pts = c[: max(2, len(c) // 2)]
+    rel = pts - node_xy
+    _, _, vt = np.linalg.svd(rel - rel.mean(0), full_matrices=False)
+    d = vt[0]
+    if np.dot(d, rel.mean(0)) < 0:
+        d = -d
+    return d / np.linalg.norm(d)
+
+
+def crack_network(x0, bonds, broken, opening, domain, displacement=None, **settings) -> CrackNetwork:
+    """Measure the crack network of a 2D crack pattern.
+
+    x0: (N, 2) reference positions [m] (a 3D run: its top layer, dlsm.analysis.top_layer).
+    bonds: (M, 2) particle pairs; broken: (M,) bool; opening: (M,) opening of each bond [m]
+    (bond_openings); domain: (lx, ly) [m], the body spans [0, lx] x [0, ly].
+    displacement: (N, 2) [m] to draw the deformed body (default: none, the reference one).
+    settings: any key of DEFAULTS.
+    """
+    unknown = set(settings) - set(DEFAULTS)
+    if unknown:
+        raise ValueError(f"crack_network: unknown settings {sorted(unknown)}; known: {sorted(DEFAULTS)}")
+    s = {**DEFAULTS, **settings}
+    for k, v in s.items():
+        if not (isinstance(v, (int, float)) and v > 0):
+            raise ValueError(f"crack_network: {k} = {v!r} is invalid: allowed a positive number")
+    x0 = np.asarray(x0, float)[:, :2]
+    bonds = np.asarray(bonds, np.int64).reshape(-1, 2)
+    broken = np.asarray(broken, bool)
+    opening = np.asarray(opening, float)
+    if not (len(bonds) == len(broken) == len(opening)):
+        raise ValueError("crack_network: bonds, broken and opening must have one entry per bond")
+    u = np.zeros_like(x0) if displacement is None else np.asarray(displacement, float)[:, :2]
+    y = x0 + u
+    lx, ly = float(domain[0]), float(domain[1])
+    pixel = s["pixel_m"]
+
+    # A broken bond is in a crack when its ends have separated (opening > 0) by a displacement
+    # jump of at least opening_min_m (the jump, not the stretch alone: a facet oblique to the
+    # crack opens by less than the crack does).
+    if displacement is not None:
+        i, j = bonds.T
+        jump = np.linalg.norm(u[j] - u[i], axis=1)
+    else:
+        jump = opening
+    crack = broken & (opening > 0) & (jump >= s["opening_min_m"])
+    # Debris: particles with no intact bond left are loose material inside a crack band (its
+    # opening is shared among several facets, each of which may open less than opening_min_m).
+    n = len(x0)
+    intact_deg = np.bincount(bonds[~broken].ravel(), minlength=n)
+    debris = (intact_deg == 0) & (np.bincount(bonds.ravel(), minlength=n) > 0)
+    raw = _crack_raster(x0, y, bonds, crack, opening, (lx, ly), pixel, debris)
+    # Close gaps narrower than close_m along a crack, and fill holes (detached particles) below
+    # hole_max_m2, at physical sizes.
+    radius = max(1, int(round(0.5 * s["close_m"] / pixel)))
+    mask = _closing(raw, radius) if raw.any() else raw
+    mask = ndimage.binary_fill_holes(mask) & ~_large_holes(mask, s["hole_max_m2"] / pixel**2) | mask
+
+    # Cells: connected pieces of solid material (4-connected), chips below min_cell_m2 dropped.
+    solid_lab, n_lab = ndimage.label(~mask)
+    areas = np.bincount(solid_lab.ravel())[1:] * pixel**2 if n_lab else np.zeros(0)
+    cell_areas = areas[areas >= s["min_cell_m2"]]
+
+    # Widths and CIF from openings.
+    fl = facet_lengths(x0, bonds) if broken.any() else np.zeros(len(bonds))
+    # The network's bonds: opened ones, and broken ones of debris particles (a band's opening
+    # is shared among them).
+    on_network = crack | (broken & (debris[bonds[:, 0]] | debris[bonds[:, 1]]))
+    crack_area = float(np.sum(np.maximum(opening[on_network], 0.0) * fl[on_network]))
+    width_map = 2.0 * ndimage.distance_transform_edt(mask) * pixel
+
+    res = dict(n_junctions=0, n_T=0, n_Y=0, n_X=0, n_ends=0, n_segments=0, total_length_m=0.0,
+               junction_angles=np.zeros(0), junction_positions=np.zeros((0, 2)),
+               junction_degrees=np.zeros(0, int), junction_angle_sets=np.zeros((0, 3)))
+    skeleton = morphology.skeletonize(mask) if mask.any() else np.zeros_like(mask)
+    if skeleton.sum() >= 2:
+        res = _network(skeleton, width_map, pixel, s)
+    n_broken = int(broken.sum())
+    n_crack = int(crack.sum())
+    length = res["total_length_m"]
+    n_i, n_y, n_x = res["n_ends"], res["n_T"] + res["n_Y"], res["n_X"]
+    n_b = 0.5 * (n_i + 3 * n_y + 4 * n_x)
+    return CrackNetwork(
+        n_cells=int(len(cell_areas)), cell_areas_m2=np.sort(cell_areas)[::-1],
+        n_junctions=res["n_junctions"], n_T=res["n_T"], n_Y=res["n_Y"], n_X=res["n_X"],
+        n_ends=res["n_ends"], n_segments=res["n_segments"], total_length_m=length,
+        density_per_m=length / (lx * ly), mean_width_m=crack_area / length if length > 0 else 0.0,
+        cif=crack_area / (lx * ly), junction_angles_deg=res["junction_angles"],
+        connections_per_branch=(3 * n_y + 4 * n_x) / n_b if n_b > 0 else 0.0,
+        junction_positions_m=res["junction_positions"], junction_degrees=res["junction_degrees"],
+        junction_angle_sets_deg=res["junction_angle_sets"],
+        n_broken_bonds=n_broken, n_crack_bonds=n_crack,
+        broken_fraction=n_broken / len(bonds) if len(bonds) else 0.0,
+        damage_off_network_fraction=float((broken & ~on_network).sum()) / n_broken if n_broken else 0.0,
+        settings=s, images={"raw": raw, "crack": mask, "skeleton": skeleton})
+
+
+def _network(skeleton, width_map, pixel, s) -> dict:
+    """Prune spurs, merge junctions, classify nodes, measure angles (skan + networkx)."""
+    from skan import Skeleton, summarize
+
+    skel = Skeleton(skeleton, spacing=pixel)
+    shape = np.array(skeleton.shape)
+    for _ in range(50):  # prune spurs until none is left (pruning can expose new ones)
+        summ = summarize(skel, separator="-")
+        spurs = []
+        for k, row in summ.iterrows():
+            if int(row["branch-type"]) != 1:
+                continue
+            coords = skel.path_coordinates(k).astype(int)
+            local_w = float(np.median(width_map[coords[:, 0], coords[:, 1]]))
+            # A branch that ends at the edge of the body is a crack reaching it; only the short
+            # forks a wide band leaves where it meets the edge are spurs there.
+            ends = coords[[0, -1]]
+            at_edge = np.min(np.minimum(ends, shape - 1 - ends)) * pixel <= max(local_w, 2 * pixel)
+            factor = 1.5 if at_edge else s["spur_widths"]
+            if row["branch-distance"] < max(factor * local_w, 2 * pixel):
+                spurs.append(k)
+        if not spurs or len(spurs) == len(summ):
+            break
+        skel = skel.prune_paths(spurs)
+    summ = summarize(skel, separator="-")
+
+    pos = _node_positions(skel, summ)
+    edges = []
+    for k, row in summ.iterrows():
+        coords = skel.path_coordinates(k) * pixel  # (row, col) pixel indices -> metres
+        xy = np.column_stack([coords[:, 1], coords[:, 0]])
+        edges.append((int(row["node-id-src"]), int(row["node-id-dst"]),
+                      _smoothed_length(xy, s["smooth_m"], pixel), xy))
+    end_count: dict = {}
+    for a, b, _, _ in edges:
+        end_count[a] = end_count.get(a, 0) + 1
+        end_count[b] = end_count.get(b, 0) + 1
+    # Merge junction clusters: junction-junction branches shorter than merge_widths local widths
+    # are dropped and their two nodes become one (union-find), at the cluster's mean position.
+    root = {v: v for v in end_count}
+
+    def find(v):
+        while root[v] != v:
+            root[v] = root[root[v]]
+            v = root[v]
+        return v
+
+    kept = []
+    for a, b, length, xy in edges:
+        if a != b and end_count[a] >= 3 and end_count[b] >= 3:
+            mid = np.clip((0.5 * (pos[a] + pos[b]) / pixel).astype(int), 0,
+                          np.array(width_map.shape[::-1]) - 1)
+            local_w = float(width_map[mid[1], mid[0]])
+            if length < max(s["merge_widths"] * local_w, s["merge_min_m"]):
+                root[find(a)] = find(b)
+                continue
+        kept.append((a, b, length, xy))
+    members: dict = {}
+    for v in end_count:
+        members.setdefault(find(v), []).append(pos[v])
+    node_pos = {r: np.mean(m, axis=0) for r, m in members.items()}
+    g = nx.MultiGraph()
+    for a, b, length, xy in kept:
+        g.add_edge(find(a), find(b), length=length, path=xy)
+    total_length = float(sum(d["length"] for _, _, d in g.edges(data=True)))
+    deg = dict(g.degree())
+    n_ends = sum(1 for v in deg.values() if v == 1)
+    n_x = sum(1 for v in deg.values() if v >= 4)
+    n_t = n_y = 0
+    angles = []
+    j_pos, j_deg, j_sets = [], [], []
+    for node, dgr in deg.items():
+        if dgr < 3:
+            continue
+        j_pos.append(node_pos[node])
+        j_deg.append(dgr)
+        j_sets.append([math.nan] * 3)
+        if dgr != 3:
+            continue
+        dirs = []
+        for _, _, data in g.edges(node, data=True):
+            xy = data["path"]
+            if len(xy) < 2:
+                continue
+            dirs.append(_branch_direction(xy, node_pos[node], s["angle_fit_m"], s["angle_skip_m"]))
+        if len(dirs) != 3:
+            continue
+        az = np.sort(np.degrees(np.arctan2([d[1] for d in dirs], [d[0] for d in dirs])) % 360.0)
+        gaps = np.diff(np.concatenate([az, [az[0] + 360.0]]))
+        angles.extend(gaps.tolist())
+        j_sets[-1] = sorted(gaps.tolist())
+        if gaps.max() >= s["t_angle_deg"]:
+            n_t += 1
+        else:
+            n_y += 1
+    return dict(n_junctions=n_t + n_y + n_x, n_T=n_t, n_Y=n_y, n_X=n_x, n_ends=n_ends,
+                n_segments=g.number_of_edges(), total_length_m=total_length,
+                junction_angles=np.asarray(angles), junction_positions=np.asarray(j_pos).reshape(-1, 2),
+                junction_degrees=np.asarray(j_deg, int), junction_angle_sets=np.asarray(j_sets).reshape(-1, 3))
