@@ -7,13 +7,13 @@ analysis is physical (metres), never a multiple of the particle spacing d.
 1. Cracks from openings. A broken bond is part of a crack only where the material has opened:
    its opening (the bond's stretch, current length less rest length) is at least
    `opening_min_m`. Broken bonds that have not opened are damage, reported apart.
-2. A raster at a physical pixel size, drawn in the deformed configuration: each particle's
-   Voronoi cell moves with the particle, and a pixel is crack where it lies beyond the facet of
-   its nearest particle towards a neighbour across an opened bond, i.e. in the gap that opened
-   there. So a crack is drawn with its real opening (at least one pixel wide), and a band of
-   several broken bonds is one gap, not a chain of loops around detached particles. Holes in the
-   crack drawing smaller than `hole_max_m2` and gaps narrower than `close_m` are closed before
-   skeletonising.
+2. A raster at a physical pixel size, drawn in the deformed configuration: each opened bond
+   draws the gap between its Voronoi facet moved with one particle and the same facet moved with
+   the other (so a crack that opens and slides is drawn where it is, with its real opening, and
+   at least one pixel wide); particles with no bond left (debris in a wide band) draw their moved
+   Voronoi cell, so a band of several broken bonds is one crack, not a chain of loops. Gaps
+   narrower than `close_m` (a bridging bond or two) and holes smaller than `hole_max_m2` are
+   closed before skeletonising. Isolated pieces shorter than `min_crack_m` are damage.
 3. Skeleton graph and branch lengths from skan (scikit-image skeletonize, skan.Skeleton,
    skan.summarize); spurs (junction-to-end branches) shorter than `spur_widths` local crack
    widths are pruned, junctions closer than `merge_widths` local widths are merged into one node
@@ -48,16 +48,17 @@ DEFAULTS = {
     # at d = 2 mm for the calibrated soil).
     "opening_min_m": 1.0e-4,
     "pixel_m": 2.5e-4,         # raster pixel: 0.25 mm
-    "close_m": 1.0e-3,         # gaps along a crack narrower than 1 mm are bridged
+    "close_m": 3.0e-3,         # gaps along a crack narrower than 3 mm are bridged (a bridging bond or two)
     "hole_max_m2": 2.5e-5,     # holes in the crack drawing below 25 mm^2 (detached particles) are filled
     "min_cell_m2": 2.5e-5,     # a cell (clod) is at least 25 mm^2; smaller pieces are chips
     "spur_widths": 3.0,        # spurs shorter than 3 local crack widths are pruned
     "merge_widths": 2.0,       # junctions closer than 2 local crack widths are one node,
     "merge_min_m": 4.0e-3,     # ... and junctions closer than 4 mm in any case
-    "angle_fit_m": 8.0e-3,     # branch direction fitted over its first 8 mm (at most half of it),
+    "angle_fit_m": 1.2e-2,     # branch direction fitted over its first 12 mm (at most half of it),
     "angle_skip_m": 1.5e-3,    # ... leaving out the first 1.5 mm, where the skeleton bends into the node
     "smooth_m": 5.0e-3,        # branch lengths measured along the path smoothed over 5 mm
     "t_angle_deg": 150.0,      # degree-3 node is a T when its largest angle >= 150 deg
+    "min_crack_m": 5.0e-3,     # an isolated crack (end to end) shorter than 5 mm is damage
 }
 
 
@@ -115,81 +116,101 @@ def bond_openings(x0, displacement, bonds) -> np.ndarray:
     return now - rest
 
 
-def facet_lengths(x0, bonds) -> np.ndarray:
-    """Length of the Voronoi facet between the two particles of every bond (2D) [m]; bonds whose
-    facet is unbounded or absent (at the edge of the body) get the median facet length."""
+def facet_geometry(x0, bonds):
+    """The Voronoi facet between the two particles of every bond (2D): its two end points
+    (M, 2, 2) [m] and its length (M,) [m]. Where the facet is unbounded or absent (at the edge of
+    the body), the bond's perpendicular bisector, as long as the median facet."""
     x0 = np.asarray(x0, float)[:, :2]
     vor = Voronoi(x0)
     n = len(x0)
     rp = np.sort(vor.ridge_points, axis=1).astype(np.int64)
-    rv = np.asarray(vor.ridge_vertices, dtype=object)
-    lengths = np.full(len(rp), np.nan)
+    ends = np.full((len(rp), 2, 2), np.nan)
     for k, verts in enumerate(vor.ridge_vertices):
         if -1 not in verts:
-            a, b = vor.vertices[verts[0]], vor.vertices[verts[1]]
-            lengths[k] = float(np.hypot(*(a - b)))
-    del rv
+            ends[k] = vor.vertices[verts[:2]]
     keys = rp[:, 0] * n + rp[:, 1]
     order = np.argsort(keys)
     b = np.sort(np.asarray(bonds, np.int64), axis=1)
     bk = b[:, 0] * n + b[:, 1]
-    pos = np.clip(np.searchsorted(keys[order], bk), 0, len(keys) - 1)
+    pos = np.clip(np.searchsorted(keys[order], bk), 0, max(len(keys) - 1, 0))
     hit = keys[order][pos] == bk
-    out = np.full(len(b), np.nan)
-    out[hit] = lengths[order][pos[hit]]
-    med = np.nanmedian(out) if np.isfinite(out).any() else 0.0
+    out = np.full((len(b), 2, 2), np.nan)
+    out[hit] = ends[order][pos[hit]]
+    length = np.linalg.norm(out[:, 0] - out[:, 1], axis=1)
     # Facets far longer than the bond are edge artefacts of the tessellation.
     rest = np.linalg.norm(x0[b[:, 1]] - x0[b[:, 0]], axis=1)
-    bad = ~np.isfinite(out) | (out > 2.0 * rest)
-    out[bad] = med
-    return out
+    bad = ~np.isfinite(length) | (length > 2.0 * rest)
+    med = np.nanmedian(length[~bad]) if (~bad).any() else float(np.median(rest)) / math.sqrt(3.0)
+    # At the edge of the body: the perpendicular bisector of the bond, median facet long.
+    mid = 0.5 * (x0[b[bad, 0]] + x0[b[bad, 1]])
+    e = x0[b[bad, 1]] - x0[b[bad, 0]]
+    perp = np.column_stack([-e[:, 1], e[:, 0]]) / np.maximum(rest[bad], 1e-300)[:, None]
+    # Drawn three times as long, so a crack that reaches the edge is drawn to the edge (the
+    # overshoot inside is shorter than a spur); its length for areas stays the median.
+    out[bad, 0] = mid - 1.5 * med * perp
+    out[bad, 1] = mid + 1.5 * med * perp
+    length[bad] = med
+    return out, length
 
 
-def _crack_raster(x0, y, bonds, crack, opening, domain, pixel, debris):
-    """Crack pixels of the deformed body (see module docstring, step 2); the cells of debris
-    particles (no intact bond left) are crack too."""
+def facet_lengths(x0, bonds) -> np.ndarray:
+    """Length of the Voronoi facet each bond crosses [m] (facet_geometry)."""
+    return facet_geometry(x0, bonds)[1]
+
+
+def _cell_polygons(x0):
+    """Voronoi cell of every particle as a vertex array (None where unbounded)."""
+    vor = Voronoi(np.asarray(x0, float)[:, :2])
+    cells = []
+    for k in range(len(x0)):
+        reg = vor.regions[vor.point_region[k]]
+        cells.append(None if (not reg or -1 in reg) else vor.vertices[reg])
+    return cells
+
+
+def _crack_raster(x0, u, bonds, crack, facets, domain, pixel, debris):
+    """Crack pixels of the deformed body (module docstring, step 2). Each opened bond draws the
+    gap between its facet moved with one particle and the same facet moved with the other (a
+    quadrilateral, so a crack that opens and slides is drawn where it is), plus the facet's
+    centre line so that a gap thinner than a pixel stays connected; each debris particle draws
+    its moved Voronoi cell."""
+    from skimage.draw import line, polygon
+
     lx, ly = domain
     nx_, ny_ = max(1, int(math.ceil(lx / pixel))), max(1, int(math.ceil(ly / pixel)))
-    gx = (np.arange(nx_) + 0.5) * pixel
-    gy = (np.arange(ny_) + 0.5) * pixel
-    X, Y = np.meshgrid(gx, gy, indexing="xy")  # image rows = y, columns = x
-    pts = np.column_stack([X.ravel(), Y.ravel()])
-    n = len(x0)
-    # Opened bonds as half-bonds per particle: (particle, neighbour, opening).
-    ci = bonds[crack, 0]
-    cj = bonds[crack, 1]
-    w = opening[crack]
-    half_p = np.concatenate([ci, cj])
-    half_q = np.concatenate([cj, ci])
-    half_w = np.concatenate([w, w])
-    mask = np.zeros(len(pts), bool)
-    if half_p.size == 0 and not debris.any():
-        return mask.reshape(ny_, nx_)
-    order = np.argsort(half_p, kind="stable")
-    half_p, half_q, half_w = half_p[order], half_q[order], half_w[order]
-    start = np.searchsorted(half_p, np.arange(n + 1))
-    deg = np.diff(start)
-    _, nearest = cKDTree(y).query(pts)
-    mask |= debris[nearest]
-    has = deg[nearest] > 0
-    idx = np.flatnonzero(has)
-    p = nearest[idx]
-    r = pts[idx] - y[p]
-    for k in range(int(deg.max()) if deg.size else 0):
-        sel = deg[p] > k
-        if not sel.any():
+    mask = np.zeros((ny_, nx_), bool)
+
+    def fill(poly):
+        rr, cc = polygon(poly[:, 1] / pixel - 0.5, poly[:, 0] / pixel - 0.5, shape=mask.shape)
+        mask[rr, cc] = True
+
+    def stroke(a, b):
+        r0, c0 = np.clip(np.round(np.array([a[1], a[0]]) / pixel - 0.5).astype(int), 0, [ny_ - 1, nx_ - 1])
+        r1, c1 = np.clip(np.round(np.array([b[1], b[0]]) / pixel - 0.5).astype(int), 0, [ny_ - 1, nx_ - 1])
+        rr, cc = line(r0, c0, r1, c1)
+        mask[rr, cc] = True
+
+    for k in np.flatnonzero(crack):
+        p, q = bonds[k]
+        ends = facets[k]
+        if not np.isfinite(ends).all():
             continue
-        pk = p[sel]
-        h = start[pk] + k
-        q = half_q[h]
-        e = x0[q] - x0[pk]
-        ln = np.linalg.norm(e, axis=1)
-        beyond = np.einsum("ij,ij->i", r[sel], e) / ln - 0.5 * ln  # distance past p's facet
-        # Draw thin cracks 1.5 pixels wide, so a gap narrower than a pixel still hits pixel
-        # centres all along it.
-        pad = 0.5 * np.maximum(1.5 * pixel - half_w[h], 0.0)
-        mask[idx[sel]] |= beyond > -pad
-    return mask.reshape(ny_, nx_)
+        fill(np.array([ends[0] + u[p], ends[1] + u[p], ends[1] + u[q], ends[0] + u[q]]))
+        mean_u = 0.5 * (u[p] + u[q])
+        stroke(ends[0] + mean_u, ends[1] + mean_u)
+    if debris.any():
+        from skimage.draw import disk
+
+        cells = _cell_polygons(x0)
+        spacing = np.median(np.linalg.norm(x0[bonds[:, 1]] - x0[bonds[:, 0]], axis=1))
+        for p in np.flatnonzero(debris):
+            if cells[p] is not None:
+                fill(cells[p] + u[p])
+            else:  # a cell on the hull of the body is unbounded: a disk of the same size
+                y = x0[p] + u[p]
+                rr, cc = disk((y[1] / pixel - 0.5, y[0] / pixel - 0.5), 0.55 * spacing / pixel, shape=mask.shape)
+                mask[rr, cc] = True
+    return mask
 
 
 def _closing(mask, radius):
@@ -238,17 +259,25 @@ def _node_positions(skel, summary):
 
 def _branch_direction(coords_xy, node_xy, fit_len, skip_len):
     """Unit direction of a branch leaving node_xy: principal axis of its points between arc
-    length skip_len and fit_len from the node (both at most half the branch)."""
+    length skip_len and fit_len from the node (both at most half the branch), after a moving
+    average over skip_len that takes out the lattice's zigzag."""
     c = coords_xy
     if np.linalg.norm(c[0] - node_xy) > np.linalg.norm(c[-1] - node_xy):
         c = c[::-1]
     seg = np.linalg.norm(np.diff(c, axis=0), axis=1)
     arc = np.concatenate([[0.0], np.cumsum(seg)])
+    if arc[-1] <= 0:
+        return np.array([1.0, 0.0])
+    step = max(arc[-1] / 400.0, 1e-6)
+    t = np.arange(0.0, arc[-1] + 0.5 * step, step)
+    path = np.column_stack([np.interp(t, arc, c[:, 0]), np.interp(t, arc, c[:, 1])])
+    size = max(1, int(round(skip_len / step)))
+    path = ndimage.uniform_filter1d(path, size=size, axis=0, mode="nearest")
     hi = min(fit_len, 0.5 * arc[-1])
     lo = min(skip_len, 0.5 * hi)
-    pts = c[(arc >= lo) & (arc <= hi)]
+    pts = path[(t >= lo) & (t <= hi)]
     if len(pts) < 2:
-        pts = c[: max(2, len(c) // 2)]
+        pts = path[: max(2, len(path) // 2)]
     rel = pts - node_xy
     _, _, vt = np.linalg.svd(rel - rel.mean(0), full_matrices=False)
     d = vt[0]
@@ -298,7 +327,10 @@ def crack_network(x0, bonds, broken, opening, domain, displacement=None, **setti
     n = len(x0)
     intact_deg = np.bincount(bonds[~broken].ravel(), minlength=n)
     debris = (intact_deg == 0) & (np.bincount(bonds.ravel(), minlength=n) > 0)
-    raw = _crack_raster(x0, y, bonds, crack, opening, (lx, ly), pixel, debris)
+    facets, fl = facet_geometry(x0, bonds) if broken.any() else (np.full((len(bonds), 2, 2), np.nan), np.zeros(len(bonds)))
+    # Debris's broken bonds are drawn too: the band's opening is shared among them.
+    drawn = crack | (broken & (debris[bonds[:, 0]] | debris[bonds[:, 1]]))
+    raw = _crack_raster(x0, u, bonds, drawn, facets, (lx, ly), pixel, debris)
     # Close gaps narrower than close_m along a crack, and fill holes (detached particles) below
     # hole_max_m2, at physical sizes.
     radius = max(1, int(round(0.5 * s["close_m"] / pixel)))
@@ -311,7 +343,6 @@ def crack_network(x0, bonds, broken, opening, domain, displacement=None, **setti
     cell_areas = areas[areas >= s["min_cell_m2"]]
 
     # Widths and CIF from openings.
-    fl = facet_lengths(x0, bonds) if broken.any() else np.zeros(len(bonds))
     # The network's bonds: opened ones, and broken ones of debris particles (a band's opening
     # is shared among them).
     on_network = crack | (broken & (debris[bonds[:, 0]] | debris[bonds[:, 1]]))
@@ -352,19 +383,28 @@ def _network(skeleton, width_map, pixel, s) -> dict:
     shape = np.array(skeleton.shape)
     for _ in range(50):  # prune spurs until none is left (pruning can expose new ones)
         summ = summarize(skel, separator="-")
-        spurs = []
+        spurs = {}  # junction node -> (length, branch): its shortest spur
         for k, row in summ.iterrows():
             if int(row["branch-type"]) != 1:
                 continue
             coords = skel.path_coordinates(k).astype(int)
             local_w = float(np.median(width_map[coords[:, 0], coords[:, 1]]))
-            # A branch that ends at the edge of the body is a crack reaching it; only the short
-            # forks a wide band leaves where it meets the edge are spurs there.
+            # A branch that ends at the edge of the body is a crack reaching it; where a crack
+            # meets the edge its band may fork, and the shorter arm of such a fork (below the
+            # merge length) is a spur. Only one spur per junction goes per pass, so a crack
+            # keeps reaching the edge.
             ends = coords[[0, -1]]
             at_edge = np.min(np.minimum(ends, shape - 1 - ends)) * pixel <= max(local_w, 2 * pixel)
-            factor = 1.5 if at_edge else s["spur_widths"]
-            if row["branch-distance"] < max(factor * local_w, 2 * pixel):
-                spurs.append(k)
+            limit = (max(1.5 * local_w, s["merge_min_m"]) if at_edge
+                     else max(s["spur_widths"] * local_w, 2 * pixel))
+            length = float(row["branch-distance"])
+            if length < limit:
+                deg_src = int(row["node-id-src"])
+                deg_dst = int(row["node-id-dst"])
+                node = deg_src if (summ["node-id-src"].eq(deg_src).sum() + summ["node-id-dst"].eq(deg_src).sum()) > 1 else deg_dst
+                if node not in spurs or length < spurs[node][0]:
+                    spurs[node] = (length, k)
+        spurs = [k for _, k in spurs.values()]
         if not spurs or len(spurs) == len(summ):
             break
         skel = skel.prune_paths(spurs)
@@ -376,9 +416,9 @@ def _network(skeleton, width_map, pixel, s) -> dict:
         coords = skel.path_coordinates(k) * pixel  # (row, col) pixel indices -> metres
         xy = np.column_stack([coords[:, 1], coords[:, 0]])
         edges.append((int(row["node-id-src"]), int(row["node-id-dst"]),
-                      _smoothed_length(xy, s["smooth_m"], pixel), xy))
+                      _smoothed_length(xy, s["smooth_m"], pixel), xy, int(row["branch-type"])))
     end_count: dict = {}
-    for a, b, _, _ in edges:
+    for a, b, _, _, _ in edges:
         end_count[a] = end_count.get(a, 0) + 1
         end_count[b] = end_count.get(b, 0) + 1
     # Merge junction clusters: junction-junction branches shorter than merge_widths local widths
@@ -392,8 +432,10 @@ def _network(skeleton, width_map, pixel, s) -> dict:
         return v
 
     kept = []
-    for a, b, length, xy in edges:
-        if a != b and end_count[a] >= 3 and end_count[b] >= 3:
+    for a, b, length, xy, kind in edges:
+        # skan's junction-to-junction branches (type 2), including the pixel-long links inside
+        # a cluster of junction pixels
+        if a != b and kind == 2:
             mid = np.clip((0.5 * (pos[a] + pos[b]) / pixel).astype(int), 0,
                           np.array(width_map.shape[::-1]) - 1)
             local_w = float(width_map[mid[1], mid[0]])
@@ -407,6 +449,8 @@ def _network(skeleton, width_map, pixel, s) -> dict:
     node_pos = {r: np.mean(m, axis=0) for r, m in members.items()}
     g = nx.MultiGraph()
     for a, b, length, xy in kept:
+        if end_count[a] == 1 and end_count[b] == 1 and length < s["min_crack_m"]:
+            continue  # an isolated short piece: damage, not a crack
         g.add_edge(find(a), find(b), length=length, path=xy)
     total_length = float(sum(d["length"] for _, _, d in g.edges(data=True)))
     deg = dict(g.degree())

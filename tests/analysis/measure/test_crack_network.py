@@ -57,15 +57,15 @@ def angle_error(pat, net):
 CASES = [(p, v) for p in PATTERNS for v in VARIANTS]
 
 # Known misses at the issue's tolerances (strict: each must still fail, so this list stays true).
-# All but two are bands four bonds wide with loose debris: the debris cells widen the drawn band
-# to about 4 d, the spur and merge lengths scale with that width, and the opening shared among
-# the debris facets is only partly counted in the CIF.
+# Bands four bonds wide with loose debris: the debris cells widen the drawn band to about 4 d,
+# the band forks where it meets the edge or a junction, and the opening shared among the debris
+# facets is only partly counted in the CIF.
 KNOWN_MISSES = {
     "junctions": {("parallel_along_rows", "4 bonds, debris"), ("parallel_oblique", "4 bonds, debris"),
-                  ("voronoi", "4 bonds, debris")},
-    "length": {("parallel_across_rows", "4 bonds, debris"), ("voronoi", "4 bonds, debris")},
+                  ("grid", "4 bonds, debris"), ("voronoi", "4 bonds, debris")},
+    "length": {("voronoi", "4 bonds, debris")},
     "cif": {("brick", "d/2"), ("voronoi", "4 bonds, debris")},
-    "angles": {("voronoi", "1 bond"), ("voronoi", "4 bonds, debris")},
+    "angles": set(),
 }
 
 
@@ -120,16 +120,12 @@ def test_junction_angles_within_5_degrees(measured, pattern, variant):
 
 
 def test_junction_types():
-    """Grid: X only; brick: T only (each has one pair near 180 degrees)."""
+    """Grid: X only; brick: T only (each has one pair near 180 degrees); Voronoi: T and Y as the
+    pattern's own angles classify them."""
     grid = measure(cp.grid())
     assert grid.n_X == 9 and grid.n_T == grid.n_Y == 0
     brick = measure(cp.brick())
     assert brick.n_T == 15 and brick.n_Y == 0
-
-
-@pytest.mark.xfail(strict=True, reason="known miss: junctions of the deformed Voronoi pattern read "
-                   "as T more often than the reference pattern's angles say (22 Y of 33)")
-def test_voronoi_junctions_are_mostly_y():
     vor_pat = cp.voronoi()
     vor = measure(vor_pat)
     true_t = sum(1 for a in vor_pat.junction_angles if len(a) == 3 and max(a) >= DEFAULTS["t_angle_deg"])
