@@ -62,6 +62,29 @@ DEFAULTS = {
 }
 
 
+#: Units and meaning of the scalar metrics (CrackNetwork.as_dict; per-run files prefix them net_).
+NETWORK_METRIC_UNITS = {
+    "n_cells": ("1", "cells (clods): pieces of material bounded by cracks, at least min_cell_m2"),
+    "n_junctions": ("1", "crack nodes of degree >= 3"),
+    "n_T": ("1", "degree-3 nodes with an angle >= t_angle_deg"),
+    "n_Y": ("1", "other degree-3 nodes"),
+    "n_X": ("1", "nodes of degree >= 4"),
+    "n_ends": ("1", "crack ends (degree 1), at the edge of the body included"),
+    "n_segments": ("1", "crack segments between nodes (the CIAS crack count)"),
+    "total_length_m": ("m", "length of the crack network"),
+    "density_per_m": ("1/m", "crack length per unit area"),
+    "mean_width_m": ("m", "crack area (from openings) over network length"),
+    "cif": ("1", "crack intensity factor: crack area (from openings) over the area"),
+    "connections_per_branch": ("1", "Sanderson-Nixon C_B"),
+    "n_broken_bonds": ("1", "broken bonds (damage and cracks)"),
+    "n_crack_bonds": ("1", "broken bonds that opened at least opening_min_m"),
+    "broken_fraction": ("1", "broken bonds over all bonds"),
+    "damage_off_network_fraction": ("1", "broken bonds that are not part of the crack network"),
+    "mean_junction_angle_deg": ("deg", "mean angle at degree-3 nodes (120 by construction)"),
+    "mean_cell_area_m2": ("m^2", "mean cell area"),
+}
+
+
 @dataclass
 class CrackNetwork:
     """Metrics of one crack pattern (SI units). See the module docstring for the rules."""

@@ -6,7 +6,9 @@ import json
 import numpy as np
 import xarray as xr
 
+from dlsm.analysis.measure.crack_network import bond_openings, crack_network
 from dlsm.analysis.measure.metrics import crack_metrics
+from dlsm.analysis.measure.top_layer import top_layer
 from dlsm.atomic import write_text_atomic
 from dlsm.dataset import load_run
 
@@ -41,10 +43,25 @@ def run_arrays(ds: xr.Dataset) -> dict:
     }
 
 
+def network_metrics(ds: xr.Dataset) -> dict:
+    """The crack network of a run's final state (crack_network) as ``net_*`` metrics (units in
+    crack_network.NETWORK_METRIC_UNITS); a 3D run is measured on its top (drying) surface, in
+    plan."""
+    a = run_arrays(ds)
+    u = ds.displacement.values
+    x0, bonds, broken = a["x0"], a["bonds"], a["broken"]
+    if x0.shape[1] == 3:
+        top = top_layer(x0, bonds, broken, a["d"])
+        x0, bonds, broken = top.positions, top.bonds, top.broken
+        u = u[top.particle_index, :2]
+    net = crack_network(x0, bonds, broken, bond_openings(x0, u, bonds), a["domain"], displacement=u)
+    return {f"net_{k}": v for k, v in net.as_dict().items()}
+
+
 def analyze_run(path) -> dict:
     """All crack metrics of a run plus its drying-curve error and cost.
 
-    Extra keys: ``crack_length_mean_m`` (graph crack length per crack, C3), ``shrinkage_error_max``
+    Extra keys: the crack network (``net_*``, network_metrics), ``crack_length_mean_m`` (graph crack length per crack, C3), ``shrinkage_error_max``
     (max |strain_length - eps_s| over the time series, C1), ``n_broken_final``, ``wall_time_s``,
     ``n_particles``, ``total_steps``, ``held_steps`` (steps the drying clock stood still),
     ``first_crack_corner_distance`` (distance of the first crack to the nearest corner of the plan,
@@ -54,6 +71,7 @@ def analyze_run(path) -> dict:
     a = run_arrays(ds)
     m = crack_metrics(a["x0"], a["bonds"], a["broken"], a["d"], a["domain"], events=a["events"],
                       spring_fail_step=a["spring_fail_step"], water_fail_step=a["water_fail_step"])
+    m.update(network_metrics(ds))
     m["shrinkage_error_max"] = float(np.nanmax(np.abs(ds.strain_length.values - ds.eps_s.values)))
     m["n_broken_final"] = int(ds.bond_broken.values.sum())
     n_cracks = m.get("graph_n_cracks", 0)
