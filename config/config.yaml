@@ -27,6 +27,11 @@ numerics:
   solver.hold_periods: 0.1
   solver.relax_periods: 1.2
 
+# Settings of the crack-network analysis (dlsm.analysis.crack_network: opening threshold, pixel
+# size, closing, pruning and merging lengths, T/Y angle). Empty: its documented defaults
+# (docs/crack-metrics.md), fixed before the data were seen; a key set here overrides one.
+crack_network: {}
+
 # Studies: a base scene, scene overrides (`set`), a sweep (lists, product) or a `table` of
 # parameter rows, and seeds (a count or a list). One simulation per (point, seed).
 studies:

@@ -163,3 +163,10 @@ def test_outputs_follow_the_umask(tmp_path):
                 "--set", "solver.relax_steps=0", cwd=tmp_path, umask=0o027)
     assert res.returncode == 0, res.stderr
     assert stat.S_IMODE(out.stat().st_mode) == 0o640
+
+
+def test_a_typo_in_the_crack_network_settings_is_refused():
+    cfg = copy.deepcopy(FULL)
+    cfg["crack_network"] = {"pixel": 1e-3}
+    with pytest.raises(SceneError, match="did you mean 'pixel_m'"):
+        check_config(cfg, ROOT)

@@ -43,7 +43,7 @@ def run_arrays(ds: xr.Dataset) -> dict:
     }
 
 
-def network_metrics(ds: xr.Dataset) -> dict:
+def network_metrics(ds: xr.Dataset, settings: dict | None = None) -> dict:
     """The crack network of a run's final state (crack_network) as ``net_*`` metrics (units in
     crack_network.NETWORK_METRIC_UNITS); a 3D run is measured on its top (drying) surface, in
     plan."""
@@ -54,11 +54,12 @@ def network_metrics(ds: xr.Dataset) -> dict:
         top = top_layer(x0, bonds, broken, a["d"])
         x0, bonds, broken = top.positions, top.bonds, top.broken
         u = u[top.particle_index, :2]
-    net = crack_network(x0, bonds, broken, bond_openings(x0, u, bonds), a["domain"], displacement=u)
+    net = crack_network(x0, bonds, broken, bond_openings(x0, u, bonds), a["domain"], displacement=u,
+                        **(settings or {}))
     return {f"net_{k}": v for k, v in net.as_dict().items()}
 
 
-def analyze_run(path) -> dict:
+def analyze_run(path, crack_network_settings: dict | None = None) -> dict:
     """All crack metrics of a run plus its drying-curve error and cost.
 
     Extra keys: the crack network (``net_*``, network_metrics), ``crack_length_mean_m`` (graph crack length per crack, C3), ``shrinkage_error_max``
@@ -71,7 +72,7 @@ def analyze_run(path) -> dict:
     a = run_arrays(ds)
     m = crack_metrics(a["x0"], a["bonds"], a["broken"], a["d"], a["domain"], events=a["events"],
                       spring_fail_step=a["spring_fail_step"], water_fail_step=a["water_fail_step"])
-    m.update(network_metrics(ds))
+    m.update(network_metrics(ds, crack_network_settings))
     m["shrinkage_error_max"] = float(np.nanmax(np.abs(ds.strain_length.values - ds.eps_s.values)))
     m["n_broken_final"] = int(ds.bond_broken.values.sum())
     n_cracks = m.get("graph_n_cracks", 0)

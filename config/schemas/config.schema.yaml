@@ -11,6 +11,10 @@ properties:
   numerics:
     type: object
     description: scene overrides merged into every study (a study's set and sweep win)
+  crack_network:
+    type: object
+    description: settings of the crack-network analysis (dlsm.analysis.crack_network DEFAULTS), fixed before the data
+    additionalProperties: {type: number, exclusiveMinimum: 0}
   only_studies:
     type: array
     description: run only these studies (a reduced config merged over the full one)

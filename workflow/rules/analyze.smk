@@ -6,6 +6,7 @@ rule analyze_run:
         f"{RESULTS}/metrics/{{study}}/{{case}}.json",
     params:
         case=lambda wc: CASES[wc.study][wc.case],
+        crack_network=config.get("crack_network", {}),
     resources:
         mem_mb=2000,
         runtime=10,

@@ -19,7 +19,7 @@ import yaml
 from .. import scene_schema
 from ..errors import SceneError
 
-TOP_LEVEL = ("results", "figures", "report", "threads", "calibration", "numerics", "studies",
+TOP_LEVEL = ("results", "figures", "report", "threads", "calibration", "numerics", "crack_network", "studies",
              "only_studies", "paper", "extra", "speed_error")
 STUDY_KEYS = ("scene", "seeds", "set", "sweep", "table")
 SCHEMA_FILE = "config/schemas/config.schema.yaml"
@@ -71,6 +71,12 @@ def check_config(config: dict, root: str | Path = ".") -> None:
     if not isinstance(numerics, dict):
         raise SceneError("workflow config: numerics must be a mapping of scene keys to values")
     _scene_keys(numerics, "workflow config numerics")
+    from dlsm.analysis.measure.crack_network import DEFAULTS as NETWORK_DEFAULTS
+
+    for key in config.get("crack_network") or {}:
+        if key not in NETWORK_DEFAULTS:
+            raise SceneError(f"workflow config crack_network: unknown key {key!r}"
+                             f"{_suggest(key, NETWORK_DEFAULTS)}; known: {', '.join(NETWORK_DEFAULTS)}")
     studies = config.get("studies") or {}
     for name, spec in studies.items():
         if not isinstance(spec, dict):
