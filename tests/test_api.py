@@ -117,3 +117,14 @@ def test_bench_json_has_the_figures():
     # the 2D drying step of the paper's DLSM scenes, on about as many particles
     assert out["laws_dlsm_2d"] == out["laws_dlsm"] == "normal+shear+water+failure"
     assert out["bond_updates_per_s_dlsm_2d"] > 0 and 0.8 < out["n_particles_2d"] / 1000 < 1.25
+
+
+def test_analysis_bench_reports_its_figures():
+    """`dlsm bench --analysis` (the 100,000-particle figure is for the bench, not for a test):
+    a small plate, every key present, the pattern's cells found."""
+    from dlsm.studies.analysis_bench import run_analysis_bench, synthetic_cracked_plate
+
+    x0, bonds, broken, u, dom = synthetic_cracked_plate(8000)
+    res = run_analysis_bench(n_particles=8000, repeats=1)
+    assert res["analysis_n_particles"] == len(x0) and res["analysis_s"] > 0
+    assert res["analysis_n_cells"] >= 2 and broken.any()

@@ -30,6 +30,8 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--steps", type=int, default=100)
     b.add_argument("--repeats", type=int, default=5)
     b.add_argument("--threads", type=int, default=None)
+    b.add_argument("--analysis", action="store_true",
+                   help="time the crack-network analysis of a 100,000-particle plate instead (one core)")
     return p
 
 
@@ -63,9 +65,14 @@ def main(argv: list[str] | None = None) -> int:
 
             print(markdown(), end="")
         elif args.command == "bench":
-            from .studies.bench import run_bench
+            if args.analysis:
+                from .studies.analysis_bench import run_analysis_bench
 
-            res = run_bench(args.size, args.steps, args.repeats, args.threads)
+                res = run_analysis_bench(repeats=args.repeats)
+            else:
+                from .studies.bench import run_bench
+
+                res = run_bench(args.size, args.steps, args.repeats, args.threads)
             if args.json:
                 print(json.dumps(res))
             else:
