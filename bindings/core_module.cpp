@@ -69,6 +69,9 @@ PYBIND11_MODULE(_core, m) {
   m.def("calibrate", &calibrate, py::arg("E"), py::arg("nu"), py::arg("alpha"),
         py::arg("formulation"), "k_n, k_s from E, nu, alpha (paper eqs 1-3)");
   m.def("max_poisson_ratio", &max_poisson_ratio);
+  m.def("fracture_softening_strain", &fracture_softening_strain, py::arg("dim"), py::arg("spacing"),
+        py::arg("thickness"), py::arg("k_n"), py::arg("failure_strain"), py::arg("fracture_energy"),
+        "eps_f = u_f / l0 of the softening law for a fracture energy G_f [J/m^2] (calibration.hpp)");
   m.def("exponent_from_volumetric_strain", &exponent_from_volumetric_strain,
         "a = -ln(1 - eps_v^f / 3) (paper eq 14)");
   m.def("expm1_portable", &expm1_portable, py::arg("x"),
@@ -149,6 +152,9 @@ PYBIND11_MODULE(_core, m) {
   // Every field starts unset (NaN, None, or kUnsetSteps for a step count): the Model refuses
   // an unset value, naming it.
   m.attr("UNSET_STEPS") = kUnsetSteps;
+  py::enum_<FailureLaw>(m, "FailureLaw")
+      .value("brittle", FailureLaw::brittle)
+      .value("softening", FailureLaw::softening);
   py::class_<ModelParameters>(m, "ModelParameters")
       .def(py::init<>())
       .def_readwrite("k_n", &ModelParameters::k_n)
@@ -162,6 +168,8 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("weak_factor", &ModelParameters::weak_factor)
       .def_readwrite("spring_failure", &ModelParameters::spring_failure)
       .def_readwrite("failure_strain", &ModelParameters::failure_strain)
+      .def_readwrite("failure_law", &ModelParameters::failure_law)
+      .def_readwrite("softening_strain", &ModelParameters::softening_strain)
       .def_readwrite("drying", &ModelParameters::drying)
       .def_readwrite("drying_duration", &ModelParameters::drying_duration)
       .def_readwrite("drying_steps", &ModelParameters::drying_steps)
@@ -186,6 +194,11 @@ PYBIND11_MODULE(_core, m) {
         return a; })
       .def("elastic_energy", &Model::elastic_energy)
       .def("kinetic_energy", &Model::kinetic_energy)
+      .def("dissipated_energy", &Model::dissipated_energy,
+           "Energy dissipated by softening springs so far [J] (0 under the brittle law)")
+      .def_property_readonly("max_elongation", [](py::object self) {
+        // Writable as positions are: a test may seed damage (softening law; empty otherwise).
+        return view(const_cast<std::vector<double>&>(self.cast<Model&>().max_elongation()), self, true); })
       .def("particle_stress", [](const Model& M, int p) {
         auto s = M.particle_stress(p);
         py::array_t<double> a({3, 3});

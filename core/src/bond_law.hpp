@@ -22,6 +22,9 @@ struct View {
   const double* eps;
   double kn, ks, air_entry, kappa, fail;
   bool spring_failure;
+  // Softening law only (FailureLaw::softening; never read by the brittle kernels):
+  double* u_max;  ///< largest elongation of each bond so far [m]; the stepping sweep raises it
+  double soft_start, soft_end;  ///< u* / l0 and u_f / l0 (kept where `fail` is zeroed)
 };
 
 using Pending = std::vector<std::pair<std::int32_t, EventKind>>;
@@ -47,11 +50,61 @@ inline double tension_over_length(const double kn, double L, std::uint8_t s, dou
   return F / r;
 }
 
-/// Normal force fb = (F / r) dx of a bond with dx = x_q - x_o and length r.
+// The softening law (FailureLaw::softening; docs/model.md, "Fracture energy (softening law)").
+// The spring tension follows k_n u up to u* = eps_t l0, then the envelope falls linearly to 0
+// at u_f = eps_f l0. With u_m the largest elongation reached (history, never decreasing), the
+// spring unloads and reloads on the secant to the origin, k_n D' u with
+// k_n D' = env(u_m) / u_m, and never regains strength; in compression it has k_n (crack faces
+// in contact). Past u_f the spring is broken (a spring_failure event, then the compression-only
+// contact of the brittle law). The energy a bond dissipates, summed over the bonds a plane
+// crack cuts per unit area, is the fracture energy G_f: eps_f comes from G_f by
+// fracture_softening_strain (calibration.cpp, where the per-lattice formula is derived).
+
+/// Spring tension [N] of the softening law at elongation un, with m = max(u_m, un) the largest
+/// elongation including this one, u* = us, u_f = uf.
+inline double softening_tension(double kn, double us, double uf, double un, double m) {
+  if (m <= us || un <= 0.0) return kn * un;  // elastic, or compression
+  if (m >= uf) return 0.0;                   // fully open
+  return kn * us * (uf - m) / ((uf - us) * m) * un;  // secant of the envelope at m
+}
+
+/// Energy [J] dissipated by a softening spring whose largest elongation is m: the area between
+/// its loading path (k_n u to u*, then the falling envelope) and the unloading secant at m,
+/// int_0^m env - env(m) m / 2 = (F* u_f / 2) (m - u*) / (u_f - u*) for u* < m < u_f, with
+/// F* = k_n u*; 0 below u*, F* u_f / 2 (the whole area under the envelope) from u_f on.
+inline double softening_dissipation(double kn, double us, double uf, double m) {
+  if (m <= us) return 0.0;
+  const double total = 0.5 * kn * us * uf;
+  return m >= uf ? total : total * (m - us) / (uf - us);
+}
+
+/// tension_over_length under the softening law: the intact spring's tension from
+/// softening_tension with the bond's history u_max.
 template <int D, bool Water>
+inline double soft_tension_over_length(const View<D>& w, int b, double r, double eps_s,
+                                       double* un_out) {
+  const double L = w.l0[b];
+  const std::uint8_t s = w.state[b];
+  const double un = r - L;
+  double F;
+  if (s & kSpringIntact) {
+    const double m = un > w.u_max[b] ? un : w.u_max[b];
+    F = softening_tension(w.kn, w.soft_start * L, w.soft_end * L, un, m);
+    if (Water && (s & kWaterIntact)) F += w.kn * eps_s * L;  // eq 9a
+  } else {
+    F = un < 0.0 ? w.kn * un : 0.0;  // broken: compression-only contact
+  }
+  *un_out = un;
+  return F / r;
+}
+
+/// Normal force fb = (F / r) dx of a bond with dx = x_q - x_o and length r.
+template <int D, bool Water, bool Soft = false>
 inline void normal_law_at(const View<D>& w, const double* dx, double r, int b, double eps_s,
                           double* fb, double* un_out) {
-  const double g = tension_over_length<Water>(w.kn, w.l0[b], w.state[b], r, eps_s, un_out);
+  double g;
+  if constexpr (Soft) g = soft_tension_over_length<D, Water>(w, b, r, eps_s, un_out);
+  else g = tension_over_length<Water>(w.kn, w.l0[b], w.state[b], r, eps_s, un_out);
   for (int c = 0; c < D; ++c) fb[c] = g * dx[c];
 }
 
@@ -100,8 +153,9 @@ inline void shear_direction(const View<D>& w, const double* x0o, const double* e
 }
 
 /// Shear part (adds to fb; us from shear_direction) and failure checks: air entry
-/// u_n + eps_s l0 >= u_w* (eqs 10-12), spring failure u_n >= u* (eq 13).
-template <int D, bool Shear, bool Water, bool Check>
+/// u_n + eps_s l0 >= u_w* (eqs 10-12), spring failure u_n >= u* (eq 13; softening law: u_n >= u_f,
+/// and the bond's largest elongation u_max is raised, read by no other bond of the sweep).
+template <int D, bool Shear, bool Water, bool Check, bool Soft = false>
 inline void shear_law_at(const View<D>& w, const double* us, int b, double eps_s, double un,
                          double* fb, Pending* pend) {
   const double L = w.l0[b];
@@ -118,13 +172,19 @@ inline void shear_law_at(const View<D>& w, const double* us, int b, double eps_s
       const double limit = w.air_entry * L * ((s & kWeak) ? w.kappa : 1.0);
       if (un + eps_s * L >= limit) pend->emplace_back(b, EventKind::water_bond_failure);
     }
-    if (w.spring_failure && intact && un >= w.fail * L)
-      pend->emplace_back(b, EventKind::spring_failure);
+    if constexpr (Soft) {
+      if (intact && un > w.u_max[b]) w.u_max[b] = un;
+      if (w.spring_failure && intact && un >= w.soft_end * L)
+        pend->emplace_back(b, EventKind::spring_failure);
+    } else {
+      if (w.spring_failure && intact && un >= w.fail * L)
+        pend->emplace_back(b, EventKind::spring_failure);
+    }
   }
 }
 
 /// One bond's force on o, the parts in the order of the sweep (force_block).
-template <int D, bool Shear, bool Water, bool Check>
+template <int D, bool Shear, bool Water, bool Check, bool Soft = false>
 inline void bond_force(const View<D>& w, int o, int q, int b, double eps_s, double* fb,
                        Pending* pend) {
   double xo[D], x0o[D], dx[D], un;
@@ -133,8 +193,8 @@ inline void bond_force(const View<D>& w, int o, int q, int b, double eps_s, doub
   double us[D] = {};
   const double r = bond_geometry<D>(w, xo, q, dx);
   if (Shear) shear_direction<D>(w, x0o, eo, q, b, us);
-  normal_law_at<D, Water>(w, dx, r, b, eps_s, fb, &un);
-  shear_law_at<D, Shear, Water, Check>(w, us, b, eps_s, un, fb, pend);
+  normal_law_at<D, Water, Soft>(w, dx, r, b, eps_s, fb, &un);
+  shear_law_at<D, Shear, Water, Check, Soft>(w, us, b, eps_s, un, fb, pend);
 }
 
 }  // namespace dlsm::detail_

@@ -44,4 +44,19 @@ SpringStiffness calibrate(double E, double nu, double alpha, Formulation f) {
   return k;
 }
 
+double fracture_softening_strain(int dim, double spacing, double thickness, double k_n,
+                                 double failure_strain, double fracture_energy) {
+  if (dim != 2 && dim != 3) throw_invalid("lattice dimension", dim, "2 or 3");
+  require_range("spacing (d, m)", spacing, 0.0, INFINITY);
+  if (dim == 2) require_range("thickness (h, m)", thickness, 0.0, INFINITY);
+  require_range("k_n (normal stiffness, N/m)", k_n, 0.0, INFINITY);
+  require_range("failure_strain (sigma_t*/E, eq 13)", failure_strain, 0.0, INFINITY);
+  require_range("fracture_energy (G_f, J/m^2)", fracture_energy, 0.0, INFINITY);
+  // The l0^2 of the bonds a crack normal to x cuts per unit area (calibration.hpp):
+  // 2D: per particle the bonds at 0, 60, 120 deg give d^2 (d + d/2 + d/2) = 2 d^3 over the
+  // cell (sqrt 3 / 2) d^2 h; 3D: the axial bond d^2 d and four face diagonals 2 d^2 d over d^3.
+  const double S = dim == 2 ? 4.0 * spacing / (std::sqrt(3.0) * thickness) : 9.0;
+  return 2.0 * fracture_energy / (S * k_n * failure_strain);
+}
+
 }  // namespace dlsm

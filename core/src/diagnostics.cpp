@@ -67,6 +67,11 @@ double Model::elastic_energy() const {
     }
     const double un = std::sqrt(r2) - bn.l0[b];
     const bool intact = bn.state[b] & kSpringIntact;
+    if (laws_.softening && intact && un > 0.0) {
+      // A softening spring on its secant at the largest elongation reached: F u / 2.
+      const double L = bn.l0[b], m = std::max(u_max_[b], un);
+      return 0.5 * un * softening_tension(p_.k_n, p_.failure_strain * L, p_.softening_strain * L, un, m);
+    }
     return (intact || un < 0.0) ? 0.5 * p_.k_n * un * un : 0.0;
   });
   // DLSM shear springs, 1/2 k_s |u_s|^2 with u_s = l0 (eps_b n0 - (n0 . eps_b n0) n0).
@@ -113,7 +118,16 @@ double Model::elastic_energy() const {
   return e;
 }
 
-template <int D, bool Shear, bool Water>
+double Model::dissipated_energy() const {
+  if (!laws_.softening) return 0.0;
+  const BondNetwork& bn = bonds_;
+  return block_sum(n_bonds(), threads_, [&](std::size_t b) {
+    const double L = bn.l0[b];
+    return softening_dissipation(p_.k_n, p_.failure_strain * L, p_.softening_strain * L, u_max_[b]);
+  });
+}
+
+template <int D, bool Shear, bool Water, bool Soft>
 void Model::stress_of(int p, std::vector<double>& sigma) const {
   // The engine's own bond force law (bond_force), bond by bond, so the patch tests check it.
   std::vector<double> eps;
@@ -123,7 +137,7 @@ void Model::stress_of(int p, std::vector<double>& sigma) const {
   for (int k = bonds_.row[p]; k < bonds_.row[p + 1]; ++k) {
     const int j = bonds_.nbr[k];
     double f[D];  // force on p from this bond
-    bond_force<D, Shear, Water, false>(w, p, j, bonds_.bond[k], eps_s, f, nullptr);
+    bond_force<D, Shear, Water, false, Soft>(w, p, j, bonds_.bond[k], eps_s, f, nullptr);
     for (int a = 0; a < D; ++a)
       for (int c = 0; c < D; ++c)
         sigma[a * 3 + c] += f[a] * (x0_[c][j] - x0_[c][p]) / (2.0 * cell_volume_);
@@ -136,8 +150,9 @@ std::vector<double> Model::particle_stress(int p) const {
   std::vector<double> sigma(9, 0.0);
   Laws laws = laws_;
   laws.failure = false;
-  dispatch(laws, [&](auto d, auto shear, auto water, auto) {
-    stress_of<decltype(d)::value, decltype(shear)::value, decltype(water)::value>(p, sigma);
+  dispatch(laws, [&](auto d, auto shear, auto water, auto, auto soft) {
+    stress_of<decltype(d)::value, decltype(shear)::value, decltype(water)::value,
+              decltype(soft)::value>(p, sigma);
   });
   return sigma;
 }

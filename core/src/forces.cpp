@@ -19,12 +19,15 @@ View<D> Model::view(const std::vector<double>* x, const std::vector<double>& eps
   w.l0 = bonds_.l0.data(); w.state = bonds_.state.data(); w.eps = eps.data();
   w.kn = p_.k_n; w.ks = p_.k_s; w.air_entry = p_.air_entry_strain; w.kappa = p_.weak_factor;
   w.fail = p_.failure_strain; w.spring_failure = laws_.failure;
+  w.u_max = const_cast<double*>(u_max_.data());  // written only by the stepping sweep (Check)
+  w.soft_start = laws_.softening ? p_.failure_strain : 0.0;
+  w.soft_end = laws_.softening ? p_.softening_strain : 0.0;
   return w;
 }
 template View<2> Model::view<2>(const std::vector<double>*, const std::vector<double>&) const;
 template View<3> Model::view<3>(const std::vector<double>*, const std::vector<double>&) const;
 
-template <int D, bool Shear, bool Water>
+template <int D, bool Shear, bool Water, bool Soft>
 void Model::force_kernel(const std::vector<double>* x, double eps_s, std::vector<double>* f) const {
   std::vector<double> eps;
   if (Shear) strain_op_.compute(x, bonds_, eps, threads_);
@@ -33,7 +36,7 @@ void Model::force_kernel(const std::vector<double>* x, double eps_s, std::vector
   const std::size_t n = n_particles();
   double* fp[D];
   for (int c = 0; c < D; ++c) { f[c].assign(n, 0.0); fp[c] = f[c].data(); }
-  if (gather_on_) {
+  if constexpr (!Soft) if (gather_on_) {  // the softening law runs the scatter sweep only
     struct Store {
       double* const* f;
       void one(int p, const double* fs) { for (int c = 0; c < D; ++c) f[c][p] = fs[c]; }
@@ -47,8 +50,8 @@ void Model::force_kernel(const std::vector<double>* x, double eps_s, std::vector
                                          [&](int) { return Store{fp}; }, [](int, int, int) {});
     return;
   }
-  sweep_forces<D, Shear, Water, false>(w, bonds_, threads_, eps_s, fp, nullptr, nullptr,
-                                       [](int, int) {});
+  sweep_forces<D, Shear, Water, false, Soft>(w, bonds_, threads_, eps_s, fp, nullptr, nullptr,
+                                             [](int, int) {});
 }
 
 void Model::forces_at(const std::vector<double>* x, double eps_s, bool water,
@@ -56,8 +59,9 @@ void Model::forces_at(const std::vector<double>* x, double eps_s, bool water,
   Laws laws = laws_;
   laws.water = water;
   laws.failure = false;
-  dispatch(laws, [&](auto d, auto shear, auto wa, auto) {
-    force_kernel<decltype(d)::value, decltype(shear)::value, decltype(wa)::value>(x, eps_s, f);
+  dispatch(laws, [&](auto d, auto shear, auto wa, auto, auto soft) {
+    force_kernel<decltype(d)::value, decltype(shear)::value, decltype(wa)::value,
+                 decltype(soft)::value>(x, eps_s, f);
   });
 }
 

@@ -42,7 +42,7 @@ inline bool Model::restrain_four(int q, const double* const* x, double a2, doubl
   return true;
 }
 
-template <int D, bool Shear, bool Water, bool Check>
+template <int D, bool Shear, bool Water, bool Check, bool Soft>
 void Model::step_kernel(double eps_s) {
   const View<D> w = view<D>(x_, eps_);
   const int n = static_cast<int>(n_particles()), B = bonds_.block;
@@ -54,7 +54,7 @@ void Model::step_kernel(double eps_s) {
   double* x[D];
   for (int c = 0; c < D; ++c) { v[c] = v_[c].data(); x[c] = x_[c].data(); }
   thread_ids_.assign(bonds_.n_blocks(), -1);
-  if (gather_on_) {
+  if constexpr (!Soft) if (gather_on_) {  // the softening law runs the scatter sweep only
     // Bond pass + gather: a particle's force is final after its gather, so its velocity and its
     // restraint springs follow at once; positions move once every thread has gathered.
     const auto& rp = restraints_.particle;
@@ -104,8 +104,8 @@ void Model::step_kernel(double eps_s) {
   for (int c = 0; c < D; ++c) f[c] = work_.data() + std::size_t(c) * n;
   // A block's forces are final once every bond touching it is swept: then its velocities, its
   // restraint springs and its positions (no later bond reads them this step).
-  sweep_forces<D, Shear, Water, Check>(w, bonds_, threads_, eps_s, f, &pending_, &thread_ids_,
-                                       [&](int k, int) {
+  sweep_forces<D, Shear, Water, Check, Soft>(w, bonds_, threads_, eps_s, f, &pending_,
+                                             &thread_ids_, [&](int k, int) {
     const int lo = k * B, hi = std::min(n, (k + 1) * B);
     for (int c = 0; c < D; ++c)
       for (int i = lo; i < hi; ++i) v[c][i] = a1 * v[c][i] + a2 * f[c][i];
@@ -118,9 +118,9 @@ void Model::step_kernel(double eps_s) {
 void Model::one_step() {
   const double eps_s = shrinkage_strain();
   if (laws_.shear) strain_op_.compute(x_, bonds_, eps_, threads_);
-  dispatch(laws_, [&](auto d, auto shear, auto water, auto check) {
+  dispatch(laws_, [&](auto d, auto shear, auto water, auto check, auto soft) {
     step_kernel<decltype(d)::value, decltype(shear)::value, decltype(water)::value,
-                decltype(check)::value>(eps_s);
+                decltype(check)::value, decltype(soft)::value>(eps_s);
   });
   const std::size_t n_events = events_.size();
   if (laws_.check()) apply_failures();

@@ -18,6 +18,7 @@ Model::Model(const Lattice& lattice, const ModelParameters& params, const Restra
   if (n < 2) throw_invalid("number of particles", n, "at least 2");
   validate(p_);
   laws_ = Laws{lattice.dim, p_.k_s != 0.0, *p_.water_bonds, *p_.spring_failure};
+  laws_.softening = laws_.failure && *p_.failure_law == FailureLaw::softening;
   restraints_.validate(n);
 
   cell_volume_ = lattice.volume / n;
@@ -35,6 +36,7 @@ Model::Model(const Lattice& lattice, const ModelParameters& params, const Restra
       throw_invalid("weak bond index", b, "0 <= index < n_bonds");
     bonds_.state[b] |= kWeak;
   }
+  if (laws_.softening) u_max_.assign(bonds_.size(), 0.0);
   if (laws_.shear) strain_op_ = LocalStrainOperator(laws_.dim, x0_, bonds_);
   prepare_sweep();
   set_threads(omp_get_max_threads());
@@ -75,6 +77,7 @@ void Model::set_threads(int n) {
 
 std::size_t Model::bytes() const {
   std::size_t b = bonds_.bytes() + restraints_.bytes() + eps_.size() * 8 + work_.size() * 8 +
+                  u_max_.size() * 8 +
                   (restraint_order_.size() + restraint_block_.size()) * 4 + restraint_lane_.size() +
                   strain_op_.bytes() + events_.size() * sizeof(Event) + gather_.bytes();
   for (const auto& r : rings_) b += r.size() * 8;
@@ -86,7 +89,7 @@ std::string Model::laws() const {
   std::string s = "normal";
   if (laws_.shear) s += "+shear";
   if (laws_.water) s += "+water";
-  if (laws_.failure) s += "+failure";
+  if (laws_.failure) s += laws_.softening ? "+softening" : "+failure";
   if (restraints_.size()) s += "+restraint";
   return s;
 }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "dlsm/errors.hpp"
@@ -46,8 +47,25 @@ void validate(const ModelParameters& p) {
     require("air_entry_strain", "sigma_s*/E, eq 12", p.air_entry_strain, 0.0, INFINITY);
     require("weak_factor", "kappa, weak air-entry factor", p.weak_factor, 0.0, 1.0, true, true);
   }
-  if (*p.spring_failure)
+  if (*p.spring_failure) {
     require("failure_strain", "sigma_t*/E, eq 13", p.failure_strain, 0.0, INFINITY);
+    if (!p.failure_law)
+      throw InvalidParameter(kPrefix + "failure_law is not set: the engine has no defaults "
+                             "(brittle: the paper's eq 13; softening: a fracture energy)");
+    if (*p.failure_law == FailureLaw::softening) {
+      require("softening_strain", "eps_f = u_f / l0, end of the softening branch",
+              p.softening_strain, 0.0, INFINITY);
+      if (!(p.softening_strain > p.failure_strain)) {
+        std::ostringstream os;
+        os << kPrefix << "softening_strain (eps_f = u_f / l0) = " << p.softening_strain
+           << " is invalid: it must exceed " << kPrefix << "failure_strain = " << p.failure_strain
+           << " (u_f <= u* would snap back: a smaller spacing or a larger fracture energy)";
+        throw InvalidParameter(os.str());
+      }
+    } else if (*p.failure_law != FailureLaw::brittle) {
+      throw InvalidParameter(kPrefix + "failure_law is invalid: brittle or softening");
+    }
+  }
   require_one("drying_duration", p.drying_duration, "drying_steps", p.drying_steps);
   if (is_set(p.drying_duration))
     require("drying_duration", "tau, s", p.drying_duration, 0.0, INFINITY);

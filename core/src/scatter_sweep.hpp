@@ -78,7 +78,7 @@ void sweep_blocks(const BondNetwork& bn, int threads, Inner&& inner, Cross&& cro
 /// Bond sweep of block [lo, hi) in bond order (Cross: the bonds from it to the next block, whose
 /// lower ends lie within `reach` of hi): each bond force is computed once, +fb on i, -fb on j.
 /// f of the block is zeroed first: every contribution to it comes later (sweep_blocks).
-template <int D, bool Shear, bool Water, bool Check, bool Cross>
+template <int D, bool Shear, bool Water, bool Check, bool Cross, bool Soft>
 inline void force_block(const View<D>& wr, const std::int32_t* up, const std::int32_t* split,
                         const std::int32_t* jj, int lo, int hi, int reach, double eps_s,
                         double* const* fv, Pending* pend) {
@@ -111,8 +111,8 @@ inline void force_block(const View<D>& wr, const std::int32_t* up, const std::in
       for (int k = 0; k < m; ++k) {
         const int b = b0 + k, j = jj[b];
         double fb[D], un;
-        normal_law_at<D, Water>(w, dxs[k], rs[k], b, eps_s, fb, &un);
-        shear_law_at<D, Shear, Water, Check>(w, uss[k], b, eps_s, un, fb, pend);
+        normal_law_at<D, Water, Soft>(w, dxs[k], rs[k], b, eps_s, fb, &un);
+        shear_law_at<D, Shear, Water, Check, Soft>(w, uss[k], b, eps_s, un, fb, pend);
         for (int c = 0; c < D; ++c) { fi[c] += fb[c]; f[c][j] -= fb[c]; }
       }
     }
@@ -121,7 +121,9 @@ inline void force_block(const View<D>& wr, const std::int32_t* up, const std::in
 }
 
 /// All bond forces into f (zeroed here) with the fixed-block sweep; then done(k, tid) per block.
-template <int D, bool Shear, bool Water, bool Check, class Done>
+/// Soft: the softening law (bond_law.hpp); each bond is computed once, so with Check its
+/// history update is race-free. Softening scenes run this sweep only (sweep_choice.cpp).
+template <int D, bool Shear, bool Water, bool Check, bool Soft, class Done>
 void sweep_forces(const View<D>& w, const BondNetwork& bn, int threads, double eps_s,
                   double* const* f, std::vector<Pending>* pending, std::vector<int>* ids,
                   Done&& done) {
@@ -132,12 +134,13 @@ void sweep_forces(const View<D>& w, const BondNetwork& bn, int threads, double e
       bn, threads,
       [&](int k, int tid) {
         if (ids) (*ids)[k] = tid;
-        force_block<D, Shear, Water, Check, false>(w, up, split, jj, k * B, std::min(n, (k + 1) * B),
-                                                   reach, eps_s, f, pend(tid));
+        force_block<D, Shear, Water, Check, false, Soft>(w, up, split, jj, k * B,
+                                                         std::min(n, (k + 1) * B), reach, eps_s, f,
+                                                         pend(tid));
       },
       [&](int k, int tid) {
-        force_block<D, Shear, Water, Check, true>(w, up, split, jj, k * B, (k + 1) * B, reach, eps_s, f,
-                                                  pend(tid));
+        force_block<D, Shear, Water, Check, true, Soft>(w, up, split, jj, k * B, (k + 1) * B, reach,
+                                                        eps_s, f, pend(tid));
       },
       done);
 }

@@ -15,7 +15,9 @@ void Model::prepare_sweep() {
   // gather is faster than the scatter only while the ring stays in a core's cache, so there it
   // runs only up to kMaxShearRing, the crossover (docs/performance.md, "How the force sweeps work").
   constexpr std::size_t kMaxShearRing = std::size_t(1) << 20;  // bytes per thread
-  gather_on_ = GatherPlan::fits(bonds_);
+  // The softening law (a per-bond history) runs the scatter sweep only: the gather's halo pass
+  // computes some bonds twice, on two threads, and its lanes know only the brittle law.
+  gather_on_ = !laws_.softening && GatherPlan::fits(bonds_);
   if (gather_on_) gather_ = GatherPlan(bonds_);
   if (gather_on_ && laws_.shear && laws_.dim == 3 &&
       gather_.ring_size(ring_width()) * 8 > kMaxShearRing) {

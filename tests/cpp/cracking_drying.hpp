@@ -23,6 +23,7 @@ inline ModelParameters cracking_drying(const Lattice& L, bool shear, std::int64_
   p.weak_factor = 0.3;
   p.spring_failure = true;
   p.failure_strain = 0.002;
+  p.failure_law = FailureLaw::brittle;
   p.drying.a = exponent_from_volumetric_strain(0.145);
   p.drying.w0 = 0.319;
   p.drying.w_final = 0.22;

@@ -21,6 +21,7 @@ Model drying_model(const Lattice& L, double nu) {
   p.weak_factor = 0.5;
   p.spring_failure = true;
   p.failure_strain = 0.005;
+  p.failure_law = FailureLaw::brittle;
   p.drying.a = exponent_from_volumetric_strain(0.145);
   p.drying.w0 = 0.319;
   p.drying.w_final = 0.22;

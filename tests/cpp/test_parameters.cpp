@@ -36,6 +36,7 @@ ModelParameters drying() {
   p.air_entry_strain = 0.02;
   p.weak_factor = 0.5;
   p.failure_strain = 0.002;
+  p.failure_law = FailureLaw::brittle;
   p.drying.a = 0.05;
   p.drying.w0 = 0.3;
   p.drying.w_final = 0.2;
@@ -57,6 +58,9 @@ TEST(Parameters, EveryUnsetValueIsRefusedByName) {
       {"ModelParameters.air_entry_strain", [](ModelParameters& p) { p.air_entry_strain = kUnset; }},
       {"ModelParameters.weak_factor", [](ModelParameters& p) { p.weak_factor = kUnset; }},
       {"ModelParameters.failure_strain", [](ModelParameters& p) { p.failure_strain = kUnset; }},
+      {"ModelParameters.failure_law", [](ModelParameters& p) { p.failure_law.reset(); }},
+      {"ModelParameters.softening_strain", [](ModelParameters& p) {
+         p.failure_law = FailureLaw::softening; p.softening_strain = kUnset; }},
       {"ModelParameters.drying_duration and ModelParameters.drying_steps are both unset",
        [](ModelParameters& p) { p.drying_steps = kUnsetSteps; }},
       {"ModelParameters.relax_duration and ModelParameters.relax_steps are both unset",
@@ -91,6 +95,17 @@ TEST(Parameters, MessagesNameTheEngineParameterValueAndRange) {
   p = drying();
   p.drying.tau = 3.0;  // differs from drying_steps x dt
   EXPECT_NE(refusal(p).find("ModelParameters.drying.tau"), std::string::npos);
+}
+
+TEST(Parameters, SofteningThatWouldSnapBackIsRefused) {
+  auto p = drying();
+  p.failure_law = FailureLaw::softening;
+  p.softening_strain = 0.02;
+  EXPECT_EQ(refusal(p), "");
+  p.softening_strain = p.failure_strain;  // u_f = u*: a vertical drop
+  const std::string msg = refusal(p);
+  EXPECT_NE(msg.find("ModelParameters.softening_strain"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("snap back"), std::string::npos) << msg;
 }
 
 TEST(Parameters, StepsInRoundsHalfToEvenAsPython) {

@@ -26,6 +26,7 @@ struct Laws {
   bool shear;    ///< k_s != 0
   bool water;    ///< water bonds (eqs 8-12)
   bool failure;  ///< spring failure (eq 13)
+  bool softening = false;  ///< spring failure by linear softening (FailureLaw::softening)
   bool check() const { return water || failure; }  ///< failure checks in the sweep
 };
 
@@ -47,6 +48,12 @@ class Model {
   /// (1/2 k_s |u_s|^2) and restraint springs [J]. Deterministic for any thread count.
   double elastic_energy() const;
   double kinetic_energy() const;
+  /// Energy dissipated by softening springs so far [J]: per bond, the area between its loading
+  /// path and its unloading secant at the largest elongation u_m reached (bond_law.hpp:
+  /// softening_dissipation); 0 under the brittle law.
+  double dissipated_energy() const;
+  /// Largest elongation each bond has reached [m] (softening law; empty under the brittle law).
+  const std::vector<double>& max_elongation() const { return u_max_; }
   /// Virial stress of particle p: (1 / 2V_p) sum_j f_ij (x) X_ij, 3x3 row-major [Pa], with
   /// V_p = cell volume. Exact Cauchy stress of an interior particle under homogeneous strain.
   std::vector<double> particle_stress(int p) const;
@@ -95,7 +102,7 @@ class Model {
 
  private:
   // integrator.cpp
-  template <int D, bool Shear, bool Water, bool Check>
+  template <int D, bool Shear, bool Water, bool Check, bool Soft>
   void step_kernel(double eps_s);
   template <int D>
   void restrain(int q, const double* const* x, double a2, double* const* v);
@@ -109,13 +116,13 @@ class Model {
   // forces.cpp
   template <int D>
   detail_::View<D> view(const std::vector<double>* x, const std::vector<double>& eps) const;
-  template <int D, bool Shear, bool Water>
+  template <int D, bool Shear, bool Water, bool Soft>
   void force_kernel(const std::vector<double>* x, double eps_s, std::vector<double>* f) const;
   void forces_at(const std::vector<double>* x, double eps_s, bool water,
                  std::vector<double>* f) const;
   void restraint_forces(const std::vector<double>* x, std::vector<double>* f) const;
   // diagnostics.cpp
-  template <int D, bool Shear, bool Water>
+  template <int D, bool Shear, bool Water, bool Soft>
   void stress_of(int p, std::vector<double>& sigma) const;
   // sweep_choice.cpp
   void prepare_sweep();
@@ -136,6 +143,7 @@ class Model {
   std::int64_t hold_left_ = 0;   // steps of the current hold still to go
   std::vector<double> x0_[3], x_[3], v_[3];
   BondNetwork bonds_;
+  std::vector<double> u_max_;  // largest elongation of each bond (softening law only)
   LocalStrainOperator strain_op_;
   std::vector<double> eps_;  // per-particle local strain (shear law only)
   Restraints restraints_;

@@ -9,6 +9,12 @@
 
 namespace dlsm {
 
+/// What a spring does past its tensile limit u* = failure_strain x l0 (eq 13).
+enum class FailureLaw {
+  brittle = 0,    ///< the paper's rule: the spring breaks at u* (no fracture energy)
+  softening = 1,  ///< linear softening from u* to u_f = softening_strain x l0, then broken
+};
+
 /// Physical and numerical constants of a model (SI units). Durations come in seconds, or (the
 /// pseudo-time mode) in steps; the Model turns them into step counts once dt is known.
 struct ModelParameters {
@@ -23,6 +29,12 @@ struct ModelParameters {
   double air_entry_strain = kUnset;  ///< sigma_s* / E (eq 12): u_w* = this x l0 (water bonds)
   double weak_factor = kUnset;       ///< kappa: weak water bonds fail at kappa u_w* (water bonds)
   double failure_strain = kUnset;    ///< sigma_t* / E (eq 13): u* = this x l0 (spring failure)
+  /// The failure law of springs (spring failure): brittle (the paper) or linear softening.
+  std::optional<FailureLaw> failure_law;
+  /// eps_f (softening law): the tension falls linearly from k_n u* at u* to 0 at
+  /// u_f = this x l0; must exceed failure_strain (u_f <= u* would snap back). From the fracture
+  /// energy by fracture_softening_strain (calibration.hpp).
+  double softening_strain = kUnset;
   /// Drying law (water bonds). Its tau is set by the Model from the drying duration; a tau given
   /// here must be unset or equal to it.
   DryingSchedule drying;
