@@ -24,6 +24,7 @@ SERIES = [
     ("elastic_energy", "elastic energy of springs, shear springs and restraints", "J"),
     ("n_broken", "number of broken springs", "1"),
     ("n_water_failed", "number of failed water bonds", "1"),
+    ("dissipated_energy", "energy dissipated by softening springs so far (0 under the brittle law)", "J"),
 ]
 
 

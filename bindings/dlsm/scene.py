@@ -197,6 +197,13 @@ def _cross_rules(s: dict, has_drying: bool) -> None:
     nu_max = 1 / 3 if mat["formulation"] == "plane_stress" else 0.25
     if mat["nu"] > nu_max:
         raise bad("material.nu", mat["nu"], f"(-1, {nu_max:g}] for material.formulation = {mat['formulation']}")
+    if mat["failure_law"] == "softening":
+        for k in ("tensile_strength", "fracture_energy"):
+            if mat.get(k) is None:
+                raise SceneError(f"material.{k} is missing: material.failure_law = softening needs it")
+    elif mat.get("fracture_energy") is not None:
+        raise SceneError("material.fracture_energy is set but material.failure_law is brittle: "
+                         "set material.failure_law: softening to use it")
     if has_drying:
         if mat.get("air_entry_stress") is None:
             raise SceneError("material.air_entry_stress is missing: it is a physical parameter and has no default")

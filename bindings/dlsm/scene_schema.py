@@ -96,6 +96,12 @@ SCENE = Section("a scene", {
                                 "Pa", default=OPTIONAL, lo=0),
         "tensile_strength": Key("number", "sigma_t*: tensile strength of a spring (eq 13); absent: springs never fail",
                                 "Pa", default=OPTIONAL, lo=0),
+        "failure_law": Key("choice", "what a spring does past its tensile strength: brittle (the paper, eq 13: it "
+                           "breaks at once) or softening (its tension falls linearly to 0, dissipating "
+                           "material.fracture_energy per crack area whatever the spacing; docs/model.md)",
+                           default="brittle", choices=("brittle", "softening")),
+        "fracture_energy": Key("number", "G_f: energy dissipated per unit crack area by the softening law; "
+                               "required with failure_law softening", "J/m^2", default=OPTIONAL, lo=0),
     }),
     "drying": Section("the drying law (eqs 5, 6, 14); absent: no drying, no water bonds", {
         "law": Key("choice", "shrinkage against time: exponential (eq 5) or linear (eq 6)",
@@ -168,6 +174,8 @@ CROSS_RULES = (
     "material.formulation is required in 2d (plane_stress or plane_strain) and must be 3d (or absent) in 3d",
     "material.nu is at most 1/3 for plane_stress and at most 1/4 otherwise (k_s >= 0)",
     "with a drying section: material.air_entry_stress is required and drying.w_final <= drying.w0",
+    "material.failure_law = softening needs material.tensile_strength and material.fracture_energy "
+    "(and geometry.spacing below the snap-back limit the error names); fracture_energy is refused with brittle",
     "restraint.base.notch_spacing and notch_width are required when restraint.base.region is notches",
 )
 

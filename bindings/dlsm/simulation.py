@@ -92,6 +92,25 @@ def restraint_arrays(scene: dict, lat: _core.Lattice):
             np.concatenate(mask))
 
 
+def softening_strain(scene: dict, lat: _core.Lattice, k_n: float) -> float:
+    """eps_f = u_f / l0 of the softening law from material.fracture_energy (docs/model.md,
+    "Fracture energy (softening law)"); refuses a spacing whose softening would snap back
+    (u_f <= u*), naming the largest spacing allowed."""
+    mat, d = scene["material"], lat.spacing
+    eps_t = mat["tensile_strength"] / mat["E"]
+    eps_f = _core.fracture_softening_strain(lat.dim, d, lat.thickness, k_n, eps_t, mat["fracture_energy"])
+    if not eps_f > eps_t:
+        # u_f of an axial bond, eps_f d, does not depend on d (k_n is independent of d in 2D,
+        # proportional to it in 3D), so the limit u_f > u* = eps_t d is d < eps_f d / eps_t.
+        d_max = eps_f * d / eps_t
+        raise SceneError(
+            f"geometry.spacing = {d:g} m is too large for material.fracture_energy = "
+            f"{mat['fracture_energy']:g} J/m^2: the softening would snap back (u_f = {eps_f * d:.4g} m "
+            f"<= u* = {eps_t * d:.4g} m); the largest spacing allowed is d < {d_max:.4g} m "
+            f"(or raise the fracture energy above {mat['fracture_energy'] * d / d_max:.4g} J/m^2)")
+    return eps_f
+
+
 # Engine parameter names (as its error messages give them) -> the scene keys they come from.
 # Longer names first, so ModelParameters.dt_safety is not taken for ModelParameters.dt.
 SCENE_KEYS = {
@@ -104,6 +123,8 @@ SCENE_KEYS = {
     "ModelParameters.air_entry_strain": "material.air_entry_stress",
     "ModelParameters.weak_factor": "heterogeneity.kappa",
     "ModelParameters.failure_strain": "material.tensile_strength",
+    "ModelParameters.failure_law": "material.failure_law",
+    "ModelParameters.softening_strain": "material.fracture_energy, geometry.spacing",
     "ModelParameters.drying_duration": "solver.tau_periods",
     "ModelParameters.drying_steps": "solver.steps",
     "ModelParameters.relax_duration": "solver.relax_periods",
@@ -229,6 +250,10 @@ def build(scene_source, threads: int | None = None) -> Simulation:
     p.spring_failure = mat.get("tensile_strength") is not None
     if p.spring_failure:
         p.failure_strain = mat["tensile_strength"] / mat["E"]  # eq 13
+        p.failure_law = _core.FailureLaw.brittle
+        if mat["failure_law"] == "softening":
+            p.failure_law = _core.FailureLaw.softening
+            p.softening_strain = softening_strain(scene, lat, k.k_n)
     restraints = restrained_particles(scene, lat)
     try:
         model = _core.Model(lat, p, restraints, weak)
@@ -281,7 +306,7 @@ def run(sim: Simulation, progress: bool = False) -> dict:
                 (m.step, t, sched.water_content(td) if sched else np.nan,
                  sched.shrinkage_strain(td) if sched else 0.0, *strains,
                  m.kinetic_energy(), m.elastic_energy(), m.count_broken_springs(),
-                 m.count_failed_water_bonds())
+                 m.count_failed_water_bonds(), m.dissipated_energy())
             )
         if int(target) in frame_at:
             frames.append(sim.displacement.astype(scene["output"]["frame_dtype"]))
