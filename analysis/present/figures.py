@@ -5,7 +5,10 @@ Every function takes run files (NetCDF, one per simulation) and/or an aggregated
 ``out_stem.png`` and returns both paths; ``draw_figNN`` builds the same figure without saving it
 (what the tests inspect). Plan views show the particles at their final (deformed)
 positions, the top layer of 3D runs, with the broken springs drawn as red segments between their
-deformed end particles, so open cracks appear as gaps crossed by red lines.
+deformed end particles, so open cracks appear as gaps crossed by red lines; over them, the crack
+network of the run (dlsm.analysis.crack_network, as the per-run ``net_*`` metrics measure it) in
+blue, with its junctions marked by type (T, Y, X). Crack counts, densities, cells, junction types
+and angles are the crack network's (``net_*``); the broken springs (graph_*) are damage.
 """
 
 from __future__ import annotations
@@ -15,9 +18,10 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 from matplotlib.collections import LineCollection
+from matplotlib.colors import ListedColormap
 from matplotlib.figure import Figure
 
-from dlsm.analysis.measure.crack_map import crack_map
+from dlsm.analysis.measure.crack_network import CrackNetwork, bond_openings, crack_network
 from dlsm.analysis.measure.first_crack import first_crack
 from dlsm.analysis.measure.run_metrics import run_bonds, run_domain, run_events
 from dlsm.analysis.measure.top_layer import top_layer
@@ -30,10 +34,64 @@ from dlsm.soil_calibration import GS
 MM = 1e3  # m -> mm
 PERCENT = 100.0
 STRAIN_COLORS = {"length": "C0", "width": "C1", "height": "C2", "volume": "C3"}
+#: Junction types of the crack network: marker and colour on the maps, colour of the bars.
+JUNCTION_STYLE = {"T": ("s", "k"), "Y": ("^", "C2"), "X": ("D", "m")}
+CRACK_COLOR = "C0"
 
 
-def draw_plan(ax, ds: xr.Dataset, mark_first_crack: bool = False) -> int:
-    """Plan view of a run's final state: deformed particles and broken springs.
+def run_network(ds: xr.Dataset) -> CrackNetwork:
+    """The crack network of a run's final state, measured as the per-run metrics measure it
+    (dlsm.analysis.measure.run_metrics.network_metrics): a 3D run on its top layer, in plan,
+    in the deformed configuration."""
+    x0, u, bonds = ds.x0.values, ds.displacement.values, run_bonds(ds)
+    broken = ds.bond_broken.values.astype(bool)
+    if x0.shape[1] == 3:
+        top = top_layer(x0, bonds, broken, float(ds.attrs["spacing"]))
+        x0, bonds, broken = top.positions, top.bonds, top.broken
+        u = u[top.particle_index, :2]
+    return crack_network(x0, bonds, broken, bond_openings(x0, u, bonds), run_domain(ds), displacement=u)
+
+
+def junction_types(net: CrackNetwork) -> np.ndarray:
+    """Type of each junction of a crack network ('T', 'Y', 'X'; '' for a degree-3 node whose
+    three directions could not be fitted, which crack_network leaves uncounted), by its rule:
+    degree >= 4 is X, degree 3 is T when its largest angle is at least t_angle_deg, else Y."""
+    out = np.full(net.junction_degrees.shape, "", dtype="<U1")
+    sets = np.asarray(net.junction_angle_sets_deg, dtype=np.float64).reshape(-1, 3)
+    fitted = np.isfinite(sets).all(axis=1)
+    largest = np.where(fitted, np.nan_to_num(sets).max(axis=1, initial=0.0), np.nan)
+    out[net.junction_degrees >= 4] = "X"
+    three = (net.junction_degrees == 3) & fitted
+    t = three & (largest >= net.settings["t_angle_deg"])
+    out[t] = "T"
+    out[three & ~t] = "Y"
+    return out
+
+
+def network_title(net: CrackNetwork) -> str:
+    """The crack-network numbers of a map's title: segments, cells, T/Y/X junctions, density."""
+    return (f"{net.n_segments} crack segments, {net.n_cells} cells, T/Y/X {net.n_T}/{net.n_Y}/{net.n_X}, "
+            f"{net.density_per_m:.0f} 1/m")
+
+
+def draw_network(ax, net: CrackNetwork, legend: bool = True) -> None:
+    """The crack network on a plan view (mm): the crack drawing (images["crack"], the opened
+    cracks at the analysis pixel size, in the deformed configuration) and the junctions by type."""
+    mask = net.images["crack"]
+    ny, nx = mask.shape
+    px = net.settings["pixel_m"] * MM
+    ax.imshow(np.ma.masked_where(~mask, mask.astype(float)), origin="lower", extent=(0, nx * px, 0, ny * px),
+              cmap=ListedColormap([CRACK_COLOR]), vmin=0, vmax=1, alpha=0.55, interpolation="nearest",
+              rasterized=True, gid="crack_network", zorder=1.5)
+    types = junction_types(net)
+    for kind, (marker, color) in JUNCTION_STYLE.items():
+        xy = net.junction_positions_m[types == kind] * MM
+        ax.plot(xy[:, 0], xy[:, 1], marker, ls="None", ms=7, mfc="none", mec=color, mew=1.6, zorder=3,
+                gid=f"junctions:{kind}", label=f"{kind} junctions" if legend else None)
+
+
+def draw_plan(ax, ds: xr.Dataset, mark_first_crack: bool = False, network: CrackNetwork | None = None) -> int:
+    """Plan view of a run's final state: deformed particles and broken springs, and the crack network.
 
     Parameters
     ----------
@@ -42,6 +100,8 @@ def draw_plan(ax, ds: xr.Dataset, mark_first_crack: bool = False) -> int:
         A run; 3D runs are shown by their top layer.
     mark_first_crack : bool
         Mark the midpoint of the first broken spring with a star.
+    network : CrackNetwork, optional
+        The run's crack network (:func:`run_network`), drawn over the view (:func:`draw_network`).
 
     Returns
     -------
@@ -55,8 +115,10 @@ def draw_plan(ax, ds: xr.Dataset, mark_first_crack: bool = False) -> int:
     xy = (x0 + u)[layer.particle_index, :2] * MM
     ax.scatter(xy[:, 0], xy[:, 1], s=1.0, c="0.75", lw=0, rasterized=True, gid=f"particles:{d * MM!r}")
     seg = xy[layer.bonds[layer.broken]]
-    ax.add_collection(LineCollection(seg, colors="red", linewidths=0.8, rasterized=True,
-                                     label="broken springs"))
+    ax.add_collection(LineCollection(seg, colors="red", linewidths=0.5, alpha=0.8, rasterized=True,
+                                     label="broken springs (damage)"))
+    if network is not None:
+        draw_network(ax, network)
     ax.plot(np.array([0, lx, lx, 0, 0]) * MM, np.array([0, 0, ly, ly, 0]) * MM, ":", color="0.3",
             lw=0.6, label="initial outline")
     if mark_first_crack:
@@ -230,14 +292,17 @@ def draw_fig08(run_path, exaggeration: float = 5.0) -> Figure:
     return fig
 
 
-def _map_panels(fig: Figure, runs: dict, titles: dict, specs: list, mark_first_crack: bool = False) -> None:
-    """Plan views of several runs, one per subplot spec (in order)."""
+def _map_panels(fig: Figure, runs: dict, titles: dict, specs: list, networks: dict, mark_first_crack: bool = False,
+                sep: str = "\n") -> None:
+    """Plan views of several runs with their crack networks, one per subplot spec (in order);
+    each title gives the network's numbers (:func:`network_title`) and the broken springs."""
     for k, ((key, ds), spec) in enumerate(zip(runs.items(), specs)):
         ax = fig.add_subplot(spec)
-        n = draw_plan(ax, ds, mark_first_crack)
-        ax.set_title(f"{titles[key]}: {n} broken springs", fontsize=9)
+        n = draw_plan(ax, ds, mark_first_crack, network=networks[key])
+        ax.set_title(f"{titles[key]}: {network_title(networks[key])};{sep}{n} broken springs (damage)", fontsize=8)
         if k == 0:
-            ax.legend(fontsize=6, loc="upper right")
+            fig.legend(handles=ax.get_legend_handles_labels()[0], fontsize=7, loc="outside lower center",
+                       ncols=6)
 
 
 def _letter(k: int) -> str:
@@ -247,8 +312,9 @@ def _letter(k: int) -> str:
 def fig09(run_paths_by_ratio: dict, dataset_path, out_stem) -> list[Path]:
     """Paper Fig 9: crack maps of the constrained bar by random ratio, and crack count against r.
 
-    Maps are ordered by increasing r > 0, then r = 0 last (the paper's panels a-e); the last
-    panel shows graph_n_cracks over seeds (dots), mean and 95 % CI, and the Spearman test over r > 0.
+    Maps (with the crack network) are ordered by increasing r > 0, then r = 0 last (the paper's
+    panels a-e); the last panel shows the crack count net_n_segments (crack segments between
+    nodes, CIAS) over seeds (dots), mean and 95 % CI, and the Spearman test over r > 0.
 
     Parameters
     ----------
@@ -275,25 +341,22 @@ def draw_fig09(run_paths_by_ratio: dict, dataset_path) -> Figure:
     n = len(keys)
     fig = Figure(figsize=(8.0, 1.7 * n + 3.2), layout="constrained")
     grid = fig.add_gridspec(n + 2, 1)
-    _map_panels(fig, runs, titles, [grid[k, 0] for k in range(n)])
+    _map_panels(fig, runs, titles, [grid[k, 0] for k in range(n)], {r: run_network(ds) for r, ds in runs.items()},
+                sep=" ")
     ax = fig.add_subplot(grid[n:, 0])
-    draw_seed_trend(ax, load_run(dataset_path), "graph_n_cracks", PERCENT, "random ratio r (%)",
-                    "number of cracks (graph_n_cracks)", where=lambda x: x > 0)
+    draw_seed_trend(ax, load_run(dataset_path), "net_n_segments", PERCENT, "random ratio r (%)",
+                    "crack segments (net_n_segments)", where=lambda x: x > 0)
     ax.set_title(f"({_letter(n)}) cracks against random ratio (trend test over r > 0)", fontsize=9)
     fig.suptitle("Paper Fig. 9: constrained bar, crack maps by random ratio", fontsize=11)
     return fig
 
 
-def _pooled_angles(sources) -> tuple[np.ndarray, np.ndarray]:
-    """All junction angles and the smallest angle per junction, pooled over runs, degrees."""
-    every, smallest = [np.zeros(0)], [np.zeros(0)]
-    for src in sources:
-        ds = load_run(src)
-        cm = crack_map(ds.x0.values, run_bonds(ds), ds.bond_broken.values.astype(bool),
-                       float(ds.attrs["spacing"]), run_domain(ds))
-        every.append(cm.angles.flat())
-        if cm.angles.angles_deg.shape[1]:
-            smallest.append(cm.angles.angles_deg[:, 0])
+def _pooled_angles(networks) -> tuple[np.ndarray, np.ndarray]:
+    """All junction angles (three per degree-3 node) and the smallest angle of each degree-3
+    node, pooled over crack networks, degrees."""
+    every = [np.zeros(0)] + [net.junction_angles_deg for net in networks]
+    smallest = [np.zeros(0)] + [net.junction_angle_sets_deg[np.isfinite(net.junction_angle_sets_deg[:, 0]), 0]
+                                for net in networks]
     return np.concatenate(every), np.concatenate(smallest)
 
 
@@ -303,11 +366,15 @@ def _dataset_runs(ds: xr.Dataset) -> list[str]:
 
 
 def fig10(run_paths, dataset_path, out_stem) -> list[Path]:
-    """Paper Fig 10: four plate crack maps with the first crack marked, and junction angles.
+    """Paper Fig 10: four plate crack maps with the first crack marked, junction angles and types.
 
-    The histogram pools the junction angles of every run of the dataset (its ``run_path``; the
-    mapped runs when those files are missing), all angles filled and the smallest angle of each
-    junction as an outline, with 90 (T) and 120 (Y) degree reference lines.
+    Each map shows the run's crack network (junctions by type) and its numbers in the title:
+    crack segments, cells, T/Y/X junctions and crack density. The histogram pools the junction
+    angles of the crack networks of every run of the dataset (its ``run_path``; the mapped runs
+    when those files are missing), all angles filled and the smallest angle of each degree-3
+    junction as an outline, with 90, 120 and 180 degree reference lines. The last panel: T, Y and
+    X junctions per run (net_n_T, net_n_Y, net_n_X of the dataset; bars the mean, dots the runs),
+    with the mean cells (net_n_cells) and crack density (net_density_per_m) in its title.
 
     Parameters
     ----------
@@ -328,31 +395,69 @@ def fig10(run_paths, dataset_path, out_stem) -> list[Path]:
 
 def draw_fig10(run_paths, dataset_path) -> Figure:
     """The figure of :func:`fig10`, not saved."""
-    runs = {k: load_run(p) for k, p in enumerate(list(run_paths)[:4])}
+    sources = list(run_paths)[:4]
+    runs = {k: load_run(p) for k, p in enumerate(sources)}
+    networks = {k: run_network(ds) for k, ds in runs.items()}
     titles = {k: f"({_letter(k)}) run {k + 1}" for k in runs}
-    fig = Figure(figsize=(12.0, 6.4), layout="constrained")
+    fig = Figure(figsize=(12.0, 7.2), layout="constrained")
     grid = fig.add_gridspec(2, 3)
-    _map_panels(fig, runs, titles, [grid[0, 0], grid[0, 1], grid[1, 0], grid[1, 1]], True)
+    _map_panels(fig, runs, titles, [grid[0, 0], grid[0, 1], grid[1, 0], grid[1, 1]], networks, True)
     ds = load_run(dataset_path)
-    pooled = _dataset_runs(ds) or list(runs.values())
+    mapped = {str(p): networks[k] for k, p in enumerate(sources) if not isinstance(p, xr.Dataset)}
+    listed = _dataset_runs(ds)
+    pooled = [mapped[p] if p in mapped else run_network(load_run(p)) for p in listed] or list(networks.values())
     every, smallest = _pooled_angles(pooled)
-    ax = fig.add_subplot(grid[:, 2])
-    bins = np.arange(0, 181, 10)
+    ax = fig.add_subplot(grid[0, 2])
+    bins = np.arange(0, 361, 10)
     ax.hist(every, bins=bins, color="0.7", label=f"all junction angles ({every.size})")
     ax.hist(smallest, bins=bins, histtype="step", color="C0", lw=1.5,
             label=f"smallest angle per junction ({smallest.size})")
-    for ref, style in ((90, "--"), (120, ":")):
+    for ref, style in ((90, "--"), (120, ":"), (180, "-.")):
         ax.axvline(ref, color="k", ls=style, lw=1, label=f"{ref} degrees")
+    ax.set_xlim(0, 270)
     ax.set_xlabel("angle between crack branches (degrees)")
     ax.set_ylabel("count")
-    ax.set_title(f"({_letter(len(runs))}) junction angles pooled over {len(pooled)} runs", fontsize=9)
+    ax.set_title(f"({_letter(len(runs))}) junction angles of the crack networks, {len(pooled)} runs", fontsize=9)
     ax.legend(fontsize=7)
-    fig.suptitle("Paper Fig. 10: plate crack patterns (top surface), first crack marked", fontsize=11)
+    ax = fig.add_subplot(grid[1, 2])
+    draw_junction_types(ax, ds)
+    ax.set_title(f"({_letter(len(runs) + 1)}) junctions per run; means: {_mean(ds, 'net_n_cells'):.3g} cells, "
+                 f"{_mean(ds, 'net_density_per_m'):.3g} 1/m", fontsize=9)
+    fig.suptitle("Paper Fig. 10: plate crack patterns (top surface), crack network and first crack marked",
+                 fontsize=11)
     return fig
 
 
+def _mean(ds: xr.Dataset, var: str) -> float:
+    """Mean of a dataset variable over its runs (NaN cells left out)."""
+    v = np.asarray(ds[var].values, dtype=np.float64)
+    return float(np.nanmean(v)) if np.isfinite(v).any() else float("nan")
+
+
+def draw_junction_types(ax, ds: xr.Dataset) -> dict:
+    """Bars: mean T, Y and X junctions per run of a study dataset (net_n_T, net_n_Y, net_n_X);
+    dots: each run. Returns {type: mean}."""
+    means = {}
+    for k, kind in enumerate(JUNCTION_STYLE):
+        v = np.asarray(ds[f"net_n_{kind}"].values, dtype=np.float64).ravel()
+        v = v[np.isfinite(v)]
+        means[kind] = float(v.mean()) if v.size else float("nan")
+        ax.bar(k, means[kind], color=JUNCTION_STYLE[kind][1], alpha=0.6, gid=f"junctions:{kind}")
+        ax.plot(np.full(v.size, k), v, "o", ms=3, color="0.3", label="single runs" if k == 0 else None)
+    ax.set_xticks(range(len(JUNCTION_STYLE)), [f"{kind} (net_n_{kind})" for kind in JUNCTION_STYLE])
+    ax.set_ylabel("junctions per run")
+    ax.legend(fontsize=7)
+    return means
+
+
 def fig11(run_paths_by_spacing: dict, dataset_path, out_stem) -> list[Path]:
-    """Paper Fig 11: plate crack maps by particle size, crack count and density against d.
+    """Paper Fig 11: plate crack maps by particle size; crack count, density, cells and junction
+    types against d.
+
+    Each map shows the run's crack network and its numbers in the title. The trend panels show,
+    against d, the crack network's segments (net_n_segments, the CIAS crack count), crack density
+    (net_density_per_m) and cells (net_n_cells), each seed as a dot with the mean and 95 % CI, and
+    the mean T, Y and X junctions per run (net_n_T, net_n_Y, net_n_X).
 
     Parameters
     ----------
@@ -371,20 +476,38 @@ def fig11(run_paths_by_spacing: dict, dataset_path, out_stem) -> list[Path]:
     return save_figure(draw_fig11(run_paths_by_spacing, dataset_path), out_stem)
 
 
+#: The trend panels of Fig 11: (dataset variable, axis label).
+FIG11_TRENDS = (("net_n_segments", "crack segments (net_n_segments)"),
+                ("net_density_per_m", "crack density (net_density_per_m, 1/m)"),
+                ("net_n_cells", "cells (net_n_cells)"))
+
+
 def draw_fig11(run_paths_by_spacing: dict, dataset_path) -> Figure:
     """The figure of :func:`fig11`, not saved."""
     keys = sorted(run_paths_by_spacing, reverse=True)
     runs = {d: load_run(run_paths_by_spacing[d]) for d in keys}
     titles = {d: f"({_letter(k)}) d = {d * MM:g} mm" for k, d in enumerate(keys)}
-    cols = max(len(keys), 2)
-    fig = Figure(figsize=(3.2 * cols, 6.6), layout="constrained")
-    grid = fig.add_gridspec(2, 2 * cols)
-    _map_panels(fig, runs, titles, [grid[0, 2 * k:2 * k + 2] for k in range(len(keys))])
+    panels = len(FIG11_TRENDS) + 1
+    cols = int(np.lcm(max(len(keys), 1), panels))
+    fig = Figure(figsize=(max(3.2 * len(keys), 3.2 * panels), 7.0), layout="constrained")
+    grid = fig.add_gridspec(2, cols)
+    w = cols // max(len(keys), 1)
+    _map_panels(fig, runs, titles, [grid[0, k * w:(k + 1) * w] for k in range(len(keys))],
+                {d: run_network(ds) for d, ds in runs.items()})
     ds = load_run(dataset_path)
-    for k, (metric, label) in enumerate((("graph_n_cracks", "number of cracks (graph_n_cracks)"),
-                                          ("graph_crack_density_per_m", "crack density (1/m)"))):
-        ax = fig.add_subplot(grid[1, k * cols:(k + 1) * cols])
+    w = cols // panels
+    for k, (metric, label) in enumerate(FIG11_TRENDS):
+        ax = fig.add_subplot(grid[1, k * w:(k + 1) * w])
         draw_seed_trend(ax, ds, metric, MM, "particle spacing d (mm)", label)
         ax.set_title(f"({_letter(len(keys) + k)}) {label.split(' (')[0]} against particle size", fontsize=9)
-    fig.suptitle("Paper Fig. 11: plate cracks for different particle sizes", fontsize=11)
+    ax = fig.add_subplot(grid[1, (panels - 1) * w:])
+    dim = study_param_dim(ds)
+    for kind, (marker, color) in JUNCTION_STYLE.items():
+        mean = ds[f"net_n_{kind}"].transpose(dim, "seed").mean("seed").values
+        ax.plot(ds[dim].values * MM, mean, marker + "-", color=color, label=f"{kind} (net_n_{kind})")
+    ax.set_xlabel("particle spacing d (mm)")
+    ax.set_ylabel("junctions per run (mean over seeds)")
+    ax.legend(fontsize=7)
+    ax.set_title(f"({_letter(len(keys) + panels - 1)}) junction types against particle size", fontsize=9)
+    fig.suptitle("Paper Fig. 11: plate cracks for different particle sizes (crack network)", fontsize=11)
     return fig

@@ -42,8 +42,9 @@ def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, 
     tolerance = TOLERANCE if tolerance is None else tolerance
     choice = choose_settings(rows, tolerance)
     tol = ", ".join(f"{PROBES.get(k, METRICS.get(k, k))} <= {v:g}" for k, v in tolerance.items())
-    out = [f"{note}Tolerances (relative for crack count, density and strain; absolute for the first-crack "
-           f"w and position, a fraction of the half-length): {tol}; a "
+    out = [f"{note}Tolerances (relative for the damage fragment count and density (graph_n_cracks, "
+           "graph_crack_density_per_m: broken-bond clusters, the statistics the defaults were chosen on) and "
+           f"strain; absolute for the first-crack w and position, a fraction of the half-length): {tol}; a "
            "statistic counts as met when its error is within 2 seed standard errors of the reference. "
            "The front's choice is the setting with the least work (particle-steps) that meets them.", ""]
     body = []
@@ -52,7 +53,8 @@ def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, 
         c = choice.get(knob, {})
         errs = []
         if d is not None:
-            for m in ("graph_n_cracks", "graph_crack_density_per_m", "first_crack_w",
+            for m in ("net_n_segments", "net_density_per_m", "graph_n_cracks", "graph_crack_density_per_m",
+                      "first_crack_w",
                       "first_crack_offset_from_middle", "free_shrinkage_error", "wave_speed_error"):
                 r = row_at(rows, knob, float(d), m)
                 if r is not None:
@@ -86,7 +88,7 @@ def quasi_static_section(table_path, tau_knob="solver.tau_periods", hold_knob="s
     rows = read_table(table_path)
     stats = ("graph_crack_density_per_m", "graph_n_cracks")
 
-    def series(knob, values):
+    def series(knob, values, stats=stats):
         parts = []
         for v in values:
             rs = [row_at(rows, knob, v, m) for m in stats]
@@ -99,11 +101,16 @@ def quasi_static_section(table_path, tau_knob="solver.tau_periods", hold_knob="s
     tau = sorted({r["value"] for r in rows if r["knob"] == tau_knob})
     if tau:
         ref = [row_at(rows, tau_knob, tau[-1], m) for m in stats]
-        lines.append("Crack density / crack count against the slowest drying (tau = " + f"{tau[-1]:g} T1), "
+        lines.append("Damage density / damage fragment count (graph_crack_density_per_m / graph_n_cracks, "
+                     "on which the tolerances are stated) against the slowest drying (tau = " + f"{tau[-1]:g} T1), "
                      "by tau in T1: " + series(tau_knob, tau) +
                      (f"; the reference's seed standard errors are "
                       f"{' / '.join(_fmt(r['reference_sem'], True) if r else 'n/a' for r in ref)}."
                       if any(ref) else "."))
+        net = ("net_density_per_m", "net_n_segments")
+        if any(row_at(rows, tau_knob, tau[-1], m) for m in net):
+            lines[-1] += (" The crack network's density / crack segments (net_density_per_m / net_n_segments, "
+                          "reported beside them, not decided on): " + series(tau_knob, tau, net) + ".")
     hold = sorted({r["value"] for r in rows if r["knob"] == hold_knob})
     if hold:
         lines.append("Holding the drying after each spring failure (hold in T1, same reference): " +

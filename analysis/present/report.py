@@ -22,12 +22,33 @@ CAPTIONS = {
     "fig03": "Shrinkage strains of the free bar against water content, with the saturation line and the "
              "calibration point.",
     "fig08": "The free bar at its first and last saved frame (displacement magnification stated on the figure).",
-    "fig09": "Crack maps of the constrained bar for each random ratio, and the crack count against the random "
-             "ratio over seeds (mean and confidence interval).",
-    "fig10": "Crack maps of the plate with the first crack marked, and the junction angles pooled over runs.",
-    "fig11": "Crack maps of the plate for each particle size, and crack count and crack density against the "
-             "particle size over seeds.",
+    "fig09": "Crack maps of the constrained bar for each random ratio with the crack network (blue; junctions "
+             "by type), and the crack count (crack segments, net_n_segments) against the random ratio over seeds "
+             "(mean and confidence interval).",
+    "fig10": "Crack maps of the plate with the crack network and the first crack marked (cells, crack segments, "
+             "T/Y/X junctions and crack density of each run in its title), the junction angles of the crack "
+             "networks pooled over runs, and the T, Y and X junctions per run.",
+    "fig11": "Crack maps of the plate for each particle size with the crack network, and crack segments, crack "
+             "density, cells and junction types (net_*) against the particle size over seeds.",
 }
+
+
+def crack_metrics_note() -> str:
+    """The paragraph on where the report's crack numbers come from (numbers from the analysis
+    defaults, dlsm.analysis.measure.crack_network.DEFAULTS)."""
+    from dlsm.analysis.measure.crack_network import DEFAULTS
+
+    mm = 1e3
+    return ("Crack metrics: crack counts, lengths, densities, cells, junction types and angles come from "
+            "`dlsm.analysis.crack_network` (the per-run `net_*` metrics): cracks are the broken bonds that "
+            f"opened (at least {DEFAULTS['opening_min_m'] * mm:g} mm), drawn in the deformed body at a physical "
+            f"pixel size of {DEFAULTS['pixel_m'] * mm:g} mm, gaps under {DEFAULTS['close_m'] * mm:g} mm bridged, "
+            "skeletonised and measured with skan; a crack is a segment between nodes (the CIAS count), "
+            f"T and Y junctions are told apart by their largest angle ({DEFAULTS['t_angle_deg']:g} degrees). "
+            "The older `graph_*` and `raster_*` counts (e.g. `graph_n_cracks`, every cluster of broken bonds, and "
+            "`graph_crack_length_m`, broken bonds times a fixed length) count broken springs and their fragments "
+            "whether they opened or not: they are damage measures, not cracks, and the report uses them only as "
+            "such (broken springs, C2, C7, the numerical tolerances).")
 
 
 def _cell(value) -> str:
@@ -106,8 +127,9 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
     notes : dict
         ``differences`` (list of str, required), optional ``title``, ``paper``, ``how`` (how the
         results were produced, e.g. the command), ``captions`` (dict figure id -> caption),
-        ``date``, ``git_commit``, ``sections`` (list of (title, Markdown lines), placed after
-        the figures).
+        ``date``, ``git_commit``, ``crack_metrics`` (a paragraph on the crack metrics, e.g.
+        :func:`crack_metrics_note`, placed before the figures), ``sections`` (list of (title,
+        Markdown lines), placed after the figures).
 
     Returns
     -------
@@ -127,6 +149,8 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
     studies = ", ".join(f"{key} (study {ds.attrs.get('study', key)})" for key, ds in datasets.items())
     lines += [f"- git commit: {', '.join(commits) if commits else 'unknown'}", f"- date: {date}",
               f"- datasets: {studies or '(none)'}", ""]
+    if notes.get("crack_metrics"):
+        lines += [str(notes["crack_metrics"]), ""]
     lines += ["## Figures", ""]
     for fid, paths in figures.items():
         lines += _figure_section(fid, paths, out_dir, claims, notes.get("captions", {}))

@@ -18,7 +18,7 @@ from dlsm.analysis.present.numerics_report import (
     simplifications_section,
     speed_error_caption,
 )
-from dlsm.analysis.present.report import build_report
+from dlsm.analysis.present.report import build_report, crack_metrics_note
 from dlsm.analysis.study.claims import evaluate_claims, write_claims_csv
 from dlsm.analysis.study.speed_error import KNOBS, PURPOSES
 from dlsm.dataset import load_run
@@ -45,12 +45,14 @@ DIFFERENCES = [
     "The random ratio selects weak water bonds (air entry at kappa sigma_s*); the paper does not say "
     "how much lower their threshold is.",
     "The 2D plan view stands in for thin layers (Fig 9 bar, Fig 11 plate), as DESIGN section 4 plans.",
-    "Particle size (C6): crack count and density grow as d shrinks, but in this model crack spacing "
-    "scales with the lattice spacing (density about 1/d), so the trend measures the model's resolution "
-    "dependence as much as the physics the paper invokes (finer pores); no pore-size law is modelled.",
-    "Plates (C5): the first crack is not at a corner in our runs and junction angles cluster below 90 "
-    "degrees (T and Y mixed); 3D plates use 0.2 d jitter because 0.05 d leaves cracks along the cubic "
-    "lattice's face diagonals.",
+    "Particle size (C6): the claim is decided on the crack network's density (net_density_per_m, in "
+    "physical units, claims table). In a lattice model the broken-spring damage scales with the lattice "
+    "(graph_crack_density_per_m is about 1/d by construction), so only the crack network's trend can speak "
+    "to the physics the paper invokes (finer pores); no pore-size law is modelled.",
+    "Plates (C5): the first crack is not at a corner in our runs; the junction-angle rule of C5 is still "
+    "decided on the damage skeleton's angles (raster_junction_min_angle_mean_deg), the crack network's T, Y "
+    "and X junctions are reported beside it (Fig 10); 3D plates use 0.2 d jitter because 0.05 d leaves "
+    "cracks along the cubic lattice's face diagonals.",
     "Packings are jittered by 0.05 d only: with 0.1 d or more, the disorder of the packing alone "
     "stretches some bonds past air entry before the end of drying, so r = 0 would crack.",
 ]
@@ -133,7 +135,7 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
     for png in figure_paths:
         stem = Path(png).with_suffix("")
         figures[stem.name] = [Path(f"{stem}.png"), Path(f"{stem}.pdf")]
-    notes = {"differences": differences(calibration), "captions": {}}
+    notes = {"differences": differences(calibration), "captions": {}, "crack_metrics": crack_metrics_note()}
     if speed_error_table is not None:
         def defaults_of(study):
             return {k: _get(scenes[paper[study]], k) for k in KNOBS}

@@ -1,4 +1,7 @@
-"""Trend figure of any one-parameter study: crack statistics against the swept value (mean, 95 % CI)."""
+"""Trend figure of any one-parameter study: crack statistics against the swept value (mean, 95 % CI).
+
+The crack count and density are the crack network's (net_n_segments, net_density_per_m:
+dlsm.analysis.crack_network); broken springs (graph_n_broken_bonds) are damage."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -10,8 +13,9 @@ from dlsm.analysis.study.aggregate import study_param_dim
 from dlsm.analysis.study.statistics import mean_confidence_interval, trend_test
 from dlsm.dataset import load_run
 
-PANELS = [("graph_n_cracks", "cracks"), ("graph_n_broken_bonds", "broken springs"),
-          ("graph_clod_area_mean_m2", "mean clod area [m$^2$]"), ("first_crack_w", "w at first crack")]
+PANELS = [("net_n_segments", "crack segments (net_n_segments)"),
+          ("net_density_per_m", "crack density [1/m] (net_density_per_m)"),
+          ("graph_n_broken_bonds", "broken springs (damage)"), ("first_crack_w", "w at first crack")]
 
 
 def sweep_figure(dataset_path, out_stem) -> list[Path]:

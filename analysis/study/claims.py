@@ -5,6 +5,11 @@ Every claim gives one row: ``claim`` (id), ``statement`` (the claim and its deci
 missing), ``measured`` (the numbers over seeds as one readable line), ``n_runs`` and the numbers
 the decision used. Inputs are the aggregated study datasets (dims (<param>, seed), one variable
 per crack metric) and, for C1, the free-drying run files.
+
+Crack counts, lengths and densities are the crack network's (``net_*``: dlsm.analysis.crack_network,
+cracks from openings at a physical pixel size); the graph_* counts are damage (broken-bond
+fragments) and decide only C1, C2 and which runs ran. The metrics of each claim are fixed below,
+before the data.
 """
 
 from __future__ import annotations
@@ -28,23 +33,35 @@ C5_CORNER_SHARE = 0.75  # share of plate runs whose first crack is near a corner
 C5_ANGLE_RANGE = (80.0, 100.0)  # mean smallest junction angle, degrees
 ALPHA = 0.05  # significance level of the trend tests
 
+#: Metrics of the crack claims (fixed before the data). C3: the crack count and the total length,
+#: whose ratio per run is the mean crack-segment length (the size of a crack).
+C3_METRICS = {"count": "net_n_segments", "length": "net_total_length_m"}
+#: C5: first-crack position and the junction-angle statistic of the rule (the crack network's
+#: junction types are reported beside it, not decided on).
+C5_METRICS = {"corner": "first_crack_corner_distance", "min_angle": "raster_junction_min_angle_mean_deg",
+              "right_angle": "raster_frac_right_angle_junctions",
+              "types": ("net_n_T", "net_n_Y", "net_n_X")}
+#: C6: crack density decides, the crack count is reported beside it.
+C6_METRICS = {"density": "net_density_per_m", "count": "net_n_segments"}
+
 STATEMENTS = {
     "C1": ("fig03", "Free drying follows the calibrated strain curve and never cracks. Rule: in every free run "
            f"max |strain_length - eps_s| < {C1_MAX_STRAIN_ERROR} and no spring breaks."),
     "C2": ("fig09", "A homogeneous soil (random ratio r = 0) does not crack. Rule: every seed at r = 0 has "
            "graph_n_broken_bonds == 0."),
     "C3": ("fig09", "More heterogeneity gives more, smaller cracks. Rule: over the runs with r > 0, Spearman "
-           f"rho(graph_n_cracks, r) > 0 with p < {ALPHA}, and rho(crack_length_mean_m, r) < 0 (mean length per "
-           "crack: the crack networks of this model rarely close cells, so clod areas do not measure size)."),
+           f"rho({C3_METRICS['count']}, r) > 0 with p < {ALPHA} (crack segments of the crack network, the CIAS "
+           f"crack count), and rho(mean crack-segment length {C3_METRICS['length']} / {C3_METRICS['count']}, "
+           "r) < 0 (a restrained bar splits into pieces rather than cells, so cell areas do not measure size)."),
     "C4": ("fig09", "The first crack of the bar is not at its middle. Rule: over runs with a crack, the lower "
            "95 % CI bound of the mean first_crack_offset_from_middle (0 = middle, 1 = an end) exceeds "
            f"{C4_MIN_OFFSET}."),
     "C5": ("fig10", "Plate cracks start near a corner and meet at about right angles. Rule: first crack to "
            f"the nearest corner / half the diagonal < {C5_CORNER_DISTANCE} in at least "
            f"{C5_CORNER_SHARE:.0%} of the plate runs, and the mean smallest junction angle "
-           f"(raster_junction_min_angle_mean_deg) within {C5_ANGLE_RANGE[0]:g}-{C5_ANGLE_RANGE[1]:g} degrees."),
-    "C6": ("fig11", "Smaller particles crack more. Rule: Spearman rho(graph_crack_density_per_m, spacing) < 0 "
-           f"with p < {ALPHA}."),
+           f"({C5_METRICS['min_angle']}) within {C5_ANGLE_RANGE[0]:g}-{C5_ANGLE_RANGE[1]:g} degrees."),
+    "C6": ("fig11", f"Smaller particles crack more. Rule: Spearman rho({C6_METRICS['density']}, spacing) < 0 "
+           f"with p < {ALPHA} (crack length of the crack network per unit area)."),
     "C7": ("", "No spring breaks before air entry at that bond. Rule: frac_spring_after_water == 1 and "
            "n_spring_failures_intact_water == 0 in every run (with spring failures) of every dataset."),
 }
@@ -163,28 +180,38 @@ def _per_param_text(ds: xr.Dataset, var: str, scale: float, unit: str) -> str:
     return "; ".join(parts)
 
 
+def _mean_segment_length(ds: xr.Dataset) -> np.ndarray:
+    """Mean crack-segment length of every run (C3_METRICS length / count; NaN with no segment)."""
+    n, length = _flat(ds, C3_METRICS["count"]), _flat(ds, C3_METRICS["length"])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(n > 0, length / np.where(n > 0, n, 1.0), np.nan)
+
+
 def claim_c3(bar: xr.Dataset | None) -> dict:
-    """C3: Spearman trends of crack count (up) and mean crack length (down) with r > 0."""
+    """C3: Spearman trends of crack count (up) and mean crack-segment length (down) with r > 0."""
     if bar is None:
         return _no_data("C3", "no bar dataset")
+    count = C3_METRICS["count"]
     r, ok = _param_flat(bar), _ran(bar)
     sel = ok & (r > 0)
-    cracks = trend_test(r[sel], _flat(bar, "graph_n_cracks")[sel])
-    area = trend_test(r[sel], _flat(bar, "crack_length_mean_m")[sel])
+    cracks = trend_test(r[sel], _flat(bar, count)[sel])
+    size = _mean_segment_length(bar)[sel]
+    keep = np.isfinite(size)
+    length = trend_test(r[sel][keep], size[keep])
     if not np.isfinite(cracks["spearman_rho"]):
         return _row("C3", None, f"no data: crack-count trend undefined (n = {cracks['n']} runs with r > 0, "
-                    "or a constant count)", cracks["n"])
+                    f"or a constant {count})", cracks["n"])
     more = cracks["spearman_rho"] > 0 and cracks["spearman_p"] < ALPHA
     if not more:
         holds = False
     else:  # undecided when the size trend is undefined (e.g. constant length)
-        holds = bool(area["spearman_rho"] < 0) if np.isfinite(area["spearman_rho"]) else None
-    text = (f"graph_n_cracks vs r: Spearman rho = {_g(cracks['spearman_rho'])} (p = {_g(cracks['spearman_p'], 2)}); "
-            f"crack_length_mean_m vs r: rho = {_g(area['spearman_rho'])} (p = {_g(area['spearman_p'], 2)}); "
-            f"n = {cracks['n']} runs with r > 0; mean cracks per run (95 % CI) by r: "
-            f"{_per_param_text(bar, 'graph_n_cracks', 100, '%')}")
+        holds = bool(length["spearman_rho"] < 0) if np.isfinite(length["spearman_rho"]) else None
+    text = (f"{count} vs r: Spearman rho = {_g(cracks['spearman_rho'])} (p = {_g(cracks['spearman_p'], 2)}); "
+            f"mean crack-segment length ({C3_METRICS['length']} / {count}) vs r: rho = {_g(length['spearman_rho'])} "
+            f"(p = {_g(length['spearman_p'], 2)}, n = {length['n']} runs with a segment); n = {cracks['n']} runs "
+            f"with r > 0; mean {count} per run (95 % CI) by r: {_per_param_text(bar, count, 100, '%')}")
     return _row("C3", holds, text, cracks["n"], rho_cracks=cracks["spearman_rho"], p_cracks=cracks["spearman_p"],
-                rho_crack_length=area["spearman_rho"], p_crack_length=area["spearman_p"])
+                rho_crack_length=length["spearman_rho"], p_crack_length=length["spearman_p"])
 
 
 def claim_c4(bar: xr.Dataset | None) -> dict:
@@ -204,8 +231,8 @@ def claim_c4(bar: xr.Dataset | None) -> dict:
 
 def _corner_distance(plate: xr.Dataset) -> np.ndarray | None:
     """First crack to the nearest plan corner / half the diagonal, per run (NaN: no crack)."""
-    if "first_crack_corner_distance" in plate:
-        return _flat(plate, "first_crack_corner_distance")
+    if C5_METRICS["corner"] in plate:
+        return _flat(plate, C5_METRICS["corner"])
     paths = _flat_paths(plate)
     x, y = _flat(plate, "first_crack_x_m"), _flat(plate, "first_crack_y_m")
     out = np.full(x.size, np.nan)
@@ -231,11 +258,17 @@ def claim_c5(plate: xr.Dataset | None) -> dict:
         return _no_data("C5", "first-crack positions or plate size missing")
     near = np.isfinite(dist[ok]) & (dist[ok] < C5_CORNER_DISTANCE)
     share = near.mean()
-    ang = mean_confidence_interval(_flat(plate, "raster_junction_min_angle_mean_deg")[ok])
-    right = mean_confidence_interval(_flat(plate, "raster_frac_right_angle_junctions")[ok])
+    ang = mean_confidence_interval(_flat(plate, C5_METRICS["min_angle"])[ok])
+    right = mean_confidence_interval(_flat(plate, C5_METRICS["right_angle"])[ok])
     text = (f"first crack near a corner in {int(near.sum())} of {int(ok.sum())} runs "
             f"(corner distance / half diagonal {_ci_text(mean_confidence_interval(dist[ok]))}); "
-            f"smallest junction angle {_ci_text(ang)} degrees; share of right-angle junctions {_ci_text(right)}")
+            f"smallest junction angle ({C5_METRICS['min_angle']}) {_ci_text(ang)} degrees; share of right-angle "
+            f"junctions {_ci_text(right)}")
+    types = [np.nansum(_flat(plate, k)[ok]) for k in C5_METRICS["types"]]
+    if all(k in plate for k in C5_METRICS["types"]):
+        t, y, x = types
+        text += (f"; crack-network junctions over the runs: T {int(t)}, Y {int(y)}, X {int(x)} "
+                 f"(T share of degree-3 junctions {_g(t / (t + y)) if t + y > 0 else 'n/a'})")
     if ang["n"] == 0:
         return _row("C5", None, "no data: no junctions; " + text, int(ok.sum()), corner_share=share)
     in_range = C5_ANGLE_RANGE[0] <= ang["mean"] <= C5_ANGLE_RANGE[1]
@@ -247,16 +280,18 @@ def claim_c6(sizes: xr.Dataset | None) -> dict:
     """C6: crack density falls with particle spacing."""
     if sizes is None:
         return _no_data("C6", "no particle-size dataset")
+    density, count = C6_METRICS["density"], C6_METRICS["count"]
     d, ok = _param_flat(sizes), _ran(sizes)
-    dens = trend_test(d[ok], _flat(sizes, "graph_crack_density_per_m")[ok])
-    cracks = trend_test(d[ok], _flat(sizes, "graph_n_cracks")[ok])
+    dens = trend_test(d[ok], _flat(sizes, density)[ok])
+    cracks = trend_test(d[ok], _flat(sizes, count)[ok])
     if not np.isfinite(dens["spearman_rho"]):
-        return _row("C6", None, f"no data: trend undefined (n = {dens['n']} runs, or constant crack density)",
+        return _row("C6", None, f"no data: trend undefined (n = {dens['n']} runs, or a constant {density})",
                     dens["n"])
-    text = (f"graph_crack_density_per_m vs spacing: Spearman rho = {_g(dens['spearman_rho'])} "
-            f"(p = {_g(dens['spearman_p'], 2)}); graph_n_cracks vs spacing: rho = {_g(cracks['spearman_rho'])} "
-            f"(p = {_g(cracks['spearman_p'], 2)}); n = {dens['n']} runs; mean crack density (1/m, 95 % CI) by d: "
-            f"{_per_param_text(sizes, 'graph_crack_density_per_m', 1e3, 'mm')}")
+    text = (f"{density} vs spacing: Spearman rho = {_g(dens['spearman_rho'])} "
+            f"(p = {_g(dens['spearman_p'], 2)}); {count} vs spacing: rho = {_g(cracks['spearman_rho'])} "
+            f"(p = {_g(cracks['spearman_p'], 2)}); n = {dens['n']} runs; mean {density} (1/m, 95 % CI) by d: "
+            f"{_per_param_text(sizes, density, 1e3, 'mm')}; mean {count} by d: "
+            f"{_per_param_text(sizes, count, 1e3, 'mm')}")
     holds = dens["spearman_rho"] < 0 and dens["spearman_p"] < ALPHA
     return _row("C6", holds, text, dens["n"], rho_density=dens["spearman_rho"], p_density=dens["spearman_p"],
                 rho_cracks=cracks["spearman_rho"], p_cracks=cracks["spearman_p"])

@@ -26,9 +26,14 @@ from dlsm.atomic import atomic_write
 from dlsm.dataset import load_run
 
 #: Crack statistics (dataset variables) and their labels.
+#: The crack count and density are the crack network's (net_*, dlsm.analysis.crack_network); the
+#: graph_* counts are damage (broken-bond fragments), kept because the tolerances (fixed when the
+#: defaults were chosen) are stated on them.
 METRICS = {
-    "graph_n_cracks": "crack count",
-    "graph_crack_density_per_m": "crack density",
+    "net_n_segments": "crack segments",
+    "net_density_per_m": "crack density",
+    "graph_n_cracks": "damage fragments",
+    "graph_crack_density_per_m": "damage density",
     "first_crack_w": "first-crack w",
     "first_crack_offset_from_middle": "first-crack position",
     "graph_n_pieces": "pieces (cells)",

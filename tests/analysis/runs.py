@@ -9,7 +9,7 @@ import xarray as xr
 
 import dlsm
 from dlsm.analysis import crack_metrics
-from dlsm.analysis.measure.run_metrics import run_arrays
+from dlsm.analysis.measure.run_metrics import network_metrics, run_arrays
 from dlsm.dataset import load_run
 
 DEMO = Path(__file__).resolve().parents[2] / "config" / "scenes" / "demo.yaml"
@@ -29,12 +29,14 @@ def run(path: Path, **overrides) -> Path:
 
 
 def metrics_of(path, water_fail_step=None) -> dict:
-    """crack_metrics of a run file (optionally with altered water-bond failure steps) and its wall time."""
+    """crack_metrics and the crack network (net_*) of a run file, as the workflow's per-run analysis
+    (optionally with altered water-bond failure steps), and its wall time."""
     ds = load_run(path)
     a = run_arrays(ds)
     m = crack_metrics(a["x0"], a["bonds"], a["broken"], a["d"], a["domain"], events=a["events"],
                       spring_fail_step=a["spring_fail_step"],
                       water_fail_step=a["water_fail_step"] if water_fail_step is None else water_fail_step)
+    m.update(network_metrics(ds))
     m["wall_time_s"] = float(ds.attrs["wall_time_s"])
     return m
 

@@ -1,5 +1,6 @@
-"""The paper's Figures 3 and 8-11: what each draws (lines, points, panels, labels) equals the runs
-and study datasets it is given; the files are real PDF and PNG of that figure."""
+"""The paper's Figures 3 and 8-11: what each draws (lines, points, bars, panels, labels) equals the
+runs and study datasets it is given (crack numbers: the crack network, net_*); the files are real
+PDF and PNG of that figure."""
 from __future__ import annotations
 
 import struct
@@ -9,17 +10,20 @@ import pytest
 from matplotlib.collections import LineCollection, PathCollection
 from matplotlib.container import ErrorbarContainer
 
-from dlsm.analysis.measure.crack_map import crack_map
 from dlsm.analysis.measure.first_crack import first_crack
-from dlsm.analysis.measure.run_metrics import run_bonds, run_domain, run_events
+from dlsm.analysis.measure.run_metrics import network_metrics, run_bonds, run_domain, run_events
 from dlsm.analysis.present.figure_io import DPI
 from dlsm.analysis.present.figures import (
+    FIG11_TRENDS,
     draw_fig03,
     draw_fig08,
     draw_fig09,
     draw_fig10,
     draw_fig11,
     fig03,
+    junction_types,
+    network_title,
+    run_network,
 )
 from dlsm.dataset import load_run
 
@@ -40,6 +44,34 @@ def _strain_lines(ax):
 def _broken_segments(ax) -> int:
     (coll,) = [c for c in ax.collections if isinstance(c, LineCollection)]
     return len(coll.get_segments())
+
+
+def _dataset_value(ds, path, var) -> float:
+    """A dataset variable at the run whose run_path is `path`."""
+    (i, j) = np.argwhere(ds.run_path.values == str(path))[0]
+    return float(ds[var].values[i, j])
+
+
+def _check_network_map(ax, path, ds):
+    """A map draws its run's crack network (the crack drawing, the junctions by type) and its title
+    gives the network's numbers, which are the dataset's net_* values of that run."""
+    run = load_run(path)
+    net = run_network(run)
+    (image,) = [im for im in ax.get_images() if im.get_gid() == "crack_network"]
+    np.testing.assert_array_equal(~np.ma.getmaskarray(image.get_array()), net.images["crack"])
+    types = junction_types(net)
+    for kind in "TYX":
+        (line,) = [ln for ln in ax.get_lines() if ln.get_gid() == f"junctions:{kind}"]
+        np.testing.assert_allclose(np.column_stack([line.get_xdata(), line.get_ydata()]).reshape(-1, 2),
+                                   net.junction_positions_m[types == kind] * 1e3)
+        assert len(line.get_xdata()) == getattr(net, f"n_{kind}") == _dataset_value(ds, path, f"net_n_{kind}")
+    for var in ("n_segments", "n_cells", "density_per_m"):
+        assert getattr(net, var) == pytest.approx(_dataset_value(ds, path, f"net_{var}"))
+    assert network_title(net) in ax.get_title()
+    assert f"{net.n_segments} crack segments, {net.n_cells} cells" in ax.get_title()
+    broken = int(network_metrics(run)["net_n_broken_bonds"])
+    assert _broken_segments(ax) == broken and ax.get_title().endswith(f"{broken} broken springs (damage)")
+    return net
 
 
 def _trend(ax):
@@ -119,51 +151,78 @@ def test_fig09_maps_each_ratio_and_the_crack_trend(data):
     order = sorted(r for r in RATIOS if r > 0) + [0.0]
     assert len(maps) == len(order)
     for ax, r in zip(maps, order):
-        broken = int(load_run(data.bar[r, 1]).bond_broken.values.sum())  # 2D: every spring is on top
-        assert _broken_segments(ax) == broken
-        assert ax.get_title().endswith(f"r = {r * 100:g} %: {broken} broken springs")
+        _check_network_map(ax, data.bar[r, 1], ds)  # 2D: every spring is on top
+        assert ax.get_title().startswith(f"({'abcde'[order.index(r)]}) r = {r * 100:g} %: ")
     x, mean, seeds = _trend(trend)
     np.testing.assert_allclose(x, ds.random_ratio.values * 100)
-    np.testing.assert_allclose(mean, ds.graph_n_cracks.mean("seed").values)
+    np.testing.assert_allclose(mean, ds.net_n_segments.mean("seed").values)
     assert len(seeds) == len(SEEDS)
-    np.testing.assert_allclose(seeds[1].get_ydata(), ds.graph_n_cracks.values[:, 1])
+    np.testing.assert_allclose(seeds[1].get_ydata(), ds.net_n_segments.values[:, 1])
     assert trend.get_xlabel() == "random ratio r (%)"
-    assert trend.get_ylabel() == "number of cracks (graph_n_cracks)"
+    assert trend.get_ylabel() == "crack segments (net_n_segments)"
 
 
 def test_fig10_maps_four_plates_with_first_cracks_and_pools_junction_angles(data):
     ds = data.datasets["plate"]
     fig = draw_fig10(data.plate, ds)
-    *maps, hist = fig.axes
+    *maps, hist, types = fig.axes
     assert len(maps) == 4
     cracked = 0
+    nets = []
     for ax, path in zip(maps, data.plate):
         run = load_run(path)
         fc = first_crack(run_events(run), run.x0.values, run_bonds(run), run_domain(run))
         stars = [ln for ln in ax.get_lines() if ln.get_marker() == "*"]
         assert len(stars) == (fc["first_crack_bond"] >= 0)
         cracked += len(stars)
+        nets.append(_check_network_map(ax, path, ds))  # 3D: the top layer's network and springs
     assert cracked, "the demo plates are expected to crack"
-    every = np.concatenate([crack_map(r.x0.values, run_bonds(r), r.bond_broken.values.astype(bool),
-                                      float(r.attrs["spacing"]), run_domain(r)).angles.flat()
-                            for r in map(load_run, data.plate)])
-    heights = [p.get_height() for p in hist.patches if hasattr(p, "get_height")]
-    assert sum(heights) == np.sum(every <= 180)  # the bins end at 180 degrees
-    assert hist.get_legend().get_texts()[0].get_text() == f"all junction angles ({every.size})"
-    assert sorted(ln.get_xdata()[0] for ln in hist.get_lines()) == [90, 120]
+    # The histogram: the junction angles of the crack networks of the dataset's runs.
+    every = np.concatenate([n.junction_angles_deg for n in nets])
+    smallest = np.concatenate([n.junction_angle_sets_deg[np.isfinite(n.junction_angle_sets_deg[:, 0]), 0]
+                               for n in nets])
+    assert every.size == 3 * sum(n.n_T + n.n_Y for n in nets)
+    filled = [p for p in hist.patches if p.get_fill()]
+    counts, _ = np.histogram(every, bins=np.arange(0, 361, 10))
+    np.testing.assert_allclose([p.get_height() for p in filled], counts)
+    legend = [t.get_text() for t in hist.get_legend().get_texts()]
+    assert legend[:2] == [f"all junction angles ({every.size})", f"smallest angle per junction ({smallest.size})"]
+    assert sorted(ln.get_xdata()[0] for ln in hist.get_lines()) == [90, 120, 180]
     assert hist.get_xlabel() == "angle between crack branches (degrees)" and hist.get_ylabel() == "count"
+    # The junction types: the dataset's mean net_n_T, net_n_Y, net_n_X per run.
+    bars = [p for p in types.patches]
+    np.testing.assert_allclose([b.get_height() for b in bars], [float(ds[f"net_n_{k}"].mean()) for k in "TYX"])
+    assert f"{float(ds.net_n_cells.mean()):.3g} cells" in types.get_title()
+    assert f"{float(ds.net_density_per_m.mean()):.3g} 1/m" in types.get_title()
 
 
-def test_fig11_maps_each_spacing_and_both_trends(data):
+def test_fig11_maps_each_spacing_and_the_network_trends(data):
     ds = data.datasets["sizes"]
     fig = draw_fig11({sp: data.sizes[sp, 1] for sp in SPACINGS}, ds)
     maps, trends = fig.axes[:len(SPACINGS)], fig.axes[len(SPACINGS):]
-    assert len(trends) == 2
+    assert len(trends) == len(FIG11_TRENDS) + 1
     for ax, sp in zip(maps, sorted(SPACINGS, reverse=True)):
-        broken = int(load_run(data.sizes[sp, 1]).bond_broken.values.sum())
-        assert _broken_segments(ax) == broken and f"d = {sp * 1e3:g} mm" in ax.get_title()
-    for ax, metric in zip(trends, ("graph_n_cracks", "graph_crack_density_per_m")):
+        _check_network_map(ax, data.sizes[sp, 1], ds)
+        assert f"d = {sp * 1e3:g} mm" in ax.get_title()
+    for ax, (metric, label) in zip(trends, FIG11_TRENDS):
         x, mean, seeds = _trend(ax)
         np.testing.assert_allclose(x, ds.spacing.values * 1e3)
         np.testing.assert_allclose(mean, ds[metric].mean("seed").values)
+        np.testing.assert_allclose(seeds[0].get_ydata(), ds[metric].values[:, 0])
         assert len(seeds) == len(SEEDS) and ax.get_xlabel() == "particle spacing d (mm)"
+        assert ax.get_ylabel() == label
+    assert [m for m, _ in FIG11_TRENDS] == ["net_n_segments", "net_density_per_m", "net_n_cells"]
+    junctions = trends[-1]
+    lines = {ln.get_label(): ln for ln in junctions.get_lines()}
+    for kind in "TYX":
+        line = lines[f"{kind} (net_n_{kind})"]
+        np.testing.assert_allclose(line.get_xdata(), ds.spacing.values * 1e3)
+        np.testing.assert_allclose(line.get_ydata(), ds[f"net_n_{kind}"].mean("seed").values)
+
+
+def test_run_network_is_the_per_run_metric(data):
+    """The networks the figures draw are the ones the per-run metrics measure (2D and 3D)."""
+    for path in (data.bar[0.5, 1], data.plate[0]):
+        run = load_run(path)
+        assert {f"net_{k}": v for k, v in run_network(run).as_dict().items()} == pytest.approx(
+            network_metrics(run), nan_ok=True)

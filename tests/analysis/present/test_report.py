@@ -76,3 +76,8 @@ def test_make_report_takes_plain_paths_and_values(data, figures, tmp_path):
     for fid in names:
         assert f"![{fid}](" in text
     assert "Speed against error" not in text  # no table given: no section
+    # The paragraph on the crack metrics: the crack network, the old counts as damage.
+    para = next(line for line in text.splitlines() if line.startswith("Crack metrics:"))
+    assert "`dlsm.analysis.crack_network`" in para and "skan" in para and "physical pixel size of 0.25 mm" in para
+    assert "`graph_n_cracks`" in para and "damage measures" in para
+    assert text.index("Crack metrics:") < text.index("## Figures")

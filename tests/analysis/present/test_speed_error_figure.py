@@ -12,7 +12,7 @@ def test_one_panel_per_statistic_and_one_point_per_setting():
     rows = knob_rows(knob_dataset(), "max")
     fig = draw_speed_error(rows)
     panels = [ax for ax in fig.axes if ax.axison]
-    assert [ax.get_title() for ax in panels] == ["crack count", "first-crack w"]
+    assert [ax.get_title() for ax in panels] == ["damage fragments", "first-crack w"]
     for ax, metric in zip(panels, ("graph_n_cracks", "first_crack_w")):
         (line,) = ax.get_lines()
         pts = sorted((r for r in rows if r["metric"] == metric and not r["is_reference"]),

@@ -10,9 +10,10 @@ from ..runs import crafted
 
 def _sweep(tmp_path):
     ds = crafted("kappa", [0.6, 0.7, 0.8], 3,
-                 graph_n_cracks=[[3, 4, 5], [2, 3, 3], [1, 1, 2]],
+                 net_n_segments=[[3, 4, 5], [2, 3, 3], [1, 1, 2]],
+                 net_density_per_m=[[60, 70, 80], [40, 50, 45], [20, 25, 30]],
+                 graph_n_cracks=[[30, 40, 50], [20, 30, 30], [10, 10, 20]],  # damage fragments: not drawn
                  graph_n_broken_bonds=[[30, 40, 50], [20, 30, 30], [10, 10, 20]],
-                 graph_clod_area_mean_m2=[[1e-4, 2e-4, 1e-4], [2e-4, 3e-4, 2e-4], [4e-4, 4e-4, 3e-4]],
                  first_crack_w=[[0.26, 0.25, 0.26], [0.25, 0.25, 0.24], [0.24, 0.23, 0.24]])
     ds.attrs.update(study="kappa", swept="heterogeneity.kappa")
     return ds, write_atomic(ds, tmp_path / "kappa.nc")
@@ -30,6 +31,11 @@ def test_each_panel_draws_the_seeds_and_their_mean(tmp_path):
         np.testing.assert_allclose(bars.lines[0].get_ydata(), ds[var].mean("seed").values)
         assert ax.get_title().startswith(f"{label}\nSpearman rho = ") and ax.get_xlabel() == "kappa"
     assert fig.texts[0].get_text() == "Sweep 'kappa': heterogeneity.kappa"
+    # The crack count and density are the crack network's, not the damage fragments'.
+    assert [v for v, _ in PANELS][:2] == ["net_n_segments", "net_density_per_m"]
+    assert "graph_n_cracks" not in [v for v, _ in PANELS]
+    seeds = next(ln for ln in fig.axes[0].get_lines() if ln.get_label() == "seeds")
+    np.testing.assert_allclose(seeds.get_ydata(), ds.net_n_segments.values.ravel())
 
 
 def test_sweep_figure_writes_pdf_and_png(tmp_path):

@@ -6,7 +6,7 @@ import csv
 import numpy as np
 import pytest
 
-from dlsm.analysis.study.claims import evaluate_claims, write_claims_csv
+from dlsm.analysis.study.claims import C3_METRICS, C6_METRICS, evaluate_claims, write_claims_csv
 from dlsm.dataset import load_run
 
 from ..runs import SEEDS, crafted, metrics_of
@@ -46,18 +46,39 @@ def test_c2_follows_rule():
     assert evaluate_claims(None, no_zero, None, None)[1]["holds"] is None
 
 
+def test_c3_metrics_are_the_crack_networks_and_named_in_the_rule():
+    assert C3_METRICS == {"count": "net_n_segments", "length": "net_total_length_m"}
+    statement = evaluate_claims(None, None, None, None)[2]["statement"]
+    assert "net_n_segments" in statement and "net_total_length_m / net_n_segments" in statement
+    assert "graph_" not in statement
+
+
 def test_c3_rising_counts_hold_falling_do_not():
     r = [0.0, 0.05, 0.1, 0.3, 0.5]
     rise = np.array([[0, 0, 0], [1, 2, 1], [2, 3, 3], [5, 6, 5], [8, 9, 10]])
-    area = 1.0 / (1.0 + rise)
-    up = crafted("random_ratio", r, 3, graph_n_cracks=rise, crack_length_mean_m=area)
-    down = crafted("random_ratio", r, 3, graph_n_cracks=rise[::-1], crack_length_mean_m=area[::-1])
+    total = 0.1 * np.ones_like(rise, dtype=float)  # the same total length in more segments: smaller cracks
+    up = crafted("random_ratio", r, 3, net_n_segments=rise, net_total_length_m=total)
+    down = crafted("random_ratio", r, 3, net_n_segments=rise[::-1], net_total_length_m=total)
     row_up, row_down = evaluate_claims(None, up, None, None)[2], evaluate_claims(None, down, None, None)[2]
     assert row_up["holds"] is True and row_up["rho_cracks"] > 0 and row_up["p_cracks"] < 0.05
     assert row_up["rho_crack_length"] < 0 and row_up["n_runs"] == 12  # r = 0 excluded
+    assert "net_n_segments vs r" in row_up["measured"] and "mean crack-segment length" in row_up["measured"]
     assert row_down["holds"] is False
-    bigger = crafted("random_ratio", r, 3, graph_n_cracks=rise, crack_length_mean_m=1.0 + rise)
+    # More segments, each longer (total length grows faster than the count): not smaller cracks.
+    bigger = crafted("random_ratio", r, 3, net_n_segments=rise, net_total_length_m=0.01 * rise * (1.0 + rise))
     assert evaluate_claims(None, bigger, None, None)[2]["holds"] is False
+
+
+def test_c3_ignores_the_damage_fragments():
+    """Rising damage fragments (graph_n_cracks) with a constant crack count do not make C3 hold."""
+    r = [0.05, 0.1, 0.3, 0.5]
+    rise = np.array([[1, 2, 1], [2, 3, 3], [5, 6, 5], [8, 9, 10]])
+    flat = crafted("random_ratio", r, 3, graph_n_cracks=rise, crack_length_mean_m=1.0 / rise,
+                   net_n_segments=np.full(rise.shape, 4.0), net_total_length_m=np.full(rise.shape, 0.1))
+    row = evaluate_claims(None, flat, None, None)[2]
+    assert row["holds"] is None and row["measured"].startswith("no data")  # a constant crack count
+    old = crafted("random_ratio", r, 3, graph_n_cracks=rise, crack_length_mean_m=1.0 / rise)
+    assert evaluate_claims(None, old, None, None)[2]["holds"] is None  # no crack network: undecided
 
 
 def test_c4_follows_rule():
@@ -92,13 +113,20 @@ def test_c5_corner_distance_from_run_files(data, claims):
 
 
 def test_c6_follows_rule():
+    assert C6_METRICS == {"density": "net_density_per_m", "count": "net_n_segments"}
     d = [0.006, 0.003, 0.002, 0.001]
     dens = np.array([[1, 2, 1], [3, 4, 3], [6, 5, 6], [9, 10, 9]], dtype=float)
-    finer = crafted("spacing", d, 3, graph_crack_density_per_m=dens, graph_n_cracks=dens)
-    coarser = crafted("spacing", d, 3, graph_crack_density_per_m=dens[::-1], graph_n_cracks=dens[::-1])
+    finer = crafted("spacing", d, 3, net_density_per_m=dens, net_n_segments=dens)
+    coarser = crafted("spacing", d, 3, net_density_per_m=dens[::-1], net_n_segments=dens[::-1])
     row = evaluate_claims(None, None, None, finer)[5]
     assert row["holds"] is True and row["rho_density"] < 0 and row["p_density"] < 0.05
+    assert "net_density_per_m" in row["statement"] and "net_density_per_m vs spacing" in row["measured"]
     assert evaluate_claims(None, None, None, coarser)[5]["holds"] is False
+    # Damage that grows as d shrinks (graph_crack_density_per_m ~ 1/d) with a crack density that does
+    # not: C6 does not hold.
+    damage = crafted("spacing", d, 3, graph_crack_density_per_m=dens, graph_n_cracks=dens,
+                     net_density_per_m=dens[::-1], net_n_segments=dens[::-1])
+    assert evaluate_claims(None, None, None, damage)[5]["holds"] is False
 
 
 def test_c7_spring_failure_before_air_entry_does_not_hold(data):
