@@ -43,10 +43,9 @@ def run_arrays(ds: xr.Dataset) -> dict:
     }
 
 
-def network_metrics(ds: xr.Dataset, settings: dict | None = None) -> dict:
-    """The crack network of a run's final state (crack_network) as ``net_*`` metrics (units in
-    crack_network.NETWORK_METRIC_UNITS); a 3D run is measured on its top (drying) surface, in
-    plan."""
+def run_network(ds: xr.Dataset, settings: dict | None = None):
+    """The crack network (crack_network) of a run's final state: a 3D run on its top (drying)
+    surface, in plan, in the deformed configuration. Figures draw it; network_metrics reports it."""
     a = run_arrays(ds)
     u = ds.displacement.values
     x0, bonds, broken = a["x0"], a["bonds"], a["broken"]
@@ -54,9 +53,14 @@ def network_metrics(ds: xr.Dataset, settings: dict | None = None) -> dict:
         top = top_layer(x0, bonds, broken, a["d"])
         x0, bonds, broken = top.positions, top.bonds, top.broken
         u = u[top.particle_index, :2]
-    net = crack_network(x0, bonds, broken, bond_openings(x0, u, bonds), a["domain"], displacement=u,
-                        **(settings or {}))
-    return {f"net_{k}": v for k, v in net.as_dict().items()}
+    return crack_network(x0, bonds, broken, bond_openings(x0, u, bonds), a["domain"], displacement=u,
+                         **(settings or {}))
+
+
+def network_metrics(ds: xr.Dataset, settings: dict | None = None) -> dict:
+    """The crack network of a run as ``net_*`` metrics (units in
+    crack_network.NETWORK_METRIC_UNITS)."""
+    return {f"net_{k}": v for k, v in run_network(ds, settings).as_dict().items()}
 
 
 def analyze_run(path, crack_network_settings: dict | None = None) -> dict:

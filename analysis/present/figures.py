@@ -21,9 +21,9 @@ from matplotlib.collections import LineCollection
 from matplotlib.colors import ListedColormap
 from matplotlib.figure import Figure
 
-from dlsm.analysis.measure.crack_network import CrackNetwork, bond_openings, crack_network
+from dlsm.analysis.measure.crack_network import CrackNetwork
 from dlsm.analysis.measure.first_crack import first_crack
-from dlsm.analysis.measure.run_metrics import run_bonds, run_domain, run_events
+from dlsm.analysis.measure.run_metrics import run_bonds, run_domain, run_events, run_network
 from dlsm.analysis.measure.top_layer import top_layer
 from dlsm.analysis.present.figure_io import save_figure
 from dlsm.analysis.study.aggregate import listed_runs, study_param_dim
@@ -37,19 +37,6 @@ STRAIN_COLORS = {"length": "C0", "width": "C1", "height": "C2", "volume": "C3"}
 #: Junction types of the crack network: marker and colour on the maps, colour of the bars.
 JUNCTION_STYLE = {"T": ("s", "k"), "Y": ("^", "C2"), "X": ("D", "m")}
 CRACK_COLOR = "C0"
-
-
-def run_network(ds: xr.Dataset) -> CrackNetwork:
-    """The crack network of a run's final state, measured as the per-run metrics measure it
-    (dlsm.analysis.measure.run_metrics.network_metrics): a 3D run on its top layer, in plan,
-    in the deformed configuration."""
-    x0, u, bonds = ds.x0.values, ds.displacement.values, run_bonds(ds)
-    broken = ds.bond_broken.values.astype(bool)
-    if x0.shape[1] == 3:
-        top = top_layer(x0, bonds, broken, float(ds.attrs["spacing"]))
-        x0, bonds, broken = top.positions, top.bonds, top.broken
-        u = u[top.particle_index, :2]
-    return crack_network(x0, bonds, broken, bond_openings(x0, u, bonds), run_domain(ds), displacement=u)
 
 
 def junction_types(net: CrackNetwork) -> np.ndarray:
