@@ -13,7 +13,7 @@ JOBS   ?= 2
 export MPLBACKEND := Agg
 export HDF5_USE_FILE_LOCKING := FALSE
 
-.PHONY: setup gtest test test-cpp test-python paper paper-ci demo bench ceiling clean
+.PHONY: setup gtest test test-cpp test-python test-slurm paper paper-ci demo bench ceiling clean
 
 setup: $(STAMP)
 
@@ -41,6 +41,11 @@ test-python: setup
 	$(PY) -m pytest -q
 
 test: test-cpp test-python
+
+# Not part of `make test`: the reduced workflow through a real one-node SLURM started on this
+# machine (installs slurm-wlm and munge when missing; needs root or sudo), then stopped.
+test-slurm: setup
+	tests/slurm/run_reduced_workflow.sh
 
 demo: setup
 	$(VENV)/bin/dlsm run config/scenes/demo.yaml -o results/demo.nc
