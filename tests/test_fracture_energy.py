@@ -108,3 +108,27 @@ def test_dissipated_energy_is_a_run_series():
     sim = build(bar(0.002) | {"solver": {"steps": 5}, "output": {"samples": 2, "frames": 1}})
     rows = run(sim)["series"]
     assert len(rows[0]) == len(SERIES) and rows[-1][-1] == sim.model.dissipated_energy()
+
+
+def test_softening_runs_bitwise_the_same_for_any_thread_count():
+    """A drying, restrained bar that cracks with the softening law: the same bits (positions,
+    bond histories, dissipated energy) for 1 and 2 threads, like the brittle law."""
+    scene = bar(0.002, length=0.06, width=0.02)
+    scene["material"].update(air_entry_stress=5072.4)
+    scene["drying"] = {"law": "exponential", "eps_v_final": 0.145, "w0": 0.3187, "w_final": 0.22}
+    scene["heterogeneity"] = {"random_ratio": 0.1, "kappa": 0.73}
+    scene["restraint"] = {"base": {"region": "ends", "stiffness": 1e9, "strength": 1e6}}
+    scene["solver"] = {"steps": 3000, "damping_ratio": 0.5}
+    scene["seed"] = 3
+    out = []
+    for threads in (1, 2):
+        sim = build(scene, threads=threads)
+        sim.model.advance(3000)
+        m = sim.model
+        out.append((np.array(m.position(0)), np.array(m.position(1)), np.array(m.bond_state),
+                    np.array(m.max_elongation), m.dissipated_energy()))
+    a, b = out
+    assert a[4] > 0, "the bar must soften somewhere for the test to mean anything"
+    for u, v in zip(a[:4], b[:4]):
+        assert np.array_equal(u, v)
+    assert a[4] == b[4]
