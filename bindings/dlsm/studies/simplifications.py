@@ -131,10 +131,17 @@ def sparse_output(scene, dense_samples: int = 2000, dense_frames: int = 100) -> 
     return rows
 
 
-def plan_view_vs_3d(ds3d, ds2d, spacing: float, metrics=("graph_crack_density_per_m", "graph_n_cracks",
-                                                         "first_crack_w", "wall_time_s", "n_particles")) -> list[dict]:
+PLAN_VIEW_METRICS = (
+    "net_density_per_m", "net_n_segments", "net_n_cells",   # the crack network (crack_network)
+    "graph_crack_density_per_m", "graph_n_cracks",          # damage fragments
+    "first_crack_w", "wall_time_s", "n_particles",
+)
+
+
+def plan_view_vs_3d(ds3d, ds2d, spacing: float, metrics=PLAN_VIEW_METRICS) -> list[dict]:
     """Rows (metric, mean_3d, mean_2d, relative_difference, n_3d, n_2d) comparing the 3D plate
-    study with the 2D plan-view study at the same particle spacing."""
+    study with the 2D plan-view study at the same particle spacing: the crack network first, the
+    damage fragments beside it."""
     sub2 = ds2d.sel(spacing=spacing, method="nearest") if "spacing" in ds2d.dims else ds2d
     rows = []
     for m in metrics:
