@@ -296,7 +296,7 @@ def _letter(k: int) -> str:
     return "abcdefghijklmnopqrstuvwxyz"[k]
 
 
-def fig09(run_paths_by_ratio: dict, dataset_path, out_stem) -> list[Path]:
+def fig09(run_paths_by_ratio: dict, dataset_path, out_stem, network_settings: dict | None = None) -> list[Path]:
     """Paper Fig 9: crack maps of the constrained bar by random ratio, and crack count against r.
 
     Maps (with the crack network) are ordered by increasing r > 0, then r = 0 last (the paper's
@@ -317,10 +317,10 @@ def fig09(run_paths_by_ratio: dict, dataset_path, out_stem) -> list[Path]:
     list of Path
         [pdf, png].
     """
-    return save_figure(draw_fig09(run_paths_by_ratio, dataset_path), out_stem)
+    return save_figure(draw_fig09(run_paths_by_ratio, dataset_path, network_settings), out_stem)
 
 
-def draw_fig09(run_paths_by_ratio: dict, dataset_path) -> Figure:
+def draw_fig09(run_paths_by_ratio: dict, dataset_path, network_settings: dict | None = None) -> Figure:
     """The figure of :func:`fig09`, not saved."""
     keys = sorted(r for r in run_paths_by_ratio if r > 0) + [r for r in run_paths_by_ratio if r == 0]
     runs = {r: load_run(run_paths_by_ratio[r]) for r in keys}
@@ -328,7 +328,7 @@ def draw_fig09(run_paths_by_ratio: dict, dataset_path) -> Figure:
     n = len(keys)
     fig = Figure(figsize=(8.0, 1.7 * n + 3.2), layout="constrained")
     grid = fig.add_gridspec(n + 2, 1)
-    _map_panels(fig, runs, titles, [grid[k, 0] for k in range(n)], {r: run_network(ds) for r, ds in runs.items()},
+    _map_panels(fig, runs, titles, [grid[k, 0] for k in range(n)], {r: run_network(ds, network_settings) for r, ds in runs.items()},
                 sep=" ")
     ax = fig.add_subplot(grid[n:, 0])
     draw_seed_trend(ax, load_run(dataset_path), "net_n_segments", PERCENT, "random ratio r (%)",
@@ -352,7 +352,7 @@ def _dataset_runs(ds: xr.Dataset) -> list[str]:
     return [p for p in listed_runs(ds) if Path(p).is_file()]
 
 
-def fig10(run_paths, dataset_path, out_stem) -> list[Path]:
+def fig10(run_paths, dataset_path, out_stem, network_settings: dict | None = None) -> list[Path]:
     """Paper Fig 10: four plate crack maps with the first crack marked, junction angles and types.
 
     Each map shows the run's crack network (junctions by type) and its numbers in the title:
@@ -377,14 +377,14 @@ def fig10(run_paths, dataset_path, out_stem) -> list[Path]:
     list of Path
         [pdf, png].
     """
-    return save_figure(draw_fig10(run_paths, dataset_path), out_stem)
+    return save_figure(draw_fig10(run_paths, dataset_path, network_settings), out_stem)
 
 
-def draw_fig10(run_paths, dataset_path) -> Figure:
+def draw_fig10(run_paths, dataset_path, network_settings: dict | None = None) -> Figure:
     """The figure of :func:`fig10`, not saved."""
     sources = list(run_paths)[:4]
     runs = {k: load_run(p) for k, p in enumerate(sources)}
-    networks = {k: run_network(ds) for k, ds in runs.items()}
+    networks = {k: run_network(ds, network_settings) for k, ds in runs.items()}
     titles = {k: f"({_letter(k)}) run {k + 1}" for k in runs}
     fig = Figure(figsize=(12.0, 7.2), layout="constrained")
     grid = fig.add_gridspec(2, 3)
@@ -392,7 +392,7 @@ def draw_fig10(run_paths, dataset_path) -> Figure:
     ds = load_run(dataset_path)
     mapped = {str(p): networks[k] for k, p in enumerate(sources) if not isinstance(p, xr.Dataset)}
     listed = _dataset_runs(ds)
-    pooled = [mapped[p] if p in mapped else run_network(load_run(p)) for p in listed] or list(networks.values())
+    pooled = [mapped[p] if p in mapped else run_network(load_run(p), network_settings) for p in listed] or list(networks.values())
     every, smallest = _pooled_angles(pooled)
     ax = fig.add_subplot(grid[0, 2])
     bins = np.arange(0, 361, 10)
@@ -437,7 +437,7 @@ def draw_junction_types(ax, ds: xr.Dataset) -> dict:
     return means
 
 
-def fig11(run_paths_by_spacing: dict, dataset_path, out_stem) -> list[Path]:
+def fig11(run_paths_by_spacing: dict, dataset_path, out_stem, network_settings: dict | None = None) -> list[Path]:
     """Paper Fig 11: plate crack maps by particle size; crack count, density, cells and junction
     types against d.
 
@@ -460,7 +460,7 @@ def fig11(run_paths_by_spacing: dict, dataset_path, out_stem) -> list[Path]:
     list of Path
         [pdf, png].
     """
-    return save_figure(draw_fig11(run_paths_by_spacing, dataset_path), out_stem)
+    return save_figure(draw_fig11(run_paths_by_spacing, dataset_path, network_settings), out_stem)
 
 
 #: The trend panels of Fig 11: (dataset variable, axis label).
@@ -469,7 +469,7 @@ FIG11_TRENDS = (("net_n_segments", "crack segments (net_n_segments)"),
                 ("net_n_cells", "cells (net_n_cells)"))
 
 
-def draw_fig11(run_paths_by_spacing: dict, dataset_path) -> Figure:
+def draw_fig11(run_paths_by_spacing: dict, dataset_path, network_settings: dict | None = None) -> Figure:
     """The figure of :func:`fig11`, not saved."""
     keys = sorted(run_paths_by_spacing, reverse=True)
     runs = {d: load_run(run_paths_by_spacing[d]) for d in keys}
@@ -480,7 +480,7 @@ def draw_fig11(run_paths_by_spacing: dict, dataset_path) -> Figure:
     grid = fig.add_gridspec(2, cols)
     w = cols // max(len(keys), 1)
     _map_panels(fig, runs, titles, [grid[0, k * w:(k + 1) * w] for k in range(len(keys))],
-                {d: run_network(ds) for d, ds in runs.items()})
+                {d: run_network(ds, network_settings) for d, ds in runs.items()})
     ds = load_run(dataset_path)
     w = cols // panels
     for k, (metric, label) in enumerate(FIG11_TRENDS):
