@@ -37,11 +37,11 @@ from dataclasses import dataclass, field
 import networkx as nx
 import numpy as np
 from scipy import ndimage
-from scipy.spatial import Voronoi, cKDTree
+from scipy.spatial import Voronoi
 from skimage import morphology
 
-#: Defaults of the crack-network analysis (also in config/config.yaml `analysis:`, fixed before
-#: the data are seen). Lengths in metres.
+#: Defaults of the crack-network analysis (the workflow config's `crack_network:` overrides any
+#: of them). Lengths in metres.
 DEFAULTS = {
     # 0.1 mm: the finest crack width image-based measurements of drying soil resolve (CIAS at
     # 0.1 mm per pixel); far above the elastic stretch of a bond at failure (sigma_t/E d, 0.08 mm
@@ -174,11 +174,6 @@ def facet_geometry(x0, bonds):
     out[bad, 1] = mid + 1.5 * med * perp
     length[bad] = med
     return out, length
-
-
-def facet_lengths(x0, bonds) -> np.ndarray:
-    """Length of the Voronoi facet each bond crosses [m] (facet_geometry)."""
-    return facet_geometry(x0, bonds)[1]
 
 
 def _cell_polygons(x0):
@@ -332,7 +327,6 @@ def crack_network(x0, bonds, broken, opening, domain, displacement=None, **setti
     if not (len(bonds) == len(broken) == len(opening)):
         raise ValueError("crack_network: bonds, broken and opening must have one entry per bond")
     u = np.zeros_like(x0) if displacement is None else np.asarray(displacement, float)[:, :2]
-    y = x0 + u
     lx, ly = float(domain[0]), float(domain[1])
     pixel = s["pixel_m"]
 
@@ -358,7 +352,8 @@ def crack_network(x0, bonds, broken, opening, domain, displacement=None, **setti
     # hole_max_m2, at physical sizes.
     radius = max(1, int(round(0.5 * s["close_m"] / pixel)))
     mask = _closing(raw, radius) if raw.any() else raw
-    mask = ndimage.binary_fill_holes(mask) & ~_large_holes(mask, s["hole_max_m2"] / pixel**2) | mask
+    holes = ndimage.binary_fill_holes(mask) & ~mask
+    mask = mask | (holes & ~_large_holes(mask, s["hole_max_m2"] / pixel**2))
 
     # Cells: connected pieces of solid material (4-connected), chips below min_cell_m2 dropped.
     solid_lab, n_lab = ndimage.label(~mask)
@@ -400,6 +395,7 @@ def crack_network(x0, bonds, broken, opening, domain, displacement=None, **setti
 
 def _network(skeleton, width_map, pixel, s) -> dict:
     """Prune spurs, merge junctions, classify nodes, measure angles (skan + networkx)."""
+    import pandas as pd
     from skan import Skeleton, summarize
 
     skel = Skeleton(skeleton, spacing=pixel)
@@ -407,6 +403,7 @@ def _network(skeleton, width_map, pixel, s) -> dict:
     for _ in range(50):  # prune spurs until none is left (pruning can expose new ones)
         summ = summarize(skel, separator="-")
         spurs = {}  # junction node -> (length, branch): its shortest spur
+        ends_at = pd.concat([summ["node-id-src"], summ["node-id-dst"]]).value_counts()
         for k, row in summ.iterrows():
             if int(row["branch-type"]) != 1:
                 continue
@@ -422,9 +419,8 @@ def _network(skeleton, width_map, pixel, s) -> dict:
                      else max(s["spur_widths"] * local_w, 2 * pixel))
             length = float(row["branch-distance"])
             if length < limit:
-                deg_src = int(row["node-id-src"])
-                deg_dst = int(row["node-id-dst"])
-                node = deg_src if (summ["node-id-src"].eq(deg_src).sum() + summ["node-id-dst"].eq(deg_src).sum()) > 1 else deg_dst
+                src_node, dst_node = int(row["node-id-src"]), int(row["node-id-dst"])
+                node = src_node if ends_at[src_node] > 1 else dst_node  # the junction end
                 if node not in spurs or length < spurs[node][0]:
                     spurs[node] = (length, k)
         spurs = [k for _, k in spurs.values()]

@@ -311,6 +311,8 @@ def fig09(run_paths_by_ratio: dict, dataset_path, out_stem, network_settings: di
         The study dataset (dims (random_ratio, seed)).
     out_stem : Path
         Output path without suffix.
+    network_settings : dict, optional
+        Settings of crack_network (the workflow config's ``crack_network:``; default its DEFAULTS).
 
     Returns
     -------
@@ -371,6 +373,8 @@ def fig10(run_paths, dataset_path, out_stem, network_settings: dict | None = Non
         The plate study dataset.
     out_stem : Path
         Output path without suffix.
+    network_settings : dict, optional
+        Settings of crack_network (the workflow config's ``crack_network:``; default its DEFAULTS).
 
     Returns
     -------
@@ -454,6 +458,8 @@ def fig11(run_paths_by_spacing: dict, dataset_path, out_stem, network_settings: 
         The particle-size study dataset (dims (spacing, seed), spacing in m).
     out_stem : Path
         Output path without suffix.
+    network_settings : dict, optional
+        Settings of crack_network (the workflow config's ``crack_network:``; default its DEFAULTS).
 
     Returns
     -------

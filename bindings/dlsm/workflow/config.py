@@ -71,9 +71,10 @@ def check_config(config: dict, root: str | Path = ".") -> None:
     if not isinstance(numerics, dict):
         raise SceneError("workflow config: numerics must be a mapping of scene keys to values")
     _scene_keys(numerics, "workflow config numerics")
-    from dlsm.analysis.measure.crack_network import DEFAULTS as NETWORK_DEFAULTS
-
-    for key in config.get("crack_network") or {}:
+    network = config.get("crack_network") or {}
+    if network:  # imported only then: the analysis package is slow to import at every start
+        from dlsm.analysis.measure.crack_network import DEFAULTS as NETWORK_DEFAULTS
+    for key in network:
         if key not in NETWORK_DEFAULTS:
             raise SceneError(f"workflow config crack_network: unknown key {key!r}"
                              f"{_suggest(key, NETWORK_DEFAULTS)}; known: {', '.join(NETWORK_DEFAULTS)}")

@@ -105,11 +105,9 @@ def parallel(d=0.002, n=3, angle_deg=0.0, opening=5e-4, L=0.1, **kw):
         s = (pts - c) @ nrm
         return np.min(np.abs(s[:, None] - offs[None, :]), axis=1)
 
-    areas = None
     truth = dict(n_cells=n + 1, n_junctions=0, n_ends=2 * n, total_length=length,
                  crack_area=length * opening, junctions=np.zeros((0, 2)), junction_angles=[],
                  cell_areas=np.array([]), segments=segments)
-    del areas
     return _finish(x0, bonds, region, u, dom, truth, line_distance=line_distance, **kw)
 
 
@@ -179,6 +177,8 @@ def brick(d=0.002, rows=4, per_row=3, opening=5e-4, L=0.1, **kw):
 
 
 def _bounded(seeds, dom):
+    """Voronoi tessellation of the seeds bounded by the box: the seeds mirrored across its four
+    sides, so the ridges between original seeds are the cracks."""
     mirrors = [seeds]
     for k in range(2):
         for edge in (0.0, dom[k]):
@@ -186,32 +186,6 @@ def _bounded(seeds, dom):
             m[:, k] = 2 * edge - m[:, k]
             mirrors.append(m)
     return Voronoi(np.vstack(mirrors))
-
-
-def _lloyd_step(seeds, dom):
-    vor = _bounded(seeds, dom)
-    out = seeds.copy()
-    for k in range(len(seeds)):
-        poly = vor.vertices[vor.regions[vor.point_region[k]]]
-        a = _polygon_area(poly)
-        x, y = poly[:, 0], poly[:, 1]
-        cross = x * np.roll(y, -1) - np.roll(x, -1) * y
-        out[k] = [np.sum((x + np.roll(x, -1)) * cross) / (6 * a), np.sum((y + np.roll(y, -1)) * cross) / (6 * a)]
-    return out
-
-
-def _shortest_ridge(seeds, dom):
-    mirrors = [seeds]
-    for k in range(2):
-        for edge in (0.0, dom[k]):
-            m = seeds.copy()
-            m[:, k] = 2 * edge - m[:, k]
-            mirrors.append(m)
-    vor = Voronoi(np.vstack(mirrors))
-    n = len(seeds)
-    lengths = [np.hypot(*(vor.vertices[v[0]] - vor.vertices[v[1]]))
-               for (a, b), v in zip(vor.ridge_points, vor.ridge_vertices) if a < n and b < n]
-    return min(lengths)
 
 
 def voronoi(d=0.002, n_cells=30, eps=0.012, L=0.15, seed=7, merge=4e-3, min_sep=0.018, **kw):
@@ -228,16 +202,7 @@ def voronoi(d=0.002, n_cells=30, eps=0.012, L=0.15, seed=7, merge=4e-3, min_sep=
         if all(np.hypot(*(p - q)) >= min_sep for q in seeds):
             seeds.append(p)
     seeds = np.array(seeds)
-    # Bounded tessellation: mirror the seeds across the four sides; ridges between original
-    # seeds are the cracks.
-    mirrors = [seeds]
-    for k in range(2):
-        for edge in (0.0, dom[k]):
-            m = seeds.copy()
-            m[:, k] = 2 * edge - m[:, k]
-            mirrors.append(m)
-    allp = np.vstack(mirrors)
-    vor = Voronoi(allp)
+    vor = _bounded(seeds, dom)
     n = n_cells
     ridges = [(a, b, v) for (a, b), v in zip(vor.ridge_points, vor.ridge_vertices) if a < n and b < n]
     length = 0.0
