@@ -10,7 +10,7 @@ report: results/ci/report.md
 numerics: {solver.relax_periods: 1.0}   # a shorter relaxation after the drying (full: 1.2 T1)
 
 # The studies CI runs (the other speed-against-error studies are left to the full run).
-only_studies: [free_bar, bar, plate, sizes, kappa, se_tau, se_hold]
+only_studies: [free_bar, bar, plate, sizes, plate_r0, sizes_r0, kappa, se_tau, se_hold]
 
 studies:
   free_bar: {seeds: 1, set: {geometry.spacing: 0.004, geometry.length: 0.1, output.frames: 5}}
@@ -18,6 +18,11 @@ studies:
   plate: {seeds: 2, set: {geometry.length: 0.06, geometry.width: 0.06}}
   sizes:
     seeds: 2
+    set: {geometry.length: 0.06, geometry.width: 0.06}
+    sweep: {geometry.spacing: [0.006, 0.003, 0.002]}
+  plate_r0: {seeds: 1, set: {geometry.length: 0.06, geometry.width: 0.06}}
+  sizes_r0:
+    seeds: 1
     set: {geometry.length: 0.06, geometry.width: 0.06}
     sweep: {geometry.spacing: [0.006, 0.003, 0.002]}
   kappa: {seeds: 2, set: {geometry.length: 0.1}}

@@ -54,6 +54,21 @@ studies:
     sweep:
       geometry.spacing: [0.006, 0.003, 0.002, 0.001]
 
+  # Controls (random ratio r = 0) of the plate scenes: the same scenes, packings and seeds with no
+  # weak water bonds, so the effect of the heterogeneity is read against no heterogeneity (the bar's
+  # control is the r = 0 point of its own sweep). Few seeds (C2 asks whether r = 0 cracks at all,
+  # which one cracking run refutes): the 3D plate's four pair with Fig 10's by seed; two per spacing.
+  plate_r0:                   # control of Fig 10
+    scene: config/scenes/plate_3d.yaml
+    seeds: 4
+    set: {heterogeneity.random_ratio: 0.0}
+  sizes_r0:                   # control of Fig 11, at every spacing
+    scene: config/scenes/plate_2d.yaml
+    seeds: 2
+    set: {heterogeneity.random_ratio: 0.0}
+    sweep:
+      geometry.spacing: [0.006, 0.003, 0.002, 0.001]
+
   kappa:                      # "Add a sweep" example: the weak-bond air-entry factor kappa
     scene: config/scenes/restrained_bar.yaml
     seeds: 5
@@ -102,6 +117,17 @@ paper:
   fig09: bar
   fig10: plate
   fig11: sizes
+
+# The r = 0 control study of each crack figure whose study has no r = 0 point of its own (C2 per
+# scene; the report sets each control beside its figure's runs).
+controls:
+  fig10: plate_r0
+  fig11: sizes_r0
+
+# The decision rules of the claims (dlsm.analysis.study.claims.DEFAULTS; docs/claims.md): metrics
+# and thresholds, fixed here before the data were seen. Empty: the documented defaults; a key set
+# here overrides one (a test changes a threshold and sees the verdict change).
+claims: {}
 
 # Extra sweeps: studies whose crack statistics get a trend figure sweep_<study> in the report.
 extra: [kappa]

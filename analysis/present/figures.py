@@ -354,7 +354,7 @@ def _dataset_runs(ds: xr.Dataset) -> list[str]:
     return [p for p in listed_runs(ds) if Path(p).is_file()]
 
 
-def fig10(run_paths, dataset_path, out_stem, network_settings: dict | None = None) -> list[Path]:
+def fig10(run_paths, dataset_path, out_stem, network_settings: dict | None = None, control=None) -> list[Path]:
     """Paper Fig 10: four plate crack maps with the first crack marked, junction angles and types.
 
     Each map shows the run's crack network (junctions by type) and its numbers in the title:
@@ -441,7 +441,8 @@ def draw_junction_types(ax, ds: xr.Dataset) -> dict:
     return means
 
 
-def fig11(run_paths_by_spacing: dict, dataset_path, out_stem, network_settings: dict | None = None) -> list[Path]:
+def fig11(run_paths_by_spacing: dict, dataset_path, out_stem, network_settings: dict | None = None,
+          control=None) -> list[Path]:
     """Paper Fig 11: plate crack maps by particle size; crack count, density, cells and junction
     types against d.
 

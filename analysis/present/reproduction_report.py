@@ -99,7 +99,8 @@ def parameter_rows(calibration: dict, sources_path: Path, scenes: dict | None = 
 
 def make_report(report_path, claims_path, dataset_paths, calibration_path, figure_paths, paper: dict,
                 scenes: dict, sweeps: dict, parameter_sources_path, speed_error_table=None,
-                simplifications_table=None) -> Path:
+                simplifications_table=None, controls: dict | None = None,
+                claim_settings: dict | None = None) -> Path:
     """Decide the claims, write claims.csv and the report.
 
     Parameters

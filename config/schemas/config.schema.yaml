@@ -62,6 +62,17 @@ properties:
       fig09: {type: string}
       fig10: {type: string}
       fig11: {type: string}
+  controls:
+    type: object
+    description: the r = 0 control study of a crack figure (fig09, fig10, fig11) whose own study has no r = 0 point
+    additionalProperties: false
+    properties:
+      fig09: {type: string}
+      fig10: {type: string}
+      fig11: {type: string}
+  claims:
+    type: object
+    description: decision rules of the claims (dlsm.analysis.study.claims DEFAULTS), fixed before the data
   extra:
     type: array
     items: {type: string}

@@ -22,6 +22,13 @@ def dataset_of(study):
     return f"{RESULTS}/datasets/{study}.nc"
 
 
+def control_datasets(figure):
+    """The dataset of a crack figure's r = 0 control study (config `controls`), as a list (empty
+    when the figure has none)."""
+    study = (config.get("controls") or {}).get(figure)
+    return [dataset_of(study)] if study else []
+
+
 def points_of(study):
     """{point id: first-seed case} of a study: one entry per sweep point."""
     out = {}

@@ -46,6 +46,7 @@ rule fig10:
     input:
         runs=lambda wc: runs_of(PAPER["fig10"]),
         dataset=lambda wc: dataset_of(PAPER["fig10"]),
+        control=lambda wc: control_datasets("fig10"),
     output:
         multiext(f"{FIGS}/fig10", ".pdf", ".png"),
     log:
@@ -59,6 +60,7 @@ rule fig11:
     input:
         runs=lambda wc: list(runs_of(PAPER["fig11"]).values()),
         dataset=lambda wc: dataset_of(PAPER["fig11"]),
+        control=lambda wc: control_datasets("fig11"),
     output:
         multiext(f"{FIGS}/fig11", ".pdf", ".png"),
     params:

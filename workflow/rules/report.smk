@@ -17,6 +17,8 @@ rule report:
         claims=os.path.join(os.path.dirname(config["report"]), "claims.csv"),
     params:
         paper=config["paper"],
+        controls=config.get("controls") or {},
+        claims=config.get("claims") or {},
         studies=config["studies"],
         extra=config.get("extra", []),
         speed_error=config.get("speed_error", {}),

@@ -13,6 +13,8 @@ make_report(
     calibration_path=snakemake.input.calibration,
     figure_paths=list(snakemake.input.figures),
     paper=dict(snakemake.params.paper),
+    controls=dict(snakemake.params.controls),
+    claim_settings=dict(snakemake.params.claims),
     scenes={name: scene_for_case(spec["scene"], None, spec.get("set") or {}) for name, spec in studies.items()},
     sweeps={name: spec.get("sweep") or {} for name, spec in studies.items()},
     parameter_sources_path=Path("config/parameter_sources.yaml"),

@@ -20,7 +20,7 @@ from .. import scene_schema
 from ..errors import SceneError
 
 TOP_LEVEL = ("results", "figures", "report", "threads", "calibration", "numerics", "crack_network", "studies",
-             "only_studies", "paper", "extra", "speed_error")
+             "only_studies", "paper", "controls", "claims", "extra", "speed_error")
 STUDY_KEYS = ("scene", "seeds", "set", "sweep", "table")
 SCHEMA_FILE = "config/schemas/config.schema.yaml"
 
@@ -78,6 +78,11 @@ def check_config(config: dict, root: str | Path = ".") -> None:
         if key not in NETWORK_DEFAULTS:
             raise SceneError(f"workflow config crack_network: unknown key {key!r}"
                              f"{_suggest(key, NETWORK_DEFAULTS)}; known: {', '.join(NETWORK_DEFAULTS)}")
+    claims = config.get("claims") or {}
+    if claims:  # imported only then, as for crack_network
+        from dlsm.analysis.study.claims import check_claim_settings
+
+        check_claim_settings(claims)
     studies = config.get("studies") or {}
     for name, spec in studies.items():
         if not isinstance(spec, dict):
@@ -94,7 +99,8 @@ def check_config(config: dict, root: str | Path = ".") -> None:
         if "scene" in spec and not scene.is_file():
             raise SceneError(f"study {name!r}: scene file {spec['scene']!r} does not exist")
     only = list(config.get("only_studies") or [])
-    uses = list((config.get("paper") or {}).values()) + list(config.get("extra") or [])
+    uses = (list((config.get("paper") or {}).values()) + list((config.get("controls") or {}).values())
+            + list(config.get("extra") or []))
     for knob, ref in speed_error_knobs(config).items():
         uses.append(knob)
         if isinstance(ref, dict):
@@ -105,7 +111,7 @@ def check_config(config: dict, root: str | Path = ".") -> None:
     active = active_studies(config)
     for name in uses:
         if name not in active:
-            raise SceneError(f"workflow config: study {name!r} is used (paper, extra or speed_error) "
+            raise SceneError(f"workflow config: study {name!r} is used (paper, controls, extra or speed_error) "
                              "but not in only_studies")
     jsonschema.validate(config, config_schema(root))
 
