@@ -170,3 +170,24 @@ def test_a_typo_in_the_crack_network_settings_is_refused():
     cfg["crack_network"] = {"pixel": 1e-3}
     with pytest.raises(SceneError, match="did you mean 'pixel_m'"):
         check_config(cfg, ROOT)
+
+
+def test_a_typo_or_a_bad_value_in_the_claim_rules_is_refused():
+    cfg = copy.deepcopy(FULL)
+    cfg["claims"] = {"c5_corner_distnce": 0.2}
+    with pytest.raises(SceneError, match="did you mean 'c5_corner_distance'"):
+        check_config(cfg, ROOT)
+    cfg["claims"] = {"c5_corner_distance": 0.9}  # corner discs would overlap
+    with pytest.raises(SceneError, match="c5_corner_distance = 0.9 is out of range"):
+        check_config(cfg, ROOT)
+
+
+def test_a_control_study_must_be_defined_and_run():
+    cfg = copy.deepcopy(FULL)
+    cfg["controls"] = {"fig10": "plate_ro"}
+    with pytest.raises(SceneError, match="did you mean 'plate_r0'"):
+        check_config(cfg, ROOT)
+    cfg["controls"] = {"fig10": "plate_r0"}
+    cfg["only_studies"] = ["free_bar", "bar", "plate", "sizes", "sizes_r0"]
+    with pytest.raises(SceneError, match="'plate_r0' is used .* but not in only_studies"):
+        check_config(cfg, ROOT)

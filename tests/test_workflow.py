@@ -90,8 +90,12 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
     report = (out / "report.md").read_text()
     for claim in ("C1", "C2", "C3", "C4", "C5", "C6", "C7"):
         assert claim in report
-    claims = (out / "claims.csv").read_text().splitlines()
-    assert claims[0].startswith("claim") and len(claims) == 8
+    claims = list(csv.DictReader((out / "claims.csv").open()))
+    assert [c["claim"] for c in claims] == [f"C{k}" for k in range(1, 8)]
+    # C2 per crack scene: the bar's r = 0 point and the plates' control studies (config controls:).
+    c2 = claims[1]["measured"]
+    assert "bar: r = 0" in c2 and "3D plate: r = 0" in c2 and "2D plate d = 6 mm: r = 0" in c2
+    assert claims[5]["holds"] == "not testable here" and claims[0]["kind"] == "consistency check"
     # Speed against error: hold runs measured against the tau study's slowest drying, probes in.
     se = list(csv.DictReader((out / "speed_error.csv").open()))
     hold = [r for r in se if r["knob"] == "solver.hold_periods" and r["metric"] == "graph_crack_density_per_m"]

@@ -91,6 +91,11 @@ def _run_statistics(datasets: dict[str, xr.Dataset]) -> list[str]:
     return markdown_table(["dataset", "study", "swept parameter", "runs", "seeds", "total wall time (s)"], rows)
 
 
+def _test_text(c: dict) -> str:
+    test, null = c.get("test", ""), c.get("null", "")
+    return f"{test} (null: {null})" if test and null else test
+
+
 def _figure_section(fid: str, paths: list[Path], out_dir: Path, claims: list[dict], captions: dict) -> list[str]:
     png = next((Path(p) for p in paths if Path(p).suffix == ".png"), None)
     pdf = next((Path(p) for p in paths if Path(p).suffix == ".pdf"), None)
@@ -103,7 +108,8 @@ def _figure_section(fid: str, paths: list[Path], out_dir: Path, claims: list[dic
     label = f"Paper Figure {number}." if fid.startswith("fig") else "Extra figure."
     lines += [f"*{label}* {caption}{link}", ""]
     checked = [c for c in claims if c.get("figure") == fid]
-    summary = "; ".join(f"{c['claim']} ({holds_text(c['holds'])}): {c['measured']}" for c in checked)
+    summary = "; ".join(f"{c['claim']} ({holds_text(c['holds'], c.get('kind', 'claim'))}): {c['measured']}"
+                        for c in checked)
     lines += [f"Numbers: {summary or 'no claim is checked on this figure.'}", ""]
     return lines
 
@@ -160,9 +166,15 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
     lines += markdown_table(["name", "value", "unit", "source"],
                     [[p["name"], p["value"], p.get("unit", ""), p.get("source", "")] for p in parameters]) + [""]
     lines += ["## Claims", ""]
-    lines += markdown_table(["claim", "statement", "measured", "holds", "figure"],
-                    [[c["claim"], c["statement"], c["measured"], holds_text(c["holds"]), c.get("figure") or "(none)"]
-                     for c in claims]) + [""]
+    lines += ["Each row: the claim and its rule, the test with its null hypothesis, n (in the test's own unit), "
+              "the effect with its 95 % CI and the p-value, then the numbers. A consistency check cannot fail "
+              "unless the code is wrong; a claim not testable here says why.", ""]
+    lines += markdown_table(
+        ["claim", "kind", "statement", "test (null)", "n", "effect: estimate [95 % CI]", "p", "measured", "holds",
+         "figure"],
+        [[c["claim"], c.get("kind", "claim"), c["statement"], _test_text(c), c.get("n", c.get("n_runs", "")),
+          c.get("effect_text", ""), c.get("p_text", ""), c["measured"], holds_text(c["holds"], c.get("kind", "claim")),
+          c.get("figure") or "(none)"] for c in claims]) + [""]
     lines += ["## Where this reproduction differs from the paper", ""]
     lines += [f"- {d}" for d in notes.get("differences", [])] + [""]
     lines += ["## Run statistics", ""] + _run_statistics(datasets) + [""]

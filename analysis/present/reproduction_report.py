@@ -129,7 +129,9 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
     claims = evaluate_claims(
         datasets.get(paper["fig03"]), datasets.get(paper["fig09"]), datasets.get(paper["fig10"]),
         datasets.get(paper["fig11"]), free_runs=[Path(p) for p in runs(paper["fig03"])],
-        all_datasets=list(datasets.values()))
+        all_datasets=list(datasets.values()),
+        controls={fig: datasets.get(study) for fig, study in (controls or {}).items()},
+        settings=claim_settings)
     write_claims_csv(claims, claims_path)
     calibration = yaml.safe_load(Path(calibration_path).read_text())
     figures = {}

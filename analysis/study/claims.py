@@ -1,70 +1,122 @@
 """The paper's claims C1-C7 (DESIGN.md section 7), each decided by a stated rule on the data.
 
-Every claim gives one row: ``claim`` (id), ``statement`` (the claim and its decision rule),
-``figure`` (where it is shown), ``holds`` (True / False, None when the data to decide it are
-missing), ``measured`` (the numbers over seeds as one readable line), ``n_runs`` and the numbers
-the decision used. Inputs are the aggregated study datasets (dims (<param>, seed), one variable
-per crack metric) and, for C1, the free-drying run files.
+Every claim gives one row: ``claim`` (id), ``kind`` ("claim"; "consistency check" for a check the
+model passes by construction; "not testable here" for a claim this model cannot test, with the
+reason), ``statement`` (the claim and its decision rule), ``figure``, ``holds`` (True / False, None
+when undecided or not testable), ``test`` and ``null`` (the test and its null hypothesis), ``n``
+(the sample the test used, in its own unit: runs, seeds, junctions), ``effect`` (what the estimate
+measures), ``estimate`` with ``ci_low`` / ``ci_high`` (95 %), ``p_value``, ``measured`` (the numbers
+as one readable line), ``n_runs`` and the numbers the decision used.
 
-Crack counts, lengths and densities are the crack network's (``net_*``: dlsm.analysis.crack_network,
-cracks from openings at a physical pixel size); the graph_* counts are damage (broken-bond
-fragments) and decide only C1, C2 and which runs ran. The metrics of each claim are fixed below,
-before the data.
+The metrics and thresholds of the rules are :data:`DEFAULTS`, overridden by the workflow config's
+``claims:`` section, fixed before the data were seen. Crack counts, lengths and densities are the
+crack network's (``net_*``: dlsm.analysis.crack_network, cracks from openings at a physical pixel
+size); the broken springs (``graph_n_broken_bonds``) are damage and decide only C1, C2 and which
+runs ran.
+
+Sweeps that reuse the seeds at every level (the random-ratio bar: the same packing and the same
+random draws at each r) are tested per seed: Page's trend test with seeds as blocks (C3), one mean
+per seed (C4), never as if every run were independent.
 """
 
 from __future__ import annotations
 
 import csv
+import difflib
+import math
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
 from dlsm.analysis.study.aggregate import study_param_dim
-from dlsm.analysis.study.statistics import mean_confidence_interval, trend_test
+from dlsm.analysis.study.statistics import (binomial_test, mean_confidence_interval, one_sample_greater,
+                                            paired_trend_test, trend_test)
 from dlsm.atomic import atomic_write
 from dlsm.dataset import load_run
+from dlsm.errors import SceneError
 
-#: Thresholds of the decision rules.
-C1_MAX_STRAIN_ERROR = 0.005  # max |strain_length - eps_s| over the drying, free runs
-C4_MIN_OFFSET = 0.1  # lower 95 % CI bound of the first crack's offset from the middle
-C5_CORNER_DISTANCE = 0.25  # first crack to nearest corner / half diagonal
-C5_CORNER_SHARE = 0.75  # share of plate runs whose first crack is near a corner
-C5_ANGLE_RANGE = (80.0, 100.0)  # mean smallest junction angle, degrees
-ALPHA = 0.05  # significance level of the trend tests
-
-#: Metrics of the crack claims (fixed before the data). C3: the crack count and the total length,
-#: whose ratio per run is the mean crack-segment length (the size of a crack).
-C3_METRICS = {"count": "net_n_segments", "length": "net_total_length_m"}
-#: C5: first-crack position and the junction-angle statistic of the rule (the crack network's
-#: junction types are reported beside it, not decided on).
-C5_METRICS = {"corner": "first_crack_corner_distance", "min_angle": "raster_junction_min_angle_mean_deg",
-              "right_angle": "raster_frac_right_angle_junctions",
-              "types": ("net_n_T", "net_n_Y", "net_n_X")}
-#: C6: crack density decides, the crack count is reported beside it.
-C6_METRICS = {"density": "net_density_per_m", "count": "net_n_segments"}
-
-STATEMENTS = {
-    "C1": ("fig03", "Free drying follows the calibrated strain curve and never cracks. Rule: in every free run "
-           f"max |strain_length - eps_s| < {C1_MAX_STRAIN_ERROR} and no spring breaks."),
-    "C2": ("fig09", "A homogeneous soil (random ratio r = 0) does not crack. Rule: every seed at r = 0 has "
-           "graph_n_broken_bonds == 0."),
-    "C3": ("fig09", "More heterogeneity gives more, smaller cracks. Rule: over the runs with r > 0, Spearman "
-           f"rho({C3_METRICS['count']}, r) > 0 with p < {ALPHA} (crack segments of the crack network, the CIAS "
-           f"crack count), and rho(mean crack-segment length {C3_METRICS['length']} / {C3_METRICS['count']}, "
-           "r) < 0 (a restrained bar splits into pieces rather than cells, so cell areas do not measure size)."),
-    "C4": ("fig09", "The first crack of the bar is not at its middle. Rule: over runs with a crack, the lower "
-           "95 % CI bound of the mean first_crack_offset_from_middle (0 = middle, 1 = an end) exceeds "
-           f"{C4_MIN_OFFSET}."),
-    "C5": ("fig10", "Plate cracks start near a corner and meet at about right angles. Rule: first crack to "
-           f"the nearest corner / half the diagonal < {C5_CORNER_DISTANCE} in at least "
-           f"{C5_CORNER_SHARE:.0%} of the plate runs, and the mean smallest junction angle "
-           f"({C5_METRICS['min_angle']}) within {C5_ANGLE_RANGE[0]:g}-{C5_ANGLE_RANGE[1]:g} degrees."),
-    "C6": ("fig11", f"Smaller particles crack more. Rule: Spearman rho({C6_METRICS['density']}, spacing) < 0 "
-           f"with p < {ALPHA} (crack length of the crack network per unit area)."),
-    "C7": ("", "No spring breaks before air entry at that bond. Rule: frac_spring_after_water == 1 and "
-           "n_spring_failures_intact_water == 0 in every run (with spring failures) of every dataset."),
+#: The decision rules' metrics and thresholds (the workflow config's ``claims:`` overrides them).
+DEFAULTS = {
+    "alpha": 0.05,                      # significance level of every test
+    "c1_max_strain_error": 0.005,       # max |strain_length - eps_s| over the drying of a free run
+    "c2_control_ratio": 0.10,           # the r > 0 level each r = 0 control is set beside
+    "c3_count": "net_n_segments",       # crack count: segments between nodes (CIAS)
+    "c3_length": "net_total_length_m",  # its ratio to the count is the mean crack-segment length
+    "c4_min_offset": 0.1,               # first crack offset from the middle (0 middle, 1 end) to exceed
+    "c5_corner_distance": 0.25,         # "near a corner": distance / half the diagonal below this
+    "c5_t_share": 0.5,                  # share of degree-3 junctions that are T to exceed
+    "c6_density": "net_density_per_m",  # crack length per unit area
+    "c6_count": "net_n_segments",
 }
+_METRIC_SETTINGS = ("c3_count", "c3_length", "c6_density", "c6_count")
+#: Allowed range of each numeric setting (open interval).
+_RANGES = {"alpha": (0.0, 1.0), "c1_max_strain_error": (0.0, math.inf), "c2_control_ratio": (0.0, 1.0),
+           "c4_min_offset": (0.0, 1.0), "c5_corner_distance": (0.0, 1.0 / math.sqrt(2.0)),
+           "c5_t_share": (0.0, 1.0)}
+
+KINDS = ("claim", "consistency check", "not testable here")
+CSV_COLUMNS = ("claim", "kind", "holds", "figure", "test", "null", "n", "effect", "estimate", "ci_low", "ci_high",
+               "p_value", "measured")
+
+#: Why C1 and C7 cannot fail, and why C6 cannot be tested with the paper's failure rule.
+WHY = {
+    "C1": "a free body under a uniform eigenstrain carries no stress, so it can neither misfit nor crack unless "
+          "the integrator or the drying law is wrong",
+    "C6": "with the paper's brittle rule a spring breaks at a fixed strain and dissipates an energy that scales "
+          "with d, so the spacing is the lattice resolution and a trend with d measures mesh dependence, not "
+          "the physics of pore size (docs/claims.md)",
+    "C7": "a weak bond's air-entry stress kappa sigma_s* equals the tensile strength by the calibration, so its "
+          "water bond fails before its spring by construction",
+}
+
+
+def check_claim_settings(settings: dict) -> dict:
+    """The claim settings with the defaults filled in; unknown keys and values out of range are
+    refused (SceneError naming the key, its value and what is allowed)."""
+    for key in settings:
+        if key not in DEFAULTS:
+            close = difflib.get_close_matches(str(key), list(DEFAULTS), n=1, cutoff=0.6)
+            hint = f" (did you mean {close[0]!r}?)" if close else ""
+            raise SceneError(f"workflow config claims: unknown key {key!r}{hint}; known: {', '.join(DEFAULTS)}")
+    out = {**DEFAULTS, **settings}
+    for key, value in out.items():
+        if key in _METRIC_SETTINGS:
+            if not isinstance(value, str) or not value:
+                raise SceneError(f"workflow config claims: {key} = {value!r} is invalid: allowed a metric name")
+            continue
+        lo, hi = _RANGES[key]
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not lo < value < hi:
+            raise SceneError(f"workflow config claims: {key} = {value!r} is out of range: allowed {lo:g} < {key} "
+                             f"< {hi:g}")
+    return out
+
+
+def statements(s: dict) -> dict:
+    """Claim id -> (figure, statement with its rule) for the settings ``s``."""
+    a = s["alpha"]
+    return {
+        "C1": ("fig03", "Free drying follows the calibrated strain curve and never cracks. Rule: in every free run "
+               f"max |strain_length - eps_s| < {s['c1_max_strain_error']:g} and no spring breaks."),
+        "C2": ("fig09", "A homogeneous soil (random ratio r = 0) does not crack. Rule: in every crack scene (the "
+               "bar, each 2D plate spacing, the 3D plate) every r = 0 run has no broken spring "
+               "(graph_n_broken_bonds == 0); one cracking run refutes it."),
+        "C3": ("fig09", "More heterogeneity gives more, smaller cracks. Rule: over the bar runs with r > 0, paired "
+               f"by seed, Page's trend test finds {s['c3_count']} rising with r and the mean crack-segment length "
+               f"({s['c3_length']} / {s['c3_count']}) falling with r, each with p < {a:g}."),
+        "C4": ("fig09", "The first crack of the bar is not at its middle. Rule: the first crack's offset from the "
+               "middle (0 = middle, 1 = an end), averaged per seed over r > 0, has a mean above "
+               f"{s['c4_min_offset']:g} (one-sided t test, p < {a:g})."),
+        "C5": ("fig10", "Plate cracks start near a corner and meet at about right angles. Rule: the first crack "
+               f"lies within {s['c5_corner_distance']:g} half diagonals of a corner more often than random "
+               "initiation over the plate gives (exact binomial test against the corner area share), and more "
+               f"than {s['c5_t_share']:.0%} of the degree-3 junctions of the crack network are T junctions "
+               f"(exact binomial test), each with p < {a:g}."),
+        "C6": ("fig11", f"Smaller particles crack more. Rule (reported, not decided: {WHY['C6']}): Spearman "
+               f"rho({s['c6_density']}, spacing) < 0 with p < {a:g} over independent runs."),
+        "C7": ("", "No spring breaks before air entry at that bond. Rule: frac_spring_after_water == 1 and "
+               "n_spring_failures_intact_water == 0 in every run (with spring failures) of every dataset."),
+    }
 
 
 def _g(x, digits: int = 3) -> str:
@@ -77,15 +129,36 @@ def _ci_text(st: dict) -> str:
     return f"mean {_g(st['mean'])} (95 % CI {_g(st['ci_low'])} to {_g(st['ci_high'])}, n = {int(st['n'])})"
 
 
-def _row(claim: str, holds, measured: str, n_runs: int, **numbers) -> dict:
-    figure, statement = STATEMENTS[claim]
-    clean = {k: (v if isinstance(v, (int, np.integer)) else float(v)) for k, v in numbers.items()}
-    return {"claim": claim, "statement": statement, "figure": figure,
-            "holds": None if holds is None else bool(holds), "measured": measured, "n_runs": int(n_runs), **clean}
+def _effect_text(effect: str, estimate, ci) -> str:
+    """'<effect>: <estimate> [<ci low>, <ci high>]' (the interval left out when there is none)."""
+    if not effect:
+        return ""
+    interval = f" [{_g(ci[0])}, {_g(ci[1])}]" if np.isfinite(ci[0]) and np.isfinite(ci[1]) else ""
+    return f"{effect}: {_g(estimate)}{interval}"
 
 
-def _no_data(claim: str, why: str) -> dict:
-    return _row(claim, None, f"no data: {why}", 0)
+class _Rows:
+    """Builds the rows of one evaluation (the statements depend on the settings)."""
+
+    def __init__(self, settings: dict):
+        self.s = settings
+        self.statements = statements(settings)
+
+    def row(self, claim: str, holds, measured: str, n_runs: int, *, kind: str = "claim", test: str = "",
+            null: str = "", n=None, effect: str = "", estimate=np.nan, ci=(np.nan, np.nan), p=np.nan,
+            **numbers) -> dict:
+        figure, statement = self.statements[claim]
+        clean = {k: (v if isinstance(v, (int, np.integer)) else float(v)) for k, v in numbers.items()}
+        return {"claim": claim, "kind": kind, "statement": statement, "figure": figure,
+                "holds": None if holds is None else bool(holds), "test": test, "null": null,
+                "n": int(n_runs if n is None else n), "effect": effect, "estimate": float(estimate),
+                "ci_low": float(ci[0]), "ci_high": float(ci[1]), "p_value": float(p),
+                "effect_text": _effect_text(effect, estimate, ci), "p_text": _g(p, 2) if np.isfinite(p) else "",
+                "measured": measured,
+                "n_runs": int(n_runs), **clean}
+
+    def no_data(self, claim: str, why: str, kind: str = "claim") -> dict:
+        return self.row(claim, None, f"no data: {why}", 0, kind=kind)
 
 
 def _order(ds: xr.Dataset) -> tuple[str, str]:
@@ -99,10 +172,19 @@ def _flat(ds: xr.Dataset, var: str) -> np.ndarray:
     return np.asarray(ds[var].transpose(*_order(ds)).values, dtype=np.float64).ravel()
 
 
+def _grid(ds: xr.Dataset, var: str) -> np.ndarray:
+    """A variable as (<param>, seed) (NaN where absent)."""
+    return _flat(ds, var).reshape(ds.sizes[study_param_dim(ds)], ds.sizes["seed"])
+
+
+def _param_values(ds: xr.Dataset) -> np.ndarray:
+    return np.asarray(ds[study_param_dim(ds)].values, dtype=np.float64)
+
+
 def _param_flat(ds: xr.Dataset) -> np.ndarray:
     """The swept parameter's value of every run, in the order of :func:`_flat`."""
     dim = study_param_dim(ds)
-    grid = np.broadcast_to(np.asarray(ds[dim].values, dtype=np.float64)[:, None], (ds.sizes[dim], ds.sizes["seed"]))
+    grid = np.broadcast_to(_param_values(ds)[:, None], (ds.sizes[dim], ds.sizes["seed"]))
     return grid.ravel()
 
 
@@ -133,8 +215,10 @@ def _free_run_checks(free_runs) -> tuple[np.ndarray, np.ndarray, list]:
     return np.array(err), np.array(broken), eps_v
 
 
-def claim_c1(free: xr.Dataset | None, free_runs=()) -> dict:
-    """C1 from the free runs' time series (or the free dataset's ``shrinkage_error_max``)."""
+def claim_c1(rows: _Rows, free: xr.Dataset | None, free_runs=()) -> dict:
+    """C1 (a consistency check) from the free runs' time series (or the free dataset's
+    ``shrinkage_error_max``)."""
+    kind = "consistency check"
     runs = list(free_runs)
     if not runs and free is not None:
         runs = [p for p in _flat_paths(free) if p and Path(p).is_file()]
@@ -144,31 +228,78 @@ def claim_c1(free: xr.Dataset | None, free_runs=()) -> dict:
         ok = _ran(free)
         err, broken, eps_v = _flat(free, "shrinkage_error_max")[ok], _flat(free, "graph_n_broken_bonds")[ok], []
     else:
-        return _no_data("C1", "no free-drying runs")
+        return rows.no_data("C1", "no free-drying runs", kind)
     if err.size == 0 or not np.isfinite(err).all():
-        return _row("C1", None, f"no data: strain time series missing in {int(np.sum(~np.isfinite(err)))} runs",
-                    err.size)
-    holds = bool((err < C1_MAX_STRAIN_ERROR).all() and (broken == 0).all())
-    text = (f"max |strain_length - eps_s| per run: largest {_g(err.max())}, mean {_g(err.mean())}; "
-            f"broken springs: {int(broken.sum())} in total, runs with any: {int((broken > 0).sum())} of {err.size}")
+        return rows.row("C1", None, f"no data: strain time series missing in {int(np.sum(~np.isfinite(err)))} runs",
+                        err.size, kind=kind)
+    limit = rows.s["c1_max_strain_error"]
+    holds = bool((err < limit).all() and (broken == 0).all())
+    text = (f"consistency check ({WHY['C1']}); max |strain_length - eps_s| per run: largest {_g(err.max())}, "
+            f"mean {_g(err.mean())}; broken springs: {int(broken.sum())} in total, runs with any: "
+            f"{int((broken > 0).sum())} of {err.size}")
     if eps_v:
         ev = np.array(eps_v)
         text += f"; final eps_v {_ci_text(mean_confidence_interval(ev[:, 0]))} vs calibrated {_g(ev[0, 1])}"
-    return _row("C1", holds, text, err.size, strain_error_max=float(err.max()), n_broken_total=int(broken.sum()))
+    return rows.row("C1", holds, text, err.size, kind=kind, test=f"every run: max strain error < {limit:g}, "
+                    "no broken spring", null="none (a rule on every run)", effect="largest max strain error",
+                    estimate=err.max(), strain_error_max=float(err.max()), n_broken_total=int(broken.sum()))
 
 
-def claim_c2(bar: xr.Dataset | None) -> dict:
-    """C2 on the bar study at random ratio 0."""
-    if bar is None:
-        return _no_data("C2", "no bar dataset")
-    r, nb, ok = _param_flat(bar), _flat(bar, "graph_n_broken_bonds"), _ran(bar)
-    sel = ok & (r == 0)
-    if not sel.any():
-        return _no_data("C2", "no run at random ratio 0")
-    nb0 = nb[sel]
-    text = (f"r = 0: broken springs per run {_ci_text(mean_confidence_interval(nb0))}, max {_g(nb0.max())}; "
-            f"runs with no broken spring: {int((nb0 == 0).sum())} of {nb0.size}")
-    return _row("C2", bool((nb0 == 0).all()), text, nb0.size, n_broken_max=float(nb0.max()))
+def _control_scenes(bar, plate, sizes, controls: dict, ratio: float) -> list[tuple[str, np.ndarray, dict]]:
+    """(scene name, broken springs of its r = 0 runs, {metric: (r = 0 values, r = ratio values)}) of
+    every crack scene with a control: the bar's r = 0 point, the plate's and each plate spacing's
+    control study."""
+    out = []
+    compare = ("net_n_segments", "net_density_per_m")
+
+    def pair(ds0, mask0, ds1, mask1):
+        return {m: (_flat(ds0, m)[mask0], _flat(ds1, m)[mask1]) for m in compare}
+
+    if bar is not None:
+        r, ok = _param_flat(bar), _ran(bar)
+        if (ok & (r == 0)).any():
+            out.append(("bar", _flat(bar, "graph_n_broken_bonds")[ok & (r == 0)],
+                        pair(bar, ok & (r == 0), bar, ok & np.isclose(r, ratio))))
+    ctrl = controls.get("fig10")
+    if ctrl is not None:
+        c_ok = _ran(ctrl)
+        p_ok = _ran(plate) if plate is not None else None
+        out.append(("3D plate", _flat(ctrl, "graph_n_broken_bonds")[c_ok],
+                    pair(ctrl, c_ok, plate, p_ok) if plate is not None else {}))
+    ctrl = controls.get("fig11")
+    if ctrl is not None:
+        d0, ok0 = _param_flat(ctrl), _ran(ctrl)
+        d1 = _param_flat(sizes) if sizes is not None else None
+        for d in np.unique(d0[ok0]):
+            m0 = ok0 & (d0 == d)
+            cmp = pair(ctrl, m0, sizes, _ran(sizes) & np.isclose(d1, d)) if sizes is not None else {}
+            out.append((f"2D plate d = {d * 1e3:g} mm", _flat(ctrl, "graph_n_broken_bonds")[m0], cmp))
+    return out
+
+
+def claim_c2(rows: _Rows, bar: xr.Dataset | None, plate=None, sizes=None, controls: dict | None = None) -> dict:
+    """C2 per crack scene: no r = 0 run breaks a spring; each control is set beside its r > 0 runs."""
+    ratio = rows.s["c2_control_ratio"]
+    scenes = _control_scenes(bar, plate, sizes, controls or {}, ratio)
+    if not scenes:
+        return rows.no_data("C2", "no run at random ratio 0")
+    parts, total, cracked, worst = [], 0, 0, 0.0
+    for name, nb0, cmp in scenes:
+        total += nb0.size
+        cracked += int((nb0 > 0).sum())
+        worst = max(worst, float(nb0.max()) if nb0.size else 0.0)
+        text = (f"{name}: r = 0 runs with a broken spring {int((nb0 > 0).sum())} of {nb0.size}, broken springs "
+                f"per run {_ci_text(mean_confidence_interval(nb0))}")
+        seg0, seg1 = (v[np.isfinite(v)] for v in cmp.get("net_n_segments", (np.zeros(0), np.zeros(0))))
+        if seg1.size:
+            text += (f"; crack segments at r = 0 {_g(seg0.mean()) if seg0.size else 'n/a'} against "
+                     f"{_g(seg1.mean())} at r = {ratio * 100:g} % (means, n = {seg0.size} and {seg1.size})")
+        parts.append(text)
+    holds = cracked == 0
+    return rows.row("C2", holds, "; ".join(parts), total, test="every r = 0 run of every scene: no broken spring",
+                    null="none (a rule on every run; one cracking run refutes)",
+                    effect="share of r = 0 runs with a broken spring", estimate=cracked / total,
+                    n_broken_max=worst, n_control_runs_cracked=cracked, n_scenes=len(scenes))
 
 
 def _per_param_text(ds: xr.Dataset, var: str, scale: float, unit: str) -> str:
@@ -180,125 +311,187 @@ def _per_param_text(ds: xr.Dataset, var: str, scale: float, unit: str) -> str:
     return "; ".join(parts)
 
 
-def _mean_segment_length(ds: xr.Dataset) -> np.ndarray:
-    """Mean crack-segment length of every run (C3_METRICS length / count; NaN with no segment)."""
-    n, length = _flat(ds, C3_METRICS["count"]), _flat(ds, C3_METRICS["length"])
+def claim_c3(rows: _Rows, bar: xr.Dataset | None) -> dict:
+    """C3: Page's trend tests, seeds as blocks, of crack count (up) and mean crack-segment length
+    (down) over the random ratios r > 0."""
+    if bar is None:
+        return rows.no_data("C3", "no bar dataset")
+    s = rows.s
+    count_var, length_var = s["c3_count"], s["c3_length"]
+    if count_var not in bar:
+        return rows.no_data("C3", f"the bar dataset has no {count_var}")
+    r = _param_values(bar)
+    levels = np.flatnonzero(r > 0)
+    count = _grid(bar, count_var)[levels].T  # (seed, r > 0)
     with np.errstate(invalid="ignore", divide="ignore"):
-        return np.where(n > 0, length / np.where(n > 0, n, 1.0), np.nan)
-
-
-def claim_c3(bar: xr.Dataset | None) -> dict:
-    """C3: Spearman trends of crack count (up) and mean crack-segment length (down) with r > 0."""
-    if bar is None:
-        return _no_data("C3", "no bar dataset")
-    count = C3_METRICS["count"]
-    r, ok = _param_flat(bar), _ran(bar)
-    sel = ok & (r > 0)
-    cracks = trend_test(r[sel], _flat(bar, count)[sel])
-    size = _mean_segment_length(bar)[sel]
-    keep = np.isfinite(size)
-    length = trend_test(r[sel][keep], size[keep])
-    if not np.isfinite(cracks["spearman_rho"]):
-        return _row("C3", None, f"no data: crack-count trend undefined (n = {cracks['n']} runs with r > 0, "
-                    f"or a constant {count})", cracks["n"])
-    more = cracks["spearman_rho"] > 0 and cracks["spearman_p"] < ALPHA
-    if not more:
+        size = np.where(count > 0, _grid(bar, length_var)[levels].T / np.where(count > 0, count, 1.0), np.nan)
+    more = paired_trend_test(count, increasing=True)
+    smaller = paired_trend_test(size, increasing=False)
+    n_runs = int(np.isfinite(count).sum())
+    if not np.isfinite(more["p"]):
+        return rows.row("C3", None, f"no data: trend undefined ({more['n_blocks']} complete seeds over "
+                        f"{more['n_levels']} levels r > 0, or a constant {count_var})", n_runs)
+    a = s["alpha"]
+    if more["p"] >= a:
         holds = False
-    else:  # undecided when the size trend is undefined (e.g. constant length)
-        holds = bool(length["spearman_rho"] < 0) if np.isfinite(length["spearman_rho"]) else None
-    text = (f"{count} vs r: Spearman rho = {_g(cracks['spearman_rho'])} (p = {_g(cracks['spearman_p'], 2)}); "
-            f"mean crack-segment length ({C3_METRICS['length']} / {count}) vs r: rho = {_g(length['spearman_rho'])} "
-            f"(p = {_g(length['spearman_p'], 2)}, n = {length['n']} runs with a segment); n = {cracks['n']} runs "
-            f"with r > 0; mean {count} per run (95 % CI) by r: {_per_param_text(bar, count, 100, '%')}")
-    return _row("C3", holds, text, cracks["n"], rho_cracks=cracks["spearman_rho"], p_cracks=cracks["spearman_p"],
-                rho_crack_length=length["spearman_rho"], p_crack_length=length["spearman_p"])
+    else:  # undecided when the size trend is undefined (no seed with a segment at every level)
+        holds = bool(smaller["p"] < a) if np.isfinite(smaller["p"]) else None
+    text = (f"{count_var} vs r: Page L = {_g(more['page_l'])}, p = {_g(more['p'], 2)} (n = {more['n_blocks']} seeds "
+            f"x {more['n_levels']} levels), per-seed Spearman rho mean {_g(more['rho_mean'])} (95 % CI "
+            f"{_g(more['rho_ci_low'])} to {_g(more['rho_ci_high'])}); mean crack-segment length ({length_var} / "
+            f"{count_var}) vs r: p(falling) = {_g(smaller['p'], 2)} (n = {smaller['n_blocks']} seeds), rho mean "
+            f"{_g(smaller['rho_mean'])} (95 % CI {_g(smaller['rho_ci_low'])} to {_g(smaller['rho_ci_high'])}); "
+            f"mean {count_var} per run (95 % CI) by r: {_per_param_text(bar, count_var, 100, '%')}")
+    return rows.row("C3", holds, text, n_runs, test="Page's L trend test, seeds as blocks, levels r > 0 "
+                    "(count rising; mean segment length falling)", null="no trend with r within seeds",
+                    n=more["n_blocks"], effect=f"per-seed Spearman rho of {count_var} with r",
+                    estimate=more["rho_mean"], ci=(more["rho_ci_low"], more["rho_ci_high"]),
+                    p=max(more["p"], smaller["p"]) if np.isfinite(smaller["p"]) else more["p"],
+                    p_cracks=more["p"], p_crack_length=smaller["p"], rho_cracks=more["rho_mean"],
+                    rho_crack_length=smaller["rho_mean"])
 
 
-def claim_c4(bar: xr.Dataset | None) -> dict:
-    """C4: offset of the bar's first crack from its middle, over runs with a crack."""
+def claim_c4(rows: _Rows, bar: xr.Dataset | None) -> dict:
+    """C4: offset of the bar's first crack from its middle, one mean per seed over r > 0."""
     if bar is None:
-        return _no_data("C4", "no bar dataset")
-    off = _flat(bar, "first_crack_offset_from_middle")
-    off = off[np.isfinite(off)]
-    st = mean_confidence_interval(off)
+        return rows.no_data("C4", "no bar dataset")
+    r = _param_values(bar)
+    off = _grid(bar, "first_crack_offset_from_middle")[r > 0]  # (r > 0, seed)
+    n_runs = int(np.isfinite(off).sum())
+    with np.errstate(invalid="ignore"):
+        per_seed = np.array([np.nanmean(c) if np.isfinite(c).any() else np.nan for c in off.T])
+    limit = rows.s["c4_min_offset"]
+    st = one_sample_greater(per_seed, limit)
     if st["n"] < 2:
-        return _row("C4", None, f"no data: {int(st['n'])} runs with a crack (need 2)", int(st["n"]))
-    text = (f"first_crack_offset_from_middle {_ci_text(st)} over runs with a crack; range {_g(off.min())} "
-            f"to {_g(off.max())}")
-    return _row("C4", bool(st["ci_low"] > C4_MIN_OFFSET), text, off.size, offset_mean=st["mean"],
-                offset_ci_low=st["ci_low"], offset_ci_high=st["ci_high"])
+        return rows.row("C4", None, f"no data: {st['n']} seeds with a crack (need 2)", n_runs)
+    p = st["p"]
+    text = (f"first_crack_offset_from_middle per seed (mean over r > 0): mean {_g(st['mean'])} (95 % CI "
+            f"{_g(st['ci_low'])} to {_g(st['ci_high'])}, n = {st['n']} seeds, {n_runs} runs), one-sided t test "
+            f"against {limit:g}: p = {_g(p, 2)}; runs range {_g(np.nanmin(off))} to {_g(np.nanmax(off))}")
+    return rows.row("C4", None if not np.isfinite(p) else bool(p < rows.s["alpha"]), text, n_runs,
+                    test=f"one-sided one-sample t test of the per-seed mean offset against {limit:g}",
+                    null=f"mean offset <= {limit:g} (the first crack at the middle)", n=st["n"],
+                    effect="mean first-crack offset from the middle", estimate=st["mean"],
+                    ci=(st["ci_low"], st["ci_high"]), p=p, offset_mean=st["mean"], offset_ci_low=st["ci_low"],
+                    offset_ci_high=st["ci_high"])
 
 
-def _corner_distance(plate: xr.Dataset) -> np.ndarray | None:
+def _plate_plan(plate: xr.Dataset) -> tuple[float, float] | None:
+    """Plan size (length, width) of the plate runs from the first run file, None without one."""
+    for p in _flat_paths(plate):
+        if p and Path(p).is_file():
+            attrs = load_run(p).attrs
+            return float(attrs["domain_length"]), float(attrs["domain_width"])
+    return None
+
+
+def _corner_distance(plate: xr.Dataset, plan) -> np.ndarray | None:
     """First crack to the nearest plan corner / half the diagonal, per run (NaN: no crack)."""
-    if C5_METRICS["corner"] in plate:
-        return _flat(plate, C5_METRICS["corner"])
-    paths = _flat_paths(plate)
+    if "first_crack_corner_distance" in plate:
+        return _flat(plate, "first_crack_corner_distance")
+    if plan is None:
+        return None
+    lx, ly = plan
     x, y = _flat(plate, "first_crack_x_m"), _flat(plate, "first_crack_y_m")
-    out = np.full(x.size, np.nan)
-    for k, p in enumerate(paths):
-        if not p or not np.isfinite(x[k]):
-            continue
-        if not Path(p).is_file():
-            return None
-        attrs = load_run(p).attrs
-        lx, ly = float(attrs["domain_length"]), float(attrs["domain_width"])
-        dist = min(np.hypot(x[k] - cx, y[k] - cy) for cx in (0, lx) for cy in (0, ly))
-        out[k] = dist / (0.5 * np.hypot(lx, ly))
-    return out if len(paths) else None
+    dist = np.min([np.hypot(x - cx, y - cy) for cx in (0, lx) for cy in (0, ly)], axis=0)
+    return dist / (0.5 * np.hypot(lx, ly))
 
 
-def claim_c5(plate: xr.Dataset | None) -> dict:
-    """C5: first crack near a corner in most plate runs, junctions at about right angles."""
-    if plate is None:
-        return _no_data("C5", "no plate dataset")
-    ok = _ran(plate)
-    dist = _corner_distance(plate)
+def corner_area_share(corner_distance: float, plan=None) -> float:
+    """Share of the plan within ``corner_distance`` half diagonals of a corner: four quarter discs
+    of radius R = corner_distance * half diagonal over Lx Ly (a square when ``plan`` is None); the
+    chance that a first crack uniformly placed over the plate starts near a corner."""
+    lx, ly = plan if plan is not None else (1.0, 1.0)
+    radius = corner_distance * 0.5 * math.hypot(lx, ly)
+    if radius > 0.5 * min(lx, ly):
+        raise ValueError(f"corner_distance = {corner_distance}: the corner discs overlap on a {lx} x {ly} plan")
+    return math.pi * radius**2 / (lx * ly)
+
+
+def _plate_numbers(ds: xr.Dataset, s: dict, plan) -> dict | None:
+    ok = _ran(ds)
+    dist = _corner_distance(ds, plan)
     if dist is None or not ok.any():
-        return _no_data("C5", "first-crack positions or plate size missing")
-    near = np.isfinite(dist[ok]) & (dist[ok] < C5_CORNER_DISTANCE)
-    share = near.mean()
-    ang = mean_confidence_interval(_flat(plate, C5_METRICS["min_angle"])[ok])
-    right = mean_confidence_interval(_flat(plate, C5_METRICS["right_angle"])[ok])
-    text = (f"first crack near a corner in {int(near.sum())} of {int(ok.sum())} runs "
-            f"(corner distance / half diagonal {_ci_text(mean_confidence_interval(dist[ok]))}); "
-            f"smallest junction angle ({C5_METRICS['min_angle']}) {_ci_text(ang)} degrees; share of right-angle "
-            f"junctions {_ci_text(right)}")
-    types = [np.nansum(_flat(plate, k)[ok]) for k in C5_METRICS["types"]]
-    if all(k in plate for k in C5_METRICS["types"]):
-        t, y, x = types
-        text += (f"; crack-network junctions over the runs: T {int(t)}, Y {int(y)}, X {int(x)} "
-                 f"(T share of degree-3 junctions {_g(t / (t + y)) if t + y > 0 else 'n/a'})")
-    if ang["n"] == 0:
-        return _row("C5", None, "no data: no junctions; " + text, int(ok.sum()), corner_share=share)
-    in_range = C5_ANGLE_RANGE[0] <= ang["mean"] <= C5_ANGLE_RANGE[1]
-    return _row("C5", bool(share >= C5_CORNER_SHARE and in_range), text, int(ok.sum()), corner_share=share,
-                min_angle_mean_deg=ang["mean"], frac_right_angle_mean=right["mean"])
+        return None
+    started = ok & np.isfinite(dist)
+    near = int((dist[started] < s["c5_corner_distance"]).sum())
+    t, y, x = (float(np.nansum(_flat(ds, f"net_n_{k}")[ok])) for k in ("T", "Y", "X"))
+    return {"runs": int(ok.sum()), "started": int(started.sum()), "near": near, "T": t, "Y": y, "X": x,
+            "dist": dist[started]}
 
 
-def claim_c6(sizes: xr.Dataset | None) -> dict:
-    """C6: crack density falls with particle spacing."""
+def claim_c5(rows: _Rows, plate: xr.Dataset | None, control: xr.Dataset | None = None) -> dict:
+    """C5: the first crack near a corner more often than random initiation gives, and most
+    degree-3 junctions T-shaped (the crack network's junction types)."""
+    if plate is None:
+        return rows.no_data("C5", "no plate dataset")
+    s = rows.s
+    plan = _plate_plan(plate)
+    nums = _plate_numbers(plate, s, plan)
+    if nums is None:
+        return rows.no_data("C5", "first-crack positions or plate size missing")
+    p0 = corner_area_share(s["c5_corner_distance"], plan)
+    corner = binomial_test(nums["near"], nums["started"], p0)
+    t, y = int(nums["T"]), int(nums["Y"])
+    tee = binomial_test(t, t + y, s["c5_t_share"])
+    shape = "plan from the run files" if plan is not None else "a square plan assumed"
+    text = (f"first crack within {s['c5_corner_distance']:g} half diagonals of a corner in {nums['near']} of "
+            f"{nums['started']} runs (corner area share {_g(p0)}, {shape}; binomial p = {_g(corner['p'], 2)}); "
+            f"corner distance / half diagonal {_ci_text(mean_confidence_interval(nums['dist']))}; crack-network "
+            f"junctions over the runs: T {t}, Y {y}, X {int(nums['X'])}; T share of degree-3 junctions "
+            f"{_g(tee['share'])} (95 % CI {_g(tee['ci_low'])} to {_g(tee['ci_high'])}, n = {t + y} junctions, "
+            f"binomial p against {s['c5_t_share']:g} = {_g(tee['p'], 2)}; junctions of one plate are not "
+            "independent)")
+    if control is not None:
+        c = _plate_numbers(control, s, plan)
+        if c is not None:
+            ct = c["T"] / (c["T"] + c["Y"]) if c["T"] + c["Y"] > 0 else np.nan
+            text += (f"; r = 0 control: first crack near a corner in {c['near']} of {c['started']} runs, T {int(c['T'])}, "
+                     f"Y {int(c['Y'])}, X {int(c['X'])} (T share {_g(ct)})")
+    if t + y == 0:
+        return rows.row("C5", None, "no data: no degree-3 junctions; " + text, nums["runs"],
+                        corner_share=corner["share"])
+    a = s["alpha"]
+    holds = bool(corner["p"] < a and tee["p"] < a) if np.isfinite(corner["p"]) else None
+    return rows.row("C5", holds, text, nums["runs"], test="exact binomial tests (one-sided): first cracks near a "
+                    "corner against the corner area share; T junctions against c5_t_share",
+                    null=f"initiation uniform over the plate (p0 = {_g(p0)}); T share <= {s['c5_t_share']:g}",
+                    n=nums["started"], effect="share of first cracks near a corner", estimate=corner["share"],
+                    ci=(corner["ci_low"], corner["ci_high"]), p=max(corner["p"], tee["p"]),
+                    corner_share=corner["share"], p_corner=corner["p"], t_share=tee["share"], p_t_share=tee["p"],
+                    corner_area_share=p0)
+
+
+def claim_c6(rows: _Rows, sizes: xr.Dataset | None) -> dict:
+    """C6 (not testable here, WHY['C6']): the trend of crack density with particle spacing, reported."""
+    kind = "not testable here"
     if sizes is None:
-        return _no_data("C6", "no particle-size dataset")
-    density, count = C6_METRICS["density"], C6_METRICS["count"]
+        return rows.no_data("C6", "no particle-size dataset", kind)
+    s = rows.s
+    density, count = s["c6_density"], s["c6_count"]
     d, ok = _param_flat(sizes), _ran(sizes)
     dens = trend_test(d[ok], _flat(sizes, density)[ok])
     cracks = trend_test(d[ok], _flat(sizes, count)[ok])
     if not np.isfinite(dens["spearman_rho"]):
-        return _row("C6", None, f"no data: trend undefined (n = {dens['n']} runs, or a constant {density})",
-                    dens["n"])
-    text = (f"{density} vs spacing: Spearman rho = {_g(dens['spearman_rho'])} "
-            f"(p = {_g(dens['spearman_p'], 2)}); {count} vs spacing: rho = {_g(cracks['spearman_rho'])} "
-            f"(p = {_g(cracks['spearman_p'], 2)}); n = {dens['n']} runs; mean {density} (1/m, 95 % CI) by d: "
-            f"{_per_param_text(sizes, density, 1e3, 'mm')}; mean {count} by d: "
+        return rows.row("C6", None, f"no data: trend undefined (n = {dens['n']} runs, or a constant {density})",
+                        dens["n"], kind=kind)
+    trend = bool(dens["spearman_rho"] < 0 and dens["spearman_p"] < s["alpha"])
+    text = (f"not testable here ({WHY['C6']}); the trend is {'present' if trend else 'absent'}: {density} vs "
+            f"spacing: Spearman rho = {_g(dens['spearman_rho'])} (p = {_g(dens['spearman_p'], 2)}); {count} vs "
+            f"spacing: rho = {_g(cracks['spearman_rho'])} (p = {_g(cracks['spearman_p'], 2)}); n = {dens['n']} runs; "
+            f"mean {density} (1/m, 95 % CI) by d: {_per_param_text(sizes, density, 1e3, 'mm')}; mean {count} by d: "
             f"{_per_param_text(sizes, count, 1e3, 'mm')}")
-    holds = dens["spearman_rho"] < 0 and dens["spearman_p"] < ALPHA
-    return _row("C6", holds, text, dens["n"], rho_density=dens["spearman_rho"], p_density=dens["spearman_p"],
-                rho_cracks=cracks["spearman_rho"], p_cracks=cracks["spearman_p"])
+    return rows.row("C6", None, text, dens["n"], kind=kind, test="Spearman rank correlation over independent runs",
+                    null="no monotonic relation of crack density with spacing",
+                    effect=f"Spearman rho of {density} with spacing", estimate=dens["spearman_rho"],
+                    p=dens["spearman_p"], trend_present=int(trend), rho_density=dens["spearman_rho"],
+                    p_density=dens["spearman_p"], rho_cracks=cracks["spearman_rho"], p_cracks=cracks["spearman_p"])
 
 
-def claim_c7(datasets) -> dict:
-    """C7 over every run of every dataset: no spring failure with its water bond still intact."""
+def claim_c7(rows: _Rows, datasets) -> dict:
+    """C7 (a consistency check, WHY['C7']) over every run of every dataset: no spring failure with
+    its water bond still intact."""
+    kind = "consistency check"
     frac, intact, n_fail, n_runs = [], [], 0, 0
     for ds in datasets:
         ok = _ran(ds)
@@ -307,21 +500,26 @@ def claim_c7(datasets) -> dict:
         tested = np.isfinite(f)
         frac.append(f[tested])
         intact.append(i[tested])
-        s = _flat(ds, "n_spring_failures")[ok]
-        n_fail += int(s[np.isfinite(s) & (s > 0)].sum())
+        sp = _flat(ds, "n_spring_failures")[ok]
+        n_fail += int(sp[np.isfinite(sp) & (sp > 0)].sum())
     frac = np.concatenate(frac) if frac else np.zeros(0)
     intact = np.concatenate(intact) if intact else np.zeros(0)
     if frac.size == 0:
-        return _row("C7", None, f"no data: no spring failed in the {n_runs} runs given", n_runs)
+        return rows.row("C7", None, f"no data: no spring failed in the {n_runs} runs given", n_runs, kind=kind)
     bad = (frac < 1) | (intact > 0)
-    text = (f"{frac.size} of {n_runs} runs have spring failures ({n_fail} in total); runs with a spring broken "
-            f"while its water bond was intact: {int(bad.sum())}; smallest frac_spring_after_water {_g(frac.min())}; "
-            f"springs broken with intact water bond: {int(intact[intact > 0].sum())}")
-    return _row("C7", bool(not bad.any()), text, n_runs, frac_min=float(frac.min()), n_runs_violating=int(bad.sum()))
+    text = (f"consistency check ({WHY['C7']}); {frac.size} of {n_runs} runs have spring failures ({n_fail} in "
+            f"total); runs with a spring broken while its water bond was intact: {int(bad.sum())}; smallest "
+            f"frac_spring_after_water {_g(frac.min())}; springs broken with intact water bond: "
+            f"{int(intact[intact > 0].sum())}")
+    return rows.row("C7", bool(not bad.any()), text, n_runs, kind=kind, test="every run with spring failures: "
+                    "each spring after its water bond", null="none (a rule on every run)", n=frac.size,
+                    effect="runs violating the order", estimate=int(bad.sum()), frac_min=float(frac.min()),
+                    n_runs_violating=int(bad.sum()))
 
 
 def evaluate_claims(free: xr.Dataset | None, bar: xr.Dataset | None, plate: xr.Dataset | None,
-                    sizes: xr.Dataset | None, free_runs=(), all_datasets=()) -> list[dict]:
+                    sizes: xr.Dataset | None, free_runs=(), all_datasets=(), controls: dict | None = None,
+                    settings: dict | None = None) -> list[dict]:
     """Decide claims C1-C7 from the study datasets.
 
     Parameters
@@ -333,25 +531,35 @@ def evaluate_claims(free: xr.Dataset | None, bar: xr.Dataset | None, plate: xr.D
         Free-drying run files for C1 (default: the free dataset's ``run_path``).
     all_datasets : sequence of xarray.Dataset
         Further datasets checked for C7 (with the four above).
+    controls : dict, optional
+        ``{"fig10": dataset, "fig11": dataset}``: the r = 0 control studies of the plates (C2, and
+        beside C5).
+    settings : dict, optional
+        Overrides of :data:`DEFAULTS` (the workflow config's ``claims:``).
 
     Returns
     -------
     list of dict
         One row per claim, C1 to C7 (module docstring; rules in each ``statement``).
     """
-    named = [ds for ds in (free, bar, plate, sizes) if ds is not None]
+    rows = _Rows(check_claim_settings(settings or {}))
+    controls = {k: v for k, v in (controls or {}).items() if v is not None}
+    named = [ds for ds in (free, bar, plate, sizes, *controls.values()) if ds is not None]
     c7_sets = list({id(ds): ds for ds in [*named, *all_datasets]}.values())
-    return [claim_c1(free, free_runs), claim_c2(bar), claim_c3(bar), claim_c4(bar), claim_c5(plate),
-            claim_c6(sizes), claim_c7(c7_sets)]
+    return [claim_c1(rows, free, free_runs), claim_c2(rows, bar, plate, sizes, controls), claim_c3(rows, bar),
+            claim_c4(rows, bar), claim_c5(rows, plate, controls.get("fig10")), claim_c6(rows, sizes),
+            claim_c7(rows, c7_sets)]
 
 
-def holds_text(holds) -> str:
-    """'holds', 'does not hold' or 'no data'."""
+def holds_text(holds, kind: str = "claim") -> str:
+    """'holds', 'does not hold', 'no data', or 'not testable here' for such a claim."""
+    if kind == "not testable here":
+        return kind
     return "no data" if holds is None else ("holds" if holds else "does not hold")
 
 
 def write_claims_csv(rows: list[dict], path) -> Path:
-    """Write the claims table (claim, holds, figure, measured) as CSV, atomically.
+    """Write the claims table (:data:`CSV_COLUMNS`) as CSV, atomically.
 
     Parameters
     ----------
@@ -364,11 +572,19 @@ def write_claims_csv(rows: list[dict], path) -> Path:
     -------
     Path
     """
+    def cell(row, key):
+        if key == "holds":
+            return holds_text(row["holds"], row.get("kind", "claim"))
+        v = row.get(key, "")
+        if isinstance(v, float):
+            return "" if not np.isfinite(v) else f"{v:.4g}"
+        return v
+
     def write(tmp: Path) -> None:
         with open(tmp, "w", newline="") as fh:
             writer = csv.writer(fh)
-            writer.writerow(["claim", "holds", "figure", "measured"])
+            writer.writerow(CSV_COLUMNS)
             for row in rows:
-                writer.writerow([row["claim"], holds_text(row["holds"]), row["figure"], row["measured"]])
+                writer.writerow([cell(row, k) for k in CSV_COLUMNS])
 
     return atomic_write(path, write)

@@ -210,3 +210,86 @@ def mann_whitney(a, b, alternative: str = "greater") -> dict:
     res = stats.mannwhitneyu(a, b, alternative=alternative)
     out.update(u=float(res.statistic), p=float(res.pvalue))
     return out
+
+
+def paired_trend_test(blocks, increasing: bool = True) -> dict:
+    """Page's L test for an ordered trend across treatments measured on the same blocks.
+
+    For sweeps that reuse the seeds at every level (the same packing and the same random
+    draws at each level), runs are paired by seed and a test over all runs as if independent
+    overstates n. Page's test ranks each block (seed) across the levels and asks whether the
+    ranks rise with the level (scipy.stats.page_trend_test).
+
+    Parameters
+    ----------
+    blocks : array_like, shape (n_blocks, n_levels)
+        One row per seed, levels in the order of the hypothesised trend; rows with a NaN
+        are dropped.
+    increasing : bool
+        False tests for a falling trend (the columns are reversed).
+
+    Returns
+    -------
+    dict
+        ``n_blocks`` (complete rows used), ``n_levels``, ``page_l``, ``p`` (one-sided, H0: no
+        trend), ``rho_mean``, ``rho_ci_low``, ``rho_ci_high`` (per-block Spearman rho of the
+        metric against the level, its mean and 95 % t interval: the effect size; constant
+        rows give no rho). NaN where fewer than 2 complete rows or 3 levels.
+    """
+    b = np.asarray(blocks, dtype=np.float64)
+    if b.ndim != 2:
+        raise ValueError(f"blocks: expected a 2-D array (blocks, levels), got shape {b.shape}")
+    b = b[np.isfinite(b).all(axis=1)]
+    out = {"n_blocks": int(b.shape[0]), "n_levels": int(b.shape[1]), "page_l": np.nan, "p": np.nan,
+           "rho_mean": np.nan, "rho_ci_low": np.nan, "rho_ci_high": np.nan}
+    if b.shape[0] < 2 or b.shape[1] < 3:
+        return out
+    levels = np.arange(b.shape[1], dtype=np.float64)
+    rhos = [stats.spearmanr(levels, row)[0] for row in b if np.ptp(row) > 0]
+    ci = mean_confidence_interval(np.asarray(rhos, dtype=np.float64))
+    out.update(rho_mean=float(ci["mean"]), rho_ci_low=float(ci["ci_low"]), rho_ci_high=float(ci["ci_high"]))
+    if not np.ptp(b):  # every value equal: no ranks to test
+        return out
+    res = stats.page_trend_test(b if increasing else b[:, ::-1])
+    out.update(page_l=float(res.statistic), p=float(res.pvalue))
+    return out
+
+
+def binomial_test(successes: int, trials: int, p0: float, confidence: float = 0.95) -> dict:
+    """One-sided exact binomial test that the success probability exceeds ``p0``.
+
+    Returns
+    -------
+    dict
+        ``k``, ``n``, ``share`` (k / n), ``p`` (H0: probability <= p0), ``ci_low``,
+        ``ci_high`` (Clopper-Pearson interval of the share); NaN for n = 0.
+    """
+    k, n = int(successes), int(trials)
+    if not 0 < p0 < 1:
+        raise ValueError(f"p0: must be in (0, 1), got {p0!r}")
+    out = {"k": k, "n": n, "share": np.nan, "p": np.nan, "ci_low": np.nan, "ci_high": np.nan}
+    if n == 0:
+        return out
+    res = stats.binomtest(k, n, p0, alternative="greater")
+    ci = res.proportion_ci(confidence_level=_confidence(confidence), method="exact")
+    out.update(share=k / n, p=float(res.pvalue), ci_low=float(ci.low), ci_high=float(ci.high))
+    return out
+
+
+def one_sample_greater(values, threshold: float) -> dict:
+    """One-sided one-sample t test that the mean of ``values`` (NaN dropped) exceeds ``threshold``.
+
+    Returns
+    -------
+    dict
+        ``n``, ``mean``, ``ci_low``, ``ci_high`` (two-sided 95 % t interval), ``p`` (H0: mean <=
+        threshold); p is NaN for n < 2 or no spread.
+    """
+    v = np.asarray(values, dtype=np.float64).ravel()
+    v = v[np.isfinite(v)]
+    ci = mean_confidence_interval(v)
+    out = {"n": int(v.size), "mean": float(ci["mean"]), "ci_low": float(ci["ci_low"]),
+           "ci_high": float(ci["ci_high"]), "p": np.nan}
+    if v.size >= 2 and np.ptp(v) > 0:
+        out["p"] = float(stats.ttest_1samp(v, threshold, alternative="greater").pvalue)
+    return out

@@ -69,7 +69,7 @@ def test_make_report_takes_plain_paths_and_values(data, figures, tmp_path):
                       [png for _, png in figures.values()], names, scenes, {"bar": {"material.nu": [0.2, 0.3]}},
                       sources)
     text = out.read_text()
-    assert (tmp_path / "paper" / "claims.csv").read_text().startswith("claim,holds,figure,measured")
+    assert (tmp_path / "paper" / "claims.csv").read_text().startswith("claim,kind,holds,figure,test,null,n,")
     assert "| material.nu | 0.25, 0.2, 0.3 |  | assumed |" in text  # the bar sweeps nu
     assert "| packing jitter | see config/scenes |" in text
     assert "| material.E | 100000 | Pa | anchor [restrained-test anchor] |" in text

@@ -6,12 +6,17 @@ import csv
 import numpy as np
 import pytest
 
-from dlsm.analysis.study.claims import C3_METRICS, C6_METRICS, evaluate_claims, write_claims_csv
+from scipy import stats
+
+from dlsm.analysis.study.claims import (CSV_COLUMNS, DEFAULTS, KINDS, check_claim_settings, corner_area_share,
+                                        evaluate_claims, write_claims_csv)
 from dlsm.dataset import load_run
+from dlsm.errors import SceneError
 
 from ..runs import SEEDS, crafted, metrics_of
 
-CLAIM_KEYS = {"claim", "statement", "figure", "holds", "measured", "n_runs"}
+CLAIM_KEYS = {"claim", "kind", "statement", "figure", "holds", "test", "null", "n", "effect", "estimate", "ci_low",
+              "ci_high", "p_value", "measured", "n_runs"}
 
 
 def test_claim_rows_have_all_claims_and_keys(claims):
@@ -19,8 +24,11 @@ def test_claim_rows_have_all_claims_and_keys(claims):
     for c in claims:
         assert CLAIM_KEYS <= set(c)
         assert c["holds"] in (True, False, None)
-        assert c["measured"] and c["statement"] and "Rule:" in c["statement"]
+        assert c["kind"] in KINDS
+        assert c["measured"] and c["statement"] and "Rule" in c["statement"]
         assert c["figure"] in ("", "fig03", "fig09", "fig10", "fig11")
+    kinds = {c["claim"]: c["kind"] for c in claims}
+    assert kinds["C1"] == kinds["C7"] == "consistency check" and kinds["C6"] == "not testable here"
 
 
 def test_claims_without_data_are_undecided():
@@ -41,16 +49,33 @@ def test_c2_follows_rule():
     intact = crafted("random_ratio", [0.0, 0.1], 3, graph_n_broken_bonds=[[0, 0, 0], [5, 6, 7]])
     broken = crafted("random_ratio", [0.0, 0.1], 3, graph_n_broken_bonds=[[0, 4, 0], [5, 6, 7]])
     assert evaluate_claims(None, intact, None, None)[1]["holds"] is True
-    assert evaluate_claims(None, broken, None, None)[1]["holds"] is False
+    row = evaluate_claims(None, broken, None, None)[1]
+    assert row["holds"] is False and row["n_control_runs_cracked"] == 1 and row["estimate"] == pytest.approx(1 / 3)
     no_zero = crafted("random_ratio", [0.1, 0.3], 3, graph_n_broken_bonds=np.zeros(6))
     assert evaluate_claims(None, no_zero, None, None)[1]["holds"] is None
 
 
+def test_c2_is_decided_per_scene_with_the_plate_controls():
+    """An intact bar does not save C2 when a plate's r = 0 control cracks; each scene is named."""
+    bar = crafted("random_ratio", [0.0, 0.1], 3, graph_n_broken_bonds=[[0, 0, 0], [5, 6, 7]])
+    plate = crafted("case", [0], 2, net_n_segments=[[30, 40]])
+    plate_r0 = crafted("case", [0], 2, graph_n_broken_bonds=[[0, 0]], net_n_segments=[[0, 0]])
+    sizes = crafted("spacing", [0.002, 0.001], 2, net_n_segments=[[10, 12], [20, 22]])
+    sizes_r0 = crafted("spacing", [0.002, 0.001], 2, graph_n_broken_bonds=[[0, 0], [0, 3]],
+                       net_n_segments=[[0, 0], [0, 1]])
+    ok = evaluate_claims(None, bar, plate, sizes, controls={"fig10": plate_r0})[1]
+    assert ok["holds"] is True and ok["n_scenes"] == 2 and ok["n"] == 5
+    assert "3D plate" in ok["measured"] and "against 35 at r = 10 %" in ok["measured"]
+    row = evaluate_claims(None, bar, plate, sizes, controls={"fig10": plate_r0, "fig11": sizes_r0})[1]
+    assert row["holds"] is False and row["n_scenes"] == 4 and row["n"] == 9
+    assert "2D plate d = 1 mm: r = 0 runs with a broken spring 1 of 2" in row["measured"]
+
+
 def test_c3_metrics_are_the_crack_networks_and_named_in_the_rule():
-    assert C3_METRICS == {"count": "net_n_segments", "length": "net_total_length_m"}
+    assert (DEFAULTS["c3_count"], DEFAULTS["c3_length"]) == ("net_n_segments", "net_total_length_m")
     statement = evaluate_claims(None, None, None, None)[2]["statement"]
     assert "net_n_segments" in statement and "net_total_length_m / net_n_segments" in statement
-    assert "graph_" not in statement
+    assert "graph_" not in statement and "paired" in statement
 
 
 def test_c3_rising_counts_hold_falling_do_not():
@@ -62,7 +87,8 @@ def test_c3_rising_counts_hold_falling_do_not():
     row_up, row_down = evaluate_claims(None, up, None, None)[2], evaluate_claims(None, down, None, None)[2]
     assert row_up["holds"] is True and row_up["rho_cracks"] > 0 and row_up["p_cracks"] < 0.05
     assert row_up["rho_crack_length"] < 0 and row_up["n_runs"] == 12  # r = 0 excluded
-    assert "net_n_segments vs r" in row_up["measured"] and "mean crack-segment length" in row_up["measured"]
+    assert row_up["n"] == 3  # seeds, the independent units (the same seeds at every r)
+    assert "net_n_segments vs r: Page L" in row_up["measured"] and "mean crack-segment length" in row_up["measured"]
     assert row_down["holds"] is False
     # More segments, each longer (total length grows faster than the count): not smaller cracks.
     bigger = crafted("random_ratio", r, 3, net_n_segments=rise, net_total_length_m=0.01 * rise * (1.0 + rise))
@@ -85,21 +111,60 @@ def test_c4_follows_rule():
     off_end = crafted("random_ratio", [0.1, 0.3], 3, first_crack_offset_from_middle=[[0.6, 0.7, np.nan], [0.5, 0.8, 0.65]])
     middle = crafted("random_ratio", [0.1, 0.3], 3, first_crack_offset_from_middle=[[0.01, 0.05, 0.0], [0.02, 0.3, 0.1]])
     row = evaluate_claims(None, off_end, None, None)[3]
-    assert row["holds"] is True and row["n_runs"] == 5 and row["offset_ci_low"] > 0.1
+    assert row["holds"] is True and row["n_runs"] == 5 and row["n"] == 3  # one mean per seed
+    assert row["offset_mean"] == pytest.approx(np.mean([0.55, 0.75, 0.65])) and row["p_value"] < 0.05
     assert evaluate_claims(None, middle, None, None)[3]["holds"] is False
 
 
-def test_c5_follows_rule(data):
-    near = [[0.05, 0.1, 0.2, 0.6]]
-    right = crafted("case", [0], 4, first_crack_corner_distance=near, raster_junction_min_angle_mean_deg=[[88, 92, 85, 95]],
-                     raster_frac_right_angle_junctions=[[0.8, 0.9, 0.7, 1.0]])
-    y_shaped = right.copy(data={**{k: v.values for k, v in right.data_vars.items()},
-                                "raster_junction_min_angle_mean_deg": np.full((1, 4), 118.0)})
-    assert evaluate_claims(None, None, right, None)[4]["holds"] is True
-    assert evaluate_claims(None, None, y_shaped, None)[4]["holds"] is False
-    far = right.copy(data={**{k: v.values for k, v in right.data_vars.items()},
-                           "first_crack_corner_distance": np.array([[0.05, 0.5, 0.6, 0.7]])})
+def _plates(t, y, near=(0.05, 0.1, 0.2, 0.6)):
+    return crafted("case", [0], 4, first_crack_corner_distance=[list(near)], net_n_T=[t], net_n_Y=[y],
+                   net_n_X=[[0, 1, 0, 0]])
+
+
+def test_c5_follows_rule():
+    """Three of four first cracks near a corner (p0 = pi/32) and mostly T junctions: holds; mostly Y, or
+    first cracks where random initiation puts them, does not."""
+    right = _plates([8, 9, 7, 10], [2, 1, 3, 2])
+    row = evaluate_claims(None, None, right, None)[4]
+    assert row["holds"] is True and row["corner_area_share"] == pytest.approx(np.pi / 32)
+    assert row["p_corner"] == pytest.approx(stats.binomtest(3, 4, np.pi / 32, alternative="greater").pvalue)
+    assert row["t_share"] == pytest.approx(34 / 42)
+    assert evaluate_claims(None, None, _plates([2, 1, 3, 2], [8, 9, 7, 10]), None)[4]["holds"] is False
+    far = _plates([8, 9, 7, 10], [2, 1, 3, 2], near=(0.05, 0.5, 0.6, 0.7))
     assert evaluate_claims(None, None, far, None)[4]["holds"] is False
+
+
+def test_corner_area_share_is_the_uniform_chance_of_starting_near_a_corner():
+    """Against counting grid points of the plan within the radius of a corner (independent of the
+    quarter-disc formula), on a square and an oblong plan."""
+    for lx, ly, c in ((0.3, 0.3, 0.25), (0.4, 0.25, 0.2)):
+        x, y = np.meshgrid((np.arange(2000) + 0.5) * lx / 2000, (np.arange(2000) + 0.5) * ly / 2000)
+        dist = np.min([np.hypot(x - cx, y - cy) for cx in (0, lx) for cy in (0, ly)], axis=0)
+        counted = np.mean(dist < c * 0.5 * np.hypot(lx, ly))
+        assert corner_area_share(c, (lx, ly)) == pytest.approx(counted, rel=2e-3)
+    with pytest.raises(ValueError, match="overlap"):
+        corner_area_share(0.7, (0.4, 0.1))
+
+
+def test_a_threshold_in_the_config_changes_the_verdict():
+    """The claims: settings of the workflow config decide: the same data, a stricter threshold, the
+    other verdict."""
+    off_end = crafted("random_ratio", [0.1, 0.3], 3, first_crack_offset_from_middle=[[0.6, 0.7, np.nan], [0.5, 0.8, 0.65]])
+    assert evaluate_claims(None, off_end, None, None)[3]["holds"] is True
+    strict = evaluate_claims(None, off_end, None, None, settings={"c4_min_offset": 0.6})[3]
+    assert strict["holds"] is False and "against 0.6" in strict["measured"]
+    right = _plates([8, 9, 7, 10], [2, 1, 3, 2])
+    assert evaluate_claims(None, None, right, None, settings={"c5_t_share": 0.9})[4]["holds"] is False
+
+
+def test_claim_settings_are_checked():
+    with pytest.raises(SceneError, match="did you mean 'c4_min_offset'"):
+        check_claim_settings({"c4_min_ofset": 0.2})
+    with pytest.raises(SceneError, match="alpha = 1.5 is out of range: allowed 0 < alpha < 1"):
+        check_claim_settings({"alpha": 1.5})
+    with pytest.raises(SceneError, match="c3_count = 3 is invalid"):
+        check_claim_settings({"c3_count": 3})
+    assert check_claim_settings({"alpha": 0.01})["alpha"] == 0.01
 
 
 def test_c5_corner_distance_from_run_files(data, claims):
@@ -108,25 +173,27 @@ def test_c5_corner_distance_from_run_files(data, claims):
     for p, x, y in zip(ds.run_path.values.ravel(), ds.first_crack_x_m.values.ravel(), ds.first_crack_y_m.values.ravel()):
         lx, ly = (float(load_run(p).attrs[k]) for k in ("domain_length", "domain_width"))
         dist = min(np.hypot(x - cx, y - cy) for cx in (0, lx) for cy in (0, ly)) / (0.5 * np.hypot(lx, ly))
-        expected.append(np.isfinite(dist) and dist < 0.25)
+        if np.isfinite(dist):  # runs with a crack
+            expected.append(dist < 0.25)
     assert claims[4]["corner_share"] == pytest.approx(np.mean(expected))
 
 
-def test_c6_follows_rule():
-    assert C6_METRICS == {"density": "net_density_per_m", "count": "net_n_segments"}
+def test_c6_is_reported_as_not_testable_with_its_trend():
+    assert (DEFAULTS["c6_density"], DEFAULTS["c6_count"]) == ("net_density_per_m", "net_n_segments")
     d = [0.006, 0.003, 0.002, 0.001]
     dens = np.array([[1, 2, 1], [3, 4, 3], [6, 5, 6], [9, 10, 9]], dtype=float)
     finer = crafted("spacing", d, 3, net_density_per_m=dens, net_n_segments=dens)
     coarser = crafted("spacing", d, 3, net_density_per_m=dens[::-1], net_n_segments=dens[::-1])
     row = evaluate_claims(None, None, None, finer)[5]
-    assert row["holds"] is True and row["rho_density"] < 0 and row["p_density"] < 0.05
+    assert row["holds"] is None and row["kind"] == "not testable here"
+    assert row["trend_present"] == 1 and row["rho_density"] < 0 and row["p_density"] < 0.05
     assert "net_density_per_m" in row["statement"] and "net_density_per_m vs spacing" in row["measured"]
-    assert evaluate_claims(None, None, None, coarser)[5]["holds"] is False
-    # Damage that grows as d shrinks (graph_crack_density_per_m ~ 1/d) with a crack density that does
-    # not: C6 does not hold.
+    assert row["measured"].startswith("not testable here (") and "the trend is present" in row["measured"]
+    assert evaluate_claims(None, None, None, coarser)[5]["trend_present"] == 0
+    # Damage that grows as d shrinks (graph_*) with a crack density that does not: no trend.
     damage = crafted("spacing", d, 3, graph_crack_density_per_m=dens, graph_n_cracks=dens,
                      net_density_per_m=dens[::-1], net_n_segments=dens[::-1])
-    assert evaluate_claims(None, None, None, damage)[5]["holds"] is False
+    assert evaluate_claims(None, None, None, damage)[5]["trend_present"] == 0
 
 
 def test_c7_spring_failure_before_air_entry_does_not_hold(data):
@@ -149,6 +216,7 @@ def test_write_claims_csv(claims, tmp_path):
     with open(path, newline="") as fh:
         rows = list(csv.DictReader(fh))
     assert [r["claim"] for r in rows] == [c["claim"] for c in claims]
-    assert list(rows[0]) == ["claim", "holds", "figure", "measured"]
-    assert {r["holds"] for r in rows} <= {"holds", "does not hold", "no data"}
+    assert tuple(rows[0]) == CSV_COLUMNS
+    assert {r["holds"] for r in rows} <= {"holds", "does not hold", "no data", "not testable here"}
+    assert rows[5]["holds"] == "not testable here" and rows[0]["kind"] == "consistency check"
     assert [r["measured"] for r in rows] == [c["measured"] for c in claims]
