@@ -160,6 +160,21 @@ def draw_seed_trend(ax, ds: xr.Dataset, metric: str, scale: float, xlabel: str, 
     return trend
 
 
+def draw_control_trend(ax, control: xr.Dataset, metric: str, scale: float) -> dict:
+    """The r = 0 control study of a sweep beside its trend (:func:`draw_seed_trend`): mean and
+    95 % CI per swept value as open markers. Returns :func:`mean_confidence_interval`."""
+    dim = study_param_dim(control)
+    da = control[metric].transpose(dim, "seed")
+    x, y = da[dim].values.astype(np.float64), da.values.astype(np.float64)
+    st = mean_confidence_interval(y, axis=1)
+    err = np.vstack([st["mean"] - st["ci_low"], st["ci_high"] - st["mean"]])
+    ax.errorbar(x * scale, st["mean"], yerr=np.nan_to_num(err), fmt="o--", mfc="none", color="C3", capsize=3,
+                gid=f"control:{metric}", label=f"r = 0 control, mean ({int(st['n'].max(initial=0))} seeds)")
+    ax.legend(fontsize=7, title=ax.get_legend().get_title().get_text() if ax.get_legend() else None,
+              title_fontsize=7)
+    return st
+
+
 def _strains(ds: xr.Dataset) -> dict[str, np.ndarray]:
     """Shrinkage strains of a run (positive = shortening); height and volume in 3D only."""
     out = {"length": ds.strain_length.values, "width": ds.strain_width.values}
@@ -375,16 +390,19 @@ def fig10(run_paths, dataset_path, out_stem, network_settings: dict | None = Non
         Output path without suffix.
     network_settings : dict, optional
         Settings of crack_network (the workflow config's ``crack_network:``; default its DEFAULTS).
+    control : path or xarray.Dataset, optional
+        The r = 0 control study of the plate (config ``controls: fig10``): its junctions per run
+        drawn beside (open bars) and its cells and density in the title.
 
     Returns
     -------
     list of Path
         [pdf, png].
     """
-    return save_figure(draw_fig10(run_paths, dataset_path, network_settings), out_stem)
+    return save_figure(draw_fig10(run_paths, dataset_path, network_settings, control), out_stem)
 
 
-def draw_fig10(run_paths, dataset_path, network_settings: dict | None = None) -> Figure:
+def draw_fig10(run_paths, dataset_path, network_settings: dict | None = None, control=None) -> Figure:
     """The figure of :func:`fig10`, not saved."""
     sources = list(run_paths)[:4]
     runs = {k: load_run(p) for k, p in enumerate(sources)}
@@ -412,8 +430,14 @@ def draw_fig10(run_paths, dataset_path, network_settings: dict | None = None) ->
     ax.legend(fontsize=7)
     ax = fig.add_subplot(grid[1, 2])
     draw_junction_types(ax, ds)
-    ax.set_title(f"({_letter(len(runs) + 1)}) junctions per run; means: {_mean(ds, 'net_n_cells'):.3g} cells, "
-                 f"{_mean(ds, 'net_density_per_m'):.3g} 1/m", fontsize=9)
+    title = (f"({_letter(len(runs) + 1)}) junctions per run; means: {_mean(ds, 'net_n_cells'):.3g} cells, "
+             f"{_mean(ds, 'net_density_per_m'):.3g} 1/m")
+    if control is not None:
+        ctrl = load_run(control)
+        draw_junction_types(ax, ctrl, control=True)
+        title += (f"\nr = 0 control (open): {_mean(ctrl, 'net_n_cells'):.3g} cells, "
+                  f"{_mean(ctrl, 'net_density_per_m'):.3g} 1/m")
+    ax.set_title(title, fontsize=9)
     fig.suptitle("Paper Fig. 10: plate crack patterns (top surface), crack network and first crack marked",
                  fontsize=11)
     return fig
@@ -425,16 +449,23 @@ def _mean(ds: xr.Dataset, var: str) -> float:
     return float(np.nanmean(v)) if np.isfinite(v).any() else float("nan")
 
 
-def draw_junction_types(ax, ds: xr.Dataset) -> dict:
+def draw_junction_types(ax, ds: xr.Dataset, control: bool = False) -> dict:
     """Bars: mean T, Y and X junctions per run of a study dataset (net_n_T, net_n_Y, net_n_X);
-    dots: each run. Returns {type: mean}."""
+    dots: each run. A control study (``control``) is drawn as open bars to the right of each.
+    Returns {type: mean}."""
     means = {}
+    shift, width = (0.2, 0.4) if control else (0.0, 0.8)
     for k, kind in enumerate(JUNCTION_STYLE):
         v = np.asarray(ds[f"net_n_{kind}"].values, dtype=np.float64).ravel()
         v = v[np.isfinite(v)]
         means[kind] = float(v.mean()) if v.size else float("nan")
-        ax.bar(k, means[kind], color=JUNCTION_STYLE[kind][1], alpha=0.6, gid=f"junctions:{kind}")
-        ax.plot(np.full(v.size, k), v, "o", ms=3, color="0.3", label="single runs" if k == 0 else None)
+        if control:
+            ax.bar(k + shift, means[kind], width, fill=False, edgecolor=JUNCTION_STYLE[kind][1], hatch="//",
+                   gid=f"control_junctions:{kind}", label="r = 0 control" if k == 0 else None)
+        else:
+            ax.bar(k, means[kind], width, color=JUNCTION_STYLE[kind][1], alpha=0.6, gid=f"junctions:{kind}")
+        ax.plot(np.full(v.size, k + shift), v, "o", ms=3, color="0.3",
+                label="single runs" if k == 0 and not control else None)
     ax.set_xticks(range(len(JUNCTION_STYLE)), [f"{kind} (net_n_{kind})" for kind in JUNCTION_STYLE])
     ax.set_ylabel("junctions per run")
     ax.legend(fontsize=7)
@@ -449,7 +480,8 @@ def fig11(run_paths_by_spacing: dict, dataset_path, out_stem, network_settings: 
     Each map shows the run's crack network and its numbers in the title. The trend panels show,
     against d, the crack network's segments (net_n_segments, the CIAS crack count), crack density
     (net_density_per_m) and cells (net_n_cells), each seed as a dot with the mean and 95 % CI, and
-    the mean T, Y and X junctions per run (net_n_T, net_n_Y, net_n_X).
+    the mean T, Y and X junctions per run (net_n_T, net_n_Y, net_n_X). The r = 0 control study
+    (``control``), when given, is drawn in each trend panel as open markers.
 
     Parameters
     ----------
@@ -461,13 +493,15 @@ def fig11(run_paths_by_spacing: dict, dataset_path, out_stem, network_settings: 
         Output path without suffix.
     network_settings : dict, optional
         Settings of crack_network (the workflow config's ``crack_network:``; default its DEFAULTS).
+    control : path or xarray.Dataset, optional
+        The r = 0 control study of the sweep (config ``controls: fig11``, dims (spacing, seed)).
 
     Returns
     -------
     list of Path
         [pdf, png].
     """
-    return save_figure(draw_fig11(run_paths_by_spacing, dataset_path, network_settings), out_stem)
+    return save_figure(draw_fig11(run_paths_by_spacing, dataset_path, network_settings, control), out_stem)
 
 
 #: The trend panels of Fig 11: (dataset variable, axis label).
@@ -476,7 +510,8 @@ FIG11_TRENDS = (("net_n_segments", "crack segments (net_n_segments)"),
                 ("net_n_cells", "cells (net_n_cells)"))
 
 
-def draw_fig11(run_paths_by_spacing: dict, dataset_path, network_settings: dict | None = None) -> Figure:
+def draw_fig11(run_paths_by_spacing: dict, dataset_path, network_settings: dict | None = None,
+               control=None) -> Figure:
     """The figure of :func:`fig11`, not saved."""
     keys = sorted(run_paths_by_spacing, reverse=True)
     runs = {d: load_run(run_paths_by_spacing[d]) for d in keys}
@@ -489,10 +524,13 @@ def draw_fig11(run_paths_by_spacing: dict, dataset_path, network_settings: dict 
     _map_panels(fig, runs, titles, [grid[0, k * w:(k + 1) * w] for k in range(len(keys))],
                 {d: run_network(ds, network_settings) for d, ds in runs.items()})
     ds = load_run(dataset_path)
+    ctrl = load_run(control) if control is not None else None
     w = cols // panels
     for k, (metric, label) in enumerate(FIG11_TRENDS):
         ax = fig.add_subplot(grid[1, k * w:(k + 1) * w])
         draw_seed_trend(ax, ds, metric, MM, "particle spacing d (mm)", label)
+        if ctrl is not None:
+            draw_control_trend(ax, ctrl, metric, MM)
         ax.set_title(f"({_letter(len(keys) + k)}) {label.split(' (')[0]} against particle size", fontsize=9)
     ax = fig.add_subplot(grid[1, (panels - 1) * w:])
     dim = study_param_dim(ds)

@@ -226,3 +226,21 @@ def test_run_network_is_the_per_run_metric(data):
         run = load_run(path)
         assert {f"net_{k}": v for k, v in run_network(run).as_dict().items()} == pytest.approx(
             network_metrics(run), nan_ok=True)
+
+
+def test_fig10_and_fig11_draw_the_r0_controls_beside_the_runs(data):
+    """The control study's means (here the dataset with its counts halved, so the two differ) are
+    what the open bars and markers show."""
+    plate = data.datasets["plate"]
+    ctrl = plate.copy(data={k: (v.values * 0.5 if k.startswith("net_") else v.values) for k, v in plate.data_vars.items()})
+    types = draw_fig10(data.plate, plate, control=ctrl).axes[-1]
+    open_bars = [p for p in types.patches if (p.get_gid() or "").startswith("control_junctions:")]
+    np.testing.assert_allclose([b.get_height() for b in open_bars], [float(ctrl[f"net_n_{k}"].mean()) for k in "TYX"])
+    assert f"r = 0 control (open): {float(ctrl.net_n_cells.mean()):.3g} cells" in types.get_title()
+    sizes = data.datasets["sizes"]
+    ctrl = sizes.copy(data={k: (v.values * 0.5 if k.startswith("net_") else v.values) for k, v in sizes.data_vars.items()})
+    fig = draw_fig11({sp: data.sizes[sp, 1] for sp in SPACINGS}, sizes, control=ctrl)
+    for ax, (metric, _) in zip(fig.axes[len(SPACINGS):], FIG11_TRENDS):
+        line = next(ln for ln in ax.get_lines() if ln.get_gid() == f"control:{metric}")
+        np.testing.assert_allclose(line.get_ydata(), ctrl[metric].mean("seed").values)
+        assert any(t.get_text().startswith("r = 0 control") for t in ax.get_legend().get_texts())
