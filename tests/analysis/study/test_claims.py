@@ -220,3 +220,12 @@ def test_write_claims_csv(claims, tmp_path):
     assert {r["holds"] for r in rows} <= {"holds", "does not hold", "no data", "not testable here"}
     assert rows[5]["holds"] == "not testable here" and rows[0]["kind"] == "consistency check"
     assert [r["measured"] for r in rows] == [c["measured"] for c in claims]
+
+
+def test_the_docs_list_every_claim_setting_with_its_default():
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[3] / "docs" / "claims.md").read_text()
+    for key, value in DEFAULTS.items():
+        shown = f"`{value}`" if isinstance(value, str) else f"{value:.2f}" if key == "c2_control_ratio" else f"{value:g}"
+        assert f"| `{key}` | {shown} |" in text, key
