@@ -10,7 +10,7 @@ report: results/ci/report.md
 numerics: {solver.relax_periods: 1.0}   # a shorter relaxation after the drying (full: 1.2 T1)
 
 # The studies CI runs (the other speed-against-error studies are left to the full run).
-only_studies: [free_bar, bar, plate, sizes, plate_r0, sizes_r0, kappa, se_tau, se_hold]
+only_studies: [free_bar, bar, plate, sizes, plate_r0, sizes_r0, kappa, se_tau, se_hold, qs_damping]
 
 studies:
   free_bar: {seeds: 1, set: {geometry.spacing: 0.004, geometry.length: 0.1, output.frames: 5}}
@@ -34,3 +34,7 @@ studies:
     seeds: 1
     set: {geometry.length: 0.1}
     sweep: {solver.hold_periods: [0.0, 0.5]}
+  qs_damping:                 # the damping check at CI's slowest drying
+    seeds: 1
+    set: {geometry.length: 0.1, solver.tau_periods: 12}
+    sweep: {solver.damping_ratio: [0.25, 2.0]}

@@ -110,6 +110,17 @@ studies:
     sweep:
       geometry.spacing: [0.004, 0.003, 0.002, 0.0015, 0.001]
 
+  # A quasi-static reference that does not share the damping knob: the slowest drying of se_tau
+  # (96 T1, no hold) at four dampings. If the crack statistics there do not depend on zeta, the
+  # knob studies' reference (se_tau's slowest drying at zeta = 0.5) is not circular; if they do,
+  # the report says by how much (section "Is the drying quasi-static?").
+  qs_damping:
+    scene: config/scenes/restrained_bar.yaml
+    seeds: 5
+    set: {heterogeneity.random_ratio: 0.10, solver.tau_periods: 96, solver.hold_periods: 0.0}
+    sweep:
+      solver.damping_ratio: [0.25, 0.5, 1.0, 2.0]
+
 # Which study feeds which paper figure.
 paper:
   fig03: free_bar
@@ -131,6 +142,13 @@ claims: {}
 
 # Extra sweeps: studies whose crack statistics get a trend figure sweep_<study> in the report.
 extra: [kappa]
+
+# The quasi-static check: crack statistics of `study` (swept in damping at the slowest drying)
+# must agree across the damping values within `tolerance` (relative, of their mean over zeta).
+quasi_static:
+  study: qs_damping
+  tolerance: 0.05
+  metrics: [net_n_segments, net_density_per_m]
 
 # Knob studies of the speed-against-error figure and each one's reference: the finest end of its
 # own sweep, or the slowest drying of se_tau (the quasi-static reference of the time knobs).

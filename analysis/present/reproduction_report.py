@@ -20,6 +20,7 @@ from dlsm.analysis.present.numerics_report import (
 )
 from dlsm.analysis.present.report import build_report, crack_metrics_note
 from dlsm.analysis.study.claims import evaluate_claims, write_claims_csv
+from dlsm.analysis.study.quasi_static import damping_dependence, damping_dependence_text
 from dlsm.analysis.study.speed_error import KNOBS, PURPOSES
 from dlsm.dataset import load_run
 
@@ -100,7 +101,7 @@ def parameter_rows(calibration: dict, sources_path: Path, scenes: dict | None = 
 def make_report(report_path, claims_path, dataset_paths, calibration_path, figure_paths, paper: dict,
                 scenes: dict, sweeps: dict, parameter_sources_path, speed_error_table=None,
                 simplifications_table=None, controls: dict | None = None,
-                claim_settings: dict | None = None) -> Path:
+                claim_settings: dict | None = None, quasi_static: dict | None = None) -> Path:
     """Decide the claims, write claims.csv and the report.
 
     Parameters
@@ -158,6 +159,19 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
             ("Is the drying quasi-static?", quasi_static_section(table)),
             ("Cost against the number of particles", cost_section(datasets)),
         ]
+    qs = quasi_static or {}
+    if qs.get("study") in datasets:
+        solver = scenes[qs["study"]].get("solver", {})
+        setting = (f"the slowest drying (study {qs['study']}: tau = {solver.get('tau_periods', 'n/a')} T1, "
+                   f"hold {solver.get('hold_periods', 'n/a')} T1)")
+        text = damping_dependence_text(damping_dependence(datasets[qs["study"]], qs["metrics"], qs["tolerance"]),
+                                       qs["tolerance"], setting)
+        sections = notes.setdefault("sections", [])
+        at = next((k for k, (title, _) in enumerate(sections) if title == "Is the drying quasi-static?"), None)
+        if at is None:
+            sections.append(("Is the drying quasi-static?", [text]))
+        else:
+            sections[at] = (sections[at][0], list(sections[at][1]) + ["", text])
     if simplifications_table is not None:
         notes.setdefault("sections", []).append(
             ("Model only what a scene needs", [

@@ -73,6 +73,15 @@ properties:
   claims:
     type: object
     description: decision rules of the claims (dlsm.analysis.study.claims DEFAULTS), fixed before the data
+  quasi_static:
+    type: object
+    description: the damping check at the slowest drying (a study swept in solver.damping_ratio)
+    additionalProperties: false
+    required: [study, tolerance, metrics]
+    properties:
+      study: {type: string}
+      tolerance: {type: number, exclusiveMinimum: 0}
+      metrics: {type: array, items: {type: string}, minItems: 1}
   extra:
     type: array
     items: {type: string}

@@ -19,6 +19,7 @@ rule report:
         paper=config["paper"],
         controls=config.get("controls") or {},
         claims=config.get("claims") or {},
+        quasi_static=config.get("quasi_static") or {},
         studies=config["studies"],
         extra=config.get("extra", []),
         speed_error=config.get("speed_error", {}),

@@ -1,0 +1,36 @@
+"""The damping check at the slowest drying: agreement across zeta within a tolerance, on crafted
+studies whose spread is known."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from dlsm.analysis.study.quasi_static import damping_dependence, damping_dependence_text
+
+from ..runs import crafted
+
+ZETA = [0.25, 0.5, 1.0, 2.0]
+
+
+def test_statistics_that_do_not_depend_on_damping_pass():
+    seeds = np.array([20.0, 22.0, 24.0])
+    flat = crafted("damping_ratio", ZETA, 3, net_n_segments=np.tile(seeds, (4, 1)))
+    res = damping_dependence(flat, ["net_n_segments"], 0.05)
+    assert res["within"] is True and res["metrics"]["net_n_segments"]["max_deviation"] == pytest.approx(0.0)
+    text = damping_dependence_text(res, 0.05, "the slowest drying")
+    assert "agree within 5 %" in text and "not circular" in text
+
+
+def test_a_damping_trend_is_measured_and_reported_by_its_size():
+    """Means 20, 22, 24, 26 by zeta: their mean is 23, the largest deviation 3/23 = 13 %."""
+    grid = np.array([[20.0, 19, 21], [22, 21, 23], [24, 23, 25], [26, 25, 27]])
+    rising = crafted("damping_ratio", ZETA, 3, net_n_segments=grid)
+    res = damping_dependence(rising, ["net_n_segments"], 0.05)
+    r = res["metrics"]["net_n_segments"]
+    assert res["within"] is False and r["max_deviation"] == pytest.approx(3 / 23)
+    assert r["friedman_p"] < 0.05  # the same order in every seed
+    np.testing.assert_allclose(r["mean"], [20, 22, 24, 26])
+    text = damping_dependence_text(res, 0.05, "the slowest drying")
+    assert "depend on the dynamics, by up to 13 %" in text
+    assert damping_dependence(rising, ["net_n_segments"], 0.2)["within"] is True  # a looser tolerance
+    assert damping_dependence(rising, ["net_n_segments", "absent"], 0.2)["within"] is None
