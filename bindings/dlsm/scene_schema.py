@@ -118,6 +118,9 @@ SCENE = Section("a scene", {
                             lo_open=False, hi_open=False),
         "kappa": Key("number", "weak bonds reach air entry at kappa sigma_s*", default=1.0, lo=0, hi=1,
                      hi_open=False),
+        "correlation_length": Key("number", "correlation length of the random field the weak bonds are "
+                                  "drawn from (dlsm.weak_bonds); 0: the paper's bond-scale white noise", "m",
+                                  default=0.0, lo=0, hi=10, lo_open=False),
         "seed": Key("integer", "seed of the weak-bond choice (default: 2 x scene seed + 1)",
                     default=OPTIONAL, lo=0, hi=SEED, lo_open=False),
     }),

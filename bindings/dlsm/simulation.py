@@ -10,6 +10,7 @@ import numpy as np
 from . import _core
 from .errors import SceneError
 from .scene import load_scene
+from .weak_bonds import choose_weak_bonds
 
 FORMULATION = {
     "3d": _core.Formulation.three_d,
@@ -245,7 +246,7 @@ def build(scene_source, threads: int | None = None) -> Simulation:
         het = scene["heterogeneity"]
         p.weak_factor = het["kappa"]
         seed = het.get("seed", scene["seed"])
-        weak = _core.choose_weak_bonds(lat.n_bonds, het["random_ratio"], 2 * int(seed) + 1)
+        weak = choose_weak_bonds(lat, het["random_ratio"], het["correlation_length"], 2 * int(seed) + 1)
         p.drying = sched
     p.spring_failure = mat.get("tensile_strength") is not None
     if p.spring_failure:
