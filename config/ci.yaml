@@ -10,7 +10,8 @@ report: results/ci/report.md
 numerics: {solver.relax_periods: 1.0}   # a shorter relaxation after the drying (full: 1.2 T1)
 
 # The studies CI runs (the other speed-against-error studies are left to the full run).
-only_studies: [free_bar, bar, plate, sizes, plate_r0, sizes_r0, kappa, se_tau, se_hold, qs_damping]
+only_studies: [free_bar, bar, plate, sizes, plate_r0, sizes_r0, kappa, se_tau, se_hold, qs_damping,
+               conv_bar, conv_bar_paper, conv_plate, conv_plate_paper]
 
 studies:
   free_bar: {seeds: 1, set: {geometry.spacing: 0.004, geometry.length: 0.1, output.frames: 5}}
@@ -38,3 +39,7 @@ studies:
     seeds: 1
     set: {geometry.length: 0.1, solver.tau_periods: 12}
     sweep: {solver.damping_ratio: [0.25, 2.0]}
+  conv_bar: {seeds: 1, set: {geometry.length: 0.1}, sweep: {geometry.spacing: [0.004, 0.002]}}
+  conv_bar_paper: {seeds: 1, set: {geometry.length: 0.1}, sweep: {geometry.spacing: [0.004, 0.002]}}
+  conv_plate: {seeds: 1, set: {geometry.length: 0.04, geometry.width: 0.04}, sweep: {geometry.spacing: [0.004, 0.002]}}
+  conv_plate_paper: {seeds: 1, set: {geometry.length: 0.04, geometry.width: 0.04}, sweep: {geometry.spacing: [0.004, 0.002]}}

@@ -121,6 +121,39 @@ studies:
     sweep:
       solver.damping_ratio: [0.25, 0.5, 1.0, 2.0]
 
+  # Convergence (mesh objectivity, claim C8): the bar and a 100 mm plate at d = 4, 2 and 1 mm, in
+  # the fracture-energy law with a physical heterogeneity length (softening, G_f = 1 J/m^2,
+  # weak bonds from a random field with a 10 mm correlation length) and in paper mode (brittle
+  # springs, bond-scale white noise), same seeds. G_f = 1 J/m^2 is an assumption (no measurement
+  # for this soil; 7 x what the brittle rule dissipates at d = 2 mm); any G_f above the snap-back
+  # limit at the coarsest d (0.58 J/m^2 at 4 mm) keeps the law objective.
+  conv_bar:
+    scene: config/scenes/restrained_bar.yaml
+    seeds: 5
+    set: {heterogeneity.random_ratio: 0.10, material.failure_law: softening, material.fracture_energy: 1.0,
+          heterogeneity.correlation_length: 0.01}
+    sweep:
+      geometry.spacing: [0.004, 0.002, 0.001]
+  conv_bar_paper:
+    scene: config/scenes/restrained_bar.yaml
+    seeds: 5
+    set: {heterogeneity.random_ratio: 0.10}
+    sweep:
+      geometry.spacing: [0.004, 0.002, 0.001]
+  conv_plate:
+    scene: config/scenes/plate_2d.yaml
+    seeds: 5
+    set: {geometry.length: 0.1, geometry.width: 0.1, material.failure_law: softening,
+          material.fracture_energy: 1.0, heterogeneity.correlation_length: 0.01}
+    sweep:
+      geometry.spacing: [0.004, 0.002, 0.001]
+  conv_plate_paper:
+    scene: config/scenes/plate_2d.yaml
+    seeds: 5
+    set: {geometry.length: 0.1, geometry.width: 0.1}
+    sweep:
+      geometry.spacing: [0.004, 0.002, 0.001]
+
 # Which study feeds which paper figure.
 paper:
   fig03: free_bar
@@ -149,6 +182,16 @@ quasi_static:
   study: qs_damping
   tolerance: 0.05
   metrics: [net_n_segments, net_density_per_m]
+
+# The convergence study (figure convergence, claim C8): per scene the study in the fracture-energy
+# law and its paper-mode twin, swept in geometry.spacing. C8 holds when every metric of the law
+# changes by at most `tolerance` (relative) between the two finest spacings in every scene.
+convergence:
+  scenes:
+    bar: {law: conv_bar, paper: conv_bar_paper}
+    plate: {law: conv_plate, paper: conv_plate_paper}
+  metrics: [net_density_per_m, net_n_segments, net_cif, net_mean_width_m, dissipated_per_crack_area_J_m2]
+  tolerance: 0.10
 
 # Knob studies of the speed-against-error figure and each one's reference: the finest end of its
 # own sweep, or the slowest drying of se_tau (the quasi-static reference of the time knobs).

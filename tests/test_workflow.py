@@ -84,14 +84,14 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
     codes = [p.read_text().strip() for p in (out / "tmp" / "dlsm-local-cluster").glob("*.rc")]
     n_jobs = int(re.findall(r"(\d+) of (\d+) steps", res.stderr)[-1][1])
     assert len(codes) >= n_jobs - 1 > 50 and set(codes) == {"0"}
-    for fig in ("fig03", "fig08", "fig09", "fig10", "fig11", "sweep_kappa"):
+    for fig in ("fig03", "fig08", "fig09", "fig10", "fig11", "sweep_kappa", "convergence"):
         for ext in ("pdf", "png"):
             assert (out / "figures" / f"{fig}.{ext}").stat().st_size > 1000, fig
     report = (out / "report.md").read_text()
     for claim in ("C1", "C2", "C3", "C4", "C5", "C6", "C7"):
         assert claim in report
     claims = list(csv.DictReader((out / "claims.csv").open()))
-    assert [c["claim"] for c in claims] == [f"C{k}" for k in range(1, 8)]
+    assert [c["claim"] for c in claims] == [f"C{k}" for k in range(1, 9)]
     # C2 per crack scene: the bar's r = 0 point and the plates' control studies (config controls:).
     c2 = claims[1]["measured"]
     assert "bar: r = 0" in c2 and "3D plate: r = 0" in c2 and "2D plate d = 6 mm: r = 0" in c2

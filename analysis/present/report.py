@@ -30,6 +30,10 @@ CAPTIONS = {
              "networks pooled over runs, and the T, Y and X junctions per run.",
     "fig11": "Crack maps of the plate for each particle size with the crack network, and crack segments, crack "
              "density, cells and junction types (net_*) against the particle size over seeds.",
+    "convergence": "Crack statistics of the convergence study against the particle spacing d (log axis), the "
+                   "fracture-energy law (softening springs, weak bonds from a random field with a length in "
+                   "metres) beside paper mode (brittle springs, bond-scale white noise); mean and 95 % CI over "
+                   "seeds; each panel's title gives each law's change between the two finest spacings (claim C8).",
 }
 
 

@@ -20,6 +20,7 @@ from dlsm.analysis.present.numerics_report import (
 )
 from dlsm.analysis.present.report import build_report, crack_metrics_note
 from dlsm.analysis.study.claims import evaluate_claims, write_claims_csv
+from dlsm.analysis.study.convergence import convergence as convergence_result
 from dlsm.analysis.study.quasi_static import damping_dependence, damping_dependence_text
 from dlsm.analysis.study.speed_error import KNOBS, PURPOSES
 from dlsm.dataset import load_run
@@ -101,7 +102,8 @@ def parameter_rows(calibration: dict, sources_path: Path, scenes: dict | None = 
 def make_report(report_path, claims_path, dataset_paths, calibration_path, figure_paths, paper: dict,
                 scenes: dict, sweeps: dict, parameter_sources_path, speed_error_table=None,
                 simplifications_table=None, controls: dict | None = None,
-                claim_settings: dict | None = None, quasi_static: dict | None = None) -> Path:
+                claim_settings: dict | None = None, quasi_static: dict | None = None,
+                convergence: dict | None = None) -> Path:
     """Decide the claims, write claims.csv and the report.
 
     Parameters
@@ -127,12 +129,15 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
     """
     datasets = {Path(p).stem: load_run(p) for p in dataset_paths}
     runs = lambda study: [str(p) for p in datasets[study].run_path.values.ravel() if str(p)]  # noqa: E731
+    conv = convergence or {}
+    conv_result = (convergence_result(datasets, conv["scenes"], conv["metrics"], conv["tolerance"])
+                   if conv.get("scenes") else None)
     claims = evaluate_claims(
         datasets.get(paper["fig03"]), datasets.get(paper["fig09"]), datasets.get(paper["fig10"]),
         datasets.get(paper["fig11"]), free_runs=[Path(p) for p in runs(paper["fig03"])],
         all_datasets=list(datasets.values()),
         controls={fig: datasets.get(study) for fig, study in (controls or {}).items()},
-        settings=claim_settings)
+        settings=claim_settings, convergence=conv_result, convergence_tolerance=conv.get("tolerance"))
     write_claims_csv(claims, claims_path)
     calibration = yaml.safe_load(Path(calibration_path).read_text())
     figures = {}

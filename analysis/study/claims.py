@@ -1,4 +1,5 @@
-"""The paper's claims C1-C7 (DESIGN.md section 7), each decided by a stated rule on the data.
+"""The paper's claims C1-C7 (DESIGN.md section 7) and the model's own C8 (mesh objectivity), each
+decided by a stated rule on the data.
 
 Every claim gives one row: ``claim`` (id), ``kind`` ("claim"; "consistency check" for a check the
 model passes by construction; "not testable here" for a claim this model cannot test, with the
@@ -116,7 +117,17 @@ def statements(s: dict) -> dict:
                f"rho({s['c6_density']}, spacing) < 0 with p < {a:g} over independent runs."),
         "C7": ("", "No spring breaks before air entry at that bond. Rule: frac_spring_after_water == 1 and "
                "n_spring_failures_intact_water == 0 in every run (with spring failures) of every dataset."),
+        "C8": ("convergence", c8_statement(None)),
     }
+
+
+def c8_statement(tolerance) -> str:
+    """C8's statement with its tolerance (the workflow config's ``convergence.tolerance``)."""
+    tol = "the configured tolerance" if tolerance is None else f"{100 * tolerance:g} %"
+    return ("The crack statistics converge as the lattice is refined (mesh objectivity: a property this model's "
+            "fracture-energy law must have, not a claim of the paper). Rule: in every scene of the convergence "
+            "study, the seed mean of every metric in the fracture-energy law changes by at most "
+            f"{tol} between the two finest spacings; paper mode is reported beside.")
 
 
 def _g(x, digits: int = 3) -> str:
@@ -517,9 +528,48 @@ def claim_c7(rows: _Rows, datasets) -> dict:
                     n_runs_violating=int(bad.sum()))
 
 
+def claim_c8(rows: _Rows, convergence: dict | None, tolerance: float | None) -> dict:
+    """C8 from :func:`dlsm.analysis.study.convergence.convergence`: the fracture-energy law's change
+    between the two finest spacings, every scene and metric, within ``tolerance``."""
+    if not convergence:
+        row = rows.no_data("C8", "no convergence study")
+        row["statement"] = c8_statement(tolerance)
+        return row
+    parts, changes, fails, missing = [], [], 0, 0
+    for scene, laws in convergence.items():
+        law, paper = laws.get("law", {}), laws.get("paper", {})
+        items = []
+        for m, r in law.items():
+            c = r["change_finest"]
+            p = paper.get(m, {}).get("change_finest", np.nan)
+            d = r["spacing"]
+            fine = f"{_g(r['mean'][0])} [{_g(r['ci_low'][0])}, {_g(r['ci_high'][0])}]"
+            items.append(f"{m} {100 * c:.1f} % (paper mode {_g(100 * p)} %; at d = {d[0] * 1e3:g} mm {fine}, "
+                         f"within tolerance from d = {_g(r['coarsest_within'] * 1e3)} mm)" if np.isfinite(c)
+                         else f"{m} n/a (paper mode {_g(100 * p)} %)")
+            if np.isfinite(c):
+                changes.append(c)
+                fails += int(c > tolerance)
+            else:
+                missing += 1
+        n_seeds = int(min((int(r["n"].min()) for r in law.values()), default=0))
+        parts.append(f"{scene} (n = {n_seeds} seeds per spacing): change between the two finest spacings: "
+                     + "; ".join(items))
+    worst = max(changes) if changes else np.nan
+    holds = False if fails else (None if missing or not changes else True)
+    row = rows.row("C8", holds, "; ".join(parts), len(changes) + missing,
+                   test="largest relative change of a seed mean between the two finest spacings, every scene "
+                   "and metric, against the tolerance", null="none (a rule on the means; their 95 % CIs at the "
+                   "finest d are given)", n=len(changes) + missing, effect="largest relative change",
+                   estimate=worst, change_max=worst, n_over_tolerance=fails)
+    row["statement"] = c8_statement(tolerance)
+    return row
+
+
 def evaluate_claims(free: xr.Dataset | None, bar: xr.Dataset | None, plate: xr.Dataset | None,
                     sizes: xr.Dataset | None, free_runs=(), all_datasets=(), controls: dict | None = None,
-                    settings: dict | None = None) -> list[dict]:
+                    settings: dict | None = None, convergence: dict | None = None,
+                    convergence_tolerance: float | None = None) -> list[dict]:
     """Decide claims C1-C7 from the study datasets.
 
     Parameters
@@ -536,11 +586,14 @@ def evaluate_claims(free: xr.Dataset | None, bar: xr.Dataset | None, plate: xr.D
         beside C5).
     settings : dict, optional
         Overrides of :data:`DEFAULTS` (the workflow config's ``claims:``).
+    convergence : dict, optional
+        :func:`dlsm.analysis.study.convergence.convergence` of the convergence study (C8), with
+        ``convergence_tolerance`` (the workflow config's ``convergence.tolerance``).
 
     Returns
     -------
     list of dict
-        One row per claim, C1 to C7 (module docstring; rules in each ``statement``).
+        One row per claim, C1 to C8 (module docstring; rules in each ``statement``).
     """
     rows = _Rows(check_claim_settings(settings or {}))
     controls = {k: v for k, v in (controls or {}).items() if v is not None}
@@ -548,7 +601,7 @@ def evaluate_claims(free: xr.Dataset | None, bar: xr.Dataset | None, plate: xr.D
     c7_sets = list({id(ds): ds for ds in [*named, *all_datasets]}.values())
     return [claim_c1(rows, free, free_runs), claim_c2(rows, bar, plate, sizes, controls), claim_c3(rows, bar),
             claim_c4(rows, bar), claim_c5(rows, plate, controls.get("fig10")), claim_c6(rows, sizes),
-            claim_c7(rows, c7_sets)]
+            claim_c7(rows, c7_sets), claim_c8(rows, convergence, convergence_tolerance)]
 
 
 def holds_text(holds, kind: str = "claim") -> str:

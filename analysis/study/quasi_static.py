@@ -53,7 +53,7 @@ def damping_dependence(ds: xr.Dataset, metrics, tolerance: float) -> dict:
             dev = float(np.nanmax(np.abs(st["mean"] / overall - 1.0))) if overall else np.nan
         blocks = grid[:, np.isfinite(grid).all(axis=0)]
         p = np.nan
-        if zeta.size >= 3 and blocks.shape[1] >= 2 and np.ptp(blocks) > 0:
+        if zeta.size >= 3 and blocks.shape[1] >= 2 and (np.ptp(blocks, axis=0) > 0).any():  # some seed varies
             p = float(stats.friedmanchisquare(*blocks).pvalue)
         within = bool(np.isfinite(dev) and dev <= tolerance)
         out["metrics"][m] = {"mean": st["mean"], "ci_low": st["ci_low"], "ci_high": st["ci_high"],

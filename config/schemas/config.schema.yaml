@@ -82,6 +82,24 @@ properties:
       study: {type: string}
       tolerance: {type: number, exclusiveMinimum: 0}
       metrics: {type: array, items: {type: string}, minItems: 1}
+  convergence:
+    type: object
+    description: the convergence study (figure convergence, claim C8)
+    additionalProperties: false
+    required: [scenes, metrics, tolerance]
+    properties:
+      scenes:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [law, paper]
+          properties:
+            law: {type: string}
+            paper: {type: string}
+      metrics: {type: array, items: {type: string}, minItems: 1}
+      tolerance: {type: number, exclusiveMinimum: 0}
   extra:
     type: array
     items: {type: string}

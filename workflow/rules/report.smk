@@ -3,7 +3,8 @@ rule report:
     input:
         figures=[f"{FIGS}/{f}.png" for f in ("fig03", "fig08", "fig09", "fig10", "fig11")]
         + [f"{FIGS}/sweep_{s}.png" for s in config.get("extra", [])]
-        + ([f"{FIGS}/speed_error.png"] if config.get("speed_error") else []),
+        + ([f"{FIGS}/speed_error.png"] if config.get("speed_error") else [])
+        + ([f"{FIGS}/convergence.png"] if config.get("convergence") else []),
         datasets=[f"{RESULTS}/datasets/{s}.nc" for s in config["studies"]],
         calibration=f"{RESULTS}/calibration.yaml",
         speed_error=[os.path.join(os.path.dirname(config["report"]), "speed_error.csv")]
@@ -20,6 +21,7 @@ rule report:
         controls=config.get("controls") or {},
         claims=config.get("claims") or {},
         quasi_static=config.get("quasi_static") or {},
+        convergence=config.get("convergence") or {},
         studies=config["studies"],
         extra=config.get("extra", []),
         speed_error=config.get("speed_error", {}),

@@ -16,6 +16,7 @@ make_report(
     controls=dict(snakemake.params.controls),
     claim_settings=dict(snakemake.params.claims),
     quasi_static=dict(snakemake.params.quasi_static),
+    convergence=dict(snakemake.params.convergence),
     scenes={name: scene_for_case(spec["scene"], None, spec.get("set") or {}) for name, spec in studies.items()},
     sweeps={name: spec.get("sweep") or {} for name, spec in studies.items()},
     parameter_sources_path=Path("config/parameter_sources.yaml"),

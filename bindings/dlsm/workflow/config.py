@@ -20,8 +20,8 @@ from .. import scene_schema
 from ..errors import SceneError
 
 TOP_LEVEL = ("results", "figures", "report", "threads", "calibration", "numerics", "crack_network", "studies",
-             "only_studies", "paper", "controls", "claims", "quasi_static", "extra",
-             "speed_error")
+             "only_studies", "paper", "controls", "claims", "quasi_static",
+             "convergence", "extra", "speed_error")
 STUDY_KEYS = ("scene", "seeds", "set", "sweep", "table")
 SCHEMA_FILE = "config/schemas/config.schema.yaml"
 
@@ -104,6 +104,8 @@ def check_config(config: dict, root: str | Path = ".") -> None:
             + list(config.get("extra") or []))
     if config.get("quasi_static"):
         uses.append(config["quasi_static"].get("study"))
+    for pair in ((config.get("convergence") or {}).get("scenes") or {}).values():
+        uses += [pair.get("law"), pair.get("paper")]
     for knob, ref in speed_error_knobs(config).items():
         uses.append(knob)
         if isinstance(ref, dict):
@@ -114,8 +116,8 @@ def check_config(config: dict, root: str | Path = ".") -> None:
     active = active_studies(config)
     for name in uses:
         if name not in active:
-            raise SceneError(f"workflow config: study {name!r} is used (paper, controls, quasi_static, extra or "
-                             "speed_error) but not in only_studies")
+            raise SceneError(f"workflow config: study {name!r} is used (paper, controls, quasi_static, "
+                             "convergence, extra or speed_error) but not in only_studies")
     jsonschema.validate(config, config_schema(root))
 
 

@@ -20,20 +20,20 @@ CLAIM_KEYS = {"claim", "kind", "statement", "figure", "holds", "test", "null", "
 
 
 def test_claim_rows_have_all_claims_and_keys(claims):
-    assert [c["claim"] for c in claims] == [f"C{k}" for k in range(1, 8)]
+    assert [c["claim"] for c in claims] == [f"C{k}" for k in range(1, 9)]
     for c in claims:
         assert CLAIM_KEYS <= set(c)
         assert c["holds"] in (True, False, None)
         assert c["kind"] in KINDS
         assert c["measured"] and c["statement"] and "Rule" in c["statement"]
-        assert c["figure"] in ("", "fig03", "fig09", "fig10", "fig11")
+        assert c["figure"] in ("", "fig03", "fig09", "fig10", "fig11", "convergence")
     kinds = {c["claim"]: c["kind"] for c in claims}
     assert kinds["C1"] == kinds["C7"] == "consistency check" and kinds["C6"] == "not testable here"
 
 
 def test_claims_without_data_are_undecided():
     rows = evaluate_claims(None, None, None, None)
-    assert [r["holds"] for r in rows] == [None] * 7
+    assert [r["holds"] for r in rows] == [None] * 8
     assert all(r["measured"].startswith("no data") for r in rows)
 
 

@@ -1,0 +1,134 @@
+"""Convergence with the particle spacing d (mesh objectivity, claim C8).
+
+A result is a property of the soil only if it stops changing as the lattice is refined. Each scene
+of the convergence study runs at several spacings in the fracture-energy law (softening springs, a
+random field of weak bonds with a length in metres) and in paper mode (brittle springs, bond-scale
+white noise), with the same seeds. :func:`convergence` gives, per scene, law and metric, the mean
+and 95 % CI at each d, the relative change between the two finest spacings, and the coarsest d
+whose mean is within the tolerance of the finest (the cheapest spacing that statistic allows).
+
+Besides the dataset variables, the metric ``dissipated_per_crack_area_J_m2`` is the energy the
+softening springs dissipated (the run's final ``dissipated_energy``) over the crack area (network
+length x thickness): G_f when every crack of the network has fully opened (0 in paper mode, whose
+brittle springs release their energy into the dynamics instead).
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from dlsm.analysis.study.aggregate import study_param_dim
+from dlsm.analysis.study.statistics import mean_confidence_interval
+from dlsm.dataset import load_run
+
+DISSIPATED = "dissipated_per_crack_area_J_m2"
+
+
+def _dissipated_per_crack_area(ds: xr.Dataset) -> np.ndarray:
+    """(spacing, seed) grid of the final dissipated energy over the crack area, from the run files."""
+    dim = study_param_dim(ds)
+    paths = np.asarray(ds.run_path.transpose(dim, "seed").values).astype(str)
+    length = np.asarray(ds["net_total_length_m"].transpose(dim, "seed").values, dtype=np.float64)
+    out = np.full(paths.shape, np.nan)
+    for idx, p in np.ndenumerate(paths):
+        if not p or not Path(p).is_file() or not length[idx] > 0:
+            continue
+        run = load_run(p)
+        energy = float(run.dissipated_energy.values[-1]) if "dissipated_energy" in run else np.nan
+        out[idx] = energy / (length[idx] * float(run.attrs["domain_thickness"]))
+    return out
+
+
+def metric_grid(ds: xr.Dataset, metric: str) -> np.ndarray:
+    """A metric of a study dataset as a (spacing, seed) array (NaN where absent)."""
+    if metric == DISSIPATED:
+        return _dissipated_per_crack_area(ds)
+    dim = study_param_dim(ds)
+    if metric not in ds:
+        return np.full((ds.sizes[dim], ds.sizes["seed"]), np.nan)
+    return np.asarray(ds[metric].transpose(dim, "seed").values, dtype=np.float64)
+
+
+def metric_convergence(spacing, grid: np.ndarray, tolerance: float) -> dict:
+    """Means over seeds by spacing and how they converge.
+
+    Returns
+    -------
+    dict
+        ``spacing`` (ascending), ``mean``, ``ci_low``, ``ci_high``, ``n`` (per spacing),
+        ``change_finest`` (|mean at the second finest / mean at the finest - 1|; NaN when the
+        finest mean is 0 or missing), ``coarsest_within`` (the largest spacing whose mean, and
+        every finer one's, is within ``tolerance`` of the finest; NaN when none).
+    """
+    d = np.asarray(spacing, dtype=np.float64)
+    order = np.argsort(d)
+    d, grid = d[order], np.asarray(grid, dtype=np.float64)[order]
+    st = mean_confidence_interval(grid, axis=1)
+    finest = st["mean"][0]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        rel = np.abs(st["mean"] / finest - 1.0) if np.isfinite(finest) and finest != 0 else np.full(d.size, np.nan)
+    change = float(rel[1]) if d.size > 1 else np.nan
+    coarsest = np.nan
+    for k in range(d.size):
+        if np.all(rel[: k + 1] <= tolerance):
+            coarsest = float(d[k])
+        else:
+            break
+    return {"spacing": d, "mean": st["mean"], "ci_low": st["ci_low"], "ci_high": st["ci_high"], "n": st["n"],
+            "change_finest": change, "coarsest_within": coarsest}
+
+
+def convergence(datasets: dict, scenes: dict, metrics, tolerance: float) -> dict:
+    """Convergence of every metric of every scene, in the law and in paper mode.
+
+    Parameters
+    ----------
+    datasets : dict of str -> xarray.Dataset
+        Study datasets by study name (dims (spacing, seed)).
+    scenes : dict
+        Scene name -> {"law": study, "paper": study} (the workflow config's ``convergence.scenes``).
+    metrics : sequence of str
+        Dataset variables (or ``dissipated_per_crack_area_J_m2``).
+    tolerance : float
+        Relative change allowed between the two finest spacings (C8).
+
+    Returns
+    -------
+    dict
+        scene -> law ("law", "paper") -> metric -> :func:`metric_convergence`; missing studies are
+        left out.
+    """
+    out = {}
+    for scene, pair in scenes.items():
+        for law in ("law", "paper"):
+            ds = datasets.get(pair[law])
+            if ds is None:
+                continue
+            d = np.asarray(ds[study_param_dim(ds)].values, dtype=np.float64)
+            out.setdefault(scene, {})[law] = {m: metric_convergence(d, metric_grid(ds, m), tolerance) for m in metrics}
+    return out
+
+
+def write_convergence_table(result: dict, path) -> Path:
+    """The convergence numbers as CSV (scene, law, metric, spacing_m, mean, ci_low, ci_high, n,
+    change_finest, coarsest_within_m), written atomically."""
+    import csv
+
+    from dlsm.atomic import atomic_write
+
+    def write(tmp: Path) -> None:
+        with open(tmp, "w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(["scene", "law", "metric", "spacing_m", "mean", "ci_low", "ci_high", "n", "change_finest",
+                        "coarsest_within_m"])
+            for scene, laws in result.items():
+                for law, per in laws.items():
+                    for m, r in per.items():
+                        for k, d in enumerate(r["spacing"]):
+                            w.writerow([scene, law, m, f"{d:g}", f"{r['mean'][k]:.6g}", f"{r['ci_low'][k]:.6g}",
+                                        f"{r['ci_high'][k]:.6g}", int(r["n"][k]), f"{r['change_finest']:.4g}",
+                                        f"{r['coarsest_within']:g}"])
+
+    return atomic_write(path, write)

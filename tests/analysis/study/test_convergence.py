@@ -1,0 +1,63 @@
+"""Convergence with the spacing (claim C8) on crafted studies whose limits are known: a law whose
+statistics settle as d shrinks, and paper mode whose crack density grows as 1/d."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from dlsm.analysis.present.convergence_figure import draw_convergence_figure
+from dlsm.analysis.study.claims import evaluate_claims
+from dlsm.analysis.study.convergence import convergence, metric_convergence
+
+from ..runs import crafted
+
+D = [0.004, 0.002, 0.001]
+
+
+def _studies():
+    seeds = np.array([0.98, 1.0, 1.02])
+    settles = np.outer([1.3, 1.05, 1.0], seeds) * 40.0     # 40 / m at the finest, 5 % above it at 2 mm
+    grows = np.outer([0.25, 0.5, 1.0], seeds) * 160.0      # ~ 1 / d
+    law = crafted("spacing", D, 3, net_density_per_m=settles)
+    paper = crafted("spacing", D, 3, net_density_per_m=grows)
+    return {"bar_law": law, "bar_paper": paper}, {"bar": {"law": "bar_law", "paper": "bar_paper"}}
+
+
+def test_metric_convergence_measures_the_change_at_the_finest_spacing():
+    r = metric_convergence(D, np.outer([1.3, 1.05, 1.0], [1.0, 1.0]), 0.10)
+    np.testing.assert_allclose(r["spacing"], sorted(D))
+    assert r["change_finest"] == pytest.approx(0.05)
+    assert r["coarsest_within"] == 0.002  # 4 mm is 30 % off
+    assert metric_convergence(D, np.outer([1.3, 1.05, 1.0], [1.0]), 0.5)["coarsest_within"] == 0.004
+    assert np.isnan(metric_convergence(D, np.zeros((3, 2)), 0.1)["change_finest"])  # nothing at the finest d
+
+
+def test_c8_holds_for_a_settling_law_and_reports_paper_mode_beside():
+    datasets, scenes = _studies()
+    res = convergence(datasets, scenes, ["net_density_per_m"], 0.10)
+    assert res["bar"]["law"]["net_density_per_m"]["change_finest"] == pytest.approx(0.05)
+    assert res["bar"]["paper"]["net_density_per_m"]["change_finest"] == pytest.approx(0.5)
+    row = evaluate_claims(None, None, None, None, convergence=res, convergence_tolerance=0.10)[7]
+    assert row["claim"] == "C8" and row["holds"] is True and row["estimate"] == pytest.approx(0.05)
+    assert "net_density_per_m 5.0 % (paper mode 50 %" in row["measured"] and "10 %" in row["statement"]
+    strict = evaluate_claims(None, None, None, None, convergence=res, convergence_tolerance=0.02)[7]
+    assert strict["holds"] is False and strict["n_over_tolerance"] == 1
+
+
+def test_c8_does_not_hold_when_the_law_grows_like_paper_mode():
+    datasets, scenes = _studies()
+    swapped = {"bar": {"law": "bar_paper", "paper": "bar_law"}}
+    res = convergence(datasets, swapped, ["net_density_per_m"], 0.10)
+    assert evaluate_claims(None, None, None, None, convergence=res, convergence_tolerance=0.10)[7]["holds"] is False
+    assert evaluate_claims(None, None, None, None)[7]["holds"] is None  # no study: no data
+
+
+def test_the_convergence_figure_draws_both_laws():
+    datasets, scenes = _studies()
+    res = convergence(datasets, scenes, ["net_density_per_m"], 0.10)
+    fig = draw_convergence_figure(res, 0.10)
+    ax = fig.axes[0]
+    lines = {ln.get_gid(): ln for ln in ax.get_lines() if ln.get_gid()}
+    np.testing.assert_allclose(lines["law:bar:net_density_per_m"].get_ydata(), res["bar"]["law"]["net_density_per_m"]["mean"])
+    np.testing.assert_allclose(lines["paper:bar:net_density_per_m"].get_xdata(), np.array(sorted(D)) * 1e3)
+    assert "law 5 %" in ax.get_title() and "paper 50 %" in ax.get_title()

@@ -1,0 +1,14 @@
+rule convergence:
+    """Figure convergence and paper/convergence.csv (claim C8): the convergence studies against d."""
+    input:
+        datasets=lambda wc: [dataset_of(s) for pair in config["convergence"]["scenes"].values()
+                             for s in (pair["law"], pair["paper"])],
+    output:
+        figure=multiext(f"{FIGS}/convergence", ".pdf", ".png"),
+        table=os.path.join(os.path.dirname(config["report"]), "convergence.csv"),
+    params:
+        convergence=config.get("convergence"),
+    log:
+        f"{RESULTS}/logs/convergence.log",
+    script:
+        "../scripts/convergence.py"

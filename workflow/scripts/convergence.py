@@ -1,0 +1,11 @@
+from pathlib import Path
+
+from dlsm.analysis.present.convergence_figure import convergence_figure
+from dlsm.analysis.study.convergence import convergence, write_convergence_table
+from dlsm.dataset import load_run
+
+spec = snakemake.params.convergence
+datasets = {Path(p).stem: load_run(p) for p in snakemake.input.datasets}
+result = convergence(datasets, spec["scenes"], spec["metrics"], spec["tolerance"])
+convergence_figure(result, Path(snakemake.output.figure[0]).with_suffix(""), spec["tolerance"])
+write_convergence_table(result, snakemake.output.table)
