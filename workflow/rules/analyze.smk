@@ -1,19 +1,25 @@
-rule analyze_run:
-    """Crack metrics of one run (bond graph and raster): results/metrics/{study}/{case}.json."""
-    input:
-        f"{RESULTS}/runs/{{study}}/{{case}}.nc",
-    output:
-        f"{RESULTS}/metrics/{{study}}/{{case}}.json",
-    params:
-        case=lambda wc: CASES[wc.study][wc.case],
-        crack_network=config.get("crack_network", {}),
-    resources:
-        mem_mb=2000,
-        runtime=10,
-    log:
-        f"{RESULTS}/logs/analyze/{{study}}/{{case}}.log",
-    script:
-        "../scripts/analyze_run.py"
+# Crack metrics, one job per study: the analysis of a run takes under a second to 8 s, but a job
+# pays about 7 s to start Python, import the analysis and compile skan's numba graph code, so a
+# job per run would spend most of its time starting. One job per study pays it once.
+for _study, _cases in CASES.items():
+
+    rule:
+        name:
+            f"analyze_{_study}"
+        input:
+            [f"{RESULTS}/runs/{_study}/{c}.nc" for c in _cases],
+        output:
+            [f"{RESULTS}/metrics/{_study}/{c}.json" for c in _cases],
+        params:
+            cases=list(_cases.values()),
+            crack_network=config.get("crack_network", {}),
+        resources:
+            mem_mb=2000,
+            runtime=30,
+        log:
+            f"{RESULTS}/logs/analyze/{_study}.log",
+        script:
+            "../scripts/analyze_study.py"
 
 
 rule aggregate:
