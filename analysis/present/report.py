@@ -1,4 +1,4 @@
-"""The Markdown reproduction report: figures, parameters, claims C1-C7, differences, run statistics.
+"""The Markdown reproduction report: figures, parameters, claims C1-C8, differences, run statistics.
 
 Every number in the report comes from its inputs: the claims rows (their ``measured`` text is
 copied verbatim), the parameter rows, the notes, and counts and sums over the study datasets.
@@ -139,7 +139,8 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
         results were produced, e.g. the command), ``captions`` (dict figure id -> caption),
         ``date``, ``git_commit``, ``crack_metrics`` (a paragraph on the crack metrics, e.g.
         :func:`crack_metrics_note`, placed before the figures), ``sections`` (list of (title,
-        Markdown lines), placed after the figures).
+        Markdown lines), placed after the figures), ``earlier_rules`` (claim id -> how it was
+        decided before; a table after the claims).
 
     Returns
     -------
@@ -179,6 +180,15 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
         [[c["claim"], c.get("kind", "claim"), c["statement"], _test_text(c), c.get("n", c.get("n_runs", "")),
           c.get("effect_text", ""), c.get("p_text", ""), c["measured"], holds_text(c["holds"], c.get("kind", "claim")),
           c.get("figure") or "(none)"] for c in claims]) + [""]
+    if notes.get("earlier_rules"):
+        lines += ["### How the rules changed", "",
+                  "The claims were decided before on damage counts (broken-spring fragments) and on runs pooled "
+                  "as if independent; the crack network (`net_*`) and the tests above replace them, so a verdict "
+                  "can differ from an earlier report for the reason given here.", ""]
+        lines += markdown_table(["claim", "earlier rule", "now"],
+                                [[c["claim"], notes["earlier_rules"].get(c["claim"], ""),
+                                  f"{c.get('kind', 'claim')}: {holds_text(c['holds'], c.get('kind', 'claim'))}"]
+                                 for c in claims]) + [""]
     lines += ["## Where this reproduction differs from the paper", ""]
     lines += [f"- {d}" for d in notes.get("differences", [])] + [""]
     lines += ["## Run statistics", ""] + _run_statistics(datasets) + [""]

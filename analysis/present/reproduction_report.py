@@ -1,4 +1,4 @@
-"""The workflow's last step: claims C1-C7, claims.csv and the Markdown report from workflow outputs.
+"""The workflow's last step: claims C1-C8, claims.csv and the Markdown report from workflow outputs.
 
 Everything comes in as plain paths and values: the workflow script (workflow/scripts/report.py)
 turns Snakemake's objects into them and passes the studies' scenes already resolved, so nothing
@@ -18,8 +18,8 @@ from dlsm.analysis.present.numerics_report import (
     simplifications_section,
     speed_error_caption,
 )
-from dlsm.analysis.present.report import build_report, crack_metrics_note
-from dlsm.analysis.study.claims import evaluate_claims, write_claims_csv
+from dlsm.analysis.present.report import CAPTIONS, build_report, crack_metrics_note
+from dlsm.analysis.study.claims import EARLIER_RULES, evaluate_claims, write_claims_csv
 from dlsm.analysis.study.convergence import convergence as convergence_result
 from dlsm.analysis.study.quasi_static import damping_dependence, damping_dependence_text
 from dlsm.analysis.study.speed_error import KNOBS, PURPOSES
@@ -47,17 +47,30 @@ DIFFERENCES = [
     "The random ratio selects weak water bonds (air entry at kappa sigma_s*); the paper does not say "
     "how much lower their threshold is.",
     "The 2D plan view stands in for thin layers (Fig 9 bar, Fig 11 plate), as DESIGN section 4 plans.",
-    "Particle size (C6): the claim is decided on the crack network's density (net_density_per_m, in "
-    "physical units, claims table). In a lattice model the broken-spring damage scales with the lattice "
-    "(graph_crack_density_per_m is about 1/d by construction), so only the crack network's trend can speak "
-    "to the physics the paper invokes (finer pores); no pore-size law is modelled.",
-    "Plates (C5): the first crack is not at a corner in our runs; the junction-angle rule of C5 is still "
-    "decided on the damage skeleton's angles (raster_junction_min_angle_mean_deg), the crack network's T, Y "
-    "and X junctions are reported beside it (Fig 10); 3D plates use 0.2 d jitter because 0.05 d leaves "
-    "cracks along the cubic lattice's face diagonals.",
+    "Particle size (C6): with the paper's brittle rule a spring breaks at a fixed strain, so the energy a "
+    "crack dissipates scales with d and the spacing is the lattice resolution; a trend with d then measures "
+    "mesh dependence, not the finer pores the paper invokes (no pore-size law is modelled). C6 is reported "
+    "as not testable here; the convergence study (figure convergence, claim C8) runs the fracture-energy "
+    "law with a heterogeneity length in metres beside paper mode.",
+    "Plates (C5): decided on the first crack's position against random initiation and on the crack "
+    "network's junction types (T share); 3D plates use 0.2 d jitter because 0.05 d leaves cracks along the "
+    "cubic lattice's face diagonals.",
     "Packings are jittered by 0.05 d only: with 0.1 d or more, the disorder of the packing alone "
     "stretches some bonds past air entry before the end of drying, so r = 0 would crack.",
 ]
+
+
+def central_force_captions(paper: dict, scenes: dict) -> dict:
+    """Captions of the paper figures whose 3D scene runs at nu = 1/4, where the DLSM shear spring
+    vanishes (k_s = 0 in 3D): the figure's caption says so."""
+    out = {}
+    for fid, study in paper.items():
+        scene = scenes.get(study) or {}
+        geometry, material = scene.get("geometry", {}), scene.get("material", {})
+        if geometry.get("model") == "3d" and material.get("nu") == 0.25 and fid in CAPTIONS:
+            out[fid] = (CAPTIONS[fid] + " 3D lattice at nu = 0.25, where the shear spring constant k_s is zero: "
+                        "a central-force lattice with no DLSM shear spring (nu above 1/4 would need k_s < 0).")
+    return out
 
 
 def scene_values(scenes: dict, sweeps: dict, key: str) -> str:
@@ -144,7 +157,8 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
     for png in figure_paths:
         stem = Path(png).with_suffix("")
         figures[stem.name] = [Path(f"{stem}.png"), Path(f"{stem}.pdf")]
-    notes = {"differences": differences(calibration), "captions": {}, "crack_metrics": crack_metrics_note()}
+    notes = {"differences": differences(calibration), "captions": central_force_captions(paper, scenes),
+             "crack_metrics": crack_metrics_note(), "earlier_rules": EARLIER_RULES}
     if speed_error_table is not None:
         def defaults_of(study):
             return {k: _get(scenes[paper[study]], k) for k in KNOBS}

@@ -72,6 +72,24 @@ WHY = {
 }
 
 
+#: How each claim was decided in the reproduction before the crack-network metrics and the
+#: referee's statistics, so that the report can say why a verdict changed.
+EARLIER_RULES = {
+    "C1": "the same rule (a consistency check, not labelled so)",
+    "C2": "the bar's r = 0 runs only; no plate control was run",
+    "C3": "damage fragments (graph_n_cracks: every cluster of broken bonds) and their mean length, Spearman "
+          "trends over all runs with r > 0 as if independent (the seeds repeat across r)",
+    "C4": "the lower 95 % bound of the mean offset over all runs with a crack, the four r levels pooled as if "
+          "independent",
+    "C5": "at least 75 % of the plates' first cracks within 0.25 half diagonals of a corner, and the mean "
+          "smallest junction angle of the old raster skeleton within 80-100 degrees (angles read one pixel "
+          "3 d along a zigzag skeleton)",
+    "C6": "Spearman trend of the damage-fragment density (graph_crack_density_per_m) with d, decided as a claim",
+    "C7": "the same rule (a consistency check, not labelled so)",
+    "C8": "not tested (no convergence study, no fracture-energy law)",
+}
+
+
 def check_claim_settings(settings: dict) -> dict:
     """The claim settings with the defaults filled in; unknown keys and values out of range are
     refused (SceneError naming the key, its value and what is allowed)."""
@@ -126,8 +144,9 @@ def c8_statement(tolerance) -> str:
     tol = "the configured tolerance" if tolerance is None else f"{100 * tolerance:g} %"
     return ("The crack statistics converge as the lattice is refined (mesh objectivity: a property this model's "
             "fracture-energy law must have, not a claim of the paper). Rule: in every scene of the convergence "
-            "study, the seed mean of every metric in the fracture-energy law changes by at most "
-            f"{tol} between the two finest spacings; paper mode is reported beside.")
+            "study, the 95 % interval of the relative change of every metric in the fracture-energy law between "
+            f"the two finest spacings lies within +-{tol} (undecided when an interval straddles it); paper mode "
+            "is reported beside.")
 
 
 def _g(x, digits: int = 3) -> str:
@@ -295,6 +314,9 @@ def claim_c2(rows: _Rows, bar: xr.Dataset | None, plate=None, sizes=None, contro
     if not scenes:
         return rows.no_data("C2", "no run at random ratio 0")
     parts, total, cracked, worst = [], 0, 0, 0.0
+    scenes = [sc for sc in scenes if sc[1].size]  # a control study none of whose runs ran says nothing
+    if not scenes:
+        return rows.no_data("C2", "no r = 0 run finished")
     for name, nb0, cmp in scenes:
         total += nb0.size
         cracked += int((nb0 > 0).sum())
@@ -381,7 +403,7 @@ def claim_c4(rows: _Rows, bar: xr.Dataset | None) -> dict:
             f"against {limit:g}: p = {_g(p, 2)}; runs range {_g(np.nanmin(off))} to {_g(np.nanmax(off))}")
     return rows.row("C4", None if not np.isfinite(p) else bool(p < rows.s["alpha"]), text, n_runs,
                     test=f"one-sided one-sample t test of the per-seed mean offset against {limit:g}",
-                    null=f"mean offset <= {limit:g} (the first crack at the middle)", n=st["n"],
+                    null=f"mean offset <= {limit:g} (the first crack at or near the middle)", n=st["n"],
                     effect="mean first-crack offset from the middle", estimate=st["mean"],
                     ci=(st["ci_low"], st["ci_high"]), p=p, offset_mean=st["mean"], offset_ci_low=st["ci_low"],
                     offset_ci_high=st["ci_high"])
@@ -459,9 +481,10 @@ def claim_c5(rows: _Rows, plate: xr.Dataset | None, control: xr.Dataset | None =
             ct = c["T"] / (c["T"] + c["Y"]) if c["T"] + c["Y"] > 0 else np.nan
             text += (f"; r = 0 control: first crack near a corner in {c['near']} of {c['started']} runs, T {int(c['T'])}, "
                      f"Y {int(c['Y'])}, X {int(c['X'])} (T share {_g(ct)})")
-    if t + y == 0:
-        return rows.row("C5", None, "no data: no degree-3 junctions; " + text, nums["runs"],
-                        corner_share=corner["share"])
+    if t + y == 0:  # no junction to type: undecided, unless the corner test has already failed
+        failed = bool(np.isfinite(corner["p"]) and corner["p"] >= s["alpha"])
+        return rows.row("C5", False if failed else None, "no degree-3 junctions; " + text, nums["runs"],
+                        corner_share=corner["share"], p_corner=corner["p"])
     a = s["alpha"]
     holds = bool(corner["p"] < a and tee["p"] < a) if np.isfinite(corner["p"]) else None
     return rows.row("C5", holds, text, nums["runs"], test="exact binomial tests (one-sided): first cracks near a "
@@ -529,39 +552,43 @@ def claim_c7(rows: _Rows, datasets) -> dict:
 
 
 def claim_c8(rows: _Rows, convergence: dict | None, tolerance: float | None) -> dict:
-    """C8 from :func:`dlsm.analysis.study.convergence.convergence`: the fracture-energy law's change
-    between the two finest spacings, every scene and metric, within ``tolerance``."""
-    if not convergence:
+    """C8 from :func:`dlsm.analysis.study.convergence.convergence`: in the fracture-energy law, the
+    change of every metric between the two finest spacings, with its 95 % interval, within
+    ``tolerance`` (an equivalence test: holds when every interval lies within +-tolerance, does not
+    hold when one lies wholly outside, undecided otherwise: more seeds needed)."""
+    if not convergence or tolerance is None:
         row = rows.no_data("C8", "no convergence study")
         row["statement"] = c8_statement(tolerance)
         return row
-    parts, changes, fails, missing = [], [], 0, 0
+    parts, changes, verdicts = [], [], []
     for scene, laws in convergence.items():
         law, paper = laws.get("law", {}), laws.get("paper", {})
         items = []
         for m, r in law.items():
-            c = r["change_finest"]
+            c, lo, hi = r["change_finest"], r["change_ci_low"], r["change_ci_high"]
             p = paper.get(m, {}).get("change_finest", np.nan)
             d = r["spacing"]
             fine = f"{_g(r['mean'][0])} [{_g(r['ci_low'][0])}, {_g(r['ci_high'][0])}]"
-            items.append(f"{m} {100 * c:.1f} % (paper mode {_g(100 * p)} %; at d = {d[0] * 1e3:g} mm {fine}, "
-                         f"within tolerance from d = {_g(r['coarsest_within'] * 1e3)} mm)" if np.isfinite(c)
-                         else f"{m} n/a (paper mode {_g(100 * p)} %)")
-            if np.isfinite(c):
-                changes.append(c)
-                fails += int(c > tolerance)
-            else:
-                missing += 1
+            verdict = {True: "within", False: "outside", None: "undecided"}[r["within"]]
+            items.append(f"{m} {_g(100 * c)} % (95 % CI {_g(100 * lo)} to {_g(100 * hi)} %: {verdict}; paper mode "
+                         f"{_g(100 * p)} %; at d = {d[0] * 1e3:g} mm {fine})")
+            changes.append(c)
+            verdicts.append(r["within"])
         n_seeds = int(min((int(r["n"].min()) for r in law.values()), default=0))
         parts.append(f"{scene} (n = {n_seeds} seeds per spacing): change between the two finest spacings: "
                      + "; ".join(items))
-    worst = max(changes) if changes else np.nan
-    holds = False if fails else (None if missing or not changes else True)
-    row = rows.row("C8", holds, "; ".join(parts), len(changes) + missing,
-                   test="largest relative change of a seed mean between the two finest spacings, every scene "
-                   "and metric, against the tolerance", null="none (a rule on the means; their 95 % CIs at the "
-                   "finest d are given)", n=len(changes) + missing, effect="largest relative change",
-                   estimate=worst, change_max=worst, n_over_tolerance=fails)
+    finite = [abs(c) for c in changes if np.isfinite(c)]
+    worst = max(finite) if finite else np.nan
+    holds = False if False in verdicts else (True if verdicts and all(v is True for v in verdicts) else None)
+    text = "; ".join(parts)
+    if holds is None and verdicts:
+        text = "undecided: some intervals are wider than the tolerance (more seeds needed); " + text
+    row = rows.row("C8", holds, text, len(verdicts),
+                   test="equivalence: the 95 % Welch interval of each metric's relative change between the two "
+                   "finest spacings against +-tolerance", null="the change exceeds the tolerance",
+                   n=len(verdicts), effect="largest relative change", estimate=worst, change_max=worst,
+                   n_outside=int(sum(v is False for v in verdicts)),
+                   n_undecided=int(sum(v is None for v in verdicts)))
     row["statement"] = c8_statement(tolerance)
     return row
 
@@ -570,7 +597,7 @@ def evaluate_claims(free: xr.Dataset | None, bar: xr.Dataset | None, plate: xr.D
                     sizes: xr.Dataset | None, free_runs=(), all_datasets=(), controls: dict | None = None,
                     settings: dict | None = None, convergence: dict | None = None,
                     convergence_tolerance: float | None = None) -> list[dict]:
-    """Decide claims C1-C7 from the study datasets.
+    """Decide claims C1-C8 from the study datasets.
 
     Parameters
     ----------

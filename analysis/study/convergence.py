@@ -20,7 +20,8 @@ import numpy as np
 import xarray as xr
 
 from dlsm.analysis.study.aggregate import study_param_dim
-from dlsm.analysis.study.statistics import mean_confidence_interval
+from dlsm.analysis.study.statistics import (equivalence_verdict, mean_confidence_interval,
+                                            relative_change_interval)
 from dlsm.dataset import load_run
 
 DISSIPATED = "dissipated_per_crack_area_J_m2"
@@ -60,7 +61,10 @@ def metric_convergence(spacing, grid: np.ndarray, tolerance: float) -> dict:
         ``spacing`` (ascending), ``mean``, ``ci_low``, ``ci_high``, ``n`` (per spacing),
         ``change_finest`` (|mean at the second finest / mean at the finest - 1|; NaN when the
         finest mean is 0 or missing), ``coarsest_within`` (the largest spacing whose mean, and
-        every finer one's, is within ``tolerance`` of the finest; NaN when none).
+        every finer one's, is within ``tolerance`` of the finest; NaN when none),
+        ``change_ci_low`` / ``change_ci_high`` (95 % Welch interval of the signed change of the
+        second finest from the finest, relative to the finest mean), ``within`` (True: that
+        interval lies within +-tolerance; False: wholly outside; None: undecided, too few seeds).
     """
     d = np.asarray(spacing, dtype=np.float64)
     order = np.argsort(d)
@@ -70,6 +74,11 @@ def metric_convergence(spacing, grid: np.ndarray, tolerance: float) -> dict:
     with np.errstate(invalid="ignore", divide="ignore"):
         rel = np.abs(st["mean"] / finest - 1.0) if np.isfinite(finest) and finest != 0 else np.full(d.size, np.nan)
     change = float(rel[1]) if d.size > 1 else np.nan
+    # The change's interval (the spacings have their own lattices: independent samples) and the
+    # equivalence verdict: within the tolerance, outside it, or undecided (too few seeds).
+    interval = (relative_change_interval(grid[0], grid[1]) if d.size > 1
+                else {"change": np.nan, "ci_low": np.nan, "ci_high": np.nan})
+    verdict = equivalence_verdict(interval["ci_low"], interval["ci_high"], tolerance)
     coarsest = np.nan
     for k in range(d.size):
         if np.all(rel[: k + 1] <= tolerance):
@@ -77,7 +86,8 @@ def metric_convergence(spacing, grid: np.ndarray, tolerance: float) -> dict:
         else:
             break
     return {"spacing": d, "mean": st["mean"], "ci_low": st["ci_low"], "ci_high": st["ci_high"], "n": st["n"],
-            "change_finest": change, "coarsest_within": coarsest}
+            "change_finest": change, "change_ci_low": interval["ci_low"], "change_ci_high": interval["ci_high"],
+            "within": verdict, "coarsest_within": coarsest}
 
 
 def convergence(datasets: dict, scenes: dict, metrics, tolerance: float) -> dict:
@@ -113,7 +123,8 @@ def convergence(datasets: dict, scenes: dict, metrics, tolerance: float) -> dict
 
 def write_convergence_table(result: dict, path) -> Path:
     """The convergence numbers as CSV (scene, law, metric, spacing_m, mean, ci_low, ci_high, n,
-    change_finest, coarsest_within_m), written atomically."""
+    change_finest, change_ci_low, change_ci_high, within_tolerance, coarsest_within_m), written
+    atomically."""
     import csv
 
     from dlsm.atomic import atomic_write
@@ -122,13 +133,15 @@ def write_convergence_table(result: dict, path) -> Path:
         with open(tmp, "w", newline="") as fh:
             w = csv.writer(fh)
             w.writerow(["scene", "law", "metric", "spacing_m", "mean", "ci_low", "ci_high", "n", "change_finest",
-                        "coarsest_within_m"])
+                        "change_ci_low", "change_ci_high", "within_tolerance", "coarsest_within_m"])
             for scene, laws in result.items():
                 for law, per in laws.items():
                     for m, r in per.items():
                         for k, d in enumerate(r["spacing"]):
                             w.writerow([scene, law, m, f"{d:g}", f"{r['mean'][k]:.6g}", f"{r['ci_low'][k]:.6g}",
                                         f"{r['ci_high'][k]:.6g}", int(r["n"][k]), f"{r['change_finest']:.4g}",
+                                        f"{r['change_ci_low']:.4g}", f"{r['change_ci_high']:.4g}",
+                                        "undecided" if r["within"] is None else r["within"],
                                         f"{r['coarsest_within']:g}"])
 
     return atomic_write(path, write)

@@ -14,7 +14,7 @@ import xarray as xr
 from scipy import stats
 
 from dlsm.analysis.study.aggregate import study_param_dim
-from dlsm.analysis.study.statistics import mean_confidence_interval
+from dlsm.analysis.study.statistics import equivalence_verdict, mean_confidence_interval
 
 
 def damping_dependence(ds: xr.Dataset, metrics, tolerance: float) -> dict:
@@ -33,33 +33,45 @@ def damping_dependence(ds: xr.Dataset, metrics, tolerance: float) -> dict:
     Returns
     -------
     dict
-        ``zeta`` (values), ``n_seeds``, ``within`` (every metric within tolerance; None when a
-        metric is missing), and per metric under ``metrics``: ``mean``, ``ci_low``, ``ci_high``
-        (per zeta, over seeds), ``max_deviation`` (largest |mean_zeta / mean over zeta - 1|),
-        ``friedman_p`` (Friedman test, seeds as blocks; H0: zeta has no effect; NaN when
-        undefined), ``within``.
+        ``zeta`` (values), ``n_seeds``, ``within`` (True: every metric's every zeta within the
+        tolerance; False: one wholly outside; None: undecided or a metric missing), and per metric
+        under ``metrics``: ``mean``, ``ci_low``, ``ci_high`` (per zeta, over seeds),
+        ``deviation`` with ``deviation_ci_low`` / ``deviation_ci_high`` (each zeta's relative
+        deviation from the mean over zeta, paired by seed, with its 95 % t interval),
+        ``max_deviation`` (the largest |deviation|), ``within`` (the equivalence verdict: every
+        interval within +-tolerance, one wholly outside, or undecided), ``friedman_p`` (Friedman
+        test, seeds as blocks; H0: zeta has no effect; reported, NaN when undefined).
     """
     dim = study_param_dim(ds)
     zeta = np.asarray(ds[dim].values, dtype=np.float64)
     out = {"zeta": zeta, "n_seeds": int(ds.sizes["seed"]), "metrics": {}, "within": True}
+    verdicts = []
     for m in metrics:
         if m not in ds:
-            out["within"] = None
+            verdicts.append(None)
             continue
         grid = np.asarray(ds[m].transpose(dim, "seed").values, dtype=np.float64)  # (zeta, seed)
         st = mean_confidence_interval(grid, axis=1)
-        overall = float(np.nanmean(st["mean"])) if np.isfinite(st["mean"]).any() else np.nan
+        blocks = grid[:, np.isfinite(grid).all(axis=0)]  # seeds with a run at every zeta
+        overall = float(blocks.mean()) if blocks.size else np.nan
+        # Paired by seed: each seed's value at a zeta less that seed's mean over zeta, over the
+        # overall mean; its mean over seeds is the zeta's relative deviation, with a t interval.
         with np.errstate(invalid="ignore", divide="ignore"):
-            dev = float(np.nanmax(np.abs(st["mean"] / overall - 1.0))) if overall else np.nan
-        blocks = grid[:, np.isfinite(grid).all(axis=0)]
+            rel = (blocks - blocks.mean(axis=0)) / overall if overall else np.full(blocks.shape, np.nan)
+        dev = mean_confidence_interval(rel, axis=1)
+        per_zeta = [equivalence_verdict(lo, hi, tolerance) for lo, hi in zip(dev["ci_low"], dev["ci_high"])]
+        within = False if False in per_zeta else (True if per_zeta and all(v is True for v in per_zeta) else None)
         p = np.nan
         if zeta.size >= 3 and blocks.shape[1] >= 2 and (np.ptp(blocks, axis=0) > 0).any():  # some seed varies
             p = float(stats.friedmanchisquare(*blocks).pvalue)
-        within = bool(np.isfinite(dev) and dev <= tolerance)
-        out["metrics"][m] = {"mean": st["mean"], "ci_low": st["ci_low"], "ci_high": st["ci_high"],
-                             "n": st["n"], "max_deviation": dev, "friedman_p": p, "within": within}
-        if out["within"] is not None:
-            out["within"] = out["within"] and within
+        finite = np.abs(dev["mean"][np.isfinite(dev["mean"])])
+        out["metrics"][m] = {"mean": st["mean"], "ci_low": st["ci_low"], "ci_high": st["ci_high"], "n": st["n"],
+                             "deviation": dev["mean"], "deviation_ci_low": dev["ci_low"],
+                             "deviation_ci_high": dev["ci_high"],
+                             "max_deviation": float(finite.max()) if finite.size else np.nan,
+                             "friedman_p": p, "within": within}
+        verdicts.append(within)
+    out["within"] = False if False in verdicts else (True if verdicts and all(v is True for v in verdicts) else None)
     return out
 
 
@@ -70,15 +82,18 @@ def damping_dependence_text(result: dict, tolerance: float, setting: str) -> str
     for m, r in result["metrics"].items():
         means = " / ".join(f"{v:.3g}" for v in r["mean"])
         p = f", Friedman p = {r['friedman_p']:.2g}" if np.isfinite(r["friedman_p"]) else ""
-        parts.append(f"{m} {means} (largest deviation from the mean over zeta {100 * r['max_deviation']:.1f} %{p})")
+        devs = " / ".join(f"{100 * v:+.1f} [{100 * lo:+.1f}, {100 * hi:+.1f}]" for v, lo, hi in
+                          zip(r["deviation"], r["deviation_ci_low"], r["deviation_ci_high"]))
+        parts.append(f"{m} {means}, deviation from the mean over zeta (%, paired by seed, 95 % CI) {devs}{p}")
     head = (f"At {setting}, the crack statistics by damping zeta = {' / '.join(f'{v:g}' for v in z)} "
             f"(means over {result['n_seeds']} seeds, paired by seed): " + "; ".join(parts) + ". ")
     if result["within"] is None:
-        return head + "A metric is missing, so the check is undecided."
+        return head + (f"Undecided at a tolerance of {100 * tolerance:g} %: some 95 % intervals of the deviations "
+                       "straddle it (more seeds needed), or a metric is missing.")
     if result["within"]:
-        return head + (f"All agree within {100 * tolerance:g} %: the reference does not depend on the damping, "
-                       "so measuring zeta against it is not circular.")
+        return head + (f"Every deviation's 95 % interval lies within {100 * tolerance:g} %: the reference does not "
+                       "depend on the damping, so measuring zeta against it is not circular.")
     worst = max(r["max_deviation"] for r in result["metrics"].values())
-    return head + (f"They do not agree within {100 * tolerance:g} %: even at the slowest drying the crack "
-                   f"statistics depend on the dynamics, by up to {100 * worst:.0f} % across zeta, and every "
-                   "crack result of this workflow carries that dependence.")
+    return head + (f"A deviation's 95 % interval lies wholly outside {100 * tolerance:g} %: even at the slowest "
+                   f"drying the crack statistics depend on the dynamics, by up to {100 * worst:.0f} % across zeta, "
+                   "and every crack result of this workflow carries that dependence.")

@@ -250,7 +250,10 @@ def paired_trend_test(blocks, increasing: bool = True) -> dict:
     out.update(rho_mean=float(ci["mean"]), rho_ci_low=float(ci["ci_low"]), rho_ci_high=float(ci["ci_high"]))
     if not np.ptp(b):  # every value equal: no ranks to test
         return out
-    res = stats.page_trend_test(b if increasing else b[:, ::-1])
+    # The exact null distribution assumes no ties within a block; counts tie, so then the normal
+    # approximation (which takes average ranks).
+    ties = any(len(np.unique(row)) < row.size for row in b)
+    res = stats.page_trend_test(b if increasing else b[:, ::-1], method="asymptotic" if ties else "auto")
     out.update(page_l=float(res.statistic), p=float(res.pvalue))
     return out
 
@@ -261,8 +264,8 @@ def binomial_test(successes: int, trials: int, p0: float, confidence: float = 0.
     Returns
     -------
     dict
-        ``k``, ``n``, ``share`` (k / n), ``p`` (H0: probability <= p0), ``ci_low``,
-        ``ci_high`` (Clopper-Pearson interval of the share); NaN for n = 0.
+        ``k``, ``n``, ``share`` (k / n), ``p`` (one-sided; H0: probability <= p0), ``ci_low``,
+        ``ci_high`` (two-sided Clopper-Pearson interval of the share); NaN for n = 0.
     """
     k, n = int(successes), int(trials)
     if not 0 < p0 < 1:
@@ -271,7 +274,9 @@ def binomial_test(successes: int, trials: int, p0: float, confidence: float = 0.
     if n == 0:
         return out
     res = stats.binomtest(k, n, p0, alternative="greater")
-    ci = res.proportion_ci(confidence_level=_confidence(confidence), method="exact")
+    # The interval of a one-sided test is one-sided ((low, 1]); the two-sided Clopper-Pearson
+    # interval comes from the two-sided test.
+    ci = stats.binomtest(k, n, p0).proportion_ci(confidence_level=_confidence(confidence), method="exact")
     out.update(share=k / n, p=float(res.pvalue), ci_low=float(ci.low), ci_high=float(ci.high))
     return out
 
@@ -293,3 +298,46 @@ def one_sample_greater(values, threshold: float) -> dict:
     if v.size >= 2 and np.ptp(v) > 0:
         out["p"] = float(stats.ttest_1samp(v, threshold, alternative="greater").pvalue)
     return out
+
+
+def relative_change_interval(finest, other, confidence: float = 0.95) -> dict:
+    """The relative change of the mean of ``other`` from the mean of ``finest`` (independent
+    samples, NaN dropped) with a Welch t interval (difference of means over the finest mean).
+
+    Returns
+    -------
+    dict
+        ``change`` (mean(other) / mean(finest) - 1), ``ci_low``, ``ci_high``; the interval is NaN
+        when a sample has fewer than 2 values or the finest mean is 0.
+    """
+    a = np.asarray(finest, dtype=np.float64).ravel()
+    b = np.asarray(other, dtype=np.float64).ravel()
+    a, b = a[np.isfinite(a)], b[np.isfinite(b)]
+    out = {"change": np.nan, "ci_low": np.nan, "ci_high": np.nan}
+    if a.size == 0 or b.size == 0 or a.mean() == 0:
+        return out
+    ma = a.mean()
+    out["change"] = float(b.mean() / ma - 1.0)
+    if a.size < 2 or b.size < 2:
+        return out
+    va, vb = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size
+    se = np.sqrt(va + vb)
+    if se == 0:
+        out.update(ci_low=out["change"], ci_high=out["change"])
+        return out
+    df = (va + vb) ** 2 / (va**2 / (a.size - 1) + vb**2 / (b.size - 1))
+    half = stats.t.ppf(0.5 * (1 + _confidence(confidence)), df) * se / abs(ma)
+    out.update(ci_low=out["change"] - half, ci_high=out["change"] + half)
+    return out
+
+
+def equivalence_verdict(ci_low: float, ci_high: float, tolerance: float):
+    """True when the interval lies within [-tolerance, tolerance], False when it lies wholly
+    outside it, None (undecided: more samples needed) otherwise or when it is NaN."""
+    if not (np.isfinite(ci_low) and np.isfinite(ci_high)):
+        return None
+    if -tolerance <= ci_low and ci_high <= tolerance:
+        return True
+    if ci_low > tolerance or ci_high < -tolerance:
+        return False
+    return None

@@ -64,10 +64,9 @@ properties:
       fig11: {type: string}
   controls:
     type: object
-    description: the r = 0 control study of a crack figure (fig09, fig10, fig11) whose own study has no r = 0 point
+    description: the r = 0 control study of a plate figure (fig10, fig11); the bar's (fig09) is its own r = 0 point
     additionalProperties: false
     properties:
-      fig09: {type: string}
       fig10: {type: string}
       fig11: {type: string}
   claims:

@@ -1,5 +1,5 @@
 rule report:
-    """The report (last target): figures, parameter table with sources, claims C1-C7, claims.csv."""
+    """The report (last target): figures, parameter table with sources, claims C1-C8, claims.csv."""
     input:
         figures=[f"{FIGS}/{f}.png" for f in ("fig03", "fig08", "fig09", "fig10", "fig11")]
         + [f"{FIGS}/sweep_{s}.png" for s in config.get("extra", [])]

@@ -39,9 +39,18 @@ def test_c8_holds_for_a_settling_law_and_reports_paper_mode_beside():
     assert res["bar"]["paper"]["net_density_per_m"]["change_finest"] == pytest.approx(0.5)
     row = evaluate_claims(None, None, None, None, convergence=res, convergence_tolerance=0.10)[7]
     assert row["claim"] == "C8" and row["holds"] is True and row["estimate"] == pytest.approx(0.05)
-    assert "net_density_per_m 5.0 % (paper mode 50 %" in row["measured"] and "10 %" in row["statement"]
-    strict = evaluate_claims(None, None, None, None, convergence=res, convergence_tolerance=0.02)[7]
-    assert strict["holds"] is False and strict["n_over_tolerance"] == 1
+    assert "net_density_per_m 5 % (95 % CI 0.347 to 9.65 %: within; paper mode 50 %" in row["measured"]
+    assert "10 %" in row["statement"]
+    # The change's 95 % interval (Welch, 3 seeds a spacing) is 0.4 % to 9.7 %: within 10 %, straddling
+    # 2 % (undecided: more seeds needed), wholly above 0.2 % (does not hold).
+    r = res["bar"]["law"]["net_density_per_m"]
+    assert (r["change_ci_low"], r["change_ci_high"]) == pytest.approx((0.0035, 0.0966), abs=5e-4)
+    strict = evaluate_claims(None, None, None, None, convergence=convergence(datasets, scenes, ["net_density_per_m"],
+                                                                             0.02), convergence_tolerance=0.02)[7]
+    assert strict["holds"] is None and strict["n_undecided"] == 1 and strict["measured"].startswith("undecided")
+    stricter = convergence(datasets, scenes, ["net_density_per_m"], 0.002)
+    row = evaluate_claims(None, None, None, None, convergence=stricter, convergence_tolerance=0.002)[7]
+    assert row["holds"] is False and row["n_outside"] == 1
 
 
 def test_c8_does_not_hold_when_the_law_grows_like_paper_mode():

@@ -18,7 +18,7 @@ def test_statistics_that_do_not_depend_on_damping_pass():
     res = damping_dependence(flat, ["net_n_segments"], 0.05)
     assert res["within"] is True and res["metrics"]["net_n_segments"]["max_deviation"] == pytest.approx(0.0)
     text = damping_dependence_text(res, 0.05, "the slowest drying")
-    assert "agree within 5 %" in text and "not circular" in text
+    assert "lies within 5 %" in text and "not circular" in text
 
 
 def test_a_damping_trend_is_measured_and_reported_by_its_size():
@@ -30,7 +30,19 @@ def test_a_damping_trend_is_measured_and_reported_by_its_size():
     assert res["within"] is False and r["max_deviation"] == pytest.approx(3 / 23)
     assert r["friedman_p"] < 0.05  # the same order in every seed
     np.testing.assert_allclose(r["mean"], [20, 22, 24, 26])
+    # Paired by seed the deviations are exact (every seed moves alike): -13 % and +13 % at the ends.
+    np.testing.assert_allclose(r["deviation"], np.array([-3, -1, 1, 3]) / 23)
+    np.testing.assert_allclose(r["deviation_ci_low"], r["deviation"], atol=1e-12)
     text = damping_dependence_text(res, 0.05, "the slowest drying")
-    assert "depend on the dynamics, by up to 13 %" in text
+    assert "depend on the dynamics, by up to 13 %" in text and "-13.0 [-13.0, -13.0]" in text
     assert damping_dependence(rising, ["net_n_segments"], 0.2)["within"] is True  # a looser tolerance
     assert damping_dependence(rising, ["net_n_segments", "absent"], 0.2)["within"] is None
+
+
+def test_seed_scatter_wider_than_the_tolerance_leaves_the_check_undecided():
+    """No damping effect, but seeds that disagree about it: the intervals straddle 5 %."""
+    grid = np.array([[20.0, 26, 21], [22, 20, 25], [21, 24, 20], [24, 21, 22]])
+    noisy = crafted("damping_ratio", ZETA, 3, net_n_segments=grid)
+    res = damping_dependence(noisy, ["net_n_segments"], 0.05)
+    assert res["within"] is None
+    assert "Undecided at a tolerance of 5 %" in damping_dependence_text(res, 0.05, "the slowest drying")
