@@ -52,7 +52,7 @@ DEFAULTS = {
     "hole_max_m2": 2.5e-5,     # holes in the crack drawing below 25 mm^2 (detached particles) are filled
     "min_cell_m2": 2.5e-5,     # a cell (clod) is at least 25 mm^2; smaller pieces are chips
     "spur_widths": 3.0,        # spurs shorter than 3 local crack widths are pruned
-    "merge_widths": 2.0,       # junctions closer than 2 local crack widths are one node,
+    "merge_widths": 1.0,       # junctions closer than 1 local crack width are one node,
     "merge_min_m": 4.0e-3,     # ... and junctions closer than 4 mm in any case
     "angle_fit_m": 1.2e-2,     # branch direction fitted over its first 12 mm (at most half of it),
     "angle_skip_m": 1.5e-3,    # ... leaving out the first 1.5 mm, where the skeleton bends into the node
@@ -275,6 +275,24 @@ def _node_positions(skel, summary):
     return pos
 
 
+def _material_strain(bonds, broken, opening, l0, n) -> np.ndarray:
+    """Per bond, the mean axial strain (opening / l0) of the intact bonds of its two particles;
+    where a particle has none (debris), the median strain of every intact bond."""
+    intact = ~broken
+    strain = opening / l0
+    total = np.bincount(bonds[intact].ravel(), weights=np.repeat(strain[intact], 2), minlength=n)
+    count = np.bincount(bonds[intact].ravel(), minlength=n)
+    fallback = float(np.median(strain[intact])) if intact.any() else 0.0
+    per_particle = np.where(count > 0, total / np.maximum(count, 1), fallback)
+    return 0.5 * (per_particle[bonds[:, 0]] + per_particle[bonds[:, 1]])
+
+
+def _width_at(width_map, xy, pixel) -> float:
+    """Drawn band width [m] at a point (x, y) [m] of the raster (2 x the distance to the solid)."""
+    col, row = np.clip((np.asarray(xy) / pixel).astype(int), 0, np.array(width_map.shape[::-1]) - 1)
+    return float(width_map[row, col])
+
+
 def _branch_direction(coords_xy, node_xy, fit_len, skip_len):
     """Unit direction of a branch leaving node_xy: principal axis of its points between arc
     length skip_len and fit_len from the node (both at most half the branch), after a moving
@@ -361,10 +379,30 @@ def crack_network(x0, bonds, broken, opening, domain, displacement=None, **setti
     cell_areas = areas[areas >= s["min_cell_m2"]]
 
     # Widths and CIF from openings.
-    # The network's bonds: opened ones, and broken ones of debris particles (a band's opening
-    # is shared among them).
-    on_network = crack | (broken & (debris[bonds[:, 0]] | debris[bonds[:, 1]]))
-    crack_area = float(np.sum(np.maximum(opening[on_network], 0.0) * fl[on_network]))
+    # The network's bonds: every broken bond whose facet centre lies on the crack drawing (after
+    # closing): a band's opening is shared among its rows of facets, each of which may open by
+    # less than opening_min_m, and only all of them together add up to the gap (the jumps of
+    # loose particles inside a band cancel in the sum, as their cells are closed).
+    centre = 0.5 * (x0[bonds[:, 0]] + u[bonds[:, 0]] + x0[bonds[:, 1]] + u[bonds[:, 1]])
+    col = np.clip((centre[:, 0] / pixel).astype(int), 0, mask.shape[1] - 1)
+    row = np.clip((centre[:, 1] / pixel).astype(int), 0, mask.shape[0] - 1)
+    on_network = drawn | (broken & mask[row, col])
+    # The crack area of a facet is the displacement jump across it along its normal (the bond's
+    # reference direction) times its length: summed over the facets of a crack, the zigzag's
+    # normals add up to the crack's, so the sum is the gap's area (the change of a bond's length
+    # would add the jump's tangential part to second order, |J_t|^2 / 2 l0).
+    # The gap is also measured against the material beside it: particle centres sit half a bond
+    # from the crack faces, and the material between centre and face strains with its
+    # surroundings (a drying soil shrinks by eps_s, 0.1 mm over a 2 mm bond at 5 %), so each
+    # facet's jump less that strain over its bond (the mean axial strain of the intact bonds of
+    # its two particles; the median of all intact bonds for debris) is the gap at the faces.
+    normal_jump = opening
+    if displacement is not None:
+        ref = x0[bonds[:, 1]] - x0[bonds[:, 0]]
+        l0 = np.linalg.norm(ref, axis=1)
+        normal_jump = np.einsum("ij,ij->i", u[bonds[:, 1]] - u[bonds[:, 0]], ref) / l0
+        normal_jump = normal_jump - _material_strain(bonds, broken, opening, l0, n) * l0
+    crack_area = float(np.sum(np.maximum(normal_jump[on_network], 0.0) * fl[on_network]))
     width_map = 2.0 * ndimage.distance_transform_edt(mask) * pixel
 
     res = dict(n_junctions=0, n_T=0, n_Y=0, n_X=0, n_ends=0, n_segments=0, total_length_m=0.0,
@@ -415,12 +453,17 @@ def _network(skeleton, width_map, pixel, s) -> dict:
             # keeps reaching the edge.
             ends = coords[[0, -1]]
             at_edge = np.min(np.minimum(ends, shape - 1 - ends)) * pixel <= max(local_w, 2 * pixel)
-            limit = (max(1.5 * local_w, s["merge_min_m"]) if at_edge
-                     else max(s["spur_widths"] * local_w, 2 * pixel))
+            src_node, dst_node = int(row["node-id-src"]), int(row["node-id-dst"])
+            node = src_node if ends_at[src_node] > 1 else dst_node  # the junction end
+            # A spur shorter than the band is wide where it leaves it lies within the band's own
+            # footprint (a wide band's skeleton forks into its corners): an artifact whatever
+            # the spur's own (tapering) width.
+            j_end = coords[0] if int(row["node-id-src"]) == node else coords[-1]
+            w_junction = float(width_map[j_end[0], j_end[1]])
+            limit = (max(1.5 * local_w, s["merge_min_m"], w_junction) if at_edge
+                     else max(s["spur_widths"] * local_w, 2 * pixel, w_junction))
             length = float(row["branch-distance"])
             if length < limit:
-                src_node, dst_node = int(row["node-id-src"]), int(row["node-id-dst"])
-                node = src_node if ends_at[src_node] > 1 else dst_node  # the junction end
                 if node not in spurs or length < spurs[node][0]:
                     spurs[node] = (length, k)
         spurs = [k for _, k in spurs.values()]
@@ -491,7 +534,11 @@ def _network(skeleton, width_map, pixel, s) -> dict:
             xy = data["path"]
             if len(xy) < 2:
                 continue
-            dirs.append(_branch_direction(xy, node_pos[node], s["angle_fit_m"], s["angle_skip_m"]))
+            # Where the band is wide the skeleton bends into the node over about one band width,
+            # so the part left out and the fitted part scale with the width at the node.
+            w_node = _width_at(width_map, node_pos[node], pixel)
+            dirs.append(_branch_direction(xy, node_pos[node], max(s["angle_fit_m"], 3.0 * w_node),
+                                          max(s["angle_skip_m"], w_node)))
         if len(dirs) != 3:
             continue
         az = np.sort(np.degrees(np.arctan2([d[1] for d in dirs], [d[0] for d in dirs])) % 360.0)

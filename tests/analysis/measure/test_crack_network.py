@@ -56,17 +56,9 @@ def angle_error(pat, net):
 
 CASES = [(p, v) for p in PATTERNS for v in VARIANTS]
 
-# Known misses at the issue's tolerances (strict: each must still fail, so this list stays true).
-# Bands four bonds wide with loose debris: the debris cells widen the drawn band to about 4 d,
-# the band forks where it meets the edge or a junction, and the opening shared among the debris
-# facets is only partly counted in the CIF.
-KNOWN_MISSES = {
-    "junctions": {("parallel_along_rows", "4 bonds, debris"), ("parallel_oblique", "4 bonds, debris"),
-                  ("grid", "4 bonds, debris"), ("voronoi", "4 bonds, debris")},
-    "length": {("voronoi", "4 bonds, debris")},
-    "cif": {("brick", "d/2"), ("voronoi", "4 bonds, debris")},
-    "angles": set(),
-}
+# Known misses at the issue's tolerances (strict: each must still fail, so this list stays true;
+# empty now that every pattern meets them).
+KNOWN_MISSES = {"junctions": set(), "length": set(), "cif": set(), "angles": set()}
 
 
 def cases(metric, pairs=None):
