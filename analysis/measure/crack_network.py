@@ -147,10 +147,10 @@ def facet_geometry(x0, bonds):
     vor = Voronoi(x0)
     n = len(x0)
     rp = np.sort(vor.ridge_points, axis=1).astype(np.int64)
+    verts = np.asarray(vor.ridge_vertices, np.int64).reshape(-1, 2)  # 2D: two vertices a ridge
+    bounded = (verts >= 0).all(axis=1)
     ends = np.full((len(rp), 2, 2), np.nan)
-    for k, verts in enumerate(vor.ridge_vertices):
-        if -1 not in verts:
-            ends[k] = vor.vertices[verts[:2]]
+    ends[bounded] = vor.vertices[verts[bounded]]
     keys = rp[:, 0] * n + rp[:, 1]
     order = np.argsort(keys)
     b = np.sort(np.asarray(bonds, np.int64), axis=1)
@@ -176,13 +176,13 @@ def facet_geometry(x0, bonds):
     return out, length
 
 
-def _cell_polygons(x0):
-    """Voronoi cell of every particle as a vertex array (None where unbounded)."""
+def _cell_polygons(x0, which):
+    """Voronoi cells of the particles ``which`` as vertex arrays (None where unbounded)."""
     vor = Voronoi(np.asarray(x0, float)[:, :2])
-    cells = []
-    for k in range(len(x0)):
+    cells = {}
+    for k in which:
         reg = vor.regions[vor.point_region[k]]
-        cells.append(None if (not reg or -1 in reg) else vor.vertices[reg])
+        cells[k] = None if (not reg or -1 in reg) else vor.vertices[reg]
     return cells
 
 
@@ -219,9 +219,10 @@ def _crack_raster(x0, u, bonds, crack, facets, domain, pixel, debris):
     if debris.any():
         from skimage.draw import disk
 
-        cells = _cell_polygons(x0)
+        loose = np.flatnonzero(debris)
+        cells = _cell_polygons(x0, loose)
         spacing = np.median(np.linalg.norm(x0[bonds[:, 1]] - x0[bonds[:, 0]], axis=1))
-        for p in np.flatnonzero(debris):
+        for p in loose:
             if cells[p] is not None:
                 fill(cells[p] + u[p])
             else:  # a cell on the hull of the body is unbounded: a disk of the same size
