@@ -14,7 +14,7 @@ import numpy as np
 import xarray as xr
 
 from dlsm.analysis.study.aggregate import listed_runs
-from dlsm.analysis.study.claims import holds_text
+from dlsm.analysis.study.claims import verdict_text
 from dlsm.atomic import write_text_atomic
 from dlsm.dataset import load_run
 
@@ -112,8 +112,7 @@ def _figure_section(fid: str, paths: list[Path], out_dir: Path, claims: list[dic
     label = f"Paper Figure {number}." if fid.startswith("fig") else "Extra figure."
     lines += [f"*{label}* {caption}{link}", ""]
     checked = [c for c in claims if c.get("figure") == fid]
-    summary = "; ".join(f"{c['claim']} ({holds_text(c['holds'], c.get('kind', 'claim'))}): {c['measured']}"
-                        for c in checked)
+    summary = "; ".join(f"{c['claim']} ({verdict_text(c)}): {c['measured']}" for c in checked)
     lines += [f"Numbers: {summary or 'no claim is checked on this figure.'}", ""]
     return lines
 
@@ -178,7 +177,7 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
         ["claim", "kind", "statement", "test (null)", "n", "effect: estimate [95 % CI]", "p", "measured", "holds",
          "figure"],
         [[c["claim"], c.get("kind", "claim"), c["statement"], _test_text(c), c.get("n", c.get("n_runs", "")),
-          c.get("effect_text", ""), c.get("p_text", ""), c["measured"], holds_text(c["holds"], c.get("kind", "claim")),
+          c.get("effect_text", ""), c.get("p_text", ""), c["measured"], verdict_text(c),
           c.get("figure") or "(none)"] for c in claims]) + [""]
     if notes.get("earlier_rules"):
         lines += ["### How the rules changed", "",
@@ -187,7 +186,7 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
                   "can differ from an earlier report for the reason given here.", ""]
         lines += markdown_table(["claim", "earlier rule", "now"],
                                 [[c["claim"], notes["earlier_rules"].get(c["claim"], ""),
-                                  f"{c.get('kind', 'claim')}: {holds_text(c['holds'], c.get('kind', 'claim'))}"]
+                                  f"{c.get('kind', 'claim')}: {verdict_text(c)}"]
                                  for c in claims]) + [""]
     lines += ["## Where this reproduction differs from the paper", ""]
     lines += [f"- {d}" for d in notes.get("differences", [])] + [""]

@@ -375,13 +375,15 @@ def claim_c3(rows: _Rows, bar: xr.Dataset | None) -> dict:
             f"{count_var}) vs r: p(falling) = {_g(smaller['p'], 2)} (n = {smaller['n_blocks']} seeds), rho mean "
             f"{_g(smaller['rho_mean'])} (95 % CI {_g(smaller['rho_ci_low'])} to {_g(smaller['rho_ci_high'])}); "
             f"mean {count_var} per run (95 % CI) by r: {_per_param_text(bar, count_var, 100, '%')}")
-    return rows.row("C3", holds, text, n_runs, test="Page's L trend test, seeds as blocks, levels r > 0 "
+    row = rows.row("C3", holds, text, n_runs, test="Page's L trend test, seeds as blocks, levels r > 0 "
                     "(count rising; mean segment length falling)", null="no trend with r within seeds",
                     n=more["n_blocks"], effect=f"per-seed Spearman rho of {count_var} with r",
                     estimate=more["rho_mean"], ci=(more["rho_ci_low"], more["rho_ci_high"]),
                     p=max(more["p"], smaller["p"]) if np.isfinite(smaller["p"]) else more["p"],
                     p_cracks=more["p"], p_crack_length=smaller["p"], rho_cracks=more["rho_mean"],
                     rho_crack_length=smaller["rho_mean"])
+    row["undecided"] = holds is None
+    return row
 
 
 def claim_c4(rows: _Rows, bar: xr.Dataset | None) -> dict:
@@ -590,6 +592,7 @@ def claim_c8(rows: _Rows, convergence: dict | None, tolerance: float | None) -> 
                    n_outside=int(sum(v is False for v in verdicts)),
                    n_undecided=int(sum(v is None for v in verdicts)))
     row["statement"] = c8_statement(tolerance)
+    row["undecided"] = holds is None and bool(verdicts)
     return row
 
 
@@ -631,11 +634,19 @@ def evaluate_claims(free: xr.Dataset | None, bar: xr.Dataset | None, plate: xr.D
             claim_c7(rows, c7_sets), claim_c8(rows, convergence, convergence_tolerance)]
 
 
-def holds_text(holds, kind: str = "claim") -> str:
-    """'holds', 'does not hold', 'no data', or 'not testable here' for such a claim."""
+def holds_text(holds, kind: str = "claim", undecided: bool = False) -> str:
+    """'holds', 'does not hold', 'undecided' (data, but a test that cannot tell), 'no data', or
+    'not testable here' for such a claim."""
     if kind == "not testable here":
         return kind
-    return "no data" if holds is None else ("holds" if holds else "does not hold")
+    if holds is None:
+        return "undecided" if undecided else "no data"
+    return "holds" if holds else "does not hold"
+
+
+def verdict_text(row: dict) -> str:
+    """holds_text of a claim row."""
+    return holds_text(row["holds"], row.get("kind", "claim"), bool(row.get("undecided")))
 
 
 def write_claims_csv(rows: list[dict], path) -> Path:
@@ -654,7 +665,7 @@ def write_claims_csv(rows: list[dict], path) -> Path:
     """
     def cell(row, key):
         if key == "holds":
-            return holds_text(row["holds"], row.get("kind", "claim"))
+            return verdict_text(row)
         v = row.get(key, "")
         if isinstance(v, float):
             return "" if not np.isfinite(v) else f"{v:.4g}"

@@ -82,8 +82,8 @@ def damping_dependence_text(result: dict, tolerance: float, setting: str) -> str
     for m, r in result["metrics"].items():
         means = " / ".join(f"{v:.3g}" for v in r["mean"])
         p = f", Friedman p = {r['friedman_p']:.2g}" if np.isfinite(r["friedman_p"]) else ""
-        devs = " / ".join(f"{100 * v:+.1f} [{100 * lo:+.1f}, {100 * hi:+.1f}]" for v, lo, hi in
-                          zip(r["deviation"], r["deviation_ci_low"], r["deviation_ci_high"]))
+        devs = " / ".join(f"{100 * v:+.1f} " + (f"[{100 * lo:+.1f}, {100 * hi:+.1f}]" if np.isfinite(lo) else "[n/a]")
+                          for v, lo, hi in zip(r["deviation"], r["deviation_ci_low"], r["deviation_ci_high"]))
         parts.append(f"{m} {means}, deviation from the mean over zeta (%, paired by seed, 95 % CI) {devs}{p}")
     head = (f"At {setting}, the crack statistics by damping zeta = {' / '.join(f'{v:g}' for v in z)} "
             f"(means over {result['n_seeds']} seeds, paired by seed): " + "; ".join(parts) + ". ")

@@ -217,7 +217,7 @@ def test_write_claims_csv(claims, tmp_path):
         rows = list(csv.DictReader(fh))
     assert [r["claim"] for r in rows] == [c["claim"] for c in claims]
     assert tuple(rows[0]) == CSV_COLUMNS
-    assert {r["holds"] for r in rows} <= {"holds", "does not hold", "no data", "not testable here"}
+    assert {r["holds"] for r in rows} <= {"holds", "does not hold", "undecided", "no data", "not testable here"}
     assert rows[5]["holds"] == "not testable here" and rows[0]["kind"] == "consistency check"
     assert [r["measured"] for r in rows] == [c["measured"] for c in claims]
 

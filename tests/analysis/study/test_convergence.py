@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from dlsm.analysis.present.convergence_figure import draw_convergence_figure
-from dlsm.analysis.study.claims import evaluate_claims
+from dlsm.analysis.study.claims import evaluate_claims, verdict_text
 from dlsm.analysis.study.convergence import convergence, metric_convergence
 
 from ..runs import crafted
@@ -48,6 +48,7 @@ def test_c8_holds_for_a_settling_law_and_reports_paper_mode_beside():
     strict = evaluate_claims(None, None, None, None, convergence=convergence(datasets, scenes, ["net_density_per_m"],
                                                                              0.02), convergence_tolerance=0.02)[7]
     assert strict["holds"] is None and strict["n_undecided"] == 1 and strict["measured"].startswith("undecided")
+    assert verdict_text(strict) == "undecided"
     stricter = convergence(datasets, scenes, ["net_density_per_m"], 0.002)
     row = evaluate_claims(None, None, None, None, convergence=stricter, convergence_tolerance=0.002)[7]
     assert row["holds"] is False and row["n_outside"] == 1
