@@ -41,12 +41,15 @@ def draw_convergence_figure(result: dict, tolerance: float) -> Figure:
                 changes.append(f"{law} {100 * r['change_finest']:.0f} %" if np.isfinite(r["change_finest"])
                                else f"{law} n/a")
             ax.set_xscale("log")
+            ticks = sorted({float(v) for law in result[scene].values() for v in law[metric]["spacing"] * MM})
+            ax.set_xticks(ticks, [f"{v:g}" for v in ticks])
+            ax.minorticks_off()
             ax.set_xlabel("particle spacing d (mm)")
             ax.set_ylabel(metric, fontsize=8)
             ax.set_title(f"{scene}: {metric}\nchange at the finest d: {', '.join(changes)}", fontsize=8)
     if scenes and metrics:
         fig.legend(handles=axes[0, 0].get_legend_handles_labels()[0], loc="outside lower center", ncols=2,
                    fontsize=8)
-    fig.suptitle(f"Convergence with the particle spacing (C8: the law's change between the two finest d at most "
-                 f"{100 * tolerance:g} %); mean and 95 % CI over seeds", fontsize=10)
+    fig.suptitle(f"Convergence with the particle spacing (C8: the 95 % interval of the law's change between the two "
+                 f"finest d within +-{100 * tolerance:g} %); mean and 95 % CI over seeds", fontsize=10)
     return fig

@@ -55,9 +55,10 @@ def junction_types(net: CrackNetwork) -> np.ndarray:
     return out
 
 
-def network_title(net: CrackNetwork) -> str:
-    """The crack-network numbers of a map's title: segments, cells, T/Y/X junctions, density."""
-    return (f"{net.n_segments} crack segments, {net.n_cells} cells, T/Y/X {net.n_T}/{net.n_Y}/{net.n_X}, "
+def network_title(net: CrackNetwork, sep: str = " ") -> str:
+    """The crack-network numbers of a map's title: segments, cells, T/Y/X junctions, density
+    (``sep`` between the counts and the junctions, e.g. a line break in narrow panels)."""
+    return (f"{net.n_segments} crack segments, {net.n_cells} cells,{sep}T/Y/X {net.n_T}/{net.n_Y}/{net.n_X}, "
             f"{net.density_per_m:.0f} 1/m")
 
 
@@ -295,13 +296,14 @@ def draw_fig08(run_path, exaggeration: float = 5.0) -> Figure:
 
 
 def _map_panels(fig: Figure, runs: dict, titles: dict, specs: list, networks: dict, mark_first_crack: bool = False,
-                sep: str = "\n") -> None:
+                sep: str = "\n", head_sep: str = " ") -> None:
     """Plan views of several runs with their crack networks, one per subplot spec (in order);
     each title gives the network's numbers (:func:`network_title`) and the broken springs."""
     for k, ((key, ds), spec) in enumerate(zip(runs.items(), specs)):
         ax = fig.add_subplot(spec)
         n = draw_plan(ax, ds, mark_first_crack, network=networks[key])
-        ax.set_title(f"{titles[key]}: {network_title(networks[key])};{sep}{n} broken springs (damage)", fontsize=8)
+        ax.set_title(f"{titles[key]}:{head_sep}{network_title(networks[key], head_sep)};{sep}{n} broken springs "
+                     "(damage)", fontsize=8)
         if k == 0:
             fig.legend(handles=ax.get_legend_handles_labels()[0], fontsize=7, loc="outside lower center",
                        ncols=6)
@@ -522,7 +524,7 @@ def draw_fig11(run_paths_by_spacing: dict, dataset_path, network_settings: dict 
     grid = fig.add_gridspec(2, cols)
     w = cols // max(len(keys), 1)
     _map_panels(fig, runs, titles, [grid[0, k * w:(k + 1) * w] for k in range(len(keys))],
-                {d: run_network(ds, network_settings) for d, ds in runs.items()})
+                {d: run_network(ds, network_settings) for d, ds in runs.items()}, head_sep="\n")
     ds = load_run(dataset_path)
     ctrl = load_run(control) if control is not None else None
     w = cols // panels

@@ -567,12 +567,12 @@ def claim_c8(rows: _Rows, convergence: dict | None, tolerance: float | None) -> 
         law, paper = laws.get("law", {}), laws.get("paper", {})
         items = []
         for m, r in law.items():
-            c, lo, hi = r["change_finest"], r["change_ci_low"], r["change_ci_high"]
+            c, lo, hi = r["change_signed"], r["change_ci_low"], r["change_ci_high"]
             p = paper.get(m, {}).get("change_finest", np.nan)
             d = r["spacing"]
             fine = f"{_g(r['mean'][0])} [{_g(r['ci_low'][0])}, {_g(r['ci_high'][0])}]"
             verdict = {True: "within", False: "outside", None: "undecided"}[r["within"]]
-            items.append(f"{m} {_g(100 * c)} % (95 % CI {_g(100 * lo)} to {_g(100 * hi)} %: {verdict}; paper mode "
+            items.append(f"{m} {100 * c:+.3g} % (95 % CI {_g(100 * lo)} to {_g(100 * hi)} %: {verdict}; paper mode "
                          f"{_g(100 * p)} %; at d = {d[0] * 1e3:g} mm {fine})")
             changes.append(c)
             verdicts.append(r["within"])

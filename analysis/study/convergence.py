@@ -62,7 +62,8 @@ def metric_convergence(spacing, grid: np.ndarray, tolerance: float) -> dict:
         ``change_finest`` (|mean at the second finest / mean at the finest - 1|; NaN when the
         finest mean is 0 or missing), ``coarsest_within`` (the largest spacing whose mean, and
         every finer one's, is within ``tolerance`` of the finest; NaN when none),
-        ``change_ci_low`` / ``change_ci_high`` (95 % Welch interval of the signed change of the
+        ``change_signed`` (mean at the second finest / mean at the finest - 1), ``change_ci_low`` /
+        ``change_ci_high`` (95 % Welch interval of the signed change of the
         second finest from the finest, relative to the finest mean), ``within`` (True: that
         interval lies within +-tolerance; False: wholly outside; None: undecided, too few seeds).
     """
@@ -86,7 +87,7 @@ def metric_convergence(spacing, grid: np.ndarray, tolerance: float) -> dict:
         else:
             break
     return {"spacing": d, "mean": st["mean"], "ci_low": st["ci_low"], "ci_high": st["ci_high"], "n": st["n"],
-            "change_finest": change, "change_ci_low": interval["ci_low"], "change_ci_high": interval["ci_high"],
+            "change_finest": change, "change_signed": interval["change"], "change_ci_low": interval["ci_low"], "change_ci_high": interval["ci_high"],
             "within": verdict, "coarsest_within": coarsest}
 
 

@@ -67,7 +67,7 @@ def _check_network_map(ax, path, ds):
         assert len(line.get_xdata()) == getattr(net, f"n_{kind}") == _dataset_value(ds, path, f"net_n_{kind}")
     for var in ("n_segments", "n_cells", "density_per_m"):
         assert getattr(net, var) == pytest.approx(_dataset_value(ds, path, f"net_{var}"))
-    assert network_title(net) in ax.get_title()
+    assert network_title(net) in ax.get_title().replace(",\n", ", ")
     assert f"{net.n_segments} crack segments, {net.n_cells} cells" in ax.get_title()
     broken = int(network_metrics(run)["net_n_broken_bonds"])
     assert _broken_segments(ax) == broken and ax.get_title().endswith(f"{broken} broken springs (damage)")

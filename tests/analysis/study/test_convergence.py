@@ -39,7 +39,7 @@ def test_c8_holds_for_a_settling_law_and_reports_paper_mode_beside():
     assert res["bar"]["paper"]["net_density_per_m"]["change_finest"] == pytest.approx(0.5)
     row = evaluate_claims(None, None, None, None, convergence=res, convergence_tolerance=0.10)[7]
     assert row["claim"] == "C8" and row["holds"] is True and row["estimate"] == pytest.approx(0.05)
-    assert "net_density_per_m 5 % (95 % CI 0.347 to 9.65 %: within; paper mode 50 %" in row["measured"]
+    assert "net_density_per_m +5 % (95 % CI 0.347 to 9.65 %: within; paper mode 50 %" in row["measured"]
     assert "10 %" in row["statement"]
     # The change's 95 % interval (Welch, 3 seeds a spacing) is 0.4 % to 9.7 %: within 10 %, straddling
     # 2 % (undecided: more seeds needed), wholly above 0.2 % (does not hold).
