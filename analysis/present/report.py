@@ -14,7 +14,7 @@ import numpy as np
 import xarray as xr
 
 from dlsm.analysis.study.aggregate import listed_runs
-from dlsm.analysis.study.claims import verdict_text
+from dlsm.analysis.study.claims import EARLIER_VERDICTS, verdict_change, verdict_text
 from dlsm.atomic import write_text_atomic
 from dlsm.dataset import load_run
 
@@ -184,9 +184,10 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
                   "The claims were decided before on damage counts (broken-spring fragments) and on runs pooled "
                   "as if independent; the crack network (`net_*`) and the tests above replace them, so a verdict "
                   "can differ from an earlier report for the reason given here.", ""]
-        lines += markdown_table(["claim", "earlier rule", "now"],
+        lines += markdown_table(["claim", "earlier rule", "earlier verdict", "now", "why the verdict changed"],
                                 [[c["claim"], notes["earlier_rules"].get(c["claim"], ""),
-                                  f"{c.get('kind', 'claim')}: {verdict_text(c)}"]
+                                  EARLIER_VERDICTS.get(c["claim"], ""), f"{c.get('kind', 'claim')}: {verdict_text(c)}",
+                                  verdict_change(c) or "(unchanged)"]
                                  for c in claims]) + [""]
     lines += ["## Where this reproduction differs from the paper", ""]
     lines += [f"- {d}" for d in notes.get("differences", [])] + [""]

@@ -90,6 +90,28 @@ EARLIER_RULES = {
 }
 
 
+#: The verdicts the earlier rules gave on the earlier full reproduction (its paper/claims.csv).
+EARLIER_VERDICTS = {"C1": "holds", "C2": "holds", "C3": "holds", "C4": "holds", "C5": "does not hold",
+                    "C6": "holds", "C7": "holds", "C8": "not tested"}
+
+
+def verdict_change(row: dict) -> str:
+    """Why a claim's verdict differs from :data:`EARLIER_VERDICTS` ('' when it does not), from the
+    row's own numbers."""
+    now = verdict_text(row)
+    if now == EARLIER_VERDICTS.get(row["claim"], now):
+        return ""
+    reasons = {
+        "C2": lambda r: (f"the plates' r = 0 controls, which the earlier rule did not run, crack: "
+                         f"{r.get('n_control_runs_cracked', 0)} of {r['n']} r = 0 runs break springs"),
+        "C6": lambda r: ("not decided any more: with the brittle rule the spacing is the lattice resolution, "
+                         "so the trend measures the mesh (C8 tests the fracture-energy law instead)"),
+        "C8": lambda r: "a new claim (the convergence study)",
+    }
+    why = reasons.get(row["claim"], lambda r: "the rule changed (see the earlier rule)")(row)
+    return f"{EARLIER_VERDICTS.get(row['claim'])} -> {now}: {why}"
+
+
 def check_claim_settings(settings: dict) -> dict:
     """The claim settings with the defaults filled in; unknown keys and values out of range are
     refused (SceneError naming the key, its value and what is allowed)."""

@@ -229,3 +229,15 @@ def test_the_docs_list_every_claim_setting_with_its_default():
     for key, value in DEFAULTS.items():
         shown = f"`{value}`" if isinstance(value, str) else f"{value:.2f}" if key == "c2_control_ratio" else f"{value:g}"
         assert f"| `{key}` | {shown} |" in text, key
+
+
+def test_a_changed_verdict_is_explained_from_the_rows_numbers():
+    from dlsm.analysis.study.claims import verdict_change
+
+    bar = crafted("random_ratio", [0.0, 0.1], 3, graph_n_broken_bonds=[[0, 0, 0], [5, 6, 7]])
+    plate_r0 = crafted("case", [0], 2, graph_n_broken_bonds=[[3, 0]], net_n_segments=[[1, 0]])
+    rows = evaluate_claims(None, bar, None, None, controls={"fig10": plate_r0})
+    assert verdict_change(rows[1]) == ("holds -> does not hold: the plates' r = 0 controls, which the earlier rule "
+                                       "did not run, crack: 1 of 5 r = 0 runs break springs")
+    intact = evaluate_claims(None, bar, None, None)
+    assert verdict_change(intact[1]) == ""  # holds, as before
