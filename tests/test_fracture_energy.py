@@ -132,3 +132,44 @@ def test_softening_runs_bitwise_the_same_for_any_thread_count():
     for u, v in zip(a[:4], b[:4]):
         assert np.array_equal(u, v)
     assert a[4] == b[4]
+
+
+def bar3d(d, side=0.048, length=0.006):
+    """A 3D bar (simple cubic + face diagonals, nu = 1/4) with the softening law."""
+    return {"name": "bar3d", "geometry": {"model": "3d", "length": length, "width": side, "thickness": side,
+                                          "spacing": d},
+            "material": {"E": E, "nu": 0.25, "density": 1936.0, "formulation": "3d", "tensile_strength": SIGMA_T,
+                         "failure_law": "softening", "fracture_energy": G_F},
+            "restraint": {}, "solver": {"steps": 1, "damping_ratio": 0.5}, "output": {"samples": 1, "frames": 1}}
+
+
+@pytest.mark.parametrize("d", [0.001, 0.00075, 0.0005])
+def test_one_crack_in_3d_dissipates_the_fracture_energy_times_its_section(d):
+    """The same forced crack through a 3D bar: G_f x section within 2 %, and exactly 1 - 8 / (9 n)
+    of it with n particles across: a crack normal to x cuts per particle the axial bond (l0^2 =
+    d^2) and four face diagonals (2 d^2 each), 9 d^2 in all; a particle on each of the four free
+    faces along the crack has one diagonal fewer."""
+    sim = build(bar3d(d), threads=2)
+    m = sim.model
+    ref = [np.asarray(m.reference_position(k)).copy() for k in range(3)]
+    bi, bj = np.asarray(m.bond_i), np.asarray(m.bond_j)
+    xc = 0.5 * sim.lattice.extent[0]
+    across = np.flatnonzero((np.minimum(ref[0][bi], ref[0][bj]) < xc) & (np.maximum(ref[0][bi], ref[0][bj]) > xc))
+    right = ref[0] > xc
+    gap_end = 2.6 * m.parameters.softening_strain * d
+    pos = [m.position(k) for k in range(3)]
+    vel = [m.velocity(k) for k in range(3)]
+    steps = 200
+    for s in range(steps + 10):
+        pos[0][:] = ref[0] + right * gap_end * min(s + 1, steps) / steps
+        pos[1][:], pos[2][:] = ref[1], ref[2]
+        for v in vel:
+            v[:] = 0.0
+        m.advance(1)
+    broken = np.flatnonzero((np.asarray(m.bond_state) & 1) == 0)
+    assert set(broken) == set(across), "the crack is the forced section, nothing else"
+    ext = sim.lattice.extent
+    ratio = m.dissipated_energy() / (G_F * ext[1] * ext[2])
+    n = sim.lattice.shape[1]
+    assert ratio == pytest.approx(1.0 - 8.0 / (9.0 * n), rel=1e-9)
+    assert ratio == pytest.approx(1.0, abs=0.02)
