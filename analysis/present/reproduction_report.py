@@ -63,6 +63,30 @@ DIFFERENCES = [
 ]
 
 
+def coarsest_spacing_lines(result: dict, tolerance: float) -> list[str]:
+    """Per scene and law of the convergence study, the coarsest spacing whose mean of each metric
+    (and every finer one's) is within the tolerance of the finest spacing's (figure convergence;
+    paper/convergence.csv has the intervals)."""
+    lines = [f"The coarsest particle spacing whose seed mean is within {100 * tolerance:g} % of the finest "
+             "spacing's (with every finer spacing), per scene, law and statistic; 'none' where even the second "
+             "finest is outside, 'n/a' where the finest has nothing to compare with. A statistic that allows a coarser spacing can be studied at it for less cost; "
+             "the workflow's crack studies keep the paper's spacings (d = 2 mm) in paper mode.", ""]
+    rows = []
+    for scene, laws in result.items():
+        for law, per in laws.items():
+            cells = []
+            for metric, r in per.items():
+                d = r["coarsest_within"]
+                finest = r["spacing"][0] if len(r["spacing"]) else float("nan")
+                if not math.isfinite(r["change_finest"]):  # nothing at the finest spacing (e.g. no energy)
+                    cells.append(f"{metric}: n/a")
+                    continue
+                cells.append(f"{metric}: " + ("none" if not math.isfinite(d) or d <= finest
+                                              else f"{d * 1e3:g} mm"))
+            rows.append(f"- {scene}, {'fracture-energy law' if law == 'law' else 'paper mode'}: " + "; ".join(cells))
+    return lines + rows
+
+
 def central_force_captions(paper: dict, scenes: dict) -> dict:
     """Captions of the paper figures whose 3D scene runs at nu = 1/4, where the DLSM shear spring
     vanishes (k_s = 0 in 3D): the figure's caption says so."""
@@ -194,6 +218,9 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
             sections.append(("Is the drying quasi-static?", [text]))
         else:
             sections[at] = (sections[at][0], list(sections[at][1]) + ["", text])
+    if conv_result:
+        notes.setdefault("sections", []).append(("Convergence: the coarsest spacing each statistic allows",
+                                                 coarsest_spacing_lines(conv_result, conv["tolerance"])))
     if simplifications_table is not None:
         notes.setdefault("sections", []).append(
             ("Model only what a scene needs", [

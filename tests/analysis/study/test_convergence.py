@@ -71,3 +71,13 @@ def test_the_convergence_figure_draws_both_laws():
     np.testing.assert_allclose(lines["law:bar:net_density_per_m"].get_ydata(), res["bar"]["law"]["net_density_per_m"]["mean"])
     np.testing.assert_allclose(lines["paper:bar:net_density_per_m"].get_xdata(), np.array(sorted(D)) * 1e3)
     assert "law 5 %" in ax.get_title() and "paper 50 %" in ax.get_title()
+
+
+def test_the_report_names_the_coarsest_spacing_each_statistic_allows():
+    from dlsm.analysis.present.reproduction_report import coarsest_spacing_lines
+
+    datasets, scenes = _studies()
+    lines = coarsest_spacing_lines(convergence(datasets, scenes, ["net_density_per_m"], 0.10), 0.10)
+    # The law settles within 10 % from 2 mm down (4 mm is 30 % off); paper mode's 2 mm is 50 % off.
+    assert "- bar, fracture-energy law: net_density_per_m: 2 mm" in lines
+    assert "- bar, paper mode: net_density_per_m: none" in lines
