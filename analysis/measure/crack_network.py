@@ -459,7 +459,7 @@ def _network(skeleton, width_map, pixel, s) -> dict:
             # A spur shorter than the band is wide where it leaves it lies within the band's own
             # footprint (a wide band's skeleton forks into its corners): an artifact whatever
             # the spur's own (tapering) width.
-            j_end = coords[0] if int(row["node-id-src"]) == node else coords[-1]
+            j_end = coords[0] if src_node == node else coords[-1]
             w_junction = float(width_map[j_end[0], j_end[1]])
             limit = (max(1.5 * local_w, s["merge_min_m"], w_junction) if at_edge
                      else max(s["spur_widths"] * local_w, 2 * pixel, w_junction))
@@ -499,9 +499,7 @@ def _network(skeleton, width_map, pixel, s) -> dict:
         # skan's junction-to-junction branches (type 2), including the pixel-long links inside
         # a cluster of junction pixels
         if a != b and kind == 2:
-            mid = np.clip((0.5 * (pos[a] + pos[b]) / pixel).astype(int), 0,
-                          np.array(width_map.shape[::-1]) - 1)
-            local_w = float(width_map[mid[1], mid[0]])
+            local_w = _width_at(width_map, 0.5 * (pos[a] + pos[b]), pixel)
             if length < max(s["merge_widths"] * local_w, s["merge_min_m"]):
                 root[find(a)] = find(b)
                 continue
@@ -530,16 +528,12 @@ def _network(skeleton, width_map, pixel, s) -> dict:
         j_sets.append([math.nan] * 3)
         if dgr != 3:
             continue
-        dirs = []
-        for _, _, data in g.edges(node, data=True):
-            xy = data["path"]
-            if len(xy) < 2:
-                continue
-            # Where the band is wide the skeleton bends into the node over about one band width,
-            # so the part left out and the fitted part scale with the width at the node.
-            w_node = _width_at(width_map, node_pos[node], pixel)
-            dirs.append(_branch_direction(xy, node_pos[node], max(s["angle_fit_m"], 3.0 * w_node),
-                                          max(s["angle_skip_m"], w_node)))
+        # Where the band is wide the skeleton bends into the node over about one band width, so
+        # the part left out and the fitted part scale with the width at the node.
+        w_node = _width_at(width_map, node_pos[node], pixel)
+        fit, skip = max(s["angle_fit_m"], 3.0 * w_node), max(s["angle_skip_m"], w_node)
+        dirs = [_branch_direction(data["path"], node_pos[node], fit, skip)
+                for _, _, data in g.edges(node, data=True) if len(data["path"]) >= 2]
         if len(dirs) != 3:
             continue
         az = np.sort(np.degrees(np.arctan2([d[1] for d in dirs], [d[0] for d in dirs])) % 360.0)

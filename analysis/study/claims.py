@@ -31,8 +31,8 @@ import numpy as np
 import xarray as xr
 
 from dlsm.analysis.study.aggregate import study_param_dim
-from dlsm.analysis.study.statistics import (binomial_test, mean_confidence_interval, one_sample_greater,
-                                            paired_trend_test, trend_test)
+from dlsm.analysis.study.statistics import (binomial_test, combined_verdict, mean_confidence_interval,
+                                            one_sample_greater, paired_trend_test, trend_test)
 from dlsm.atomic import atomic_write
 from dlsm.dataset import load_run
 from dlsm.errors import SceneError
@@ -603,7 +603,7 @@ def claim_c8(rows: _Rows, convergence: dict | None, tolerance: float | None) -> 
                      + "; ".join(items))
     finite = [abs(c) for c in changes if np.isfinite(c)]
     worst = max(finite) if finite else np.nan
-    holds = False if False in verdicts else (True if verdicts and all(v is True for v in verdicts) else None)
+    holds = combined_verdict(verdicts)
     text = "; ".join(parts)
     if holds is None and verdicts:
         text = "undecided: some intervals are wider than the tolerance (more seeds needed); " + text

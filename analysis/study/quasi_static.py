@@ -14,7 +14,7 @@ import xarray as xr
 from scipy import stats
 
 from dlsm.analysis.study.aggregate import study_param_dim
-from dlsm.analysis.study.statistics import equivalence_verdict, mean_confidence_interval
+from dlsm.analysis.study.statistics import combined_verdict, equivalence_verdict, mean_confidence_interval
 
 
 def damping_dependence(ds: xr.Dataset, metrics, tolerance: float) -> dict:
@@ -60,7 +60,7 @@ def damping_dependence(ds: xr.Dataset, metrics, tolerance: float) -> dict:
             rel = (blocks - blocks.mean(axis=0)) / overall if overall else np.full(blocks.shape, np.nan)
         dev = mean_confidence_interval(rel, axis=1)
         per_zeta = [equivalence_verdict(lo, hi, tolerance) for lo, hi in zip(dev["ci_low"], dev["ci_high"])]
-        within = False if False in per_zeta else (True if per_zeta and all(v is True for v in per_zeta) else None)
+        within = combined_verdict(per_zeta)
         p = np.nan
         if zeta.size >= 3 and blocks.shape[1] >= 2 and (np.ptp(blocks, axis=0) > 0).any():  # some seed varies
             p = float(stats.friedmanchisquare(*blocks).pvalue)
@@ -71,7 +71,7 @@ def damping_dependence(ds: xr.Dataset, metrics, tolerance: float) -> dict:
                              "max_deviation": float(finite.max()) if finite.size else np.nan,
                              "friedman_p": p, "within": within}
         verdicts.append(within)
-    out["within"] = False if False in verdicts else (True if verdicts and all(v is True for v in verdicts) else None)
+    out["within"] = combined_verdict(verdicts)
     return out
 
 

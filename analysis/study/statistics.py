@@ -341,3 +341,12 @@ def equivalence_verdict(ci_low: float, ci_high: float, tolerance: float):
     if ci_low > tolerance or ci_high < -tolerance:
         return False
     return None
+
+
+def combined_verdict(verdicts):
+    """Verdicts of equivalence_verdict taken together: False when any is False, True when all are
+    True (and there is one), None otherwise."""
+    verdicts = list(verdicts)
+    if False in verdicts:
+        return False
+    return True if verdicts and all(v is True for v in verdicts) else None
