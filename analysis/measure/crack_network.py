@@ -13,11 +13,15 @@ analysis is physical (metres), never a multiple of the particle spacing d.
    at least one pixel wide); particles with no bond left (debris in a wide band) draw their moved
    Voronoi cell, so a band of several broken bonds is one crack, not a chain of loops. Gaps
    narrower than `close_m` (a bridging bond or two) and holes smaller than `hole_max_m2` are
-   closed before skeletonising. Isolated pieces shorter than `min_crack_m` are damage.
+   closed before skeletonising. Isolated pieces shorter than `min_crack_m` are damage. A crack
+   tip that points at another crack within `bridge_m` (within `bridge_cone_deg` of its own
+   direction) is joined to it (crack_bridging.py: a dashed crack, or a tip stopped by a bridging
+   bond), and the network is measured again on the bridged drawing.
 3. Skeleton graph and branch lengths from skan (scikit-image skeletonize, skan.Skeleton,
-   skan.summarize); spurs (junction-to-end branches) shorter than `spur_widths` local crack
-   widths are pruned, junctions closer than `merge_widths` local widths are merged into one node
-   (networkx). Junction angles come from each branch's direction fitted (principal axis) over its
+   skan.summarize); spurs (junction-to-end branches) shorter than `spur_widths` crack widths
+   (their own, or the band's where they leave it if that is wider: a notch in a band's edge is
+   not a branch) are pruned, junctions closer than `merge_widths` local widths are merged into
+   one node (networkx). Junction angles come from each branch's direction fitted (principal axis) over its
    first `angle_fit_m` from the node, not from one pixel.
 4. Junction types. Degree 4 or more: X. Degree 3: T when its largest angle is at least
    `t_angle_deg` (a T has one pair of branches near 180 degrees), else Y. Ends: degree 1.
@@ -40,6 +44,8 @@ from scipy import ndimage
 from scipy.spatial import Voronoi
 from skimage import morphology
 
+from dlsm.analysis.measure.crack_bridging import bridge_tips
+
 #: Defaults of the crack-network analysis (the workflow config's `crack_network:` overrides any
 #: of them). Lengths in metres.
 DEFAULTS = {
@@ -51,7 +57,7 @@ DEFAULTS = {
     "close_m": 3.0e-3,         # gaps along a crack narrower than 3 mm are bridged (a bridging bond or two)
     "hole_max_m2": 2.5e-5,     # holes in the crack drawing below 25 mm^2 (detached particles) are filled
     "min_cell_m2": 2.5e-5,     # a cell (clod) is at least 25 mm^2; smaller pieces are chips
-    "spur_widths": 3.0,        # spurs shorter than 3 local crack widths are pruned
+    "spur_widths": 3.0,        # spurs shorter than 3 crack widths (theirs or their band's) are pruned
     "merge_widths": 1.0,       # junctions closer than 1 local crack width are one node,
     "merge_min_m": 4.0e-3,     # ... and junctions closer than 4 mm in any case
     "angle_fit_m": 1.2e-2,     # branch direction fitted over its first 12 mm (at most half of it),
@@ -59,6 +65,8 @@ DEFAULTS = {
     "smooth_m": 5.0e-3,        # branch lengths measured along the path smoothed over 5 mm
     "t_angle_deg": 150.0,      # degree-3 node is a T when its largest angle >= 150 deg
     "min_crack_m": 5.0e-3,     # an isolated crack (end to end) shorter than 5 mm is damage
+    "bridge_m": 8.0e-3,        # a crack tip pointing at a crack within 8 mm is joined to it,
+    "bridge_cone_deg": 30.0,   # ... looking within 30 degrees of the tip's own direction
 }
 
 
@@ -374,6 +382,15 @@ def crack_network(x0, bonds, broken, opening, domain, displacement=None, **setti
     holes = ndimage.binary_fill_holes(mask) & ~mask
     mask = mask | (holes & ~_large_holes(mask, s["hole_max_m2"] / pixel**2))
 
+    res, width_map, skeleton = _skeleton_network(mask, pixel, s)
+    # Dashed cracks: tips that point at a crack within bridge_m are joined to it, and the
+    # network is measured again on the bridged drawing.
+    bridged, n_links = bridge_tips(mask, res["tips"], pixel, s["bridge_m"], s["bridge_cone_deg"])
+    if n_links:
+        holes = ndimage.binary_fill_holes(bridged) & ~bridged
+        mask = bridged | (holes & ~_large_holes(bridged, s["hole_max_m2"] / pixel**2))
+        res, width_map, skeleton = _skeleton_network(mask, pixel, s)
+
     # Cells: connected pieces of solid material (4-connected), chips below min_cell_m2 dropped.
     solid_lab, n_lab = ndimage.label(~mask)
     areas = np.bincount(solid_lab.ravel())[1:] * pixel**2 if n_lab else np.zeros(0)
@@ -404,14 +421,7 @@ def crack_network(x0, bonds, broken, opening, domain, displacement=None, **setti
         normal_jump = np.einsum("ij,ij->i", u[bonds[:, 1]] - u[bonds[:, 0]], ref) / l0
         normal_jump = normal_jump - _material_strain(bonds, broken, opening, l0, n) * l0
     crack_area = float(np.sum(np.maximum(normal_jump[on_network], 0.0) * fl[on_network]))
-    width_map = 2.0 * ndimage.distance_transform_edt(mask) * pixel
 
-    res = dict(n_junctions=0, n_T=0, n_Y=0, n_X=0, n_ends=0, n_segments=0, total_length_m=0.0,
-               junction_angles=np.zeros(0), junction_positions=np.zeros((0, 2)),
-               junction_degrees=np.zeros(0, int), junction_angle_sets=np.zeros((0, 3)))
-    skeleton = morphology.skeletonize(mask) if mask.any() else np.zeros_like(mask)
-    if skeleton.sum() >= 2:
-        res = _network(skeleton, width_map, pixel, s)
     n_broken = int(broken.sum())
     n_crack = int(crack.sum())
     length = res["total_length_m"]
@@ -430,6 +440,18 @@ def crack_network(x0, bonds, broken, opening, domain, displacement=None, **setti
         broken_fraction=n_broken / len(bonds) if len(bonds) else 0.0,
         damage_off_network_fraction=float((broken & ~on_network).sum()) / n_broken if n_broken else 0.0,
         settings=s, images={"raw": raw, "crack": mask, "skeleton": skeleton})
+
+
+def _skeleton_network(mask, pixel, s):
+    """Skeleton of the drawing and its network (_network); (result, width map, skeleton)."""
+    width_map = 2.0 * ndimage.distance_transform_edt(mask) * pixel
+    res = dict(n_junctions=0, n_T=0, n_Y=0, n_X=0, n_ends=0, n_segments=0, total_length_m=0.0,
+               junction_angles=np.zeros(0), junction_positions=np.zeros((0, 2)),
+               junction_degrees=np.zeros(0, int), junction_angle_sets=np.zeros((0, 3)), tips=[])
+    skeleton = morphology.skeletonize(mask) if mask.any() else np.zeros_like(mask)
+    if skeleton.sum() >= 2:
+        res = _network(skeleton, width_map, pixel, s)
+    return res, width_map, skeleton
 
 
 def _network(skeleton, width_map, pixel, s) -> dict:
@@ -456,13 +478,14 @@ def _network(skeleton, width_map, pixel, s) -> dict:
             at_edge = np.min(np.minimum(ends, shape - 1 - ends)) * pixel <= max(local_w, 2 * pixel)
             src_node, dst_node = int(row["node-id-src"]), int(row["node-id-dst"])
             node = src_node if ends_at[src_node] > 1 else dst_node  # the junction end
-            # A spur shorter than the band is wide where it leaves it lies within the band's own
-            # footprint (a wide band's skeleton forks into its corners): an artifact whatever
-            # the spur's own (tapering) width.
+            # A spur is measured against the band it leaves as well as its own (tapering)
+            # width: a notch in a band's edge (damaged particles beside a real crack) is not a
+            # branch, and a spur within the band's own footprint (a wide band's skeleton forks
+            # into its corners) is an artifact.
             j_end = coords[0] if src_node == node else coords[-1]
             w_junction = float(width_map[j_end[0], j_end[1]])
             limit = (max(1.5 * local_w, s["merge_min_m"], w_junction) if at_edge
-                     else max(s["spur_widths"] * local_w, 2 * pixel, w_junction))
+                     else max(s["spur_widths"] * max(local_w, w_junction), 2 * pixel))
             length = float(row["branch-distance"])
             if length < limit:
                 if node not in spurs or length < spurs[node][0]:
@@ -544,7 +567,17 @@ def _network(skeleton, width_map, pixel, s) -> dict:
             n_t += 1
         else:
             n_y += 1
-    return dict(n_junctions=n_t + n_y + n_x, n_T=n_t, n_Y=n_y, n_X=n_x, n_ends=n_ends,
+    # Crack tips away from the edge of the body, with the direction they point in (bridging).
+    ends = [(node_pos[v], next(iter(g.edges(v, data=True)))[2]["path"]) for v, dg in deg.items() if dg == 1]
+    tips = []
+    for xy, path in ends:
+        w = _width_at(width_map, xy, pixel)
+        to_edge = np.min(np.minimum(xy, shape[::-1] * pixel - xy))
+        if to_edge <= max(w, 2 * pixel) or len(path) < 2:
+            continue
+        fit = max(s["angle_fit_m"], 3.0 * w)
+        tips.append((xy, -_branch_direction(path, xy, fit, max(s["angle_skip_m"], w)), path))
+    return dict(n_junctions=n_t + n_y + n_x, n_T=n_t, n_Y=n_y, n_X=n_x, n_ends=n_ends, tips=tips,
                 n_segments=g.number_of_edges(), total_length_m=total_length,
                 junction_angles=np.asarray(angles), junction_positions=np.asarray(j_pos).reshape(-1, 2),
                 junction_degrees=np.asarray(j_deg, int), junction_angle_sets=np.asarray(j_sets).reshape(-1, 3))

@@ -4,6 +4,7 @@ regions are broken and open by a known displacement of the regions; bands of sev
 partial damage around them are added on request."""
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -269,3 +270,38 @@ def voronoi(d=0.002, n_cells=30, eps=0.012, L=0.15, seed=7, merge=4e-3, min_sep=
 def _polygon_area(p):
     x, y = p[:, 0], p[:, 1]
     return 0.5 * (np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+
+
+def with_notches(pat, starts, direction, length, width):
+    """The pattern with notches: from each start point, every bond of the particles within a
+    strip `width` wide and `length` long along `direction` broken (loose particles, drawn as
+    their cells), as the damaged side notches of a real crack band. The truth is unchanged when
+    the notches are shorter than a branch would be."""
+    t = np.asarray(direction, float) / np.linalg.norm(direction)
+    n = np.array([-t[1], t[0]])
+    broken = pat.broken.copy()
+    for start in starts:
+        r = pat.x0 - np.asarray(start, float)
+        inside = (r @ t >= 0) & (r @ t <= length) & (np.abs(r @ n) <= 0.5 * width)
+        broken |= inside[pat.bonds[:, 0]] | inside[pat.bonds[:, 1]]
+    return dataclasses.replace(pat, broken=broken)
+
+
+def dashed(pat, gap, period, offset=0.0):
+    """The pattern's cracks left intact over `gap` every `period` of arc length along each
+    crack line (bridges of intact bonds, as a coarse lattice leaves them): a broken bond whose
+    midpoint projects into a gap on its nearest crack segment is intact again. Needs the
+    pattern's `segments`."""
+    mid = 0.5 * (pat.x0[pat.bonds[:, 0]] + pat.x0[pat.bonds[:, 1]])
+    best = np.full(len(mid), np.inf)
+    along = np.zeros(len(mid))
+    for a, b in pat.segments:
+        a, b = np.asarray(a, float), np.asarray(b, float)
+        t = (b - a) / np.linalg.norm(b - a)
+        s = (mid - a) @ t
+        dist = np.abs((mid - a) @ np.array([-t[1], t[0]]))
+        closer = dist < best
+        best[closer], along[closer] = dist[closer], s[closer]
+    phase = np.mod(along - offset, period)
+    in_gap = (phase > 0.5 * (period - gap)) & (phase < 0.5 * (period + gap))
+    return dataclasses.replace(pat, broken=pat.broken & ~in_gap)
