@@ -46,13 +46,16 @@ def crack_metrics_note() -> str:
     return ("Crack metrics: crack counts, lengths, densities, cells, junction types and angles come from "
             "`dlsm.analysis.crack_network` (the per-run `net_*` metrics): cracks are the broken bonds that "
             f"opened (at least {DEFAULTS['opening_min_m'] * mm:g} mm), drawn in the deformed body at a physical "
-            f"pixel size of {DEFAULTS['pixel_m'] * mm:g} mm, gaps under {DEFAULTS['close_m'] * mm:g} mm bridged, "
+            f"pixel size of {DEFAULTS['pixel_m'] * mm:g} mm, gaps under {DEFAULTS['close_m'] * mm:g} mm closed and "
+            f"crack tips joined to a crack they point at within {DEFAULTS['bridge_m'] * mm:g} mm, "
             "skeletonised and measured with skan; a crack is a segment between nodes (the CIAS count), "
             f"T and Y junctions are told apart by their largest angle ({DEFAULTS['t_angle_deg']:g} degrees). "
             "The older `graph_*` and `raster_*` counts (e.g. `graph_n_cracks`, every cluster of broken bonds, and "
             "`graph_crack_length_m`, broken bonds times a fixed length) count broken springs and their fragments "
             "whether they opened or not: they are damage measures, not cracks, and the report uses them only as "
-            "such (broken springs, C2, C7, the numerical tolerances).")
+            "such (broken springs, C2, C7, the numerical tolerances). At d = 6 mm a crack is a chain of single "
+            "broken bonds between intact bridges, which the analysis does not join: its cells and junctions are "
+            "under-counted (docs/crack-metrics.md, 'On real runs').")
 
 
 def _cell(value) -> str:
