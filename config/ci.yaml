@@ -10,8 +10,8 @@ report: results/ci/report.md
 numerics: {solver.relax_periods: 1.0}   # a shorter relaxation after the drying (full: 1.2 T1)
 
 # The studies CI runs (the other speed-against-error studies are left to the full run).
-only_studies: [free_bar, bar, plate, sizes, plate_r0, sizes_r0, kappa, se_tau, se_hold, qs_damping,
-               conv_bar, conv_bar_paper, conv_plate, conv_plate_paper]
+only_studies: [free_bar, bar, plate, sizes, plate_r0, sizes_r0, plate_12mm, plate_12mm_r0, kappa, se_tau,
+               se_hold, qs_damping, conv_bar, conv_bar_paper, conv_plate, conv_plate_paper]
 
 studies:
   free_bar: {seeds: 1, set: {geometry.spacing: 0.004, geometry.length: 0.1, output.frames: 5}}
@@ -22,6 +22,8 @@ studies:
     set: {geometry.length: 0.06, geometry.width: 0.06}
     sweep: {geometry.spacing: [0.006, 0.003, 0.002]}
   plate_r0: {seeds: 1, set: {geometry.length: 0.06, geometry.width: 0.06}}
+  plate_12mm: {seeds: 2, set: {geometry.length: 0.06, geometry.width: 0.06}}
+  plate_12mm_r0: {seeds: 1, set: {geometry.length: 0.06, geometry.width: 0.06}}
   sizes_r0:
     seeds: 1
     set: {geometry.length: 0.06, geometry.width: 0.06}

@@ -62,6 +62,17 @@ studies:
     scene: config/scenes/plate_3d.yaml
     seeds: 4
     set: {heterogeneity.random_ratio: 0.0}
+  # The paper's second plate (300 x 300 x 12 mm), at d = 3 mm so that four particle layers
+  # resolve its thickness (the 4 mm plate has two at d = 2 mm; four would need d = 1 mm, about 16
+  # times the cost), with its control.
+  plate_12mm:
+    scene: config/scenes/plate_3d.yaml
+    seeds: 4
+    set: {geometry.thickness: 0.012, geometry.spacing: 0.003}
+  plate_12mm_r0:
+    scene: config/scenes/plate_3d.yaml
+    seeds: 2
+    set: {geometry.thickness: 0.012, geometry.spacing: 0.003, heterogeneity.random_ratio: 0.0}
   sizes_r0:                   # control of Fig 11, at every spacing
     scene: config/scenes/plate_2d.yaml
     seeds: 2
@@ -167,6 +178,12 @@ paper:
 controls:
   fig10: plate_r0
   fig11: sizes_r0
+
+# The thickness series (claim C9, cell area against layer thickness, against drying experiments):
+# the same plate at increasing geometry.thickness, each with its r = 0 control (which joins C2).
+thickness_series:
+  - {study: plate, control: plate_r0}
+  - {study: plate_12mm, control: plate_12mm_r0}
 
 # The decision rules of the claims (dlsm.analysis.study.claims.DEFAULTS; docs/claims.md): metrics
 # and thresholds, fixed here before the data were seen. Empty: the documented defaults; a key set

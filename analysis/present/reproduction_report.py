@@ -1,4 +1,4 @@
-"""The workflow's last step: claims C1-C8, claims.csv and the Markdown report from workflow outputs.
+"""The workflow's last step: claims C1-C9, claims.csv and the Markdown report from workflow outputs.
 
 Everything comes in as plain paths and values: the workflow script (workflow/scripts/report.py)
 turns Snakemake's objects into them and passes the studies' scenes already resolved, so nothing
@@ -87,17 +87,33 @@ def coarsest_spacing_lines(result: dict, tolerance: float) -> list[str]:
     return lines + rows
 
 
-def central_force_captions(paper: dict, scenes: dict) -> dict:
-    """Captions of the paper figures whose 3D scene runs at nu = 1/4, where the DLSM shear spring
-    vanishes (k_s = 0 in 3D): the figure's caption says so."""
-    out = {}
-    for fid, study in paper.items():
-        scene = scenes.get(study) or {}
-        geometry, material = scene.get("geometry", {}), scene.get("material", {})
-        if geometry.get("model") == "3d" and material.get("nu") == 0.25 and fid in CAPTIONS:
-            out[fid] = (CAPTIONS[fid] + " 3D lattice at nu = 0.25, where the shear spring constant k_s is zero: "
-                        "a central-force lattice with no DLSM shear spring (nu above 1/4 would need k_s < 0).")
-    return out
+def model_line(scene: dict) -> str:
+    """One sentence on the model a scene runs: failure law, packing, Poisson's ratio and what it
+    makes of the DLSM shear spring (k_s / k_n from the calibration formulas, eqs 1-2)."""
+    geometry, material = scene.get("geometry", {}), scene.get("material", {})
+    packing = scene.get("packing", {})
+    nu = float(material.get("nu", float("nan")))
+    if geometry.get("model") == "3d":
+        lattice, ratio = "3D simple cubic lattice", (1 - 4 * nu) / (1 + nu)
+    elif material.get("formulation") == "plane_strain":
+        lattice, ratio = "2D hexagonal lattice (plane strain)", 1 - 4 * nu
+    else:
+        lattice, ratio = "2D hexagonal lattice (plane stress)", (1 - 3 * nu) / (1 + nu)
+    jitter = float(packing.get("jitter", 0.0))
+    law = material.get("failure_law", "brittle")
+    law_text = ("softening springs with fracture energy "
+                f"G_f = {material.get('fracture_energy')} J/m^2" if law == "softening"
+                else "brittle springs (the paper's rule)")
+    shear = ("k_s = 0: a central-force lattice with no DLSM shear spring" if abs(ratio) < 1e-12
+             else f"k_s = {ratio:.3g} k_n (DLSM shear springs on)")
+    return f" Model: {law_text}; {lattice}, jitter {jitter:g} d; nu = {nu:g}, {shear}."
+
+
+def model_captions(paper: dict, scenes: dict) -> dict:
+    """Captions of the paper figures with the model each one runs (model_line of its study's
+    scene): every figure states its law, packing and nu."""
+    return {fid: CAPTIONS[fid] + model_line(scenes.get(study) or {})
+            for fid, study in paper.items() if fid in CAPTIONS}
 
 
 def scene_values(scenes: dict, sweeps: dict, key: str) -> str:
@@ -143,7 +159,7 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
                 scenes: dict, sweeps: dict, parameter_sources_path, speed_error_table=None,
                 simplifications_table=None, controls: dict | None = None,
                 claim_settings: dict | None = None, quasi_static: dict | None = None,
-                convergence: dict | None = None) -> Path:
+                convergence: dict | None = None, thickness_series=()) -> Path:
     """Decide the claims, write claims.csv and the report.
 
     Parameters
@@ -166,6 +182,9 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
         YAML of the parameters' sources.
     speed_error_table, simplifications_table : path, optional
         The speed-error and simplifications CSV tables; their sections are left out when None.
+    thickness_series : sequence of dict, optional
+        The workflow config's ``thickness_series`` ({study, control}): claim C9, thickness and
+        spacing from each study's scene.
     """
     datasets = {Path(p).stem: load_run(p) for p in dataset_paths}
     runs = lambda study: [str(p) for p in datasets[study].run_path.values.ravel() if str(p)]  # noqa: E731
@@ -177,14 +196,18 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
         datasets.get(paper["fig11"]), free_runs=[Path(p) for p in runs(paper["fig03"])],
         all_datasets=list(datasets.values()),
         controls={fig: datasets.get(study) for fig, study in (controls or {}).items()},
-        settings=claim_settings, convergence=conv_result, convergence_tolerance=conv.get("tolerance"))
+        settings=claim_settings, convergence=conv_result, convergence_tolerance=conv.get("tolerance"),
+        thickness_series=[(float(scenes[e["study"]]["geometry"]["thickness"]), datasets.get(e["study"]),
+                           float(scenes[e["study"]]["geometry"]["spacing"]),
+                           datasets.get(e["control"]) if e.get("control") else None)
+                          for e in thickness_series or []])
     write_claims_csv(claims, claims_path)
     calibration = yaml.safe_load(Path(calibration_path).read_text())
     figures = {}
     for png in figure_paths:
         stem = Path(png).with_suffix("")
         figures[stem.name] = [Path(f"{stem}.png"), Path(f"{stem}.pdf")]
-    notes = {"differences": differences(calibration), "captions": central_force_captions(paper, scenes),
+    notes = {"differences": differences(calibration), "captions": model_captions(paper, scenes),
              "crack_metrics": crack_metrics_note(), "earlier_rules": EARLIER_RULES}
     if speed_error_table is not None:
         def defaults_of(study):

@@ -1,4 +1,5 @@
-"""The paper's claims C1-C7 (DESIGN.md section 7) and the model's own C8 (mesh objectivity), each
+"""The paper's claims C1-C7 (DESIGN.md section 7), the model's own C8 (mesh objectivity) and C9 (the thickness
+scaling against drying experiments), each
 decided by a stated rule on the data.
 
 Every claim gives one row: ``claim`` (id), ``kind`` ("claim"; "consistency check" for a check the
@@ -31,6 +32,7 @@ import numpy as np
 import xarray as xr
 
 from dlsm.analysis.study.aggregate import study_param_dim
+from dlsm.analysis.study.thickness import REFERENCE_EXPONENTS, area_exponent
 from dlsm.analysis.study.statistics import (binomial_test, combined_verdict, mean_confidence_interval,
                                             one_sample_greater, paired_trend_test, trend_test)
 from dlsm.atomic import atomic_write
@@ -49,12 +51,15 @@ DEFAULTS = {
     "c5_t_share": 0.5,                  # share of degree-3 junctions that are T to exceed
     "c6_density": "net_density_per_m",  # crack length per unit area
     "c6_count": "net_n_segments",
+    "c9_area": "net_mean_cell_area_m2",  # cell size of the thickness series
+    "c9_exponent": 4.0 / 3.0,           # published exponent of cell area against thickness (Ma et al. 2019)
+    "c9_margin": 0.5,                   # the exponent's interval must lie within +-margin of it to hold
 }
-_METRIC_SETTINGS = ("c3_count", "c3_length", "c6_density", "c6_count")
+_METRIC_SETTINGS = ("c3_count", "c3_length", "c6_density", "c6_count", "c9_area")
 #: Allowed range of each numeric setting (open interval).
 _RANGES = {"alpha": (0.0, 1.0), "c1_max_strain_error": (0.0, math.inf), "c2_control_ratio": (0.0, 1.0),
            "c4_min_offset": (0.0, 1.0), "c5_corner_distance": (0.0, 1.0 / math.sqrt(2.0)),
-           "c5_t_share": (0.0, 1.0)}
+           "c5_t_share": (0.0, 1.0), "c9_exponent": (0.0, 10.0), "c9_margin": (0.0, 10.0)}
 
 KINDS = ("claim", "consistency check", "not testable here")
 CSV_COLUMNS = ("claim", "kind", "holds", "figure", "test", "null", "n", "effect", "estimate", "ci_low", "ci_high",
@@ -87,12 +92,13 @@ EARLIER_RULES = {
     "C6": "Spearman trend of the damage-fragment density (graph_crack_density_per_m) with d, decided as a claim",
     "C7": "the same rule (a consistency check, not labelled so)",
     "C8": "not tested (no convergence study, no fracture-energy law)",
+    "C9": "not tested (one plate thickness)",
 }
 
 
 #: The verdicts the earlier rules gave on the earlier full reproduction (its paper/claims.csv).
 EARLIER_VERDICTS = {"C1": "holds", "C2": "holds", "C3": "holds", "C4": "holds", "C5": "does not hold",
-                    "C6": "holds", "C7": "holds", "C8": "not tested"}
+                    "C6": "holds", "C7": "holds", "C8": "not tested", "C9": "not tested"}
 
 
 def verdict_change(row: dict) -> str:
@@ -107,6 +113,7 @@ def verdict_change(row: dict) -> str:
         "C6": lambda r: ("not decided any more: with the brittle rule the spacing is the lattice resolution, "
                          "so the trend measures the mesh (C8 tests the fracture-energy law instead)"),
         "C8": lambda r: "a new claim (the convergence study)",
+        "C9": lambda r: "a new claim (the thickness series against experiments)",
     }
     why = reasons.get(row["claim"], lambda r: "the rule changed (see the earlier rule)")(row)
     return f"{EARLIER_VERDICTS.get(row['claim'])} -> {now}: {why}"
@@ -158,6 +165,12 @@ def statements(s: dict) -> dict:
         "C7": ("", "No spring breaks before air entry at that bond. Rule: frac_spring_after_water == 1 and "
                "n_spring_failures_intact_water == 0 in every run (with spring failures) of every dataset."),
         "C8": ("convergence", c8_statement(None)),
+        "C9": ("", "The cells of a drying layer grow with its thickness as measured in drying experiments: "
+               f"mean cell area ~ h^b with b = {s['c9_exponent']:.3g} (Ma, Lowensohn & Burton 2019; a spacing "
+               "proportional to the thickness would give b = 2). Rule: over the plates of the thickness series, "
+               f"the least-squares slope of ln({s['c9_area']}) on ln(h) over the runs has a {1 - a:.0%} "
+               f"interval within +-{s['c9_margin']:g} of {s['c9_exponent']:.3g} (holds), excluding it (does not "
+               "hold), or neither (undecided)."),
     }
 
 
@@ -297,10 +310,11 @@ def claim_c1(rows: _Rows, free: xr.Dataset | None, free_runs=()) -> dict:
                     estimate=err.max(), strain_error_max=float(err.max()), n_broken_total=int(broken.sum()))
 
 
-def _control_scenes(bar, plate, sizes, controls: dict, ratio: float) -> list[tuple[str, np.ndarray, dict]]:
+def _control_scenes(bar, plate, sizes, controls: dict, ratio: float,
+                    extra=()) -> list[tuple[str, np.ndarray, dict]]:
     """(scene name, broken springs of its r = 0 runs, {metric: (r = 0 values, r = ratio values)}) of
     every crack scene with a control: the bar's r = 0 point, the plate's and each plate spacing's
-    control study."""
+    control study, and ``extra`` (name, study dataset, control dataset) scenes."""
     out = []
     compare = ("net_n_segments", "net_density_per_m")
 
@@ -326,13 +340,18 @@ def _control_scenes(bar, plate, sizes, controls: dict, ratio: float) -> list[tup
             m0 = ok0 & (d0 == d)
             cmp = pair(ctrl, m0, sizes, _ran(sizes) & np.isclose(d1, d)) if sizes is not None else {}
             out.append((f"2D plate d = {d * 1e3:g} mm", _flat(ctrl, "graph_n_broken_bonds")[m0], cmp))
+    for name, study, ctrl in extra:
+        c_ok = _ran(ctrl)
+        out.append((name, _flat(ctrl, "graph_n_broken_bonds")[c_ok],
+                    pair(ctrl, c_ok, study, _ran(study)) if study is not None else {}))
     return out
 
 
-def claim_c2(rows: _Rows, bar: xr.Dataset | None, plate=None, sizes=None, controls: dict | None = None) -> dict:
+def claim_c2(rows: _Rows, bar: xr.Dataset | None, plate=None, sizes=None, controls: dict | None = None,
+             extra=()) -> dict:
     """C2 per crack scene: no r = 0 run breaks a spring; each control is set beside its r > 0 runs."""
     ratio = rows.s["c2_control_ratio"]
-    scenes = _control_scenes(bar, plate, sizes, controls or {}, ratio)
+    scenes = _control_scenes(bar, plate, sizes, controls or {}, ratio, extra)
     if not scenes:
         return rows.no_data("C2", "no run at random ratio 0")
     parts, total, cracked, worst = [], 0, 0, 0.0
@@ -618,11 +637,44 @@ def claim_c8(rows: _Rows, convergence: dict | None, tolerance: float | None) -> 
     return row
 
 
+def claim_c9(rows: _Rows, series) -> dict:
+    """C9 from :func:`dlsm.analysis.study.thickness.area_exponent` over ``series``, a list of
+    (thickness [m], study dataset, spacing [m]) of the same plate: an equivalence test of the
+    exponent against the published one."""
+    s = rows.s
+    if len(series) < 2:
+        return rows.no_data("C9", "fewer than two plate thicknesses")
+    fit = area_exponent({h: _flat(ds, s["c9_area"])[_ran(ds)] for h, ds, _ in series}, s["alpha"])
+    b, lo, hi, ref, margin = fit["exponent"], fit["ci_low"], fit["ci_high"], s["c9_exponent"], s["c9_margin"]
+    if not np.isfinite(b):
+        return rows.no_data("C9", "too few runs with a cell")
+    holds = (True if (ref - margin <= lo and hi <= ref + margin)
+             else False if not (lo <= ref <= hi) else None)
+    per = "; ".join(f"h = {h * 1e3:g} mm (d = {d * 1e3:g} mm, {int(round(h / d))} layers): n = {fit['by_thickness'][h][0]} "
+                    f"runs, mean cell area {_g(fit['by_thickness'][h][2] * 1e6)} mm^2"
+                    for h, _, d in sorted(series, key=lambda t: t[0]))
+    others = "; ".join(f"{name}: b = {v:.3g} {'inside' if lo <= v <= hi else 'outside'} the interval"
+                       for name, v in REFERENCE_EXPONENTS.items())
+    spacings = {d for _, _, d in series}
+    confound = (" The plates differ in particle spacing too, and with the brittle rule the crack density "
+                "depends on d (C6), so the exponent carries that dependence." if len(spacings) > 1 else "")
+    text = (f"b = {b:.3g} (95 % CI {lo:.3g} to {hi:.3g}, n = {fit['n']} runs over {fit['n_thicknesses']} "
+            f"thicknesses); {per}; {others}.{confound}")
+    if holds is None:
+        text = "undecided: the interval contains the published exponent but is wider than the margin; " + text
+    row = rows.row("C9", holds, text, fit["n"], test="least-squares slope of ln(cell area) on ln(thickness) over "
+                   "runs, t interval, against the published exponent +-margin",
+                   null=f"b differs from {ref:.3g} by more than {margin:g}", effect="exponent b of cell area ~ h^b",
+                   estimate=b, ci=(lo, hi), exponent=b)
+    row["undecided"] = holds is None
+    return row
+
+
 def evaluate_claims(free: xr.Dataset | None, bar: xr.Dataset | None, plate: xr.Dataset | None,
                     sizes: xr.Dataset | None, free_runs=(), all_datasets=(), controls: dict | None = None,
                     settings: dict | None = None, convergence: dict | None = None,
-                    convergence_tolerance: float | None = None) -> list[dict]:
-    """Decide claims C1-C8 from the study datasets.
+                    convergence_tolerance: float | None = None, thickness_series=()) -> list[dict]:
+    """Decide claims C1-C9 from the study datasets.
 
     Parameters
     ----------
@@ -641,19 +693,27 @@ def evaluate_claims(free: xr.Dataset | None, bar: xr.Dataset | None, plate: xr.D
     convergence : dict, optional
         :func:`dlsm.analysis.study.convergence.convergence` of the convergence study (C8), with
         ``convergence_tolerance`` (the workflow config's ``convergence.tolerance``).
+    thickness_series : sequence, optional
+        (thickness [m], study dataset, spacing [m], control dataset or None) of the plates of the
+        workflow config's ``thickness_series`` (C9; a control not already in ``controls`` joins C2).
 
     Returns
     -------
     list of dict
-        One row per claim, C1 to C8 (module docstring; rules in each ``statement``).
+        One row per claim, C1 to C9 (module docstring; rules in each ``statement``).
     """
     rows = _Rows(check_claim_settings(settings or {}))
     controls = {k: v for k, v in (controls or {}).items() if v is not None}
     named = [ds for ds in (free, bar, plate, sizes, *controls.values()) if ds is not None]
     c7_sets = list({id(ds): ds for ds in [*named, *all_datasets]}.values())
-    return [claim_c1(rows, free, free_runs), claim_c2(rows, bar, plate, sizes, controls), claim_c3(rows, bar),
+    series = [t for t in thickness_series if t[1] is not None]
+    known = {id(ds) for ds in controls.values()}
+    extra = [(f"3D plate h = {h * 1e3:g} mm", ds, ctrl) for h, ds, _, ctrl in series
+             if ctrl is not None and id(ctrl) not in known]
+    return [claim_c1(rows, free, free_runs), claim_c2(rows, bar, plate, sizes, controls, extra), claim_c3(rows, bar),
             claim_c4(rows, bar), claim_c5(rows, plate, controls.get("fig10")), claim_c6(rows, sizes),
-            claim_c7(rows, c7_sets), claim_c8(rows, convergence, convergence_tolerance)]
+            claim_c7(rows, c7_sets), claim_c8(rows, convergence, convergence_tolerance),
+            claim_c9(rows, [(h, ds, d) for h, ds, d, _ in series])]
 
 
 def holds_text(holds, kind: str = "claim", undecided: bool = False) -> str:

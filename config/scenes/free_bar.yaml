@@ -6,7 +6,7 @@ geometry: {model: 3d, length: 0.295, width: 0.049, thickness: 0.012, spacing: 0.
 packing: {jitter: 0.05}
 material:
   E: 95528.54603823538       # Pa; this and the values marked (cal) are the `calibrate` rule's output
-  nu: 0.25                 # 3D: the largest nu with k_s >= 0 (k_s = 0 here, central springs)
+  nu: 0.2                  # 3D with the DLSM shear spring (k_s = k_n / 6); above 1/4 k_s < 0 is refused (docs/model.md)
   density: 1936.0
   air_entry_stress: 5072.378314883568  # Pa, sigma_s* (eq 12) (cal)
   tensile_strength: 3700.0   # Pa, sigma_t* (eq 13) (cal)

@@ -69,6 +69,16 @@ properties:
     properties:
       fig10: {type: string}
       fig11: {type: string}
+  thickness_series:
+    type: array
+    description: the same plate at increasing thickness (claim C9), each study with its optional r = 0 control
+    items:
+      type: object
+      additionalProperties: false
+      required: [study]
+      properties:
+        study: {type: string}
+        control: {type: string}
   claims:
     type: object
     description: decision rules of the claims (dlsm.analysis.study.claims DEFAULTS), fixed before the data

@@ -1,5 +1,5 @@
 rule report:
-    """The report (last target): figures, parameter table with sources, claims C1-C8, claims.csv."""
+    """The report (last target): figures, parameter table with sources, claims C1-C9, claims.csv."""
     input:
         figures=[f"{FIGS}/{f}.png" for f in ("fig03", "fig08", "fig09", "fig10", "fig11")]
         + [f"{FIGS}/sweep_{s}.png" for s in config.get("extra", [])]
@@ -22,6 +22,7 @@ rule report:
         claims=config.get("claims") or {},
         quasi_static=config.get("quasi_static") or {},
         convergence=config.get("convergence") or {},
+        thickness_series=config.get("thickness_series") or [],
         studies=config["studies"],
         extra=config.get("extra", []),
         speed_error=config.get("speed_error", {}),

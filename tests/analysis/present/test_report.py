@@ -3,6 +3,7 @@ paths and values."""
 from __future__ import annotations
 
 import re
+from pathlib import Path
 
 import yaml
 
@@ -81,3 +82,23 @@ def test_make_report_takes_plain_paths_and_values(data, figures, tmp_path):
     assert "`dlsm.analysis.crack_network`" in para and "skan" in para and "physical pixel size of 0.25 mm" in para
     assert "`graph_n_cracks`" in para and "damage measures" in para
     assert text.index("Crack metrics:") < text.index("## Figures")
+
+
+def test_every_paper_figure_states_its_law_packing_and_poisson_ratio():
+    """The captions give k_s / k_n from the calibration formulas (eqs 1-2): 0 at nu = 1/4 in 3D
+    (said to be a central-force lattice), (1 - 4 nu) / (1 + nu) below; in 2D plane stress
+    (1 - 3 nu) / (1 + nu)."""
+    from dlsm.analysis.present.reproduction_report import model_captions
+
+    scenes = {
+        "plate": yaml.safe_load((Path(__file__).parents[3] / "config/scenes/plate_3d.yaml").read_text()),
+        "central": {"geometry": {"model": "3d"}, "material": {"nu": 0.25}, "packing": {"jitter": 0.05}},
+        "sizes": {"geometry": {"model": "2d"}, "material": {"nu": 0.3, "formulation": "plane_stress",
+                                                            "failure_law": "softening", "fracture_energy": 1.0}},
+    }
+    captions = model_captions({"fig10": "plate", "fig03": "central", "fig11": "sizes"}, scenes)
+    assert "nu = 0.2, k_s = 0.167 k_n (DLSM shear springs on)" in captions["fig10"]
+    assert "brittle springs" in captions["fig10"] and "jitter 0.2 d" in captions["fig10"]
+    assert "nu = 0.25, k_s = 0: a central-force lattice" in captions["fig03"]
+    assert "softening springs with fracture energy G_f = 1.0 J/m^2" in captions["fig11"]
+    assert f"k_s = {0.1 / 1.3:.3g} k_n" in captions["fig11"]

@@ -1,4 +1,4 @@
-"""Claims C1-C7: each decided by its stated rule, on small real runs and crafted datasets."""
+"""Claims C1-C9: each decided by its stated rule, on small real runs and crafted datasets."""
 from __future__ import annotations
 
 import csv
@@ -20,7 +20,7 @@ CLAIM_KEYS = {"claim", "kind", "statement", "figure", "holds", "test", "null", "
 
 
 def test_claim_rows_have_all_claims_and_keys(claims):
-    assert [c["claim"] for c in claims] == [f"C{k}" for k in range(1, 9)]
+    assert [c["claim"] for c in claims] == [f"C{k}" for k in range(1, 10)]
     for c in claims:
         assert CLAIM_KEYS <= set(c)
         assert c["holds"] in (True, False, None)
@@ -33,7 +33,7 @@ def test_claim_rows_have_all_claims_and_keys(claims):
 
 def test_claims_without_data_are_undecided():
     rows = evaluate_claims(None, None, None, None)
-    assert [r["holds"] for r in rows] == [None] * 8
+    assert [r["holds"] for r in rows] == [None] * 9
     assert all(r["measured"].startswith("no data") for r in rows)
 
 
@@ -241,3 +241,54 @@ def test_a_changed_verdict_is_explained_from_the_rows_numbers():
                                        "did not run, crack: 1 of 5 r = 0 runs break springs")
     intact = evaluate_claims(None, bar, None, None)
     assert verdict_change(intact[1]) == ""  # holds, as before
+
+
+def _series(exponent, spread, seeds=6, thicknesses=(0.004, 0.012), seed=3):
+    """Plates whose mean cell area per run is 1e-3 (h / 4 mm)^exponent times a log-normal scatter,
+    with their spacings (four layers each)."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for h in thicknesses:
+        areas = 1e-3 * (h / 0.004) ** exponent * np.exp(spread * rng.standard_normal(seeds))
+        out.append((h, crafted("case", [0], seeds, net_mean_cell_area_m2=[areas]), h / 4, None))
+    return out
+
+
+def test_area_exponent_is_the_least_squares_slope_of_the_logs():
+    from dlsm.analysis.study.thickness import area_exponent
+
+    rng = np.random.default_rng(1)
+    h = np.repeat([0.004, 0.008, 0.012], 5)
+    a = 2e-3 * h ** 1.5 * np.exp(0.1 * rng.standard_normal(h.size))
+    fit = area_exponent({t: a[h == t] for t in (0.004, 0.008, 0.012)})
+    ref = stats.linregress(np.log(h), np.log(a))
+    assert fit["exponent"] == pytest.approx(ref.slope)
+    half = stats.t.ppf(0.975, h.size - 2) * ref.stderr
+    assert (fit["ci_low"], fit["ci_high"]) == pytest.approx((ref.slope - half, ref.slope + half))
+    assert np.isnan(area_exponent({0.004: a[:5]})["exponent"])  # one thickness: no slope
+
+
+def c9(series, **settings):
+    return evaluate_claims(None, None, None, None, thickness_series=series, settings=settings)[8]
+
+
+def test_c9_holds_for_the_published_exponent_and_not_for_area_proportional_to_h_squared():
+    row = c9(_series(4 / 3, 0.05))
+    assert row["claim"] == "C9" and row["holds"] is True and row["n"] == 12
+    assert row["ci_low"] < 4 / 3 < row["ci_high"]
+    assert row["holds"] is True and "differ in particle spacing" in row["measured"]
+    assert c9(_series(2.0, 0.05))["holds"] is False
+
+
+def test_c9_is_undecided_when_the_interval_is_wider_than_the_margin():
+    row = c9(_series(4 / 3, 0.8, seeds=3))
+    assert row["holds"] is None and row["undecided"] and row["measured"].startswith("undecided")
+    assert c9(_series(4 / 3, 0.8, seeds=3), c9_margin=5.0)["holds"] is True  # the margin in config decides
+
+
+def test_the_thickness_series_control_joins_c2():
+    series = _series(4 / 3, 0.05)
+    control = crafted("case", [0], 2, graph_n_broken_bonds=[[0, 2]], net_n_segments=[[0, 1]])
+    series[1] = series[1][:3] + (control,)
+    row = evaluate_claims(None, None, None, None, thickness_series=series)[1]
+    assert row["holds"] is False and "3D plate h = 12 mm: r = 0 runs with a broken spring 1 of 2" in row["measured"]

@@ -1,0 +1,51 @@
+"""How the crack pattern scales with the layer thickness (claim C9): the power-law exponent b of
+the mean cell area against the thickness h, A ~ h^b, over the plates of a thickness series.
+
+Drying experiments give b = 4/3 for polygonal cracks in films of micron-sized particles (Ma,
+Lowensohn & Burton 2019, arXiv:1807.06126: A_p = alpha h^(4/3)); a crack spacing proportional to
+the thickness (Groisman & Kaplan 1994) gives b = 2."""
+from __future__ import annotations
+
+import numpy as np
+from scipy import stats
+
+#: Published exponents of the cell area against the thickness.
+REFERENCE_EXPONENTS = {
+    "Ma, Lowensohn & Burton 2019 (cell area ~ h^(4/3))": 4.0 / 3.0,
+    "spacing proportional to thickness, Groisman & Kaplan 1994 (area ~ h^2)": 2.0,
+}
+
+
+def area_exponent(areas_by_thickness: dict, alpha: float = 0.05) -> dict:
+    """Least-squares slope of ln(area) on ln(h) over the runs, with its (1 - alpha) t interval.
+
+    Parameters
+    ----------
+    areas_by_thickness : dict
+        Thickness [m] -> per-run mean cell areas [m^2] (NaN and non-positive values dropped).
+    alpha : float
+        1 - confidence of the interval.
+
+    Returns
+    -------
+    dict
+        exponent, ci_low, ci_high, n (runs), n_thicknesses, per thickness: mean area and its
+        geometric mean ('by_thickness': {h: (n, geometric mean, arithmetic mean)}); NaN where fewer
+        than two thicknesses or three runs have a cell.
+    """
+    h, a, by = [], [], {}
+    for thickness, areas in sorted(areas_by_thickness.items()):
+        v = np.asarray(areas, float).ravel()
+        v = v[np.isfinite(v) & (v > 0)]
+        by[float(thickness)] = (int(v.size), float(np.exp(np.mean(np.log(v)))) if v.size else np.nan,
+                                float(np.mean(v)) if v.size else np.nan)
+        h.extend([float(thickness)] * v.size)
+        a.extend(v.tolist())
+    n, levels = len(a), len({x for x in h})
+    out = dict(exponent=np.nan, ci_low=np.nan, ci_high=np.nan, n=n, n_thicknesses=levels, by_thickness=by)
+    if levels < 2 or n < 3:
+        return out
+    fit = stats.linregress(np.log(h), np.log(a))
+    half = stats.t.ppf(1 - alpha / 2, n - 2) * fit.stderr
+    out.update(exponent=float(fit.slope), ci_low=float(fit.slope - half), ci_high=float(fit.slope + half))
+    return out
