@@ -179,6 +179,10 @@ controls:
   fig10: plate_r0
   fig11: sizes_r0
 
+# The air-entry margin of every crack scene (claim C2's diagnostic): each r = 0 sweep point of these
+# studies run with failure off; its peak effective strain over air entry, in the report.
+air_entry_margin: [bar, plate_r0, plate_12mm_r0, sizes_r0]
+
 # The thickness series (claim C9, cell area against layer thickness, against drying experiments):
 # the same plate at increasing geometry.thickness, each with its r = 0 control (which joins C2).
 thickness_series:

@@ -6,6 +6,8 @@ here reads a scene file.
 """
 from __future__ import annotations
 
+import json
+
 import math
 from pathlib import Path
 
@@ -87,6 +89,26 @@ def coarsest_spacing_lines(result: dict, tolerance: float) -> list[str]:
     return lines + rows
 
 
+def air_entry_lines(records: list[dict]) -> list[str]:
+    """The air-entry margin of each crack scene (dlsm.studies.air_entry) as report lines: a
+    homogeneous soil (r = 0) with failure off, its peak effective strain over air entry."""
+    lines = ["Each crack scene at r = 0 with failure off (no spring breaks, no water bond fails), dried and "
+             "relaxed as in its study: the largest effective strain u_n / l0 + eps_s of its bonds over the "
+             "air-entry strain sigma_s* / E (eqs 10-12), read at 60 evenly spaced steps. Below 1, a homogeneous "
+             "soil never reaches air entry there and cannot crack by the paper's mechanism; above 1 it can, "
+             "whatever the heterogeneity.", "",
+             "| study | point | model | d (mm) | h (mm) | margin | bonds past air entry at the peak | w at the peak |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in sorted(records, key=lambda r: (r["study"], r["spacing"])):
+        h = f"{r['thickness'] * 1e3:g}" if r.get("thickness") else ""
+        lines.append(f"| {r['study']} | {r['point']} | {r['model']} | {r['spacing'] * 1e3:g} | {h} | "
+                     f"{r['margin']:.3f} | {100 * r['share_above']:.2g} % | {r['peak_w']:.3f} |")
+    above = [r for r in records if r["margin"] >= 1]
+    lines += ["", f"{len(above)} of {len(records)} scenes reach air entry with no heterogeneity"
+              + (f" ({', '.join(sorted({r['study'] for r in above}))})." if above else ".")]
+    return lines
+
+
 def model_line(scene: dict) -> str:
     """One sentence on the model a scene runs: failure law, packing, Poisson's ratio and what it
     makes of the DLSM shear spring (k_s / k_n from the calibration formulas, eqs 1-2)."""
@@ -159,7 +181,7 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
                 scenes: dict, sweeps: dict, parameter_sources_path, speed_error_table=None,
                 simplifications_table=None, controls: dict | None = None,
                 claim_settings: dict | None = None, quasi_static: dict | None = None,
-                convergence: dict | None = None, thickness_series=()) -> Path:
+                convergence: dict | None = None, thickness_series=(), air_entry_paths=()) -> Path:
     """Decide the claims, write claims.csv and the report.
 
     Parameters
@@ -185,6 +207,8 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
     thickness_series : sequence of dict, optional
         The workflow config's ``thickness_series`` ({study, control}): claim C9, thickness and
         spacing from each study's scene.
+    air_entry_paths : sequence of path, optional
+        JSON records of dlsm.workflow.steps.air_entry_case (the section on C2's air-entry margin).
     """
     datasets = {Path(p).stem: load_run(p) for p in dataset_paths}
     runs = lambda study: [str(p) for p in datasets[study].run_path.values.ravel() if str(p)]  # noqa: E731
@@ -244,6 +268,10 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
     if conv_result:
         notes.setdefault("sections", []).append(("Convergence: the coarsest spacing each statistic allows",
                                                  coarsest_spacing_lines(conv_result, conv["tolerance"])))
+    if air_entry_paths:
+        notes.setdefault("sections", []).append(
+            ("Air-entry margin of each crack scene (C2)",
+             air_entry_lines([json.loads(Path(p).read_text()) for p in air_entry_paths])))
     if simplifications_table is not None:
         notes.setdefault("sections", []).append(
             ("Model only what a scene needs", [

@@ -69,6 +69,10 @@ properties:
     properties:
       fig10: {type: string}
       fig11: {type: string}
+  air_entry_margin:
+    type: array
+    description: studies whose r = 0 sweep points get the air-entry margin (claim C2's diagnostic)
+    items: {type: string}
   thickness_series:
     type: array
     description: the same plate at increasing thickness (claim C9), each study with its optional r = 0 control

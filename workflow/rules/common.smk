@@ -47,3 +47,14 @@ def plate_spacing():
 
     spec = config["studies"][config["paper"]["fig10"]]
     return scene_for_case(spec["scene"], None, spec.get("set") or {})["geometry"]["spacing"]
+
+
+def air_entry_points(study):
+    """{point id: case} of the r = 0 sweep points of a study (config `air_entry_margin`)."""
+    return {pid: c for pid, c in points_of(study).items()
+            if float(c.overrides.get("heterogeneity.random_ratio", -1.0)) == 0.0}
+
+
+def air_entry_files():
+    return [f"{RESULTS}/air_entry/{s}/{p}.json" for s in config.get("air_entry_margin") or []
+            for p in air_entry_points(s)]

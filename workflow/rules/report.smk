@@ -7,6 +7,7 @@ rule report:
         + ([f"{FIGS}/convergence.png"] if config.get("convergence") else []),
         datasets=[f"{RESULTS}/datasets/{s}.nc" for s in config["studies"]],
         calibration=f"{RESULTS}/calibration.yaml",
+        air_entry=air_entry_files(),
         speed_error=[os.path.join(os.path.dirname(config["report"]), "speed_error.csv")]
         if config.get("speed_error")
         else [],

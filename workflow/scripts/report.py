@@ -18,6 +18,7 @@ make_report(
     quasi_static=dict(snakemake.params.quasi_static),
     convergence=dict(snakemake.params.convergence),
     thickness_series=[dict(e) for e in snakemake.params.thickness_series],
+    air_entry_paths=list(snakemake.input.air_entry),
     scenes={name: scene_for_case(spec["scene"], None, spec.get("set") or {}) for name, spec in studies.items()},
     sweeps={name: spec.get("sweep") or {} for name, spec in studies.items()},
     parameter_sources_path=Path("config/parameter_sources.yaml"),

@@ -21,7 +21,7 @@ from ..errors import SceneError
 
 TOP_LEVEL = ("results", "figures", "report", "threads", "calibration", "numerics", "crack_network", "studies",
              "only_studies", "paper", "controls", "claims", "quasi_static",
-             "convergence", "thickness_series", "extra", "speed_error")
+             "convergence", "thickness_series", "air_entry_margin", "extra", "speed_error")
 STUDY_KEYS = ("scene", "seeds", "set", "sweep", "table")
 SCHEMA_FILE = "config/schemas/config.schema.yaml"
 
@@ -106,6 +106,7 @@ def check_config(config: dict, root: str | Path = ".") -> None:
         uses.append(config["quasi_static"].get("study"))
     for pair in ((config.get("convergence") or {}).get("scenes") or {}).values():
         uses += [pair.get("law"), pair.get("paper")]
+    uses += list(config.get("air_entry_margin") or [])
     for entry in config.get("thickness_series") or []:
         uses += [entry.get("study")] + ([entry["control"]] if entry.get("control") else [])
     for knob, ref in speed_error_knobs(config).items():
@@ -119,7 +120,7 @@ def check_config(config: dict, root: str | Path = ".") -> None:
     for name in uses:
         if name not in active:
             raise SceneError(f"workflow config: study {name!r} is used (paper, controls, quasi_static, "
-                             "convergence, thickness_series, extra or speed_error) but not in only_studies")
+                             "convergence, thickness_series, air_entry_margin, extra or speed_error) but not in only_studies")
     jsonschema.validate(config, config_schema(root))
 
 

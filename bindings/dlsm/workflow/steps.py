@@ -38,6 +38,24 @@ def scene_for_case(scene_path, calibration_path, overrides: dict) -> dict:
     return load_scene(scene)
 
 
+def air_entry_case(scene_path, calibration_path, case, output) -> dict:
+    """The air-entry margin (dlsm.studies.air_entry) of a study's r = 0 sweep point, written
+    atomically as JSON with the point's spacing and thickness."""
+    import json
+
+    from ..atomic import atomic_write
+    from ..studies.air_entry import air_entry_margin
+
+    scene = scene_for_case(scene_path, calibration_path, case.overrides)
+    geometry = scene["geometry"]
+    rec = {"study": case.study, "point": case.point_id, "model": geometry["model"],
+           "spacing": geometry["spacing"], "thickness": geometry.get("thickness"),
+           **air_entry_margin(scene)}
+    out = Path(output)
+    atomic_write(out, lambda tmp: tmp.write_text(json.dumps(rec, indent=2)))
+    return rec
+
+
 def probe_case(scene_path, calibration_path, case, output) -> dict:
     """Accuracy probes (dlsm.accuracy) of a study's sweep point, written atomically as JSON."""
     import json

@@ -102,3 +102,16 @@ def test_every_paper_figure_states_its_law_packing_and_poisson_ratio():
     assert "nu = 0.25, k_s = 0: a central-force lattice" in captions["fig03"]
     assert "softening springs with fracture energy G_f = 1.0 J/m^2" in captions["fig11"]
     assert f"k_s = {0.1 / 1.3:.3g} k_n" in captions["fig11"]
+
+
+def test_the_air_entry_section_lists_each_scene_and_counts_those_past_air_entry():
+    from dlsm.analysis.present.reproduction_report import air_entry_lines
+
+    recs = [{"study": "bar", "point": "random_ratio=0", "model": "2d", "spacing": 0.002, "thickness": 0.012,
+             "margin": 0.973, "share_above": 0.0, "peak_w": 0.22},
+            {"study": "plate_r0", "point": "base", "model": "3d", "spacing": 0.002, "thickness": 0.004,
+             "margin": 1.31, "share_above": 0.11, "peak_w": 0.23}]
+    text = "\n".join(air_entry_lines(recs))
+    assert "| bar | random_ratio=0 | 2d | 2 | 12 | 0.973 | 0 % | 0.220 |" in text
+    assert "| plate_r0 | base | 3d | 2 | 4 | 1.310 | 11 % | 0.230 |" in text
+    assert "1 of 2 scenes reach air entry with no heterogeneity (plate_r0)." in text
