@@ -8,7 +8,7 @@ water-bond/spring failure order (claims C4, C7), and statistics over seeds.
 Three layers, each importing only those below it:
 
 - ``measure/``: the cracks of one run (bond graph, crack raster, first crack);
-- ``study/``: numbers over the runs of a study (datasets, statistics, claims C1-C8, speed
+- ``study/``: numbers over the runs of a study (datasets, statistics, claims C1-C9, speed
   against error, cost scaling);
 - ``present/``: figures and the report, made from those numbers (numbers never import pictures).
 

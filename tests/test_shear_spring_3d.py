@@ -9,7 +9,10 @@ a lattice with k_s < 0 (nu > 1/4, which the engine refuses) from two that it bui
 import numpy as np
 import pytest
 
+from pathlib import Path
+
 import dlsm
+from dlsm.scene import load_scene
 from scenes import elastic_3d
 
 
@@ -65,6 +68,9 @@ def test_active_shear_springs_leave_no_unstable_mode(nu, seed):
     assert np.sum(np.abs(w) < 1e-9 * scale) == 6
     assert w.real.min() > -1e-9 * scale
     assert np.abs(w.imag).max() < 1e-2 * scale
+    # ... and the asymmetry is there: the shear force is not an energy gradient.
+    assert np.abs(K - K.T).max() > 1e-4 * np.abs(K).max()
+    assert np.abs(w.imag).max() > 1e-6 * scale
     smallest_deformation = np.sort(np.abs(w))[6]
     assert smallest_deformation > 1e-3 * scale
 
@@ -92,26 +98,38 @@ def test_negative_shear_springs_stay_stable_up_to_about_nu_0_4_on_intact_lattice
         assert lowest[0.45] < -1e-4, lowest
 
 
-def _perturbed(damping_ratio, dt_safety=0.5):
-    m = dlsm.build(elastic_3d(n=3, nu=0.2, jitter=0.2, damping_ratio=damping_ratio, dt_safety=dt_safety)).model
+def _perturbed(damping_ratio, dt_safety=0.5, d=1e-3):
+    m = dlsm.build(elastic_3d(n=3, d=d, nu=0.2, jitter=0.2, damping_ratio=damping_ratio, dt_safety=dt_safety)).model
     assert "shear" in m.laws
     rng = np.random.default_rng(4)
-    m.position(0)[:] += 1e-6 * rng.standard_normal(m.n_particles)
+    m.position(0)[:] += 1e-6 * d / 1e-3 * rng.standard_normal(m.n_particles)
     return m
 
 
-def test_damped_steps_with_active_shear_springs_never_gain_energy():
-    """With the scenes' mass-proportional damping (here zeta = 0.1 of the fundamental mode, the
-    lowest any study uses is 0.25) the energy never grows over 200,000 steps (about six times
-    the undamped lattice's time to blow up, test below)."""
-    m = _perturbed(0.1)
+def smallest_study_damping():
+    """The lightest mass-proportional damping coefficient [1/s] of any study: se_damping's
+    zeta = 0.1 on the 295 mm bar (the plates' zeta = 0.5 on 300 mm gives about 5 times more)."""
+    scene = load_scene(Path(__file__).parents[1] / "config" / "scenes" / "restrained_bar.yaml")
+    scene["solver"]["damping_ratio"] = 0.1
+    return dlsm.build(scene).model.parameters.damping
+
+
+def test_the_studies_damping_outweighs_the_flutter():
+    """At the scenes' spacing (d = 2 mm) and the lightest damping any study uses (the same
+    coefficient in 1/s, not the same ratio: the ratio refers to each body's fundamental mode), a
+    lattice with active shear springs comes to rest instead of fluttering (200,000 steps)."""
+    c = smallest_study_damping()
+    unit = _perturbed(1.0, d=2e-3).parameters.damping
+    m = _perturbed(c / unit, d=2e-3)
+    assert m.parameters.damping == pytest.approx(c)
     energy = [m.kinetic_energy() + m.elastic_energy()]
     for _ in range(10):
         m.advance(20_000)
         energy.append(m.kinetic_energy() + m.elastic_energy())
     assert m.step == 200_000
-    assert np.all(np.diff(energy) <= 1e-12 * energy[0])
-    assert energy[-1] < 1e-6 * energy[0]
+    # It falls by nine orders within the first 20,000 steps and stays there; undamped, the same
+    # lattice blows up within 5 s of model time (23 s are run here).
+    assert max(energy[1:]) < 1e-9 * energy[0]
 
 
 def time_to_blow_up(dt_safety):

@@ -17,14 +17,18 @@ from scipy import ndimage
 from skimage.draw import line
 
 
-def bridge_tips(mask, tips, pixel, bridge_m, cone_deg, n_rays=7):
+def bridge_tips(mask, tips, pixel, bridge_m, cone_deg, target=None, n_rays=7):
     """Join crack tips to the crack they point at.
 
     mask: (rows, cols) bool crack drawing; a point (x, y) [m] lies in pixel (round(y / pixel),
-    round(x / pixel)), as skan's path coordinates times the pixel size do. tips: list of (tip_xy, outward unit direction, own branch path (K, 2)) in
-    metres. Returns (new mask, number of links drawn)."""
-    if not tips:
+    round(x / pixel)), as skan's path coordinates times the pixel size do. tips: list of
+    (tip_xy, outward unit direction, own branch path (K, 2)) in metres. target: the pixels a ray
+    may join (default the whole drawing; the caller passes the parts of the drawing that hold a
+    crack of the network, so that a speck of damage is no target). bridge_m below one pixel: no
+    bridging. Returns (new mask, number of links drawn)."""
+    if not tips or bridge_m < pixel:
         return mask, 0
+    target = mask if target is None else target
     links = np.zeros_like(mask)
     shape = np.array(mask.shape)
     steps = np.arange(1, int(math.ceil(bridge_m / pixel)) + 1) * pixel
@@ -41,12 +45,12 @@ def bridge_tips(mask, tips, pixel, bridge_m, cone_deg, n_rays=7):
             if not inside[0]:
                 continue
             stop = np.argmin(inside) if not inside.all() else len(inside)
-            hit = mask[rc[:stop, 0], rc[:stop, 1]]
-            # Leave the tip's own drawing first, then the first crack pixel met is the hit.
-            out = np.flatnonzero(~hit)
+            drawn = mask[rc[:stop, 0], rc[:stop, 1]]
+            # Leave the tip's own drawing first, then the first target pixel met is the hit.
+            out = np.flatnonzero(~drawn)
             if out.size == 0:
                 continue
-            again = np.flatnonzero(hit[out[0]:])
+            again = np.flatnonzero(target[rc[out[0]:stop, 0], rc[out[0]:stop, 1]])
             if again.size == 0:
                 continue
             k = out[0] + again[0]
@@ -63,6 +67,7 @@ def bridge_tips(mask, tips, pixel, bridge_m, cone_deg, n_rays=7):
         rr, cc = line(r0, c0, int(best[1][0]), int(best[1][1]))
         links[rr, cc] = True
         n_links += 1
-    # Two pixels wide, so the link separates the solid on either side of it (4-connected).
+    # Two pixels wide: a one-pixel diagonal line already splits the (4-connected) solid, but a
+    # two-pixel link stays whole where skeletonising meets it with the crack.
     links = ndimage.binary_dilation(links, structure=np.ones((2, 2), bool))
     return mask | links, n_links

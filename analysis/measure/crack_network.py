@@ -383,9 +383,14 @@ def crack_network(x0, bonds, broken, opening, domain, displacement=None, **setti
     mask = mask | (holes & ~_large_holes(mask, s["hole_max_m2"] / pixel**2))
 
     res, width_map, skeleton = _skeleton_network(mask, pixel, s)
-    # Dashed cracks: tips that point at a crack within bridge_m are joined to it, and the
-    # network is measured again on the bridged drawing.
-    bridged, n_links = bridge_tips(mask, res["tips"], pixel, s["bridge_m"], s["bridge_cone_deg"])
+    # Dashed cracks: tips that point at a crack of the network within bridge_m are joined to it,
+    # and the network is measured again on the bridged drawing. Targets: the connected parts of
+    # the drawing that hold a branch of the network (not the specks it leaves out as damage).
+    drawing = mask
+    parts, _ = ndimage.label(mask, structure=np.ones((3, 3), bool))
+    held = np.unique(parts[res["network_pixels"][:, 0], res["network_pixels"][:, 1]])
+    target = np.isin(parts, held[held > 0])
+    bridged, n_links = bridge_tips(mask, res["tips"], pixel, s["bridge_m"], s["bridge_cone_deg"], target)
     if n_links:
         holes = ndimage.binary_fill_holes(bridged) & ~bridged
         mask = bridged | (holes & ~_large_holes(bridged, s["hole_max_m2"] / pixel**2))
@@ -404,7 +409,7 @@ def crack_network(x0, bonds, broken, opening, domain, displacement=None, **setti
     centre = 0.5 * (x0[bonds[:, 0]] + u[bonds[:, 0]] + x0[bonds[:, 1]] + u[bonds[:, 1]])
     col = np.clip((centre[:, 0] / pixel).astype(int), 0, mask.shape[1] - 1)
     row = np.clip((centre[:, 1] / pixel).astype(int), 0, mask.shape[0] - 1)
-    on_network = drawn | (broken & mask[row, col])
+    on_network = drawn | (broken & drawing[row, col])  # the drawing before bridging: links carry no bond
     # The crack area of a facet is the displacement jump across it along its normal (the bond's
     # reference direction) times its length: summed over the facets of a crack, the zigzag's
     # normals add up to the crack's, so the sum is the gap's area (the change of a bond's length
@@ -447,7 +452,8 @@ def _skeleton_network(mask, pixel, s):
     width_map = 2.0 * ndimage.distance_transform_edt(mask) * pixel
     res = dict(n_junctions=0, n_T=0, n_Y=0, n_X=0, n_ends=0, n_segments=0, total_length_m=0.0,
                junction_angles=np.zeros(0), junction_positions=np.zeros((0, 2)),
-               junction_degrees=np.zeros(0, int), junction_angle_sets=np.zeros((0, 3)), tips=[])
+               junction_degrees=np.zeros(0, int), junction_angle_sets=np.zeros((0, 3)), tips=[],
+               network_pixels=np.zeros((0, 2), int))
     skeleton = morphology.skeletonize(mask) if mask.any() else np.zeros_like(mask)
     if skeleton.sum() >= 2:
         res = _network(skeleton, width_map, pixel, s)
@@ -577,7 +583,11 @@ def _network(skeleton, width_map, pixel, s) -> dict:
             continue
         fit = max(s["angle_fit_m"], 3.0 * w)
         tips.append((xy, -_branch_direction(path, xy, fit, max(s["angle_skip_m"], w)), path))
+    paths = [data["path"] for _, _, data in g.edges(data=True)]
+    network_pixels = (np.clip(np.rint(np.vstack(paths)[:, ::-1] / pixel).astype(int), 0, shape - 1)
+                      if paths else np.zeros((0, 2), int))
     return dict(n_junctions=n_t + n_y + n_x, n_T=n_t, n_Y=n_y, n_X=n_x, n_ends=n_ends, tips=tips,
+                network_pixels=network_pixels,
                 n_segments=g.number_of_edges(), total_length_m=total_length,
                 junction_angles=np.asarray(angles), junction_positions=np.asarray(j_pos).reshape(-1, 2),
                 junction_degrees=np.asarray(j_deg, int), junction_angle_sets=np.asarray(j_sets).reshape(-1, 3))

@@ -56,10 +56,10 @@ DIFFERENCES = [
     "law with a heterogeneity length in metres beside paper mode.",
     "Plates (C5): decided on the first crack's position against random initiation and on the crack "
     "network's junction types (T share); 3D plates use 0.2 d jitter because 0.05 d leaves cracks along the "
-    "cubic lattice's face diagonals. On these plates the junction counts and types depend on the crack "
-    "network's closing length (braided crack bands read as chains of junctions), the cells and the crack "
-    "density do not (docs/crack-metrics.md, 'On real runs'), so the T-junction part of C5 is as fragile as "
-    "that setting.",
+    "cubic lattice's face diagonals. On these 3D plates cells, junctions and density move by 10-20 % over "
+    "the crack network's closing and bridging lengths, but the T share falls from about 0.7 to 0.4 when the "
+    "closing length reaches 10 mm (docs/crack-metrics.md, 'On real runs'), so the T-junction part of C5 "
+    "depends on that setting.",
     "Packings are jittered by 0.05 d only: with 0.1 d or more, the disorder of the packing alone "
     "stretches some bonds past air entry before the end of drying, so r = 0 would crack.",
 ]

@@ -33,7 +33,8 @@ import xarray as xr
 
 from dlsm.analysis.study.aggregate import study_param_dim
 from dlsm.analysis.study.thickness import REFERENCE_EXPONENTS, area_exponent
-from dlsm.analysis.study.statistics import (binomial_test, combined_verdict, mean_confidence_interval,
+from dlsm.analysis.study.statistics import (binomial_test, combined_verdict, equivalence_verdict,
+                                            mean_confidence_interval,
                                             one_sample_greater, paired_trend_test, trend_test)
 from dlsm.atomic import atomic_write
 from dlsm.dataset import load_run
@@ -169,8 +170,9 @@ def statements(s: dict) -> dict:
                f"mean cell area ~ h^b with b = {s['c9_exponent']:.3g} (Ma, Lowensohn & Burton 2019; a spacing "
                "proportional to the thickness would give b = 2). Rule: over the plates of the thickness series, "
                f"the least-squares slope of ln({s['c9_area']}) on ln(h) over the runs has a {1 - a:.0%} "
-               f"interval within +-{s['c9_margin']:g} of {s['c9_exponent']:.3g} (holds), excluding it (does not "
-               "hold), or neither (undecided)."),
+               f"interval within +-{s['c9_margin']:g} of {s['c9_exponent']:.3g} (holds), wholly outside that band "
+               "(does not hold), or neither (undecided). With two thicknesses the slope is the log-ratio of the "
+               "geometric mean areas over the log-ratio of the thicknesses."),
     }
 
 
@@ -648,8 +650,7 @@ def claim_c9(rows: _Rows, series) -> dict:
     b, lo, hi, ref, margin = fit["exponent"], fit["ci_low"], fit["ci_high"], s["c9_exponent"], s["c9_margin"]
     if not np.isfinite(b):
         return rows.no_data("C9", "too few runs with a cell")
-    holds = (True if (ref - margin <= lo and hi <= ref + margin)
-             else False if not (lo <= ref <= hi) else None)
+    holds = equivalence_verdict(lo - ref, hi - ref, margin)
     per = "; ".join(f"h = {h * 1e3:g} mm (d = {d * 1e3:g} mm, {int(round(h / d))} layers): n = {fit['by_thickness'][h][0]} "
                     f"runs, mean cell area {_g(fit['by_thickness'][h][2] * 1e6)} mm^2"
                     for h, _, d in sorted(series, key=lambda t: t[0]))
@@ -658,10 +659,10 @@ def claim_c9(rows: _Rows, series) -> dict:
     spacings = {d for _, _, d in series}
     confound = (" The plates differ in particle spacing too, and with the brittle rule the crack density "
                 "depends on d (C6), so the exponent carries that dependence." if len(spacings) > 1 else "")
-    text = (f"b = {b:.3g} (95 % CI {lo:.3g} to {hi:.3g}, n = {fit['n']} runs over {fit['n_thicknesses']} "
+    text = (f"b = {b:.3g} ({1 - s['alpha']:.0%} CI {lo:.3g} to {hi:.3g}, n = {fit['n']} runs over {fit['n_thicknesses']} "
             f"thicknesses); {per}; {others}.{confound}")
     if holds is None:
-        text = "undecided: the interval contains the published exponent but is wider than the margin; " + text
+        text = "undecided: the interval reaches both inside and outside +-margin of the published exponent; " + text
     row = rows.row("C9", holds, text, fit["n"], test="least-squares slope of ln(cell area) on ln(thickness) over "
                    "runs, t interval, against the published exponent +-margin",
                    null=f"b differs from {ref:.3g} by more than {margin:g}", effect="exponent b of cell area ~ h^b",

@@ -13,7 +13,7 @@ properties:
     description: scene overrides merged into every study (a study's set and sweep win)
   crack_network:
     type: object
-    description: settings of the crack-network analysis (dlsm.analysis.crack_network DEFAULTS), fixed before the data
+    description: settings of the crack-network analysis (dlsm.analysis.crack_network DEFAULTS; docs/crack-metrics.md says which were fixed before the data)
     additionalProperties: {type: number, exclusiveMinimum: 0}
   only_studies:
     type: array

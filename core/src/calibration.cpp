@@ -21,8 +21,8 @@ SpringStiffness calibrate(double E, double nu, double alpha, Formulation f) {
   if (!(nu > -1.0 && nu <= nu_max)) {
     throw_invalid("nu (Poisson's ratio)", nu,
                   std::string("(-1, ") + (nu_max > 0.3 ? "1/3" : "1/4") + "] in " + name +
-                      ": above it the DLSM shear stiffness k_s is negative and the lattice "
-                      "operator loses positive definiteness");
+                      ": above it the DLSM shear stiffness k_s is negative, which is not verified "
+                      "on cracked lattices (docs/model.md, 'The shear spring in 3D')");
   }
   SpringStiffness k{};
   switch (f) {

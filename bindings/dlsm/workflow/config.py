@@ -108,7 +108,7 @@ def check_config(config: dict, root: str | Path = ".") -> None:
         uses += [pair.get("law"), pair.get("paper")]
     uses += list(config.get("air_entry_margin") or [])
     for entry in config.get("thickness_series") or []:
-        uses += [entry.get("study")] + ([entry["control"]] if entry.get("control") else [])
+        uses += [name for name in (entry.get("study"), entry.get("control")) if name]
     for knob, ref in speed_error_knobs(config).items():
         uses.append(knob)
         if isinstance(ref, dict):

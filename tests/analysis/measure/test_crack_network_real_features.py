@@ -94,3 +94,36 @@ def test_a_tip_close_to_a_crack_is_joined_to_it():
 def test_a_tip_far_from_any_crack_stays_a_tip():
     net = measure(_tip_short_of_a_crack(14e-3))
     assert (net.n_junctions, net.n_ends, net.n_cells) == (1, 5, 3)
+
+
+def test_a_tip_pointing_at_a_speck_of_damage_stays_a_tip():
+    """A speck (loose particles shorter than min_crack_m) 4 mm ahead of a tip is damage, not a
+    crack to join: the network is the same as without the speck (joined, the speck would add its
+    length and the link's, about 7 mm)."""
+    pat = cp.parallel(n=1, angle_deg=0.0, band_bonds=2)
+    y = pat.segments[0][0][1]
+    branch = cp.with_notches(pat, [(0.05, y)], (0.0, 1.0), 0.025, 1.2 * D)
+    speck = cp.with_notches(branch, [(0.05, y + 0.029)], (0.0, 1.0), 0.003, 1.2 * D)
+    assert speck.broken.sum() > branch.broken.sum()
+    alone, beside = measure(branch), measure(speck)
+    assert (beside.n_junctions, beside.n_ends, beside.n_cells) == (1, 3, 2)
+    assert abs(beside.total_length_m - alone.total_length_m) < 1e-3
+
+
+def _arm_beside_a_crack():
+    """A stem rising 6 mm from a crack, then an arm running 30 mm parallel to the crack and
+    stopping: its tip points along the crack, 6 mm beside it."""
+    pat = cp.parallel(n=1, angle_deg=0.0, band_bonds=2)
+    y = pat.segments[0][0][1]
+    stem = cp.with_notches(pat, [(0.03, y)], (0.0, 1.0), 0.006, 1.2 * D)
+    return cp.with_notches(stem, [(0.03, y + 0.006)], (1.0, 0.0), 0.03, 1.2 * D)
+
+
+def test_a_tip_beside_a_parallel_crack_stays_a_tip():
+    """The crack beside the arm lies outside the bridging cone within bridge_m (reaching 6 mm
+    sideways at 30 degrees takes 10.4 mm): the arm keeps its free end. Control: with a cone of
+    80 degrees and 20 mm the same tip is joined to the crack beside it."""
+    net = measure(_arm_beside_a_crack())
+    assert (net.n_junctions, net.n_ends) == (1, 3)  # the crack's two ends and the arm's tip
+    wide = measure(_arm_beside_a_crack(), bridge_cone_deg=80.0, bridge_m=0.02)
+    assert (wide.n_junctions, wide.n_ends) == (2, 2)

@@ -276,8 +276,12 @@ def test_c9_holds_for_the_published_exponent_and_not_for_area_proportional_to_h_
     row = c9(_series(4 / 3, 0.05))
     assert row["claim"] == "C9" and row["holds"] is True and row["n"] == 12
     assert row["ci_low"] < 4 / 3 < row["ci_high"]
-    assert row["holds"] is True and "differ in particle spacing" in row["measured"]
+    assert "differ in particle spacing" in row["measured"]
     assert c9(_series(2.0, 0.05))["holds"] is False
+    # an interval that excludes 4/3 but reaches inside +-margin is undecided (equivalence), not a refutation
+    near = c9(_series(4 / 3 + 0.5, 0.1))
+    assert 4 / 3 < near["ci_low"] < 4 / 3 + 0.5 < near["ci_high"]
+    assert near["holds"] is None
 
 
 def test_c9_is_undecided_when_the_interval_is_wider_than_the_margin():
