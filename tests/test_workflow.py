@@ -91,10 +91,13 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
     for claim in ("C1", "C2", "C3", "C4", "C5", "C6", "C7"):
         assert claim in report
     claims = list(csv.DictReader((out / "claims.csv").open()))
-    assert [c["claim"] for c in claims] == [f"C{k}" for k in range(1, 9)]
-    # C2 per crack scene: the bar's r = 0 point and the plates' control studies (config controls:).
+    assert [c["claim"] for c in claims] == [f"C{k}" for k in range(1, 10)]
+    # C2 per crack scene: the bar's r = 0 point and the plates' control studies (config controls:
+    # and the thickness series' controls).
     c2 = claims[1]["measured"]
     assert "bar: r = 0" in c2 and "3D plate: r = 0" in c2 and "2D plate d = 6 mm: r = 0" in c2
+    assert "3D plate h = 12 mm: r = 0" in c2
+    assert "h = 12 mm (d = 3 mm, 4 layers)" in claims[8]["measured"]  # C9 over the thickness series
     assert claims[5]["holds"] == "not testable here" and claims[0]["kind"] == "consistency check"
     # Speed against error: hold runs measured against the tau study's slowest drying, probes in.
     se = list(csv.DictReader((out / "speed_error.csv").open()))
@@ -106,7 +109,7 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
     assert {r["simplification"].split(" (")[0] for r in simp} >= {
         "restraint loop over restrained particles only", "sparse output", "2D plan view instead of 3D"}
     for section in ("Speed against error: the defaults", "Is the drying quasi-static?",
-                    "Model only what a scene needs"):
+                    "Model only what a scene needs", "Air-entry margin of each crack scene (C2)"):
         assert f"## {section}" in report
     with xr.open_dataset(out / "results" / "datasets" / "bar.nc") as ds:
         assert ds.sizes["random_ratio"] == 5 and ds.sizes["seed"] == 2

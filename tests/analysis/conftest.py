@@ -32,7 +32,7 @@ def data(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def claims(data):
-    """Claims C1-C7 decided on the studies of `data`."""
+    """Claims C1-C9 decided on the studies of `data`."""
     ds = data.datasets
     return evaluate_claims(ds["free"], ds["bar"], ds["plate"], ds["sizes"], free_runs=data.free)
 
