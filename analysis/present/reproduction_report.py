@@ -7,12 +7,12 @@ here reads a scene file.
 from __future__ import annotations
 
 import json
-
 import math
 from pathlib import Path
 
 import yaml
 
+from dlsm import _core
 from dlsm.analysis.present.numerics_report import (
     cost_section,
     defaults_section,
@@ -26,6 +26,7 @@ from dlsm.analysis.study.convergence import convergence as convergence_result
 from dlsm.analysis.study.quasi_static import damping_dependence, damping_dependence_text
 from dlsm.analysis.study.speed_error import KNOBS, PURPOSES
 from dlsm.dataset import load_run
+
 
 def differences(calibration: dict) -> list[str]:
     """The list of differences, with every number computed from the calibration file."""
@@ -60,8 +61,9 @@ DIFFERENCES = [
     "the crack network's closing and bridging lengths, but the T share falls from about 0.7 to 0.4 when the "
     "closing length reaches 10 mm (docs/crack-metrics.md, 'On real runs'), so the T-junction part of C5 "
     "depends on that setting.",
-    "Packings are jittered by 0.05 d only: with 0.1 d or more, the disorder of the packing alone "
-    "stretches some bonds past air entry before the end of drying, so r = 0 would crack.",
+    "The bar's packing is jittered by 0.05 d only: with 0.1 d or more, the disorder of the packing alone "
+    "stretches some bonds past air entry before the end of drying, so r = 0 would crack. The plates reach "
+    "air entry at r = 0 whatever their jitter (section 'Air-entry margin of each crack scene (C2)').",
 ]
 
 
@@ -116,11 +118,13 @@ def model_line(scene: dict) -> str:
     packing = scene.get("packing", {})
     nu = float(material.get("nu", float("nan")))
     if geometry.get("model") == "3d":
-        lattice, ratio = "3D simple cubic lattice", (1 - 4 * nu) / (1 + nu)
+        lattice, formulation = "3D simple cubic lattice", _core.Formulation.three_d
     elif material.get("formulation") == "plane_strain":
-        lattice, ratio = "2D hexagonal lattice (plane strain)", 1 - 4 * nu
+        lattice, formulation = "2D hexagonal lattice (plane strain)", _core.Formulation.plane_strain
     else:
-        lattice, ratio = "2D hexagonal lattice (plane stress)", (1 - 3 * nu) / (1 + nu)
+        lattice, formulation = "2D hexagonal lattice (plane stress)", _core.Formulation.plane_stress
+    k = _core.calibrate(1.0, nu, 1.0, formulation)  # the engine's eqs 1-2: only k_s / k_n is used
+    ratio = k.k_s / k.k_n
     jitter = float(packing.get("jitter", 0.0))
     law = material.get("failure_law", "brittle")
     law_text = ("softening springs with fracture energy "

@@ -328,12 +328,13 @@ def _control_scenes(bar, plate, sizes, controls: dict, ratio: float,
         if (ok & (r == 0)).any():
             out.append(("bar", _flat(bar, "graph_n_broken_bonds")[ok & (r == 0)],
                         pair(bar, ok & (r == 0), bar, ok & np.isclose(r, ratio))))
-    ctrl = controls.get("fig10")
-    if ctrl is not None:
+    def plate_scene(name, study, ctrl):
         c_ok = _ran(ctrl)
-        p_ok = _ran(plate) if plate is not None else None
-        out.append(("3D plate", _flat(ctrl, "graph_n_broken_bonds")[c_ok],
-                    pair(ctrl, c_ok, plate, p_ok) if plate is not None else {}))
+        return (name, _flat(ctrl, "graph_n_broken_bonds")[c_ok],
+                pair(ctrl, c_ok, study, _ran(study)) if study is not None else {})
+
+    if controls.get("fig10") is not None:
+        out.append(plate_scene("3D plate", plate, controls["fig10"]))
     ctrl = controls.get("fig11")
     if ctrl is not None:
         d0, ok0 = _param_flat(ctrl), _ran(ctrl)
@@ -342,10 +343,7 @@ def _control_scenes(bar, plate, sizes, controls: dict, ratio: float,
             m0 = ok0 & (d0 == d)
             cmp = pair(ctrl, m0, sizes, _ran(sizes) & np.isclose(d1, d)) if sizes is not None else {}
             out.append((f"2D plate d = {d * 1e3:g} mm", _flat(ctrl, "graph_n_broken_bonds")[m0], cmp))
-    for name, study, ctrl in extra:
-        c_ok = _ran(ctrl)
-        out.append((name, _flat(ctrl, "graph_n_broken_bonds")[c_ok],
-                    pair(ctrl, c_ok, study, _ran(study)) if study is not None else {}))
+    out += [plate_scene(name, study, ctrl) for name, study, ctrl in extra]
     return out
 
 
@@ -652,7 +650,7 @@ def claim_c9(rows: _Rows, series) -> dict:
         return rows.no_data("C9", "too few runs with a cell")
     holds = equivalence_verdict(lo - ref, hi - ref, margin)
     per = "; ".join(f"h = {h * 1e3:g} mm (d = {d * 1e3:g} mm, {int(round(h / d))} layers): n = {fit['by_thickness'][h][0]} "
-                    f"runs, mean cell area {_g(fit['by_thickness'][h][2] * 1e6)} mm^2"
+                    f"runs, mean cell area {_g(fit['by_thickness'][h][1] * 1e6)} mm^2"
                     for h, _, d in sorted(series, key=lambda t: t[0]))
     others = "; ".join(f"{name}: b = {v:.3g} {'inside' if lo <= v <= hi else 'outside'} the interval"
                        for name, v in REFERENCE_EXPONENTS.items())

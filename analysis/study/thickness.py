@@ -29,19 +29,18 @@ def area_exponent(areas_by_thickness: dict, alpha: float = 0.05) -> dict:
     Returns
     -------
     dict
-        exponent, ci_low, ci_high, n (runs), n_thicknesses, per thickness: mean area and its
-        geometric mean ('by_thickness': {h: (n, geometric mean, arithmetic mean)}); NaN where fewer
-        than two thicknesses or three runs have a cell.
+        exponent, ci_low, ci_high, n (runs), n_thicknesses, and per thickness its runs and mean
+        area ('by_thickness': {h: (n, mean area)}); NaN where fewer than two thicknesses or three
+        runs have a cell.
     """
     h, a, by = [], [], {}
     for thickness, areas in sorted(areas_by_thickness.items()):
         v = np.asarray(areas, float).ravel()
         v = v[np.isfinite(v) & (v > 0)]
-        by[float(thickness)] = (int(v.size), float(np.exp(np.mean(np.log(v)))) if v.size else np.nan,
-                                float(np.mean(v)) if v.size else np.nan)
+        by[float(thickness)] = (int(v.size), float(np.mean(v)) if v.size else np.nan)
         h.extend([float(thickness)] * v.size)
         a.extend(v.tolist())
-    n, levels = len(a), len({x for x in h})
+    n, levels = len(a), len(set(h))
     out = dict(exponent=np.nan, ci_low=np.nan, ci_high=np.nan, n=n, n_thicknesses=levels, by_thickness=by)
     if levels < 2 or n < 3:
         return out
