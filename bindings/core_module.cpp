@@ -120,6 +120,19 @@ PYBIND11_MODULE(_core, m) {
   m.def("hexagonal_lattice", &hexagonal_lattice, py::arg("lx"), py::arg("ly"), py::arg("d"),
         py::arg("thickness"));
   m.def("cubic_lattice", &cubic_lattice, py::arg("lx"), py::arg("ly"), py::arg("lz"), py::arg("d"));
+  m.def("packed_lattice", [](int dim, py::array_t<double, py::array::c_style | py::array::forcecast> x,
+                             py::array_t<std::int32_t, py::array::c_style | py::array::forcecast> bonds,
+                             double spacing, double thickness, std::vector<double> extent) {
+          if (x.ndim() != 2 || x.shape(1) != dim) throw InvalidParameter("packing positions: expected an N x dim array");
+          if (bonds.ndim() != 2 || bonds.shape(1) != 2) throw InvalidParameter("packing bonds: expected an M x 2 array");
+          if (extent.size() != static_cast<std::size_t>(dim)) throw InvalidParameter("packing extent: expected dim values");
+          double ext[3] = {0, 0, 0};
+          for (int c = 0; c < dim; ++c) ext[c] = extent[c];
+          std::vector<double> xs(x.data(), x.data() + x.size());
+          std::vector<std::int32_t> bs(bonds.data(), bonds.data() + bonds.size());
+          return packed_lattice(dim, xs, bs, spacing, thickness, ext); },
+        py::arg("dim"), py::arg("positions"), py::arg("bonds"), py::arg("spacing"), py::arg("thickness"),
+        py::arg("extent"));
   m.def("jitter", &jitter, py::arg("lattice"), py::arg("amplitude"), py::arg("seed"));
   m.def("choose_weak_bonds", [](std::size_t n, double ratio, std::uint64_t seed) {
           auto v = choose_weak_bonds(n, ratio, seed);

@@ -28,6 +28,15 @@ def elastic_2d(nx=12, ny=12, d=1e-3, nu=0.2, formulation="plane_stress", jitter=
     }
 
 
+def irregular_2d(n=12, d=1e-3, nu=0.2, seed=1, **solver):
+    """A square plan view of the irregular packing (Poisson-disk particles, Delaunay bonds)."""
+    s = elastic_2d(d=d, nu=nu, **solver)
+    s["geometry"].update(length=n * d, width=n * d)
+    s["packing"] = {"kind": "irregular", "jitter": 0.0}
+    s["seed"] = seed
+    return s
+
+
 def drying(scene, random_ratio=0.0, kappa=0.8, air_entry_stress=4.65e3, tensile_strength=1.5e3,
            steps=4000, relax_steps=0, seed=1):
     s = copy.deepcopy(scene)

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import dlsm
-from scenes import drying, elastic_2d, elastic_3d
+from scenes import drying, elastic_2d, elastic_3d, irregular_2d
 
 
 def bond_elongation(model):
@@ -14,7 +14,8 @@ def bond_elongation(model):
     return np.linalg.norm(dx, axis=1) - np.asarray(model.bond_l0)
 
 
-@pytest.mark.parametrize("base", [elastic_2d(jitter=0.2), elastic_3d(n=6, jitter=0.2)], ids=["2d", "3d"])
+@pytest.mark.parametrize("base", [elastic_2d(jitter=0.2), elastic_3d(n=6, jitter=0.2), irregular_2d()],
+                         ids=["2d", "3d", "2d-irregular"])
 @pytest.mark.parametrize("r", [0.0, 0.3, 1.0])
 def test_free_shrinkage_follows_the_schedule_and_never_cracks(base, r):
     """Unrestrained drying: every bond shortens by eps_s(t) l0 (the water force is balanced by the

@@ -120,13 +120,14 @@ class CrackNetwork:
     damage_off_network_fraction: float
     settings: dict = field(default_factory=dict)
     images: dict = field(default_factory=dict, repr=False)
+    branch_paths_m: list = field(default_factory=list, repr=False)  # (k, 2) polyline of each branch
 
     def as_dict(self) -> dict:
         """Scalars only (per-run metrics files); arrays summarised by their size."""
         out = {}
         for f in dataclasses.fields(self):
             v = getattr(self, f.name)
-            if f.name in ("settings", "images"):
+            if f.name in ("settings", "images", "branch_paths_m"):
                 continue
             if isinstance(v, np.ndarray):
                 continue
@@ -444,7 +445,7 @@ def crack_network(x0, bonds, broken, opening, domain, displacement=None, **setti
         n_broken_bonds=n_broken, n_crack_bonds=n_crack,
         broken_fraction=n_broken / len(bonds) if len(bonds) else 0.0,
         damage_off_network_fraction=float((broken & ~on_network).sum()) / n_broken if n_broken else 0.0,
-        settings=s, images={"raw": raw, "crack": mask, "skeleton": skeleton})
+        settings=s, images={"raw": raw, "crack": mask, "skeleton": skeleton}, branch_paths_m=res["paths"])
 
 
 def _skeleton_network(mask, pixel, s):
@@ -452,7 +453,7 @@ def _skeleton_network(mask, pixel, s):
     width_map = 2.0 * ndimage.distance_transform_edt(mask) * pixel
     res = dict(n_junctions=0, n_T=0, n_Y=0, n_X=0, n_ends=0, n_segments=0, total_length_m=0.0,
                junction_angles=np.zeros(0), junction_positions=np.zeros((0, 2)),
-               junction_degrees=np.zeros(0, int), junction_angle_sets=np.zeros((0, 3)), tips=[],
+               junction_degrees=np.zeros(0, int), junction_angle_sets=np.zeros((0, 3)), tips=[], paths=[],
                network_pixels=np.zeros((0, 2), int))
     skeleton = morphology.skeletonize(mask) if mask.any() else np.zeros_like(mask)
     if skeleton.sum() >= 2:
@@ -587,7 +588,7 @@ def _network(skeleton, width_map, pixel, s) -> dict:
     network_pixels = (np.clip(np.rint(np.vstack(paths)[:, ::-1] / pixel).astype(int), 0, shape - 1)
                       if paths else np.zeros((0, 2), int))
     return dict(n_junctions=n_t + n_y + n_x, n_T=n_t, n_Y=n_y, n_X=n_x, n_ends=n_ends, tips=tips,
-                network_pixels=network_pixels,
+                network_pixels=network_pixels, paths=paths,
                 n_segments=g.number_of_edges(), total_length_m=total_length,
                 junction_angles=np.asarray(angles), junction_positions=np.asarray(j_pos).reshape(-1, 2),
                 junction_degrees=np.asarray(j_deg, int), junction_angle_sets=np.asarray(j_sets).reshape(-1, 3))

@@ -7,6 +7,7 @@ import numpy as np
 import xarray as xr
 
 from dlsm.analysis.measure.crack_network import bond_openings, crack_network
+from dlsm.analysis.measure.crack_orientation import orientation
 from dlsm.analysis.measure.metrics import crack_metrics
 from dlsm.analysis.measure.top_layer import top_layer
 from dlsm.atomic import write_text_atomic
@@ -60,7 +61,21 @@ def run_network(ds: xr.Dataset, settings: dict | None = None):
 def network_metrics(ds: xr.Dataset, settings: dict | None = None) -> dict:
     """The crack network of a run as ``net_*`` metrics (units in
     crack_network.NETWORK_METRIC_UNITS)."""
-    return {f"net_{k}": v for k, v in run_network(ds, settings).as_dict().items()}
+    net = run_network(ds, settings)
+    out = {f"net_{k}": v for k, v in net.as_dict().items()}
+    out.update(orientation_metrics(net.branch_paths_m))
+    return out
+
+
+def orientation_metrics(paths) -> dict:
+    """The crack orientation (crack_orientation) of a network's branches as ``orient_*``
+    metrics: lattice harmonics, their null95, and the histogram, one key per bin start
+    (orient_hist_000 ... orient_hist_170, length-weighted fractions)."""
+    o = orientation(paths)
+    out = {f"orient_{k}": v for k, v in o.items() if k != "hist"}
+    width = 180 // len(o["hist"])
+    out.update({f"orient_hist_{width * b:03d}": float(v) for b, v in enumerate(o["hist"])})
+    return out
 
 
 def analyze_run(path, crack_network_settings: dict | None = None) -> dict:

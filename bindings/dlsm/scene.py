@@ -210,6 +210,15 @@ def _cross_rules(s: dict, has_drying: bool) -> None:
         dry = s["drying"]
         if dry["w_final"] > dry["w0"]:
             raise bad("drying.w_final", dry["w_final"], f"[0, {dry['w0']:g}] (at most drying.w0)")
+    pk = s["packing"]
+    if pk["kind"] == "irregular":
+        if model != "2d":
+            raise bad("packing.kind", pk["kind"], "regular for geometry.model = 3d (irregular is 2d only)")
+        if mat["failure_law"] == "softening":
+            raise bad("material.failure_law", "softening", "brittle for packing.kind = irregular (the "
+                      "softening strain that gives G_f is derived for the regular lattices)")
+        if pk["jitter"] != 0.0:
+            raise bad("packing.jitter", pk["jitter"], "0 for packing.kind = irregular (its positions are random already)")
     base = s["restraint"].get("base")
     if isinstance(base, dict) and base.get("region") == "notches":
         for k in ("notch_spacing", "notch_width"):

@@ -79,10 +79,14 @@ SCENE = Section("a scene", {
         "thickness": Key("number", "extent along z (2d: the layer thickness, sets particle volume)", "m", lo=0, hi=100),
         "spacing": Key("number", "particle spacing d (the lattice constant)", "m", lo=0, hi=1),
     }),
-    "packing": Section("disorder of the particle positions", {
+    "packing": Section("the particle positions: a regular lattice (jittered) or an irregular packing", {
+        "kind": Key("choice", "regular: the hexagonal (2d) or cubic (3d) lattice; irregular (2d only): "
+                    "Poisson-disk particles bonded to their Delaunay neighbours, no preferred bond "
+                    "direction (dlsm.packing; its elastic constants are measured by the patch test)",
+                    default="regular", choices=("regular", "irregular")),
         "jitter": Key("number", "random displacement of each particle, in units of d", "d",
                       default=0.0, lo=0, hi=0.5, lo_open=False),
-        "seed": Key("integer", "seed of the jitter (default: 2 x scene seed)", default=OPTIONAL,
+        "seed": Key("integer", "seed of the jitter or of the irregular packing (default: 2 x scene seed)", default=OPTIONAL,
                     lo=0, hi=SEED, lo_open=False),
     }),
     "material": Section("elastic and strength constants of the soil", {

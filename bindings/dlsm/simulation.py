@@ -9,6 +9,8 @@ import numpy as np
 
 from . import _core
 from .errors import SceneError
+from .packing import irregular_lattice
+from .studies.patch_test import SAMPLE_SIZE_D as PATCH_SIZE_D, calibrated_springs
 from .scene import load_scene
 from .weak_bonds import choose_weak_bonds
 
@@ -31,14 +33,35 @@ def drying_exponent(scene: dict) -> float:
 
 
 def build_lattice(scene: dict) -> _core.Lattice:
-    g = scene["geometry"]
+    g, packing = scene["geometry"], scene["packing"]
+    seed = 2 * int(packing.get("seed", scene["seed"]))
+    if packing["kind"] == "irregular":
+        return irregular_lattice(g["length"], g["width"], g["spacing"], g["thickness"], seed)
     if g["model"] == "2d":
         lat = _core.hexagonal_lattice(g["length"], g["width"], g["spacing"], g["thickness"])
     else:
         lat = _core.cubic_lattice(g["length"], g["width"], g["thickness"], g["spacing"])
-    seed = scene["packing"].get("seed", scene["seed"])
-    _core.jitter(lat, scene["packing"]["jitter"], 2 * int(seed))
+    _core.jitter(lat, packing["jitter"], seed)
     return lat
+
+
+def spring_constants(scene: dict, lat: _core.Lattice) -> tuple[float, float]:
+    """(k_n, k_s): eqs 1-2 with the lattice's alpha (eq 3), exact for the regular lattices; for
+    an irregular packing, calibrated by the relaxed patch test on a sample of the same packing
+    (dlsm.studies.patch_test), since eqs 1-2 over-estimate its E by about 10 %."""
+    mat = scene["material"]
+    if scene["packing"]["kind"] == "irregular":
+        g = scene["geometry"]
+        side = PATCH_SIZE_D * g["spacing"]
+        seed = 2 * int(scene["packing"].get("seed", scene["seed"]))
+        sample = irregular_lattice(side, side, g["spacing"], g["thickness"], seed)
+        try:
+            k_n, k_s, _ = calibrated_springs(sample, mat["E"], mat["nu"], mat["formulation"])
+        except ValueError as err:
+            raise SceneError(str(err)) from None
+        return k_n, k_s
+    k = _core.calibrate(mat["E"], mat["nu"], lat.alpha(), FORMULATION[mat["formulation"]])
+    return k.k_n, k.k_s
 
 
 def restrained_particles(scene: dict, lat: _core.Lattice) -> _core.Restraints:
@@ -209,9 +232,9 @@ def build(scene_source, threads: int | None = None) -> Simulation:
     lat = build_lattice(scene)
     mat = scene["material"]
     alpha = lat.alpha()
-    k = _core.calibrate(mat["E"], mat["nu"], alpha, FORMULATION[mat["formulation"]])
     p = _core.ModelParameters()
-    p.k_n, p.k_s, p.density = k.k_n, k.k_s, mat["density"]
+    p.k_n, p.k_s = spring_constants(scene, lat)
+    p.density = mat["density"]
     sol = scene["solver"]
     p.dt_safety = sol["dt_safety"]
     p.dt = sol["dt"] or 0.0  # 0: dt_safety x the stability limit
@@ -254,7 +277,7 @@ def build(scene_source, threads: int | None = None) -> Simulation:
         p.failure_law = _core.FailureLaw.brittle
         if mat["failure_law"] == "softening":
             p.failure_law = _core.FailureLaw.softening
-            p.softening_strain = softening_strain(scene, lat, k.k_n)
+            p.softening_strain = softening_strain(scene, lat, p.k_n)
     restraints = restrained_particles(scene, lat)
     try:
         model = _core.Model(lat, p, restraints, weak)
@@ -262,7 +285,7 @@ def build(scene_source, threads: int | None = None) -> Simulation:
         raise scene_error(err) from err
     if threads or sol.get("threads"):
         model.set_threads(int(threads or sol["threads"]))
-    return Simulation(scene, lat, model, alpha, period, k.k_n, k.k_s, weak)
+    return Simulation(scene, lat, model, alpha, period, p.k_n, p.k_s, weak)
 
 
 def sample_schedule(total_steps: int, samples: int) -> np.ndarray:

@@ -124,6 +124,50 @@ Lattice cubic_lattice(double lx, double ly, double lz, double d) {
   return L;
 }
 
+Lattice packed_lattice(int dim, const std::vector<double>& positions,
+                       const std::vector<std::int32_t>& bonds, double spacing, double thickness,
+                       const double extent[3]) {
+  if (dim != 2 && dim != 3) throw_invalid("packing dimension", dim, "2 or 3");
+  require_range("geometry.spacing (particle size d, m)", spacing, 0.0, INFINITY);
+  if (dim == 2) require_range("geometry.thickness (layer thickness h, m)", thickness, 0.0, INFINITY);
+  if (positions.size() % dim != 0) throw_invalid("packing positions (values)", positions.size(), "a multiple of dim");
+  if (bonds.size() % 2 != 0) throw_invalid("packing bonds (indices)", bonds.size(), "pairs");
+  const std::size_t n = positions.size() / dim;
+  check_size(n);
+  Lattice L;
+  L.dim = dim;
+  L.spacing = spacing;
+  L.thickness = dim == 2 ? thickness : 0.0;
+  L.n[0] = static_cast<int>(n);
+  L.n[1] = L.n[2] = 1;
+  double volume = dim == 2 ? thickness : 1.0;
+  for (int c = 0; c < dim; ++c) {
+    require_range("packing extent (m)", extent[c], 0.0, INFINITY);
+    L.extent[c] = extent[c];
+    volume *= extent[c];
+  }
+  L.volume = volume;
+  for (int c = 0; c < 3; ++c) L.x0[c].assign(n, 0.0);
+  for (std::size_t p = 0; p < n; ++p)
+    for (int c = 0; c < dim; ++c) L.x0[c][p] = positions[p * dim + c];
+  const std::size_t m = bonds.size() / 2;
+  L.bond_i.resize(m);
+  L.bond_j.resize(m);
+  for (std::size_t b = 0; b < m; ++b) {
+    const std::int32_t i = bonds[2 * b], j = bonds[2 * b + 1];
+    if (i < 0 || j < 0 || static_cast<std::size_t>(j) >= n || i >= j)
+      throw_invalid("packing bond (i, j) index", b, "0 <= i < j < number of particles");
+    // The engine's sweeps assume bonds sorted by (i, j) without repeats.
+    if (b > 0 && !(L.bond_i[b - 1] < i || (L.bond_i[b - 1] == i && L.bond_j[b - 1] < j)))
+      throw_invalid("packing bond (i, j) index", b, "bonds sorted by (i, j), no repeats");
+    L.bond_i[b] = i;
+    L.bond_j[b] = j;
+  }
+  for (double l : L.rest_lengths())
+    if (!(l > 0.0)) throw_invalid("packing bond rest length (m)", l, "> 0 (two particles coincide)");
+  return L;
+}
+
 void jitter(Lattice& lattice, double amplitude, std::uint64_t seed) {
   require_range("packing.jitter (fraction of d)", amplitude, 0.0, 0.5, true, false);
   if (amplitude == 0.0) return;

@@ -32,6 +32,15 @@ Lattice hexagonal_lattice(double lx, double ly, double d, double thickness);
 /// neighbours: the l0^2-weighted fabric is isotropic (sum l^2 n_x^4 = 3 sum l^2 n_x^2 n_y^2).
 Lattice cubic_lattice(double lx, double ly, double lz, double d);
 
+/// A packing given by its particles and bonds (e.g. the irregular packing that dlsm.packing builds
+/// with a Delaunay triangulation). positions: N x dim, row-major [m]; bonds: M x 2 particle
+/// indices with i < j, sorted and unique; extent: the domain's size per axis [m]; thickness h of a
+/// 2D plan view (0 in 3D). The volume is the domain's (extent product, times h in 2D), so alpha
+/// (eq 3) is that of the packing as built. n[] holds N along x only (no grid).
+Lattice packed_lattice(int dim, const std::vector<double>& positions,
+                       const std::vector<std::int32_t>& bonds, double spacing, double thickness,
+                       const double extent[3]);
+
 /// Move every particle by a uniform random offset in [-amplitude/2, amplitude/2] d per axis
 /// (in-plane only for 2D); seeded, identical on every platform. amplitude in [0, 0.5).
 void jitter(Lattice& lattice, double amplitude, std::uint64_t seed);
