@@ -11,7 +11,8 @@ numerics: {solver.relax_periods: 1.0}   # a shorter relaxation after the drying 
 
 # The studies CI runs (the other speed-against-error studies are left to the full run).
 only_studies: [free_bar, bar, plate, sizes, plate_r0, sizes_r0, plate_12mm, plate_12mm_r0, kappa, se_tau,
-               se_hold, qs_damping, conv_bar, conv_bar_paper, conv_plate, conv_plate_paper]
+               se_hold, qs_damping, conv_bar, conv_bar_paper, conv_plate, conv_plate_paper, packing,
+               sizes_law]
 
 studies:
   free_bar: {seeds: 1, set: {geometry.spacing: 0.004, geometry.length: 0.1, output.frames: 5}}
@@ -28,6 +29,11 @@ studies:
     seeds: 1
     set: {geometry.length: 0.06, geometry.width: 0.06}
     sweep: {geometry.spacing: [0.006, 0.003, 0.002]}
+  packing: {seeds: 2, set: {geometry.length: 0.06, geometry.width: 0.06}}
+  sizes_law:
+    seeds: 2
+    set: {geometry.length: 0.06, geometry.width: 0.06}
+    sweep: {heterogeneity.correlation_length: [0.004, 0.008, 0.016]}
   kappa: {seeds: 2, set: {geometry.length: 0.1}}
   se_tau:
     seeds: 1

@@ -80,6 +80,30 @@ studies:
     sweep:
       geometry.spacing: [0.006, 0.003, 0.002, 0.001]
 
+  # Crack directions against the packing (issue 16 item 4): Fig 11's plate, 150 x 150 mm at
+  # d = 2 mm, on the regular (hexagonal, jittered as in Fig 11) and the irregular packing
+  # (Poisson-disk particles, Delaunay bonds, springs from the patch test), same seeds, both at
+  # nu = 0.25 (the irregular packing reaches at most nu = 0.29 with k_s >= 0, so Fig 11's 0.3 is
+  # out of its reach). A quarter of the plate: on the whole one an irregular run takes 10 min (its
+  # failures come one by one, so the drying is held 4 times longer than on the lattice).
+  packing:
+    scene: config/scenes/plate_2d.yaml
+    seeds: 6
+    set: {geometry.spacing: 0.002, geometry.length: 0.15, geometry.width: 0.15, material.nu: 0.25}
+    table:
+      - {packing.kind: regular, packing.jitter: 0.05}
+      - {packing.kind: irregular, packing.jitter: 0.0}
+
+  # Fig 11 a second time, in the fracture-energy law (issue 16): the particle spacing stays at
+  # d = 2 mm (resolution) and the physical length of the heterogeneity, the correlation length
+  # of the weak bonds' random field, is swept in its place (G_f as in the convergence study).
+  sizes_law:
+    scene: config/scenes/plate_2d.yaml
+    seeds: 4
+    set: {geometry.spacing: 0.002, material.failure_law: softening, material.fracture_energy: 1.0}
+    sweep:
+      heterogeneity.correlation_length: [0.004, 0.008, 0.016, 0.032]
+
   kappa:                      # "Add a sweep" example: the weak-bond air-entry factor kappa
     scene: config/scenes/restrained_bar.yaml
     seeds: 5
@@ -182,6 +206,22 @@ controls:
 # The air-entry margin of every crack scene (claim C2's diagnostic): each r = 0 sweep point of these
 # studies run with failure off; its peak effective strain over air entry, in the report.
 air_entry_margin: [bar, plate_r0, plate_12mm_r0, sizes_r0]
+
+# Crack directions against the packing (figure orientation, paper/orientation.csv): the lattice
+# harmonic of the crack directions in these studies; packing_study's regular and irregular
+# packings are compared.
+orientation:
+  studies: [packing, sizes, plate]
+  packing_study: packing
+
+# Fig 11 twice (report section "Particle size: resolution or physics?"): the crack statistics'
+# trend against the spacing d in paper mode (`paper`, swept in geometry.spacing) and against the
+# heterogeneity's correlation length in the fracture-energy law (`law`), each by Page's trend
+# test over seeds.
+particle_size:
+  paper: sizes
+  law: sizes_law
+  metrics: [net_density_per_m, net_n_cells, net_mean_cell_area_m2]
 
 # The thickness series (claim C9, cell area against layer thickness, against drying experiments):
 # the same plate at increasing geometry.thickness, each with its r = 0 control (which joins C2).

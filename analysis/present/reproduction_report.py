@@ -23,6 +23,8 @@ from dlsm.analysis.present.numerics_report import (
 from dlsm.analysis.present.report import CAPTIONS, build_report, crack_metrics_note
 from dlsm.analysis.study.claims import EARLIER_RULES, evaluate_claims, write_claims_csv
 from dlsm.analysis.study.convergence import convergence as convergence_result
+from dlsm.analysis.study.orientation import orientation_lines, orientation_study
+from dlsm.analysis.study.particle_size import particle_size_lines, particle_size_study
 from dlsm.analysis.study.quasi_static import damping_dependence, damping_dependence_text
 from dlsm.analysis.study.speed_error import KNOBS, PURPOSES
 from dlsm.dataset import load_run
@@ -132,6 +134,9 @@ def model_line(scene: dict) -> str:
                 else "brittle springs (the paper's rule)")
     shear = ("k_s = 0: a central-force lattice with no DLSM shear spring" if abs(ratio) < 1e-12
              else f"k_s = {ratio:.3g} k_n (DLSM shear springs on)")
+    if packing.get("kind") == "irregular":
+        return (f" Model: {law_text}; 2D irregular packing (Poisson-disk particles, Delaunay bonds; "
+                f"k_n and k_s from the patch test); nu = {nu:g}.")
     return f" Model: {law_text}; {lattice}, jitter {jitter:g} d; nu = {nu:g}, {shear}."
 
 
@@ -185,7 +190,8 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
                 scenes: dict, sweeps: dict, parameter_sources_path, speed_error_table=None,
                 simplifications_table=None, controls: dict | None = None,
                 claim_settings: dict | None = None, quasi_static: dict | None = None,
-                convergence: dict | None = None, thickness_series=(), air_entry_paths=()) -> Path:
+                convergence: dict | None = None, thickness_series=(), air_entry_paths=(),
+                orientation: dict | None = None, particle_size: dict | None = None) -> Path:
     """Decide the claims, write claims.csv and the report.
 
     Parameters
@@ -213,6 +219,12 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
         spacing from each study's scene.
     air_entry_paths : sequence of path, optional
         JSON records of dlsm.workflow.steps.air_entry_case (the section on C2's air-entry margin).
+    orientation : dict, optional
+        The workflow config's ``orientation`` ({studies, packing_study}): the section on crack
+        directions against the packing (dlsm.analysis.study.orientation).
+    particle_size : dict, optional
+        The workflow config's ``particle_size`` ({paper, law, metrics}): Fig 11 twice
+        (dlsm.analysis.study.particle_size).
     """
     datasets = {Path(p).stem: load_run(p) for p in dataset_paths}
     runs = lambda study: [str(p) for p in datasets[study].run_path.values.ravel() if str(p)]  # noqa: E731
@@ -272,6 +284,14 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
     if conv_result:
         notes.setdefault("sections", []).append(("Convergence: the coarsest spacing each statistic allows",
                                                  coarsest_spacing_lines(conv_result, conv["tolerance"])))
+    size = particle_size or {}
+    if size.get("paper") in datasets and size.get("law") in datasets:
+        trends = particle_size_study(datasets[size["paper"]], datasets[size["law"]], list(size["metrics"]))
+        notes.setdefault("sections", []).append(("Particle size: resolution or physics?", particle_size_lines(trends)))
+    orient = orientation or {}
+    if orient.get("studies") and all(s in datasets for s in orient["studies"]):
+        result = orientation_study(datasets, scenes, list(orient["studies"]), orient.get("packing_study"))
+        notes.setdefault("sections", []).append(("Crack directions and the packing", orientation_lines(result)))
     if air_entry_paths:
         notes.setdefault("sections", []).append(
             ("Air-entry margin of each crack scene (C2)",

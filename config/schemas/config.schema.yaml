@@ -73,6 +73,23 @@ properties:
     type: array
     description: studies whose r = 0 sweep points get the air-entry margin (claim C2's diagnostic)
     items: {type: string}
+  particle_size:
+    type: object
+    description: Fig 11 twice, the crack statistics' trend against d in paper mode and against the heterogeneity length in the fracture-energy law
+    additionalProperties: false
+    required: [paper, law, metrics]
+    properties:
+      paper: {type: string}
+      law: {type: string}
+      metrics: {type: array, items: {type: string}, minItems: 1}
+  orientation:
+    type: object
+    description: crack directions against the packing (figure orientation); packing_study's regular and irregular packings are compared
+    additionalProperties: false
+    required: [studies]
+    properties:
+      studies: {type: array, items: {type: string}, minItems: 1}
+      packing_study: {type: string}
   thickness_series:
     type: array
     description: the same plate at increasing thickness (claim C9), each study with its optional r = 0 control

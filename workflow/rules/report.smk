@@ -4,7 +4,9 @@ rule report:
         figures=[f"{FIGS}/{f}.png" for f in ("fig03", "fig08", "fig09", "fig10", "fig11")]
         + [f"{FIGS}/sweep_{s}.png" for s in config.get("extra", [])]
         + ([f"{FIGS}/speed_error.png"] if config.get("speed_error") else [])
-        + ([f"{FIGS}/convergence.png"] if config.get("convergence") else []),
+        + ([f"{FIGS}/convergence.png"] if config.get("convergence") else [])
+        + ([f"{FIGS}/orientation.png"] if config.get("orientation") else [])
+        + ([f"{FIGS}/particle_size.png"] if config.get("particle_size") else []),
         datasets=[f"{RESULTS}/datasets/{s}.nc" for s in config["studies"]],
         calibration=f"{RESULTS}/calibration.yaml",
         air_entry=air_entry_files(),
@@ -23,6 +25,8 @@ rule report:
         claims=config.get("claims") or {},
         quasi_static=config.get("quasi_static") or {},
         convergence=config.get("convergence") or {},
+        orientation=config.get("orientation") or {},
+        particle_size=config.get("particle_size") or {},
         thickness_series=config.get("thickness_series") or [],
         studies=config["studies"],
         extra=config.get("extra", []),

@@ -17,6 +17,8 @@ make_report(
     claim_settings=dict(snakemake.params.claims),
     quasi_static=dict(snakemake.params.quasi_static),
     convergence=dict(snakemake.params.convergence),
+    orientation=dict(snakemake.params.orientation),
+    particle_size=dict(snakemake.params.particle_size),
     thickness_series=[dict(e) for e in snakemake.params.thickness_series],
     air_entry_paths=list(snakemake.input.air_entry),
     scenes={name: scene_for_case(spec["scene"], None, spec.get("set") or {}) for name, spec in studies.items()},

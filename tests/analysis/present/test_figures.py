@@ -224,8 +224,10 @@ def test_run_network_is_the_per_run_metric(data):
     """The networks the figures draw are the ones the per-run metrics measure (2D and 3D)."""
     for path in (data.bar[0.5, 1], data.plate[0]):
         run = load_run(path)
+        metrics = network_metrics(run)
         assert {f"net_{k}": v for k, v in run_network(run).as_dict().items()} == pytest.approx(
-            network_metrics(run), nan_ok=True)
+            {k: v for k, v in metrics.items() if k.startswith("net_")}, nan_ok=True)
+        assert any(k.startswith("orient_anisotropy_") for k in metrics)  # and its crack directions
 
 
 def test_fig10_and_fig11_draw_the_r0_controls_beside_the_runs(data):
