@@ -12,7 +12,7 @@ numerics: {solver.relax_periods: 1.0}   # a shorter relaxation after the drying 
 # The studies CI runs (the other speed-against-error studies are left to the full run).
 only_studies: [free_bar, bar, plate, sizes, plate_r0, sizes_r0, plate_12mm, plate_12mm_r0, kappa, se_tau,
                se_hold, qs_damping, conv_bar, conv_bar_paper, conv_plate, conv_plate_paper, packing,
-               sizes_law]
+               sizes_law, bar_friction, plate_walls]
 
 studies:
   free_bar: {seeds: 1, set: {geometry.spacing: 0.004, geometry.length: 0.1, output.frames: 5}}
@@ -30,6 +30,8 @@ studies:
     set: {geometry.length: 0.06, geometry.width: 0.06}
     sweep: {geometry.spacing: [0.006, 0.003, 0.002]}
   packing: {seeds: 2, set: {geometry.length: 0.06, geometry.width: 0.06}}
+  bar_friction: {seeds: 2, set: {geometry.length: 0.1}, sweep: {restraint.base.friction.strength: [0.0, 300.0, 1000.0]}}
+  plate_walls: {seeds: 2, set: {geometry.length: 0.06, geometry.width: 0.06}, sweep: {restraint.walls.strength: [100.0, 10000.0, 1.0e6]}}
   sizes_law:
     seeds: 2
     set: {geometry.length: 0.06, geometry.width: 0.06}

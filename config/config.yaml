@@ -104,6 +104,25 @@ studies:
     sweep:
       heterogeneity.correlation_length: [0.004, 0.008, 0.016, 0.032]
 
+  # The experiments' boundary conditions that the paper does not give (issue 17 item 2), varied:
+  # friction and adhesion of the bar's soil on the mould floor between the notches (Peron et al.
+  # 2009 describe a notched base; the scene's default lets the soil slide freely there), from 0
+  # to 1 kPa (self-weight alone gives rho g h = 228 Pa of normal stress at h = 12 mm, so Coulomb
+  # friction with mu = 0.3-0.5 gives 70-115 Pa; the rest is adhesion), and the adhesion of the
+  # plate to its mould walls (the scene's default: 1 MPa, perfectly bonded) from 100 Pa.
+  bar_friction:
+    scene: config/scenes/restrained_bar.yaml
+    seeds: 5
+    set: {heterogeneity.random_ratio: 0.10, restraint.base.friction.stiffness: 2.0e6}
+    sweep:
+      restraint.base.friction.strength: [0.0, 100.0, 300.0, 1000.0]
+  plate_walls:
+    scene: config/scenes/plate_2d.yaml
+    seeds: 6
+    set: {geometry.spacing: 0.003}
+    sweep:
+      restraint.walls.strength: [100.0, 1000.0, 10000.0, 1.0e6]
+
   kappa:                      # "Add a sweep" example: the weak-bond air-entry factor kappa
     scene: config/scenes/restrained_bar.yaml
     seeds: 5
@@ -213,6 +232,13 @@ air_entry_margin: [bar, plate_r0, plate_12mm_r0, sizes_r0]
 orientation:
   studies: [packing, sizes, plate]
   packing_study: packing
+
+# Boundary conditions the paper does not give (report section "Boundary conditions the paper
+# does not give", figure boundary_conditions): each study's trend of these metrics along its one
+# swept restraint parameter, by Page's trend test over seeds.
+boundary_conditions:
+  - {study: bar_friction, metrics: [graph_n_cracks, net_n_segments, net_n_cells, first_crack_offset_from_middle]}
+  - {study: plate_walls, metrics: [first_crack_corner_distance, net_n_cells, net_n_junctions]}
 
 # Fig 11 twice (report section "Particle size: resolution or physics?"): the crack statistics'
 # trend against the spacing d in paper mode (`paper`, swept in geometry.spacing) and against the

@@ -22,6 +22,7 @@ from dlsm.analysis.present.numerics_report import (
 )
 from dlsm.analysis.present.report import CAPTIONS, build_report, crack_metrics_note
 from dlsm.analysis.study.claims import EARLIER_RULES, evaluate_claims, write_claims_csv
+from dlsm.analysis.study.boundary_conditions import boundary_lines, boundary_study
 from dlsm.analysis.study.convergence import convergence as convergence_result
 from dlsm.analysis.study.orientation import orientation_lines, orientation_study
 from dlsm.analysis.study.particle_size import particle_size_lines, particle_size_study
@@ -191,7 +192,8 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
                 simplifications_table=None, controls: dict | None = None,
                 claim_settings: dict | None = None, quasi_static: dict | None = None,
                 convergence: dict | None = None, thickness_series=(), air_entry_paths=(),
-                orientation: dict | None = None, particle_size: dict | None = None) -> Path:
+                orientation: dict | None = None, particle_size: dict | None = None,
+                boundary_conditions=()) -> Path:
     """Decide the claims, write claims.csv and the report.
 
     Parameters
@@ -225,6 +227,9 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
     particle_size : dict, optional
         The workflow config's ``particle_size`` ({paper, law, metrics}): Fig 11 twice
         (dlsm.analysis.study.particle_size).
+    boundary_conditions : sequence of dict, optional
+        The workflow config's ``boundary_conditions`` ({study, metrics}): the section on restraint
+        parameters the paper does not give (dlsm.analysis.study.boundary_conditions).
     """
     datasets = {Path(p).stem: load_run(p) for p in dataset_paths}
     runs = lambda study: [str(p) for p in datasets[study].run_path.values.ravel() if str(p)]  # noqa: E731
@@ -288,6 +293,10 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
     if size.get("paper") in datasets and size.get("law") in datasets:
         trends = particle_size_study(datasets[size["paper"]], datasets[size["law"]], list(size["metrics"]))
         notes.setdefault("sections", []).append(("Particle size: resolution or physics?", particle_size_lines(trends)))
+    bc = [e for e in boundary_conditions or () if e["study"] in datasets]
+    if bc:
+        notes.setdefault("sections", []).append(("Boundary conditions the paper does not give",
+                                                 boundary_lines(boundary_study(datasets, bc))))
     orient = orientation or {}
     if orient.get("studies") and all(s in datasets for s in orient["studies"]):
         result = orientation_study(datasets, scenes, list(orient["studies"]), orient.get("packing_study"))

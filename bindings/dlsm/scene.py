@@ -165,14 +165,14 @@ def validate_scene(raw: dict, place: str = "scene") -> dict:
         s.pop("drying")
     # Type and range of every key the table describes; REQUIRED keys of present sections must be
     # given (the drying section's keys only when it is present).
+    optional = {path for path, entry in schema.walk() if isinstance(entry, Section) and not entry.required}
     for path, entry in schema.walk():
         if isinstance(entry, Section):
             continue
-        top = path.split(".")[0]
-        if top == "drying" and not has_drying:
-            continue
-        if path.startswith("restraint.") and _get(s, ".".join(path.split(".")[:2])) is None:
-            continue
+        parts = path.split(".")
+        prefixes = [".".join(parts[:k]) for k in range(1, len(parts))]
+        if any(p in optional and _get(s, p) is None for p in prefixes):
+            continue  # a key of an optional section that is absent (no drying, no walls, ...)
         _check(s, path, entry, required=entry.default is REQUIRED)
     _cross_rules(s, has_drying)
     return s
@@ -220,6 +220,9 @@ def _cross_rules(s: dict, has_drying: bool) -> None:
         if pk["jitter"] != 0.0:
             raise bad("packing.jitter", pk["jitter"], "0 for packing.kind = irregular (its positions are random already)")
     base = s["restraint"].get("base")
+    if isinstance(base, dict) and base.get("friction") and base.get("region") != "notches":
+        raise bad("restraint.base.friction", "set", "only with restraint.base.region = notches (the floor "
+                  "between the notches; other regions set their own stiffness and strength)")
     if isinstance(base, dict) and base.get("region") == "notches":
         for k in ("notch_spacing", "notch_width"):
             if base.get(k) is None:

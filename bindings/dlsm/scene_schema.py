@@ -140,6 +140,13 @@ SCENE = Section("a scene", {
             "stiffness": Key("number", "spring stiffness per unit plan area", "Pa/m", lo=0, lo_open=False),
             "strength": Key("number", "shear strength per unit plan area", "Pa", lo=0, lo_open=False,
                             hi_open=False),
+            "friction": Section("the floor between the notches (region notches only): elastic-plastic springs "
+                                "in the plane, the soil's friction and adhesion on the mould's floor; absent: "
+                                "the soil slides freely between the notches", {
+                "stiffness": Key("number", "spring stiffness per unit plan area", "Pa/m", lo=0, lo_open=False),
+                "strength": Key("number", "shear strength (friction plus adhesion) per unit plan area", "Pa",
+                                lo=0, lo_open=False, hi_open=False),
+            }, required=False),
         }, required=False),
         "walls": Section("springs to the four mould walls (they win over the base)", {
             "stiffness": Key("number", "spring stiffness per unit wall contact area", "Pa/m", lo=0, lo_open=False),

@@ -103,13 +103,19 @@ def restraint_arrays(scene: dict, lat: _core.Lattice):
             centres = np.arange(0.0, ext[0] + 0.5 * sp, sp)
             centres[-1] = min(centres[-1], ext[0])
             sel = np.min(np.abs(x[:, None] - centres[None, :]), axis=1) <= 0.5 * wd
-        if dim == 3:
-            sel &= x0[:, 2] < d  # bottom layer only
-        idx = np.flatnonzero(sel & ~on_wall)
+        bottom = x0[:, 2] < d if dim == 3 else np.ones(len(x), bool)  # 3D: the bottom layer only
+        idx = np.flatnonzero(sel & bottom & ~on_wall)
         parts.append(idx)
         stiff.append(np.full(len(idx), base["stiffness"] * area))
         cap.append(np.full(len(idx), base["strength"] * area))
         mask.append(np.full(len(idx), 0b001 if base.get("components", "xy") == "x" else 0b011, np.uint8))
+        friction = base.get("friction")
+        if friction and base["region"] == "notches":  # the floor between the notches, in plane
+            idx = np.flatnonzero(~sel & bottom & ~on_wall)
+            parts.append(idx)
+            stiff.append(np.full(len(idx), friction["stiffness"] * area))
+            cap.append(np.full(len(idx), friction["strength"] * area))
+            mask.append(np.full(len(idx), 0b011, np.uint8))
     if not parts:
         return None
     return (np.concatenate(parts).astype(np.int32), np.concatenate(stiff), np.concatenate(cap),

@@ -73,6 +73,16 @@ properties:
     type: array
     description: studies whose r = 0 sweep points get the air-entry margin (claim C2's diagnostic)
     items: {type: string}
+  boundary_conditions:
+    type: array
+    description: studies swept in one restraint parameter the paper does not give, with the metrics whose trends are tested
+    items:
+      type: object
+      additionalProperties: false
+      required: [study, metrics]
+      properties:
+        study: {type: string}
+        metrics: {type: array, items: {type: string}, minItems: 1}
   particle_size:
     type: object
     description: Fig 11 twice, the crack statistics' trend against d in paper mode and against the heterogeneity length in the fracture-energy law

@@ -6,7 +6,8 @@ rule report:
         + ([f"{FIGS}/speed_error.png"] if config.get("speed_error") else [])
         + ([f"{FIGS}/convergence.png"] if config.get("convergence") else [])
         + ([f"{FIGS}/orientation.png"] if config.get("orientation") else [])
-        + ([f"{FIGS}/particle_size.png"] if config.get("particle_size") else []),
+        + ([f"{FIGS}/particle_size.png"] if config.get("particle_size") else [])
+        + ([f"{FIGS}/boundary_conditions.png"] if config.get("boundary_conditions") else []),
         datasets=[f"{RESULTS}/datasets/{s}.nc" for s in config["studies"]],
         calibration=f"{RESULTS}/calibration.yaml",
         air_entry=air_entry_files(),
@@ -27,6 +28,7 @@ rule report:
         convergence=config.get("convergence") or {},
         orientation=config.get("orientation") or {},
         particle_size=config.get("particle_size") or {},
+        boundary_conditions=config.get("boundary_conditions") or [],
         thickness_series=config.get("thickness_series") or [],
         studies=config["studies"],
         extra=config.get("extra", []),

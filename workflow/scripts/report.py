@@ -19,6 +19,7 @@ make_report(
     convergence=dict(snakemake.params.convergence),
     orientation=dict(snakemake.params.orientation),
     particle_size=dict(snakemake.params.particle_size),
+    boundary_conditions=[dict(e) for e in snakemake.params.boundary_conditions],
     thickness_series=[dict(e) for e in snakemake.params.thickness_series],
     air_entry_paths=list(snakemake.input.air_entry),
     scenes={name: scene_for_case(spec["scene"], None, spec.get("set") or {}) for name, spec in studies.items()},

@@ -21,7 +21,7 @@ from ..errors import SceneError
 
 TOP_LEVEL = ("results", "figures", "report", "threads", "calibration", "numerics", "crack_network", "studies",
              "only_studies", "paper", "controls", "claims", "quasi_static",
-             "convergence", "orientation", "particle_size", "thickness_series", "air_entry_margin", "extra", "speed_error")
+             "convergence", "orientation", "particle_size", "boundary_conditions", "thickness_series", "air_entry_margin", "extra", "speed_error")
 STUDY_KEYS = ("scene", "seeds", "set", "sweep", "table")
 SCHEMA_FILE = "config/schemas/config.schema.yaml"
 
@@ -107,6 +107,7 @@ def check_config(config: dict, root: str | Path = ".") -> None:
     for pair in ((config.get("convergence") or {}).get("scenes") or {}).values():
         uses += [pair.get("law"), pair.get("paper")]
     uses += list(config.get("air_entry_margin") or [])
+    uses += [entry.get("study") for entry in config.get("boundary_conditions") or []]
     size = config.get("particle_size") or {}
     uses += [size[k] for k in ("paper", "law") if size.get(k)]
     orientation = config.get("orientation") or {}
@@ -124,7 +125,7 @@ def check_config(config: dict, root: str | Path = ".") -> None:
     for name in uses:
         if name not in active:
             raise SceneError(f"workflow config: study {name!r} is used (paper, controls, quasi_static, "
-                             "convergence, orientation, particle_size, thickness_series, air_entry_margin, extra or speed_error) but not in only_studies")
+                             "convergence, orientation, particle_size, boundary_conditions, thickness_series, air_entry_margin, extra or speed_error) but not in only_studies")
     jsonschema.validate(config, config_schema(root))
 
 

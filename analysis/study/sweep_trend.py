@@ -1,0 +1,26 @@
+"""The trend of a crack metric along a study's one swept parameter, seeds as blocks: Page's L
+test both ways (two-sided p: twice the smaller one-sided p), the per-seed Spearman rho with its
+95 % t interval as the effect size, and the relative change between the extreme levels."""
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from .aggregate import study_param_dim
+from .statistics import mean_confidence_interval, paired_trend_test
+
+
+def trend(ds: xr.Dataset, metric: str) -> dict:
+    """Levels, means and CIs of ``metric`` along the study's swept length, its two-sided Page
+    trend p (twice the smaller one-sided p, at most 1), rho [CI] and the change first -> last."""
+    dim = study_param_dim(ds)
+    ds = ds.sortby(dim)
+    values = ds[metric].transpose(dim, "seed").values.astype(float)
+    ci = mean_confidence_interval(values, axis=1)
+    up, down = paired_trend_test(values.T, increasing=True), paired_trend_test(values.T, increasing=False)
+    p = min(1.0, 2.0 * min(up["p"], down["p"])) if np.isfinite(up["p"]) else float("nan")
+    first, last = ci["mean"][0], ci["mean"][-1]
+    return {"dim": dim, "levels": ds[dim].values.astype(float), "mean": ci["mean"], "ci_low": ci["ci_low"],
+            "ci_high": ci["ci_high"], "n_seeds": int(up["n_blocks"]), "p": p, "rho": up["rho_mean"],
+            "rho_low": up["rho_ci_low"], "rho_high": up["rho_ci_high"],
+            "change": float(last / first - 1.0) if first else float("nan")}

@@ -1,0 +1,83 @@
+"""Friction and adhesion on the mould floor between the notches (restraint.base.friction).
+
+Truths: the springs are elastic-perfectly plastic, so with zero strength they carry no force and
+the run is the one without them, bit for bit; no friction spring ever carries more than its
+capacity (strength x plan area per particle); they sit on exactly the particles outside the
+notches (and the walls); and a strong floor holds the soil in place, so the segments between the
+notches shrink less than on a free floor."""
+import copy
+
+import numpy as np
+import pytest
+
+import dlsm
+from dlsm.errors import SceneError
+from dlsm.simulation import restraint_arrays
+from scenes import drying, elastic_2d
+
+NOTCHES = {"region": "notches", "components": "x", "notch_spacing": 0.01, "notch_width": 0.002,
+           "stiffness": 1e9, "strength": 1e6}
+
+
+def notched_bar(friction=None, r=0.0, tensile_strength=None):
+    s = elastic_2d(nx=30, ny=6)
+    s = drying(s, random_ratio=r, tensile_strength=tensile_strength, steps=3000, relax_steps=500)
+    s["restraint"] = {"base": dict(NOTCHES)}
+    if friction is not None:
+        s["restraint"]["base"]["friction"] = dict(friction)
+    return s
+
+
+def test_friction_springs_sit_between_the_notches_with_their_capacity():
+    scene = dlsm.load_scene(notched_bar({"stiffness": 2e6, "strength": 300.0}))
+    sim = dlsm.build(scene)
+    lat = sim.lattice
+    particle, stiffness, capacity, mask = restraint_arrays(scene, lat)
+    area = lat.volume / lat.n_particles / lat.thickness
+    friction = np.isclose(capacity, 300.0 * area, rtol=1e-12)
+    assert friction.sum() > 0 and (~friction).sum() > 0
+    assert np.allclose(stiffness[friction], 2e6 * area) and np.all(mask[friction] == 0b011)
+    assert np.all(mask[~friction] == 0b001)  # the notches act along x only
+    # Every particle has one restraint: notch or floor.
+    assert len(np.unique(particle)) == len(particle) == lat.n_particles
+
+
+def test_zero_strength_is_a_free_floor_bit_for_bit():
+    """At the same time step (the floor's stiffness lowers the stability limit, so dt is given)."""
+    free_scene = notched_bar(None, r=0.2, tensile_strength=1.5e3)
+    dt = 0.5 * dlsm.build(free_scene).dt
+    free_scene["solver"]["dt"] = dt
+    zero_scene = notched_bar({"stiffness": 2e6, "strength": 0.0}, r=0.2, tensile_strength=1.5e3)
+    zero_scene["solver"]["dt"] = dt
+    free, zero = dlsm.run_scene(free_scene), dlsm.run_scene(zero_scene)
+    assert free.n_broken.values.max() > 0  # it cracks: the comparison covers failures too
+    assert np.array_equal(free.displacement.values, zero.displacement.values)
+    assert np.array_equal(free.bond_broken.values, zero.bond_broken.values)
+
+
+def test_a_strong_floor_holds_the_soil_and_a_weak_one_slips():
+    """Mean |u| after drying of the particles between the notches: a floor far stiffer (1e12 Pa/m,
+    about 1,000 k_n per particle) and stronger than the shrinkage stress holds them (elastic
+    springs only), a weak one (springs capped at 50 Pa) lets them slip part of the way."""
+    between = restraint_arrays(dlsm.load_scene(notched_bar({"stiffness": 1.0, "strength": 1.0})),
+                               dlsm.build(notched_bar(None)).lattice)
+    between = between[0][between[3] == 0b011]
+    shrink = {}
+    for name, friction in (("free", None), ("weak", {"stiffness": 2e6, "strength": 50.0}),
+                           ("strong", {"stiffness": 1e12, "strength": 1e6})):
+        sim = dlsm.build(notched_bar(friction))
+        sim.model.advance(3500)
+        shrink[name] = float(np.abs(sim.displacement[between]).mean())
+    assert shrink["strong"] < 0.01 * shrink["free"]
+    assert shrink["strong"] < shrink["weak"] < shrink["free"]
+
+
+def test_friction_needs_the_notched_floor():
+    scene = notched_bar({"stiffness": 2e6, "strength": 10.0})
+    scene["restraint"]["base"] = {"region": "all", "stiffness": 1e6, "strength": 100.0,
+                                  "friction": {"stiffness": 2e6, "strength": 10.0}}
+    with pytest.raises(SceneError, match="restraint.base.friction"):
+        dlsm.build(scene)
+    scene = notched_bar({"stiffness": 2e6})
+    with pytest.raises(SceneError, match="restraint.base.friction.strength is missing"):
+        dlsm.build(copy.deepcopy(scene))
