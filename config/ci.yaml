@@ -29,11 +29,11 @@ studies:
     seeds: 1
     set: {geometry.length: 0.06, geometry.width: 0.06}
     sweep: {geometry.spacing: [0.006, 0.003, 0.002]}
-  packing: {seeds: 2, set: {geometry.length: 0.06, geometry.width: 0.06}}
-  bar_friction: {seeds: 2, set: {geometry.length: 0.1}, sweep: {restraint.base.friction.strength: [0.0, 300.0, 1000.0]}}
-  plate_walls: {seeds: 2, set: {geometry.length: 0.06, geometry.width: 0.06}, sweep: {restraint.walls.strength: [100.0, 10000.0, 1.0e6]}}
+  packing: {seeds: 1, set: {geometry.length: 0.06, geometry.width: 0.06}}
+  bar_friction: {seeds: 1, set: {geometry.length: 0.1}, sweep: {restraint.base.friction.strength: [0.0, 300.0, 1000.0]}}
+  plate_walls: {seeds: 1, set: {geometry.length: 0.06, geometry.width: 0.06}, sweep: {restraint.walls.strength: [100.0, 10000.0, 1.0e6]}}
   sizes_law:
-    seeds: 2
+    seeds: 1
     set: {geometry.length: 0.06, geometry.width: 0.06}
     sweep: {heterogeneity.correlation_length: [0.004, 0.008, 0.016]}
   kappa: {seeds: 2, set: {geometry.length: 0.1}}

@@ -72,7 +72,8 @@ WHY = {
           "the integrator or the drying law is wrong",
     "C6": "with the paper's brittle rule a spring breaks at a fixed strain and dissipates an energy that scales "
           "with d, so the spacing is the lattice resolution and a trend with d measures mesh dependence, not "
-          "the physics of pore size (docs/claims.md)",
+          "the physics of pore size (docs/claims.md); the report's section 'Particle size: resolution or "
+          "physics?' runs Fig 11 again in the fracture-energy law with the heterogeneity length swept instead",
     "C7": "a weak bond's air-entry stress kappa sigma_s* equals the tensile strength by the calibration, so its "
           "water bond fails before its spring by construction",
 }

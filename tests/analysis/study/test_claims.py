@@ -296,3 +296,17 @@ def test_the_thickness_series_control_joins_c2():
     series[1] = series[1][:3] + (control,)
     row = evaluate_claims(None, None, None, None, thickness_series=series)[1]
     assert row["holds"] is False and "3D plate h = 12 mm: r = 0 runs with a broken spring 1 of 2" in row["measured"]
+
+
+def test_c9_reference_exponent_is_the_one_on_record_in_config_experiments():
+    """The default reference of C9 is the quoted exponent of config/experiments (a consistency
+    check between the code's default and the documented source)."""
+    import csv
+    from pathlib import Path
+
+    from dlsm.analysis.study.claims import DEFAULTS
+
+    rows = {r["id"]: r for r in csv.DictReader((Path(__file__).parents[3] / "config" / "experiments"
+                                                / "published_trends.csv").open())}
+    assert float(rows["ma2019_cell_area"]["exponent"]) == pytest.approx(DEFAULTS["c9_exponent"], abs=1e-4)
+    assert "claim C9" in rows["ma2019_cell_area"]["used_by"]
