@@ -15,8 +15,8 @@ from dlsm import _core
 from dlsm.analysis.measure.crack_orientation import harmonic_amplitude
 from dlsm.errors import SceneError
 from dlsm.packing import RADIUS_PER_D, bond_angles, irregular_lattice
-from dlsm.studies.patch_test import (calibrated_springs, moduli, patch_sample, relaxed_stiffness,
-                                     stiffness_tensor)
+from dlsm.studies.patch_test import (calibrated_springs, elastic_model, moduli, patch_sample,
+                                     relaxed_stiffness, stiffness_matrix, stiffness_tensor)
 from scenes import drying, irregular_2d
 
 E = 1.0e5
@@ -73,12 +73,15 @@ def test_relaxed_patch_test_recovers_the_hexagonal_lattice_constants(nu):
 
 
 def test_stiffness_is_linear_in_the_springs_but_relaxed_C_is_not():
-    """K = k_n K_n + k_s K_s (consistency check of the decomposition); the relaxed C of an
-    irregular packing is not linear in them, which is why the calibration iterates."""
-    lat = irregular_lattice(0.015, 0.015, 1e-3, H, seed=7)
+    """The engine's K is k_n K_n + k_s K_s (checked on a model built with both springs against the
+    parts the patch sample assembles); the relaxed C of an irregular packing is not linear in
+    them, which is why the calibration iterates."""
+    lat = irregular_lattice(0.012, 0.012, 1e-3, H, seed=7)
     sample = patch_sample(lat)
+    K = stiffness_matrix(elastic_model(lat, 1.2, 0.5))
+    combined = (1.2 * sample.K_n + 0.5 * sample.K_s).toarray()
+    assert np.abs(K - combined).max() < 1e-9 * np.abs(K).max()
     C = relaxed_stiffness(sample, 1.2, 0.5)
-    assert np.allclose(C, stiffness_tensor(lat, 1.2, 0.5), rtol=1e-6)
     A, B = relaxed_stiffness(sample, 1.0, 0.0), relaxed_stiffness(sample, 1.0, 1.0) - relaxed_stiffness(sample, 1.0, 0.0)
     assert np.abs(C - (1.2 * A + 0.5 * B)).max() > 1e-3 * np.abs(C).max()
 
@@ -88,23 +91,26 @@ def test_eqs_1_2_overestimate_the_irregular_packing_and_the_patch_test_corrects_
     sample = irregular_lattice(30 * d, 30 * d, d, H, seed=11)
     k = _core.calibrate(E, nu, sample.alpha(), _core.Formulation.plane_stress)
     assumed = moduli(stiffness_tensor(sample, k.k_n, k.k_s), "plane_stress")
-    # Measured (2026-12-17): E 0.89 E and nu 0.25 -> 0.21-0.22; disorder softens the packing.
-    assert assumed.E < 0.95 * E
+    # Measured (2026-12-17): E 0.89 E and nu 0.25 -> 0.21; disorder softens the packing.
+    assert assumed.E < 0.95 * E and assumed.nu < 0.23
     k_n, k_s, central = calibrated_springs(sample, E, nu, "plane_stress")
     assert k_s > 0 and central.nu > nu
     own = moduli(stiffness_tensor(sample, k_n, k_s), "plane_stress")
     assert own.E == pytest.approx(E, rel=1e-6) and own.nu == pytest.approx(nu, abs=1e-6)
-    # The springs carry over to a larger sample of the same packing with another seed.
+    # The springs carry over to a larger sample of the same packing with another seed (measured
+    # 2026-12-17 on three seeds: E within 0.6 %, nu within 0.005; the bounds leave room).
     other = irregular_lattice(40 * d, 40 * d, d, H, seed=12)
     m = moduli(stiffness_tensor(other, k_n, k_s), "plane_stress")
-    assert m.E == pytest.approx(E, rel=0.03) and m.nu == pytest.approx(nu, abs=0.015)
+    assert m.E == pytest.approx(E, rel=0.02) and m.nu == pytest.approx(nu, abs=0.01)
     assert m.anisotropy < 0.08  # isotropic within the sample's scatter (0.12 at 12 d, 0.05 at 30 d)
 
 
 def test_nu_beyond_the_packings_reach_is_refused_with_its_limit():
     sample = irregular_lattice(0.02, 0.02, 1e-3, H, seed=11)
-    with pytest.raises(ValueError, match=r"material.nu = 0.33 is beyond.*allowed material.nu <= 0\.2"):
+    with pytest.raises(ValueError, match=r"material.nu = 0.33 is beyond.*allowed material.nu <= 0\.2[789]\d"):
         calibrated_springs(sample, E, 0.33, "plane_stress")
+    with pytest.raises(ValueError, match=r"plane_strain.*allowed material.nu <= 0\.2[0-3]\d"):
+        calibrated_springs(sample, E, 0.25, "plane_strain")
 
 
 def test_scene_build_uses_the_patch_test_springs():
@@ -118,6 +124,7 @@ def test_scene_build_uses_the_patch_test_springs():
     ({"geometry": {"model": "3d", "length": 0.01, "width": 0.01, "thickness": 0.01, "spacing": 1e-3},
       "material": {"formulation": None}}, "packing.kind"),
     ({"packing": {"kind": "irregular", "jitter": 0.1}}, "packing.jitter"),
+    ({"material": {"nu": 0.3}}, r"material.nu = 0.3 is invalid: allowed \(-1, 0.28\] for packing.kind = irregular"),
     ({"material": {"failure_law": "softening", "fracture_energy": 1.0, "tensile_strength": 1e3}},
      "material.failure_law"),
 ])

@@ -84,7 +84,8 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
     codes = [p.read_text().strip() for p in (out / "tmp" / "dlsm-local-cluster").glob("*.rc")]
     n_jobs = int(re.findall(r"(\d+) of (\d+) steps", res.stderr)[-1][1])
     assert len(codes) >= n_jobs - 1 > 50 and set(codes) == {"0"}
-    for fig in ("fig03", "fig08", "fig09", "fig10", "fig11", "sweep_kappa", "convergence", "orientation"):
+    for fig in ("fig03", "fig08", "fig09", "fig10", "fig11", "sweep_kappa", "convergence", "orientation",
+                "particle_size", "boundary_conditions"):
         for ext in ("pdf", "png"):
             assert (out / "figures" / f"{fig}.{ext}").stat().st_size > 1000, fig
     report = (out / "report.md").read_text()
@@ -110,14 +111,17 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
         "restraint loop over restrained particles only", "sparse output", "2D plan view instead of 3D"}
     for section in ("Speed against error: the defaults", "Is the drying quasi-static?",
                     "Model only what a scene needs", "Air-entry margin of each crack scene (C2)",
-                    "Crack directions and the packing"):
+                    "Crack directions and the packing", "Particle size: resolution or physics?",
+                    "Boundary conditions the paper does not give"):
         assert f"## {section}" in report
     # Crack directions: both packings of the packing study, the 2D sizes (6-fold) and the 3D plate
     # (4-fold), one row per sweep point.
     orient = list(csv.DictReader((out / "orientation.csv").open()))
     assert {(r["study"], r["packing"], r["harmonic"]) for r in orient} >= {
-        ("packing", "hexagonal", "6"), ("packing", "irregular", "6"), ("plate", "cubic", "4")}
-    assert sum(r["study"] == "sizes" for r in orient) == 3
+        ("packing", "hexagonal", "6"), ("packing", "irregular", "12"), ("plate", "cubic", "8")}
+    assert sum(r["study"] == "sizes" for r in orient) == 3 * 2  # 3 spacings x 2 harmonics
+    # One seed per level in CI: the trend sections say "not testable", never "no trend".
+    assert "bar_friction: not testable here" in report
     with xr.open_dataset(out / "results" / "datasets" / "bar.nc") as ds:
         assert ds.sizes["random_ratio"] == 5 and ds.sizes["seed"] == 2
         assert "graph_n_cracks" in ds and ds.graph_n_cracks.notnull().all()

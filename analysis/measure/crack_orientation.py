@@ -4,29 +4,35 @@ prefer the directions of a lattice.
 Each branch of the network (crack_network's pruned, merged skeleton) is cut into chords of
 ``chord_m`` along its path (a branch shorter than that is one chord, end to end); a chord's
 direction is an axis, in [0, 180) degrees, weighted by its length. A lattice's preferred
-directions show as a harmonic of the histogram: the 2D hexagonal lattice has bonds every 60
-degrees (6-fold: |<exp(6 i theta)>| = 1 if every chord ran along them), the 3D cubic lattice's
-top face has bonds along x, y and the face diagonals (4-fold, and 8-fold for all four).
-``anisotropy_k`` is that amplitude, 0 for a direction-free pattern.
+directions show as harmonics of the histogram, |<exp(i k theta)>| (0 for a direction-free
+pattern, 1 when every chord runs along one set of directions k-fold apart):
 
-Chords of one branch are not independent, so the null of "no preferred direction" is drawn by
-rotating every branch as a whole by an independent uniform angle (``null_draws`` times, seeded);
-``anisotropy_k_null95`` is the 95th percentile of the amplitude under it. A pattern whose
-amplitude exceeds it prefers the lattice's directions at the 5 % level.
+- 2D hexagonal lattice: bonds every 60 degrees (k = 6); a crack can also run along the facets,
+  30 degrees off the bonds, whose 6-fold harmonic has the opposite phase, so the two together
+  cancel in k = 6 and show in k = 12 (every 30 degrees);
+- 3D cubic lattice, top face: bonds along the axes and the diagonals (every 45 degrees: k = 8);
+  axes alone or diagonals alone show in k = 4 as well.
+
+So a lattice is tested on two harmonics (LATTICE_HARMONICS). Chords of one branch are not
+independent, so the null of "no preferred direction" is drawn by rotating every branch as a
+whole by an independent uniform angle (``null_draws`` times, seeded); ``anisotropy_k_null95``
+and ``_null975`` are the 95th and 97.5th percentiles of the amplitude under it (the latter for a
+test on two harmonics at 5 %, Bonferroni).
 """
 from __future__ import annotations
 
 import numpy as np
 
 DEFAULTS = {
-    "chord_m": 1.0e-2,   # chords of 10 mm: several spacings, so the zigzag of a crack along
-                         # lattice facets (always along the lattice) is averaged out; fixed
-                         # before the packing study's data
+    "chord_m": 1.0e-2,   # chords of 10 mm: 5 spacings at d = 2 mm, so the zigzag of a crack
+                         # along lattice facets is averaged out (1.7 spacings at d = 6 mm,
+                         # where it is not); fixed before the packing study's data
     "bins": 18,          # 10-degree bins of the histogram
     "null_draws": 400,   # branch rotations of the null
     "seed": 12345,       # of the null's rotations
 }
-HARMONICS = (4, 6)  # 4: the cubic lattice's square top face; 6: the hexagonal lattice
+HARMONICS = (4, 6, 8, 12)
+LATTICE_HARMONICS = {"hexagonal": (6, 12), "irregular": (6, 12), "cubic": (4, 8)}
 
 
 def branch_chords(paths, chord_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -63,7 +69,7 @@ def harmonic_amplitude(angle_deg: np.ndarray, weight: np.ndarray, k: int) -> flo
 def orientation(paths, **settings) -> dict:
     """Histogram and lattice harmonics of the chord directions of branch ``paths`` (see the
     module's docstring). Keys: hist (length-weighted fraction per bin, from 0 degrees),
-    anisotropy_4, anisotropy_6, their null95, n_chords, n_branches."""
+    anisotropy_k for k in HARMONICS with their null95 and null975, n_chords, n_branches."""
     unknown = set(settings) - set(DEFAULTS)
     if unknown:
         raise ValueError(f"crack_orientation: unknown settings {sorted(unknown)}; known: {sorted(DEFAULTS)}")
@@ -80,12 +86,10 @@ def orientation(paths, **settings) -> dict:
     out["hist"] = hist
     rng = np.random.default_rng(int(s["seed"]))
     n_branch = int(owner.max()) + 1 if len(owner) else 0
+    turns = [rng.uniform(0, 180, n_branch)[owner] for _ in range(int(s["null_draws"]))] if len(theta) else []
     for k in HARMONICS:
         out[f"anisotropy_{k}"] = harmonic_amplitude(theta, w, k)
-        if len(theta):
-            null = [harmonic_amplitude(theta + rng.uniform(0, 180, n_branch)[owner], w, k)
-                    for _ in range(int(s["null_draws"]))]
-            out[f"anisotropy_{k}_null95"] = float(np.quantile(null, 0.95))
-        else:
-            out[f"anisotropy_{k}_null95"] = float("nan")
+        null = [harmonic_amplitude(theta + t, w, k) for t in turns]
+        out[f"anisotropy_{k}_null95"] = float(np.quantile(null, 0.95)) if null else float("nan")
+        out[f"anisotropy_{k}_null975"] = float(np.quantile(null, 0.975)) if null else float("nan")
     return out

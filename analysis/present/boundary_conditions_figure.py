@@ -30,7 +30,8 @@ def draw_boundary_conditions_figure(result: list[dict]) -> Figure:
             positive = x[x > 0]
             if len(positive) > 1 and positive.max() / positive.min() > 10:
                 ax.set_xscale("symlog", linthresh=positive.min())
-            ax.set(xlabel=r["parameter"].split(".")[-2] + "." + r["parameter"].split(".")[-1] + " (Pa)",
-                   title=f"{r['study']}: {metric}\np = {t['p']:.2g}")
+            name = ".".join(r["parameter"].split(".")[-2:])
+            unit = " (Pa)" if r["parameter"].endswith("strength") else ""
+            ax.set(xlabel=name + unit, title=f"{r['study']}: {metric}\np = {t['p']:.2g} (unadjusted)")
             ax.title.set_fontsize(8)
     return fig

@@ -1,7 +1,7 @@
 """Figure orientation: crack directions against the packing (dlsm.analysis.study.orientation).
 Left: the packing study's direction histograms, regular against irregular (seed mean, band: one
-standard deviation); right: every run's lattice harmonic beside its own null's 95th percentile,
-one column per group of runs."""
+standard deviation); right: every run's lattice score (the larger of its two lattice harmonics over
+its own null's 97.5th percentile), one column per group of runs."""
 from __future__ import annotations
 
 import numpy as np
@@ -20,7 +20,7 @@ def draw_orientation_figure(result: dict) -> Figure:
     fig = Figure(figsize=(10.5, 3.8), layout="constrained")
     ax_h, ax_a = fig.subplots(1, 2, width_ratios=[1, 1.4])
     c = result["comparison"]
-    shown = [c["regular"], c["irregular"]] if c else [g for g in result["groups"] if g.harmonic == 6][:2]
+    shown = [c["regular"], c["irregular"]] if c else [g for g in result["groups"] if g.packing != "cubic"][:2]
     for g in shown:
         bins = g.hist.shape[1]
         centre = (np.arange(bins) + 0.5) * 180.0 / bins
@@ -35,12 +35,13 @@ def draw_orientation_figure(result: dict) -> Figure:
     ax_h.legend(fontsize=8)
     labels = []
     for x, g in enumerate(result["groups"]):
-        jitter = np.linspace(-0.15, 0.15, max(len(g.amplitudes), 1))
-        ax_a.plot(x + jitter, g.amplitudes, "o", color=COLORS[g.packing], mfc="none")
-        ax_a.plot(x + jitter, g.null95, "_", color="0.4", ms=9)
-        labels.append(f"{g.study}\n{g.label}\nk = {g.harmonic}" if g.label else f"{g.study}\nk = {g.harmonic}")
+        score = g.score
+        jitter = np.linspace(-0.15, 0.15, max(len(score), 1))
+        ax_a.plot(x + jitter, score, "o", color=COLORS[g.packing], mfc="none")
+        labels.append(f"{g.study}\n{g.label}" if g.label else g.study)
+    ax_a.axhline(1.0, color="0.4", lw=0.8, ls="--")
     ax_a.set_xticks(range(len(labels)), labels, fontsize=7)
-    ax_a.set(ylabel="lattice harmonic |<exp(i k theta)>|",
-             title="per run (o) and its null's 95th percentile (-)")
+    ax_a.set(ylabel="lattice score: amplitude / null 97.5 %",
+             title="per run (above 1: prefers the lattice's directions)")
     ax_a.set_ylim(bottom=0)
     return fig

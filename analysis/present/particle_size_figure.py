@@ -10,7 +10,7 @@ from dlsm.analysis.present.figure_io import save_figure
 
 MM = 1e3
 STYLE = {"paper": ("s--", "C3", "paper mode: spacing d"),
-         "law": ("o-", "C0", "fracture-energy law: correlation length l (d = 2 mm)")}
+         "law": ("o-", "C0", "fracture-energy law: correlation length l (one d)")}
 
 
 def particle_size_figure(result: dict, out_stem):

@@ -1,23 +1,33 @@
 """Crack directions against the packing: do cracks follow the lattice's bond directions?
 
 Per group of runs (a sweep point of a study: the packing study's regular and irregular packing,
-each spacing of a regular 2D study, the 3D plates), the lattice harmonic of the crack chords'
-directions (dlsm.analysis.measure.crack_orientation): 6-fold for the 2D plans (the hexagonal
-lattice's bonds every 60 degrees; the irregular packing is measured the same way, as its
-control), 4-fold for the 3D plates' top face (cubic lattice). Reported per group: the mean
-amplitude with its t interval over seeds, how many runs exceed their own null's 95th percentile
-(binomial test against the 5 % such a test gives when there is no preferred direction), and the
-seed-mean histogram. The packing study's two packings are compared by a one-sided Mann-Whitney
-test (H1: the regular packing's amplitude is larger).
+each spacing of a regular 2D study, the 3D plates), the lattice harmonics of the crack chords'
+directions (dlsm.analysis.measure.crack_orientation): k = 6 and 12 for the 2D plans (the
+hexagonal lattice's bonds and facets; the irregular packing is measured the same way, as its
+control), k = 4 and 8 for the 3D plates' top face (cubic lattice). A run is "above null" when
+either harmonic exceeds its own null's 97.5th percentile (a 5 % test on two harmonics,
+Bonferroni); its score is the larger of amplitude / null97.5 over the two. Reported per group:
+the mean amplitudes with t intervals over seeds, how many runs are above null (binomial test
+against the 5 % expected with no preferred direction) and the seed-mean histogram. The packing
+study's two packings are compared on the score by a one-sided Mann-Whitney test (H1: the
+regular packing's is larger).
+
+The mould's walls run along x and y, which are lattice directions too (the hexagonal lattice's
+bonds along x; the cubic lattice's axes), so a preference in a regular-lattice study alone may be
+the mould's; the irregular packing in the same mould separates the two in 2D. The 3D plates have
+no such control.
 """
 from __future__ import annotations
 
 import csv
+import io
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
+
+from dlsm.analysis.measure.crack_orientation import LATTICE_HARMONICS
 
 from .aggregate import study_param_dim
 from .statistics import binomial_test, mann_whitney, mean_confidence_interval
@@ -28,39 +38,51 @@ HIST_PREFIX = "orient_hist_"
 @dataclass
 class OrientationGroup:
     study: str
-    label: str          # e.g. "kind=irregular", "spacing=0.002", "" (a study with one point)
+    label: str          # e.g. "kind=irregular, jitter=0", "spacing=0.002", "" (one point)
     packing: str        # hexagonal, irregular, cubic
-    harmonic: int
-    amplitudes: np.ndarray  # per run
-    null95: np.ndarray      # per run
-    hist: np.ndarray        # (runs, bins)
+    amplitudes: dict    # harmonic k -> per-run amplitude
+    null975: dict       # harmonic k -> per-run 97.5th percentile of the null
+    hist: np.ndarray    # (runs, bins)
     summary: dict = field(default_factory=dict)
 
     @property
+    def harmonics(self) -> tuple:
+        return LATTICE_HARMONICS[self.packing]
+
+    @property
+    def score(self) -> np.ndarray:
+        """Per run: max over the lattice's harmonics of amplitude / null97.5 (> 1: above null)."""
+        return np.nanmax(np.stack([self.amplitudes[k] / self.null975[k] for k in self.harmonics]), axis=0)
+
+    @property
     def n(self) -> int:
-        return int(np.isfinite(self.amplitudes).sum())
+        return int(np.isfinite(self.score).sum())
 
 
-def _hist_keys(ds: xr.Dataset) -> list[str]:
-    return sorted(k for k in ds.data_vars if k.startswith(HIST_PREFIX))
+def _label(point) -> str:
+    parts = []
+    for c in point.coords:
+        if c in ("seed", "case") or point[c].ndim != 0:
+            continue
+        v = point[c].values.item()
+        parts.append(f"{c}={v:g}" if isinstance(v, (int, float)) else f"{c}={v}")
+    return ", ".join(parts)
 
 
 def _groups(study: str, ds: xr.Dataset, scene: dict) -> list[OrientationGroup]:
     dim = study_param_dim(ds)
     model = scene["geometry"]["model"]
+    hist_keys = sorted(k for k in ds.data_vars if k.startswith(HIST_PREFIX))
     out = []
     for i in range(ds.sizes[dim]):
         point = ds.isel({dim: i})
         kind = str(point["kind"].values) if "kind" in point.coords else scene.get("packing", {}).get("kind", "regular")
         packing = "cubic" if model == "3d" else ("irregular" if kind == "irregular" else "hexagonal")
-        k = 4 if model == "3d" else 6
-        labels = [f"{c}={point[c].values.item():g}" if np.issubdtype(point[c].dtype, np.number)
-                  else f"{c}={point[c].values.item()}"
-                  for c in point.coords if c not in ("seed", "case") and point[c].ndim == 0]
-        amp = point[f"orient_anisotropy_{k}"].values.astype(float)
-        null = point[f"orient_anisotropy_{k}_null95"].values.astype(float)
-        hist = np.stack([point[h].values.astype(float) for h in _hist_keys(ds)], axis=1)
-        out.append(OrientationGroup(study, ", ".join(labels), packing, k, amp, null, hist))
+        ks = LATTICE_HARMONICS[packing]
+        amp = {k: point[f"orient_anisotropy_{k}"].values.astype(float) for k in ks}
+        null = {k: point[f"orient_anisotropy_{k}_null975"].values.astype(float) for k in ks}
+        hist = np.stack([point[h].values.astype(float) for h in hist_keys], axis=1)
+        out.append(OrientationGroup(study, _label(point), packing, amp, null, hist))
     return out
 
 
@@ -70,69 +92,88 @@ def orientation_study(datasets: dict, scenes: dict, studies: list[str], packing_
     groups = []
     for study in studies:
         ds = datasets[study]
-        if "orient_anisotropy_6" not in ds:
+        if "orient_anisotropy_12_null975" not in ds:
             raise ValueError(f"study {study!r} has no crack-orientation metrics (orient_*): analyse it again")
         groups.extend(_groups(study, ds, scenes[study]))
     for g in groups:
-        ci = mean_confidence_interval(g.amplitudes)
-        finite = np.isfinite(g.amplitudes) & np.isfinite(g.null95)
-        sig = int(np.sum(g.amplitudes[finite] > g.null95[finite]))
-        g.summary = {"mean": float(ci["mean"]), "ci_low": float(ci["ci_low"]), "ci_high": float(ci["ci_high"]),
-                     "n": int(ci["n"]), "n_significant": sig,
-                     "binomial": binomial_test(sig, int(finite.sum()), 0.05),
-                     "null95_mean": float(np.nanmean(g.null95)) if finite.any() else float("nan")}
+        score = g.score
+        finite = np.isfinite(score)
+        above = int(np.sum(score[finite] > 1.0))
+        g.summary = {"n": int(finite.sum()), "n_above": above,
+                     "binomial": binomial_test(above, int(finite.sum()), 0.05),
+                     "amplitude": {k: mean_confidence_interval(g.amplitudes[k]) for k in g.harmonics},
+                     "null975": {k: float(np.nanmean(g.null975[k])) for k in g.harmonics}}
     comparison = None
     if packing_study:
         reg = [g for g in groups if g.study == packing_study and g.packing == "hexagonal"]
         irr = [g for g in groups if g.study == packing_study and g.packing == "irregular"]
-        if reg and irr:
-            comparison = {"regular": reg[0], "irregular": irr[0],
-                          "test": mann_whitney(reg[0].amplitudes, irr[0].amplitudes, "greater")}
+        if not (reg and irr):
+            raise ValueError(f"orientation.packing_study {packing_study!r} must have a regular and an "
+                             "irregular packing (packing.kind) among its points")
+        comparison = {"regular": reg[0], "irregular": irr[0],
+                      "test": mann_whitney(reg[0].score, irr[0].score, "greater")}
     return {"groups": groups, "comparison": comparison}
 
 
+def _amplitude_text(g: OrientationGroup) -> str:
+    out = []
+    for k in g.harmonics:
+        a = g.summary["amplitude"][k]
+        out.append(f"k = {k}: {float(a['mean']):.3f} [{float(a['ci_low']):.3f}, {float(a['ci_high']):.3f}] "
+                   f"(null {g.summary['null975'][k]:.3f})")
+    return "; ".join(out)
+
+
 def write_orientation_table(result: dict, path) -> None:
-    """paper/orientation.csv: one row per group of runs."""
+    """paper/orientation.csv: one row per group of runs and lattice harmonic."""
     from dlsm.atomic import write_text_atomic
-    import io
 
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(["study", "point", "packing", "harmonic", "n_runs", "amplitude_mean", "ci_low", "ci_high",
-                "null95_mean", "runs_above_null95", "binomial_p_vs_5pct"])
+                "null975_mean", "runs_above_null", "binomial_p_vs_5pct"])
     for g in result["groups"]:
         s = g.summary
-        w.writerow([g.study, g.label, g.packing, g.harmonic, s["n"], f"{s['mean']:.4g}", f"{s['ci_low']:.4g}",
-                    f"{s['ci_high']:.4g}", f"{s['null95_mean']:.4g}", s["n_significant"],
-                    f"{s['binomial']['p']:.3g}"])
+        for k in g.harmonics:
+            a = s["amplitude"][k]
+            w.writerow([g.study, g.label, g.packing, k, s["n"], f"{float(a['mean']):.4g}",
+                        f"{float(a['ci_low']):.4g}", f"{float(a['ci_high']):.4g}", f"{s['null975'][k]:.4g}",
+                        s["n_above"], f"{s['binomial']['p']:.3g}"])
     write_text_atomic(Path(path), buf.getvalue())
 
 
 def orientation_lines(result: dict) -> list[str]:
     """The report's paragraph on crack directions against the packing."""
-    lines = ["Crack directions: the length-weighted directions of 10 mm chords along every crack "
-             "branch; the lattice harmonic |<exp(i k theta)>| (k = 6 for the 2D plans, whose hexagonal "
-             "lattice has bonds every 60 degrees; k = 4 for the 3D plates' cubic top face) is 0 for "
-             "cracks with no preferred direction. A run is 'above null' when its amplitude exceeds the "
-             "95th percentile of the same network with each branch turned by a random angle "
-             "(figure orientation, paper/orientation.csv).", ""]
-    lines += ["| study | point | packing | k | n | amplitude, mean [95 % CI] | null 95 % | runs above null | "
-              "binomial p (H0: 5 %) |", "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["Crack directions: the length-weighted directions of 10 mm chords along every crack branch; "
+             "the lattice harmonics |<exp(i k theta)>| (k = 6 and 12 for the 2D plans: the hexagonal "
+             "lattice's bonds and facets; k = 4 and 8 for the 3D plates' cubic top face) are 0 for cracks "
+             "with no preferred direction. A run is above null when either harmonic exceeds the 97.5th "
+             "percentile of the same network with each branch turned by a random angle (5 % over the two). "
+             "The mould's walls run along x and y, lattice directions too: only the irregular packing in "
+             "the same mould separates the lattice from the mould, in 2D (figure orientation, "
+             "paper/orientation.csv).", "",
+             "| study | point | packing | n | amplitude, mean [95 % CI] (null 97.5 %) | runs above null | "
+             "binomial p (H0: 5 %) |", "|---|---|---|---|---|---|---|"]
     for g in result["groups"]:
         s = g.summary
-        lines.append(f"| {g.study} | {g.label or '-'} | {g.packing} | {g.harmonic} | {s['n']} | "
-                     f"{s['mean']:.3f} [{s['ci_low']:.3f}, {s['ci_high']:.3f}] | {s['null95_mean']:.3f} | "
-                     f"{s['n_significant']} of {s['n']} | {s['binomial']['p']:.2g} |")
+        lines.append(f"| {g.study} | {g.label or '-'} | {g.packing} | {s['n']} | {_amplitude_text(g)} | "
+                     f"{s['n_above']} of {s['n']} | {s['binomial']['p']:.2g} |")
     c = result["comparison"]
     if c:
         r, i, t = c["regular"].summary, c["irregular"].summary, c["test"]
-        verdict_reg = ("prefer the lattice's directions" if r["binomial"]["p"] < 0.05
-                       else "show no preference the test detects")
-        verdict_irr = ("still prefer some directions" if i["binomial"]["p"] < 0.05
-                       else "show no preferred direction (within the seed scatter)")
-        lines += ["", f"On the same plate and seeds, cracks on the regular packing {verdict_reg} "
-                      f"({r['n_significant']} of {r['n']} runs above null, 6-fold amplitude {r['mean']:.3f}); "
-                      f"on the irregular packing they {verdict_irr} ({i['n_significant']} of {i['n']}, "
-                      f"{i['mean']:.3f}). Regular above irregular: Mann-Whitney p = {t['p']:.2g} "
-                      f"(n = {t['n_a']} + {t['n_b']})."]
+
+        def words(s, yes, no):
+            if s["n"] < 2:
+                return "cannot be judged (fewer than 2 runs)"
+            return yes if s["binomial"]["p"] < 0.05 else no
+
+        lines += ["", f"On the same plate and seeds, cracks on the regular packing "
+                      f"{words(r, 'prefer the lattice directions', 'show no preference that the test detects')} "
+                      f"({r['n_above']} of {r['n']} runs above null); on the irregular packing they "
+                      f"{words(i, 'still prefer some directions (the mould or the packing)', 'show no preferred direction that the test detects')} "
+                      f"({i['n_above']} of {i['n']}). Regular above irregular on the score (amplitude over "
+                      f"null): Mann-Whitney p = {t['p']:.2g} (n = {t['n_a']} + {t['n_b']})."]
+    if any(g.packing == "cubic" for g in result["groups"]):
+        lines += ["", "The 3D plates have no irregular control: their square mould's walls lie along the cubic "
+                      "lattice's axes, so a preference there is the lattice's or the mould's."]
     return lines

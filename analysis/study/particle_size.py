@@ -10,9 +10,10 @@ levels.
 """
 from __future__ import annotations
 
+import numpy as np
 import xarray as xr
 
-from .sweep_trend import trend
+from .sweep_trend import holm, trend, trend_words
 
 MM = 1e3
 
@@ -23,31 +24,43 @@ def particle_size_study(paper: xr.Dataset, law: xr.Dataset, metrics: list[str]) 
 
 
 def particle_size_lines(result: dict, alpha: float = 0.05) -> list[str]:
-    """The report's section: one table row per mode and metric, then the verdict in words."""
+    """The report's section: one table row per mode and metric (Holm-adjusted p over the
+    section's tests), then the verdict in words."""
+    keys = [(mode, m) for mode in ("paper", "law") for m in result[mode]]
+    adjusted = dict(zip(keys, holm([result[mode][m]["p"] for mode, m in keys])))
     lines = ["Fig 11 run twice. Paper mode (study sizes): brittle springs and bond-scale white noise, the "
              "spacing d swept, so the 'particle size' is the mesh. Fracture-energy law (study sizes_law): "
-             "softening springs at fixed d, the correlation length l of the weak bonds' random field swept "
+             "softening springs at one d, the correlation length l of the weak bonds' random field swept "
              "in its place, a physical length of the soil's heterogeneity. Each trend: Page's L test over "
-             "seeds (two-sided), Spearman rho per seed (mean and 95 % CI), and the change from the "
-             "shortest length to the longest (figure particle_size).", "",
-             "| mode | length swept (mm) | metric | n seeds | change, shortest -> longest | rho [95 % CI] | p |",
-             "|---|---|---|---|---|---|---|"]
+             "seeds (two-sided; p Holm-adjusted over the table), Spearman rho per seed (mean and 95 % CI), "
+             "and the change from the shortest length to the longest (figure particle_size).", "",
+             "| mode | length swept (mm) | metric | n seeds | change, shortest -> longest | rho [95 % CI] | "
+             "p (Holm) | verdict |", "|---|---|---|---|---|---|---|---|"]
     for mode, label in (("paper", "d"), ("law", "l")):
         for metric, t in result[mode].items():
             lv = ", ".join(f"{v * MM:g}" for v in t["levels"])
             lines.append(f"| {mode} | {label} = {lv} | {metric} | {t['n_seeds']} | {100 * t['change']:+.0f} % | "
-                         f"{t['rho']:+.2f} [{t['rho_low']:+.2f}, {t['rho_high']:+.2f}] | {t['p']:.2g} |")
-    sig = {mode: [m for m, t in result[mode].items() if t["p"] < alpha] for mode in result}
-    lines += ["", ("In paper mode the crack statistics change with d (" + ", ".join(sig["paper"]) + f" at p < {alpha}): "
-                   "an effect of the mesh, since d is the lattice's resolution there.")
-              if sig["paper"] else f"In paper mode no statistic trends with d at p < {alpha}.",
-              ("In the fracture-energy law, at fixed d, the heterogeneity length changes "
-               + ", ".join(sig["law"]) + f" (p < {alpha}): this is the part of Fig 11's effect that is physics, "
-               "a length of the soil rather than of the lattice.")
-              if sig["law"] else
-              (f"In the fracture-energy law no statistic trends with the heterogeneity length at p < {alpha}: "
-               "over this range the heterogeneity's size does not set the crack pattern, and the particle-size "
-               "effect of paper mode is not reproduced by a physical length."),
-              "d itself still matters in the law (report section on convergence, claim C8): its statistics "
-              "are not mesh-objective within 10 %, so the law's trends are measured at one d (2 mm)."]
+                         f"{t['rho']:+.2f} [{t['rho_low']:+.2f}, {t['rho_high']:+.2f}] | "
+                         f"{adjusted[(mode, metric)]:.2g} | {trend_words(t, adjusted[(mode, metric)], alpha)} |")
+    moved = {mode: [m for m in result[mode] if adjusted[(mode, m)] < alpha] for mode in result}
+    testable = {mode: any(np.isfinite(adjusted[(mode, m)]) for m in result[mode]) for mode in result}
+    lines.append("")
+    if not testable["paper"]:
+        lines.append("Paper mode: not testable here (too few seeds or spacings).")
+    elif moved["paper"]:
+        lines.append(f"In paper mode {', '.join(moved['paper'])} change with d (Holm p < {alpha}): an effect of "
+                     "the mesh, since d is the lattice's resolution there.")
+    else:
+        lines.append(f"In paper mode no trend with d is detected (Holm p < {alpha}).")
+    if not testable["law"]:
+        lines.append("Fracture-energy law: not testable here (too few seeds or lengths).")
+    elif moved["law"]:
+        lines.append(f"In the fracture-energy law, at one d, the heterogeneity length changes "
+                     f"{', '.join(moved['law'])} (Holm p < {alpha}): this part of Fig 11's effect is physics, a "
+                     "length of the soil rather than of the lattice.")
+    else:
+        lines.append(f"In the fracture-energy law no trend with the heterogeneity length is detected (Holm p < "
+                     f"{alpha}) over this range and these seeds; a smaller effect is not excluded.")
+    lines.append("d itself still matters in the law: its statistics are not mesh-objective (report section on "
+                 "convergence, claim C8), so the law's trends are measured at one d.")
     return lines

@@ -24,3 +24,25 @@ def trend(ds: xr.Dataset, metric: str) -> dict:
             "ci_high": ci["ci_high"], "n_seeds": int(up["n_blocks"]), "p": p, "rho": up["rho_mean"],
             "rho_low": up["rho_ci_low"], "rho_high": up["rho_ci_high"],
             "change": float(last / first - 1.0) if first else float("nan")}
+
+
+def holm(pvalues) -> np.ndarray:
+    """Holm's step-down adjustment of a family of p-values (NaN stay NaN, not counted): the family
+    rejects where the adjusted p is below alpha, with the family-wise error at most alpha."""
+    p = np.asarray(pvalues, float)
+    out = np.full(p.shape, np.nan)
+    ok = np.flatnonzero(np.isfinite(p))
+    m = len(ok)
+    order = ok[np.argsort(p[ok])]
+    running = 0.0
+    for rank, i in enumerate(order):
+        running = max(running, min(1.0, (m - rank) * p[i]))
+        out[i] = running
+    return out
+
+
+def trend_words(t: dict, p_adjusted: float, alpha: float) -> str:
+    """'trends' / 'no trend detected' / 'not testable (...)' for one trend at its adjusted p."""
+    if not np.isfinite(p_adjusted):
+        return f"not testable ({t['n_seeds']} seeds, {len(t['levels'])} levels: Page's test needs 2 and 3)"
+    return "trends" if p_adjusted < alpha else "no trend detected"

@@ -3,9 +3,9 @@ to their Delaunay neighbours. A regular lattice's bonds lie along three (2D hexa
 (3D cubic) directions, and cracks follow them; here bond directions are uniform, so a crack
 pattern owes no direction to the lattice (docs/model.md, "Packings").
 
-The engine's spring constants come from eqs 1-2 with the packing's own alpha (eq 3); those
-formulas are exact for the regular lattices only, so the elastic constants of this packing are
-measured by the patch test (dlsm.studies.patch_test) rather than assumed.
+Eqs 1-2 are exact for the regular lattices only, so this packing's spring constants are not
+taken from them: the relaxed patch test (dlsm.studies.patch_test) measures its elastic constants
+and calibrates k_n and k_s to the continuum's E and nu (dlsm.simulation.spring_constants).
 """
 from __future__ import annotations
 

@@ -178,6 +178,11 @@ def validate_scene(raw: dict, place: str = "scene") -> dict:
     return s
 
 
+# Poisson's ratios the irregular packing reaches with k_s >= 0, rounded down from its measured
+# central-spring values (0.284-0.29 plane stress, 0.221 plane strain; docs/model.md, "Packings").
+IRREGULAR_NU_MAX = {"plane_stress": 0.28, "plane_strain": 0.21}
+
+
 def _cross_rules(s: dict, has_drying: bool) -> None:
     """The rules of scene_schema.CROSS_RULES."""
     g, mat = s["geometry"], s["material"]
@@ -217,6 +222,11 @@ def _cross_rules(s: dict, has_drying: bool) -> None:
         if mat["failure_law"] == "softening":
             raise bad("material.failure_law", "softening", "brittle for packing.kind = irregular (the "
                       "softening strain that gives G_f is derived for the regular lattices)")
+        nu_irregular = IRREGULAR_NU_MAX[mat["formulation"]]
+        if mat["nu"] > nu_irregular:
+            raise bad("material.nu", mat["nu"], f"(-1, {nu_irregular:g}] for packing.kind = irregular in "
+                      f"{mat['formulation']} (its central springs reach about {nu_irregular + 0.01:g}; a "
+                      "higher nu would need k_s < 0)")
         if pk["jitter"] != 0.0:
             raise bad("packing.jitter", pk["jitter"], "0 for packing.kind = irregular (its positions are random already)")
     base = s["restraint"].get("base")

@@ -191,6 +191,10 @@ CROSS_RULES = (
     "material.failure_law = softening needs material.tensile_strength and material.fracture_energy "
     "(and geometry.spacing below the snap-back limit the error names); fracture_energy is refused with brittle",
     "restraint.base.notch_spacing and notch_width are required when restraint.base.region is notches",
+    "restraint.base.friction only with restraint.base.region = notches",
+    "packing.kind = irregular: geometry.model 2d, packing.jitter 0, material.failure_law brittle, and "
+    "material.nu at most 0.28 (plane_stress) or 0.21 (plane_strain), below the packing's central-spring "
+    "limit (the patch test at build refuses a nu above the sample's own limit)",
 )
 
 

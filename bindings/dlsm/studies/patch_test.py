@@ -20,8 +20,9 @@ import numpy as np
 
 from .. import _core
 
-# Sample size of the packing calibration, in spacings: E and nu change by under 1 % from 20 d to
-# 30 d on the irregular packing (tests/test_packing.py), and K of ~1,000 particles is cheap.
+# Sample size of the packing calibration, in spacings: E and nu changed by under 1 % from 20 d to
+# 30 d on the irregular packing (measured 2026-12-17); K of ~1,050 particles takes about 1 s to
+# assemble on an idle core (4N force evaluations).
 SAMPLE_SIZE_D = 30.0
 
 
@@ -145,8 +146,8 @@ def target_parts(E: float, nu: float, formulation: str) -> tuple[float, float]:
 
 def calibrated_springs(lattice, E: float, nu: float, formulation: str):
     """(k_n, k_s, moduli with k_s = 0) that give a 2D sample lattice the continuum's C11 and C12
-    by the relaxed patch test. Solved by Newton's method on (k_n, k_s), started from the
-    affine (linear) estimate; refuses a nu the packing cannot reach with k_s >= 0 (nu falls as
+    by the relaxed patch test. Solved by Powell's hybrid method (scipy.optimize.root) on
+    (k_n, k_s), started from the linear estimate; refuses a nu the packing cannot reach with k_s >= 0 (nu falls as
     k_s grows, so its largest value is the central-spring one)."""
     from scipy.optimize import root
 

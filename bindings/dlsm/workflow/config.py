@@ -111,7 +111,10 @@ def check_config(config: dict, root: str | Path = ".") -> None:
     size = config.get("particle_size") or {}
     uses += [size[k] for k in ("paper", "law") if size.get(k)]
     orientation = config.get("orientation") or {}
-    uses += list(orientation.get("studies") or []) + ([orientation["packing_study"]] if orientation.get("packing_study") else [])
+    if orientation.get("packing_study") and orientation["packing_study"] not in (orientation.get("studies") or []):
+        raise SceneError(f"workflow config: orientation.packing_study {orientation['packing_study']!r} must be "
+                         "one of orientation.studies")
+    uses += list(orientation.get("studies") or [])
     for entry in config.get("thickness_series") or []:
         uses += [name for name in (entry.get("study"), entry.get("control")) if name]
     for knob, ref in speed_error_knobs(config).items():

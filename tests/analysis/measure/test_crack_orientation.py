@@ -61,3 +61,16 @@ def test_harmonic_amplitude_and_settings():
         orientation([], chord=1.0)
     empty = orientation([])
     assert empty["n_chords"] == 0 and np.isnan(empty["anisotropy_6"])
+
+
+def test_a_lattice_locked_to_both_of_its_direction_sets_shows_in_the_higher_harmonic():
+    """The cubic top face has bonds along the axes and the diagonals (every 45 degrees): their
+    4-fold phases cancel, the 8-fold one is 1. Hexagonal bonds (0, 60, 120) with facets (30,
+    90, 150): the 6-fold phases cancel, the 12-fold one is 1."""
+    cubic = orientation([line(a, start=(0.01 * k, 0.0)) for k, a in enumerate((0, 45, 90, 135) * 6)])
+    assert cubic["anisotropy_4"] == pytest.approx(0.0, abs=1e-9)
+    assert cubic["anisotropy_8"] == pytest.approx(1.0, abs=1e-9) and cubic["anisotropy_8"] > cubic["anisotropy_8_null975"]
+    hexagonal = orientation([line(a, start=(0.01 * k, 0.0)) for k, a in enumerate((0, 30, 60, 90, 120, 150) * 4)])
+    assert hexagonal["anisotropy_6"] == pytest.approx(0.0, abs=1e-9)
+    assert hexagonal["anisotropy_12"] == pytest.approx(1.0, abs=1e-9)
+    assert hexagonal["anisotropy_12_null975"] >= hexagonal["anisotropy_12_null95"]

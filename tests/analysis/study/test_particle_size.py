@@ -24,8 +24,8 @@ def test_trend_with_d_and_none_with_the_heterogeneity_length():
     assert tp["p"] < 1e-3 and tp["rho"] == -1.0 and tp["change"] < -0.8  # 1 mm -> 6 mm: 1/6
     assert tl["p"] > 0.05
     text = "\n".join(particle_size_lines(res))
-    assert "In paper mode the crack statistics change with d (net_density_per_m" in text
-    assert "no statistic trends with the heterogeneity length" in text
+    assert "In paper mode net_density_per_m change with d" in text
+    assert "no trend with the heterogeneity length is detected" in text
 
 
 def test_a_physical_trend_is_named_as_physics():
@@ -34,4 +34,15 @@ def test_a_physical_trend_is_named_as_physics():
     paper = study("spacing", [0.001, 0.002], [[1.0, 2.0, 1.5], [1.2, 1.9, 1.4]])
     res = particle_size_study(paper, law, ["net_density_per_m"])
     assert res["law"]["net_density_per_m"]["p"] < 0.01
-    assert "this is the part of Fig 11's effect that is physics" in "\n".join(particle_size_lines(res))
+    text = "\n".join(particle_size_lines(res))
+    assert "this part of Fig 11's effect is physics" in text
+    # two spacings: Page's test needs three levels, so paper mode is not testable, not "no trend"
+    assert "Paper mode: not testable here" in text and "not testable (3 seeds, 2 levels" in text
+
+
+def test_holm_adjusts_a_family_and_keeps_nan():
+    from dlsm.analysis.study.sweep_trend import holm
+
+    adjusted = holm([0.01, 0.04, float("nan"), 0.03])
+    np.testing.assert_allclose(adjusted[[0, 1, 3]], [0.03, 0.06, 0.06])
+    assert np.isnan(adjusted[2])
