@@ -1,10 +1,9 @@
 """Friction and adhesion on the mould floor between the notches (restraint.base.friction).
 
 Truths: the springs are elastic-perfectly plastic, so with zero strength they carry no force and
-the run is the one without them, bit for bit; no friction spring ever carries more than its
-capacity (strength x plan area per particle); they sit on exactly the particles outside the
-notches (and the walls); and a strong floor holds the soil in place, so the segments between the
-notches shrink less than on a free floor."""
+the run is the one without them, bit for bit (at the same time step); their capacity is strength
+x plan area per particle, on exactly the particles outside the notches; a stiff strong floor
+holds the soil in place, a weak one lets it slip part of the way."""
 import copy
 
 import numpy as np
