@@ -111,8 +111,28 @@ def orientation_study(datasets: dict, scenes: dict, studies: list[str], packing_
             raise ValueError(f"orientation.packing_study {packing_study!r} must have a regular and an "
                              "irregular packing (packing.kind) among its points")
         comparison = {"regular": reg[0], "irregular": irr[0],
-                      "test": mann_whitney(reg[0].score, irr[0].score, "greater")}
+                      "test": mann_whitney(reg[0].score, irr[0].score, "greater"),
+                      "metrics": _packing_effects(datasets[packing_study], reg[0], irr[0])}
     return {"groups": groups, "comparison": comparison}
+
+
+# The crack statistics compared between the two packings (does the packing change the answer?).
+EFFECT_METRICS = ("net_n_cells", "net_density_per_m", "net_cif", "net_n_junctions")
+
+
+def _packing_effects(ds: xr.Dataset, reg: OrientationGroup, irr: OrientationGroup) -> dict:
+    """Per metric: the two packings' means with t intervals and a two-sided Mann-Whitney p."""
+    dim = study_param_dim(ds)
+    kinds = [str(v) for v in ds["kind"].values]
+    out = {}
+    for metric in EFFECT_METRICS:
+        if metric not in ds:
+            continue
+        a = ds[metric].isel({dim: kinds.index("regular")}).values.astype(float)
+        b = ds[metric].isel({dim: kinds.index("irregular")}).values.astype(float)
+        out[metric] = {"regular": mean_confidence_interval(a), "irregular": mean_confidence_interval(b),
+                       "test": mann_whitney(a, b, "two-sided")}
+    return out
 
 
 def _amplitude_text(g: OrientationGroup) -> str:
@@ -173,6 +193,15 @@ def orientation_lines(result: dict) -> list[str]:
                       f"{words(i, 'still prefer some directions (the mould or the packing)', 'show no preferred direction that the test detects')} "
                       f"({i['n_above']} of {i['n']}). Regular above irregular on the score (amplitude over "
                       f"null): Mann-Whitney p = {t['p']:.2g} (n = {t['n_a']} + {t['n_b']})."]
+    if c and c.get("metrics"):
+        lines += ["", "Does the packing change the crack statistics? Same plate, seeds and elastic constants "
+                      "(the irregular packing's springs from the patch test); means [95 % CI], two-sided "
+                      "Mann-Whitney p:", ""]
+        for metric, e in c["metrics"].items():
+            r, i = e["regular"], e["irregular"]
+            lines.append(f"- {metric}: regular {float(r['mean']):.3g} [{float(r['ci_low']):.3g}, {float(r['ci_high']):.3g}], "
+                         f"irregular {float(i['mean']):.3g} [{float(i['ci_low']):.3g}, {float(i['ci_high']):.3g}]; "
+                         f"p = {e['test']['p']:.2g} (n = {e['test']['n_a']} + {e['test']['n_b']})")
     if any(g.packing == "cubic" for g in result["groups"]):
         lines += ["", "The 3D plates have no irregular control: their square mould's walls lie along the cubic "
                       "lattice's axes, so a preference there is the lattice's or the mould's."]

@@ -18,6 +18,8 @@ def dataset(amplitudes: dict, null=0.2, k=6):
     for h in (4, 6, 8, 12):
         vars_[f"orient_anisotropy_{h}"] = (("case", "seed"), amp if h == k else np.zeros(amp.shape))
         vars_[f"orient_anisotropy_{h}_null975"] = (("case", "seed"), np.full(amp.shape, null))
+    vars_["net_n_cells"] = (("case", "seed"), np.array([[20.0 + s for s in range(amp.shape[1])] if kd == "regular"
+                                                         else [40.0 + s for s in range(amp.shape[1])] for kd in kinds]))
     return xr.Dataset(vars_, coords={"case": np.arange(len(kinds)), "kind": ("case", kinds),
                                      "jitter": ("case", [0.05] * len(kinds)),
                                      "seed": np.arange(1, amp.shape[1] + 1)})
@@ -37,6 +39,10 @@ def test_regular_above_null_irregular_below_and_compared():
     text = "\n".join(orientation_lines(res))
     assert "regular packing prefer the lattice directions" in text
     assert "show no preferred direction that the test detects" in text and "n = 5 + 5" in text
+    # The packings' crack statistics side by side (here: more cells on the irregular packing).
+    cells = res["comparison"]["metrics"]["net_n_cells"]
+    assert cells["test"]["p"] < 0.05 and float(cells["irregular"]["mean"]) > float(cells["regular"]["mean"])
+    assert "- net_n_cells: regular 22 [20, 24], irregular 42 [40, 44]; p = 0.0079 (n = 5 + 5)" in text
 
 
 def test_the_twelve_fold_harmonic_alone_marks_a_lattice_locked_pattern():
