@@ -31,7 +31,7 @@ studies:
     sweep: {geometry.spacing: [0.006, 0.003, 0.002]}
   packing: {seeds: 1, set: {geometry.length: 0.06, geometry.width: 0.06}}
   bar_friction: {seeds: 1, set: {geometry.length: 0.1}, sweep: {restraint.base.friction.strength: [0.0, 300.0, 1000.0]}}
-  plate_walls: {seeds: 1, set: {geometry.length: 0.06, geometry.width: 0.06}, sweep: {restraint.walls.strength: [100.0, 10000.0, 1.0e6]}}
+  plate_walls: {seeds: 1, set: {geometry.length: 0.06, geometry.width: 0.06}, sweep: {restraint.walls.strength: [100.0, 10000.0, 1.0e+6]}}
   sizes_law:
     seeds: 1
     set: {geometry.length: 0.06, geometry.width: 0.06}

@@ -121,7 +121,7 @@ studies:
     seeds: 6
     set: {geometry.spacing: 0.003}
     sweep:
-      restraint.walls.strength: [100.0, 1000.0, 10000.0, 1.0e6]
+      restraint.walls.strength: [100.0, 1000.0, 10000.0, 1.0e+6]
 
   kappa:                      # "Add a sweep" example: the weak-bond air-entry factor kappa
     scene: config/scenes/restrained_bar.yaml

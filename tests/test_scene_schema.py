@@ -191,3 +191,12 @@ def test_a_control_study_must_be_defined_and_run():
     cfg["only_studies"] = ["free_bar", "bar", "plate", "sizes", "sizes_r0"]
     with pytest.raises(SceneError, match="'plate_r0' is used .* but not in only_studies"):
         check_config(cfg, ROOT)
+
+
+def test_a_swept_number_that_yaml_reads_as_text_is_refused():
+    """PyYAML (YAML 1.1) reads 1.0e6 as the string '1.0e6': the runs would be named and sorted by
+    text, so the config is refused with the spelling that works."""
+    cfg = copy.deepcopy(FULL)
+    cfg["studies"]["plate_walls"]["sweep"] = {"restraint.walls.strength": [100.0, yaml.safe_load("1.0e6")]}
+    with pytest.raises(SceneError, match=r"'1.0e6' is text, not a number; write it with a signed exponent"):
+        check_config(cfg, ROOT)

@@ -96,6 +96,13 @@ def check_config(config: dict, root: str | Path = ".") -> None:
             _scene_keys((spec.get(part) or {}), f"study {name!r} {part}")
         for i, row in enumerate(spec.get("table") or []):
             _scene_keys(row, f"study {name!r} table row {i + 1}")
+        for key, values in (spec.get("sweep") or {}).items():
+            for v in values if isinstance(values, list) else [values]:
+                if isinstance(v, str) and _is_number(v):
+                    # YAML 1.1 (PyYAML, Snakemake) reads 1.0e6 as text; the runs would be named and
+                    # sorted by that text.
+                    raise SceneError(f"study {name!r} sweep {key}: {v!r} is text, not a number; write it "
+                                     f"with a signed exponent (e.g. 1.0e+6) or in full")
         scene = Path(root) / spec.get("scene", "")
         if "scene" in spec and not scene.is_file():
             raise SceneError(f"study {name!r}: scene file {spec['scene']!r} does not exist")
@@ -130,6 +137,14 @@ def check_config(config: dict, root: str | Path = ".") -> None:
             raise SceneError(f"workflow config: study {name!r} is used (paper, controls, quasi_static, "
                              "convergence, orientation, particle_size, boundary_conditions, thickness_series, air_entry_margin, extra or speed_error) but not in only_studies")
     jsonschema.validate(config, config_schema(root))
+
+
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
 
 
 def speed_error_knobs(config: dict) -> dict:
