@@ -113,7 +113,7 @@ studies:
   bar_friction:
     scene: config/scenes/restrained_bar.yaml
     seeds: 5
-    set: {heterogeneity.random_ratio: 0.10, restraint.base.friction.stiffness: 2.0e6}
+    set: {heterogeneity.random_ratio: 0.10, restraint.base.friction.stiffness: 2.0e+6, restraint.base.friction.strength: 0.0}
     sweep:
       restraint.base.friction.strength: [0.0, 100.0, 300.0, 1000.0]
   plate_walls:
