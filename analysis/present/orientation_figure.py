@@ -38,9 +38,10 @@ def draw_orientation_figure(result: dict) -> Figure:
         score = g.score
         jitter = np.linspace(-0.15, 0.15, max(len(score), 1))
         ax_a.plot(x + jitter, score, "o", color=COLORS[g.packing], mfc="none")
-        labels.append(f"{g.study}\n{g.label}" if g.label else g.study)
+        labels.append(f"{g.study}: {g.packing}" if c and g.study == c["regular"].study
+                      else (f"{g.study}: {g.label}" if g.label else g.study))
     ax_a.axhline(1.0, color="0.4", lw=0.8, ls="--")
-    ax_a.set_xticks(range(len(labels)), labels, fontsize=7)
+    ax_a.set_xticks(range(len(labels)), labels, fontsize=7, rotation=30, ha="right")
     ax_a.set(ylabel="lattice score: amplitude / null 97.5 %",
              title="per run (above 1: prefers the lattice's directions)")
     ax_a.set_ylim(bottom=0)
