@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .sweep_trend import holm, trend, trend_words
+from dlsm.analysis.study.sweep_trend import holm, trend, trend_words
 
 
 def boundary_study(datasets: dict, entries: list[dict]) -> list[dict]:

@@ -29,8 +29,8 @@ import xarray as xr
 
 from dlsm.analysis.measure.crack_orientation import LATTICE_HARMONICS
 
-from .aggregate import study_param_dim
-from .statistics import binomial_test, mann_whitney, mean_confidence_interval
+from dlsm.analysis.study.aggregate import study_param_dim
+from dlsm.analysis.study.statistics import binomial_test, mann_whitney, mean_confidence_interval
 
 HIST_PREFIX = "orient_hist_"
 

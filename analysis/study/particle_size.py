@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .sweep_trend import holm, trend, trend_words
+from dlsm.analysis.study.sweep_trend import holm, trend, trend_words
 
 MM = 1e3
 

@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .aggregate import study_param_dim
-from .statistics import mean_confidence_interval, paired_trend_test
+from dlsm.analysis.study.aggregate import study_param_dim
+from dlsm.analysis.study.statistics import mean_confidence_interval, paired_trend_test
 
 
 def trend(ds: xr.Dataset, metric: str) -> dict:
