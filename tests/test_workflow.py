@@ -130,8 +130,8 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
 
 def test_rerun_after_an_interruption_redoes_only_what_is_missing(ci_run):
     """An interrupted workflow: one simulation never finished, so neither did anything downstream of
-    it. Running again plans exactly that simulation, its study's analysis (one job per study) and what
-    depends on them."""
+    it. Running again plans exactly that simulation, its study's analysis (one job per study, which
+    also writes the study's dataset) and what depends on them."""
     out, overrides, _ = ci_run
     res_dir = out / "results"
     lost = [res_dir / "runs" / "bar" / "random_ratio=0.1_seed=2.nc",
@@ -144,8 +144,8 @@ def test_rerun_after_an_interruption_redoes_only_what_is_missing(ci_run):
     assert dry.returncode == 0, dry.stderr
     plan = dry.stdout + dry.stderr
     stats = dict(re.findall(r"^(\w+)\s+(\d+)$", plan.split("Job stats")[-1], flags=re.M))
-    assert stats == {"simulate": "1", "analyze_bar": "1", "aggregate": "1", "fig09": "1", "report": "1",
-                     "all": "1", "total": "6"}, stats
+    assert stats == {"simulate": "1", "analyze_bar": "1", "fig09": "1", "report": "1",
+                     "all": "1", "total": "5"}, stats
     res = run_snakemake("--cores", "2", "--configfile", "config/ci.yaml", *overrides)
     assert res.returncode == 0, res.stderr[-3000:]
     assert all(p.exists() for p in lost)

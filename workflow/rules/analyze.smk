@@ -1,6 +1,8 @@
-# Crack metrics, one job per study: the analysis of a run takes under a second to 8 s, but a job
-# pays about 7 s to start Python, import the analysis and compile skan's numba graph code, so a
-# job per run would spend most of its time starting. One job per study pays it once.
+# Crack metrics and the study's dataset, one job per study: the analysis of a run takes under a
+# second to 8 s, but a job pays about 7 s to start Python, import the analysis and compile skan's
+# numba graph code, so a job per run would spend most of its time starting. One job per study
+# pays it once, and collects the study's dataset in the same process (a separate job for that
+# paid the start again: about 10 s for each of the 20 CI studies, measured 2026-12-17).
 for _study, _cases in CASES.items():
 
     rule:
@@ -9,10 +11,13 @@ for _study, _cases in CASES.items():
         input:
             [f"{RESULTS}/runs/{_study}/{c}.nc" for c in _cases],
         output:
-            [f"{RESULTS}/metrics/{_study}/{c}.json" for c in _cases],
+            metrics=[f"{RESULTS}/metrics/{_study}/{c}.json" for c in _cases],
+            dataset=f"{RESULTS}/datasets/{_study}.nc",
         params:
+            study=_study,
             cases=list(_cases.values()),
             crack_network=config.get("crack_network", {}),
+            swept=swept_keys(config["studies"][_study]),
         resources:
             mem_mb=2000,
             runtime=30,
@@ -20,18 +25,3 @@ for _study, _cases in CASES.items():
             f"{RESULTS}/logs/analyze/{_study}.log",
         script:
             "../scripts/analyze_study.py"
-
-
-rule aggregate:
-    """All runs of a study as one xarray dataset with dims (swept parameter, seed)."""
-    input:
-        metrics=lambda wc: [f"{RESULTS}/metrics/{wc.study}/{c}.json" for c in CASES[wc.study]],
-        runs=lambda wc: [f"{RESULTS}/runs/{wc.study}/{c}.nc" for c in CASES[wc.study]],
-    output:
-        f"{RESULTS}/datasets/{{study}}.nc",
-    params:
-        swept=lambda wc: swept_keys(config["studies"][wc.study]),
-    log:
-        f"{RESULTS}/logs/aggregate/{{study}}.log",
-    script:
-        "../scripts/aggregate.py"
