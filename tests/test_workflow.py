@@ -80,10 +80,14 @@ def ci_run(tmp_path_factory):
 
 def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
     out, _, res = ci_run
-    # Every job went through the submit script: one exit-code file per job, all zero.
+    # Every job went through the submit script: one exit-code file per submission, all zero; the
+    # profile bundles six simulations per submission (group jobs), the other jobs go one by one.
     codes = [p.read_text().strip() for p in (out / "tmp" / "dlsm-local-cluster").glob("*.rc")]
     n_jobs = int(re.findall(r"(\d+) of (\d+) steps", res.stderr)[-1][1])
-    assert len(codes) >= n_jobs - 1 > 50 and set(codes) == {"0"}
+    n_groups = len(re.findall(r"Submitted group job", res.stderr))
+    n_single = len(re.findall(r"Submitted job \d+", res.stderr))
+    assert n_groups >= 5 and n_jobs > 50 and set(codes) == {"0"}
+    assert len(codes) == n_groups + n_single
     for fig in ("fig03", "fig08", "fig09", "fig10", "fig11", "sweep_kappa", "convergence", "orientation",
                 "particle_size", "boundary_conditions"):
         for ext in ("pdf", "png"):
