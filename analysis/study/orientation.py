@@ -112,7 +112,7 @@ def orientation_study(datasets: dict, scenes: dict, studies: list[str], packing_
                              "irregular packing (packing.kind) among its points")
         comparison = {"regular": reg[0], "irregular": irr[0],
                       "test": mann_whitney(reg[0].score, irr[0].score, "greater"),
-                      "metrics": _packing_effects(datasets[packing_study], reg[0], irr[0])}
+                      "metrics": _packing_effects(datasets[packing_study])}
     return {"groups": groups, "comparison": comparison}
 
 
@@ -120,7 +120,7 @@ def orientation_study(datasets: dict, scenes: dict, studies: list[str], packing_
 EFFECT_METRICS = ("net_n_cells", "net_density_per_m", "net_cif", "net_n_junctions")
 
 
-def _packing_effects(ds: xr.Dataset, reg: OrientationGroup, irr: OrientationGroup) -> dict:
+def _packing_effects(ds: xr.Dataset) -> dict:
     """Per metric: the two packings' means with t intervals and a two-sided Mann-Whitney p."""
     dim = study_param_dim(ds)
     kinds = [str(v) for v in ds["kind"].values]

@@ -32,9 +32,14 @@ def drying_exponent(scene: dict) -> float:
     return float(dry["a"])
 
 
+def packing_seed(scene: dict) -> int:
+    """Seed of the jitter or the irregular packing: packing.seed, else the scene's, doubled."""
+    return 2 * int(scene["packing"].get("seed", scene["seed"]))
+
+
 def build_lattice(scene: dict) -> _core.Lattice:
     g, packing = scene["geometry"], scene["packing"]
-    seed = 2 * int(packing.get("seed", scene["seed"]))
+    seed = packing_seed(scene)
     if packing["kind"] == "irregular":
         return irregular_lattice(g["length"], g["width"], g["spacing"], g["thickness"], seed)
     if g["model"] == "2d":
@@ -53,8 +58,7 @@ def spring_constants(scene: dict, lat: _core.Lattice) -> tuple[float, float]:
     if scene["packing"]["kind"] == "irregular":
         g = scene["geometry"]
         side = PATCH_SIZE_D * g["spacing"]
-        seed = 2 * int(scene["packing"].get("seed", scene["seed"]))
-        sample = irregular_lattice(side, side, g["spacing"], g["thickness"], seed)
+        sample = irregular_lattice(side, side, g["spacing"], g["thickness"], packing_seed(scene))
         try:
             k_n, k_s, _ = calibrated_springs(sample, mat["E"], mat["nu"], mat["formulation"])
         except ValueError as err:

@@ -147,12 +147,13 @@ def target_parts(E: float, nu: float, formulation: str) -> tuple[float, float]:
 def calibrated_springs(lattice, E: float, nu: float, formulation: str):
     """(k_n, k_s, moduli with k_s = 0) that give a 2D sample lattice the continuum's C11 and C12
     by the relaxed patch test. Solved by Powell's hybrid method (scipy.optimize.root) on
-    (k_n, k_s), started from the linear estimate; refuses a nu the packing cannot reach with k_s >= 0 (nu falls as
-    k_s grows, so its largest value is the central-spring one)."""
+    (k_n, k_s), started from the linear estimate; refuses a nu the packing cannot reach with
+    k_s >= 0 (nu falls as k_s grows, so its largest value is the central-spring one)."""
     from scipy.optimize import root
 
     sample = patch_sample(lattice)
-    central = moduli(relaxed_stiffness(sample, 1.0, 0.0), formulation, lattice.n_particles)
+    A = relaxed_stiffness(sample, 1.0, 0.0)  # central springs only
+    central = moduli(A, formulation, lattice.n_particles)
     if nu > central.nu:
         raise ValueError(
             f"material.nu = {nu:g} is beyond this packing's reach: with central springs only "
@@ -160,7 +161,7 @@ def calibrated_springs(lattice, E: float, nu: float, formulation: str):
             f"a higher nu would need k_s < 0; allowed material.nu <= {central.nu:.3f} for "
             f"packing.kind = irregular")
     t11, t12 = target_parts(E, nu, formulation)
-    (a11, a12) = isotropic_parts(relaxed_stiffness(sample, 1.0, 0.0))
+    (a11, a12) = isotropic_parts(A)
     (b11, b12) = np.subtract(isotropic_parts(relaxed_stiffness(sample, 1.0, 1.0)), (a11, a12))
     start = np.linalg.solve(np.array([[a11, b11], [a12, b12]]), np.array([t11, t12]))
     scale = abs(start[0])
