@@ -165,6 +165,9 @@ PYBIND11_MODULE(_core, m) {
   // Every field starts unset (NaN, None, or kUnsetSteps for a step count): the Model refuses
   // an unset value, naming it.
   m.attr("UNSET_STEPS") = kUnsetSteps;
+  py::enum_<Precision>(m, "Precision")
+      .value("float64", Precision::float64)
+      .value("float32", Precision::float32);
   py::enum_<FailureLaw>(m, "FailureLaw")
       .value("brittle", FailureLaw::brittle)
       .value("softening", FailureLaw::softening);
@@ -176,6 +179,7 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("damping", &ModelParameters::damping)
       .def_readwrite("dt", &ModelParameters::dt)
       .def_readwrite("dt_safety", &ModelParameters::dt_safety)
+      .def_readwrite("precision", &ModelParameters::precision)
       .def_readwrite("water_bonds", &ModelParameters::water_bonds)
       .def_readwrite("air_entry_strain", &ModelParameters::air_entry_strain)
       .def_readwrite("weak_factor", &ModelParameters::weak_factor)
@@ -267,5 +271,6 @@ PYBIND11_MODULE(_core, m) {
       .def("count_broken_springs", &Model::count_broken_springs)
       .def("count_failed_water_bonds", &Model::count_failed_water_bonds)
       .def("bytes", &Model::bytes)
-      .def_property_readonly("laws", &Model::laws);
+      .def_property_readonly("laws", &Model::laws)
+      .def_property_readonly("single_precision", &Model::single_precision);
 }

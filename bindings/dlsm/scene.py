@@ -206,6 +206,9 @@ def _cross_rules(s: dict, has_drying: bool) -> None:
         for k in ("tensile_strength", "fracture_energy"):
             if mat.get(k) is None:
                 raise SceneError(f"material.{k} is missing: material.failure_law = softening needs it")
+        if s["solver"]["precision"] == "float32":
+            raise bad("solver.precision", "float32", "float64 for material.failure_law = softening (the "
+                      "float32 step runs the brittle law only)")
     elif mat.get("fracture_energy") is not None:
         raise SceneError("material.fracture_energy is set but material.failure_law is brittle: "
                          "set material.failure_law: softening to use it")

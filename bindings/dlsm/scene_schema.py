@@ -170,6 +170,9 @@ SCENE = Section("a scene", {
         "dt": Key("number", "explicit time step (null: dt_safety x the limit)", "s", default=None, lo=0),
         "damping_ratio": Key("number", "mass-proportional damping, fraction of critical for the fundamental mode",
                              default=0.5, lo=0, hi=100, lo_open=False),
+        "precision": Key("choice", "arithmetic of the step: float64, or float32 (state and bond law in single "
+                         "precision, displacement form; brittle failure law only; docs/model.md)",
+                         default="float64", choices=("float64", "float32")),
         "threads": Key("integer", "OpenMP threads (null: all cores); never changes the result",
                        default=None, lo=1, hi=1024, lo_open=False),
     }),
@@ -178,7 +181,7 @@ SCENE = Section("a scene", {
                        lo_open=False),
         "frames": Key("integer", "number of displacement frames stored (first and last included)",
                       default=2, lo=1, hi=1000, lo_open=False),
-        "frame_dtype": Key("choice", "precision of the stored frames (the engine computes in double)",
+        "frame_dtype": Key("choice", "precision of the stored frames (the engine computes in solver.precision)",
                            default="float32", choices=("float32", "float64")),
     }),
 })
@@ -190,6 +193,7 @@ CROSS_RULES = (
     "with a drying section: material.air_entry_stress is required and drying.w_final <= drying.w0",
     "material.failure_law = softening needs material.tensile_strength and material.fracture_energy "
     "(and geometry.spacing below the snap-back limit the error names); fracture_energy is refused with brittle",
+    "solver.precision = float32 only with material.failure_law = brittle",
     "restraint.base.notch_spacing and notch_width are required when restraint.base.region is notches",
     "restraint.base.friction only with restraint.base.region = notches",
     "packing.kind = irregular: geometry.model 2d, packing.jitter 0, material.failure_law brittle, and "

@@ -158,6 +158,7 @@ SCENE_KEYS = {
     "ModelParameters.weak_factor": "heterogeneity.kappa",
     "ModelParameters.failure_strain": "material.tensile_strength",
     "ModelParameters.failure_law": "material.failure_law",
+    "ModelParameters.precision": "solver.precision",
     "ModelParameters.softening_strain": "material.fracture_energy, geometry.spacing",
     "ModelParameters.drying_duration": "solver.tau_periods",
     "ModelParameters.drying_steps": "solver.steps",
@@ -248,6 +249,7 @@ def build(scene_source, threads: int | None = None) -> Simulation:
     sol = scene["solver"]
     p.dt_safety = sol["dt_safety"]
     p.dt = sol["dt"] or 0.0  # 0: dt_safety x the stability limit
+    p.precision = getattr(_core.Precision, sol["precision"])
     # Mass-proportional damping c = 2 zeta omega_1, with omega_1 = pi c_bar / L of the longest
     # side: a physical coefficient [1/s], independent of the time step.
     c_bar = math.sqrt(mat["E"] / mat["density"])

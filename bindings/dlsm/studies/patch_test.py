@@ -41,6 +41,7 @@ def elastic_model(lattice, k_n: float, k_s: float):
     prm = _core.ModelParameters()  # every value explicit: the engine has no defaults
     prm.k_n, prm.k_s, prm.density = k_n, k_s, 1000.0
     prm.damping, prm.dt, prm.dt_safety = 0.0, 0.0, 0.5
+    prm.precision = _core.Precision.float64
     prm.water_bonds = prm.spring_failure = False
     prm.drying_steps, prm.relax_steps, prm.hold_duration = 1, 0, 0.0
     return _core.Model(lattice, prm, _core.Restraints(), np.zeros(0, np.int32))
