@@ -117,6 +117,23 @@ def test_bench_json_has_the_figures():
     # the 2D drying step of the paper's DLSM scenes, on about as many particles
     assert out["laws_dlsm_2d"] == out["laws_dlsm"] == "normal+shear+water+failure"
     assert out["bond_updates_per_s_dlsm_2d"] > 0 and 0.8 < out["n_particles_2d"] / 1000 < 1.25
+    # both precisions: the plain keys are float64's, the float32 step's end in _float32
+    assert out["precision"] == "float64"
+    for name in ("central", "dlsm", "dlsm_2d"):
+        ratio = out[f"bond_updates_per_s_{name}"] / out[f"bond_updates_per_s_{name}_float32"]
+        assert out[f"step_time_ratio_{name}"] == pytest.approx(ratio)
+    assert 0 < out["bytes_per_bond_float32"]
+
+
+def test_bench_scene_ratio_of_the_two_precisions():
+    from dlsm.studies.bench import run_bench, bench_scene_2d
+
+    res = run_bench(6, steps=3, repeats=1, precisions=("float64",), scene=bench_scene_2d(6))
+    assert "step_time_ratio_dlsm" not in res  # float64 only
+    sp = res["scene_precision"]
+    assert sp["step_time_ratio"] == pytest.approx(sp["seconds_per_step_float32"] / sp["seconds_per_step_float64"])
+    with pytest.raises(ValueError, match="bench precision = 'float16' is invalid"):
+        run_bench(6, steps=1, repeats=1, precisions=("float16",))
 
 
 def test_analysis_bench_reports_its_figures():

@@ -19,6 +19,7 @@ from dlsm.analysis.study.speed_error import (
     PURPOSES,
     TOLERANCE,
     choose_settings,
+    knob_label,
     meets,
     read_table,
     row_at,
@@ -46,7 +47,8 @@ def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, 
            "graph_crack_density_per_m: broken-bond clusters, the statistics the defaults were chosen on) and "
            f"strain; absolute for the first-crack w and position, a fraction of the half-length): {tol}; a "
            "statistic counts as met when its error is within 2 seed standard errors of the reference. "
-           "The front's choice is the setting with the least work (particle-steps) that meets them.", ""]
+           "The front's choice is the setting with the least work (particle-steps) that meets them; for "
+           "solver.precision, whose settings do the same work, the one with the least wall time.", ""]
     body = []
     for knob in sorted({r["knob"] for r in rows}):
         d = defaults.get(knob)
@@ -62,7 +64,8 @@ def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, 
         at_d = row_at(rows, knob, float(d)) if d is not None else None
         wall_d = at_d["wall_time_s"] if at_d else math.nan
         agree = c.get("value") is not None and d is not None and math.isclose(float(d), c["value"], rel_tol=1e-9)
-        body.append([knob, "n/a" if d is None else f"{d:g}", "none" if c.get("value") is None else f"{c['value']:g}",
+        body.append([knob, "n/a" if d is None else knob_label(knob, float(d)),
+                     "none" if c.get("value") is None else knob_label(knob, c["value"]),
                      _fmt(wall_d), "; ".join(errs) or "not measured at the default",
                      "yes" if agree else ("n/a" if not errs else _why_not(knob, defaults, choice, rows, tolerance))])
     out += markdown_table(["knob", "config default", "front's choice", "default: s per run", "default: errors",
@@ -194,7 +197,8 @@ def speed_error_caption(table_path, defaults: dict) -> str:
             continue
         ref = at[0]["reference"]
         errs = ", ".join(f"{r['metric']} {float(r['error']):.3g}" for r in at)
-        parts.append(f"{knob} = {default:g} ({float(at[0]['wall_time_s']):.1f} s per run; against {ref}): {errs}")
+        parts.append(f"{knob} = {knob_label(knob, float(default))} ({float(at[0]['wall_time_s']):.1f} s per run; "
+                     f"against {ref}): {errs}")
     return ("Wall time against error, one point per setting: crack statistics against each knob's reference "
             "(relative; first-crack w and position absolute), accuracy probes against analytic values. "
             + "; ".join(parts) + ".")

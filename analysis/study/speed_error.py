@@ -60,7 +60,32 @@ PURPOSES = {
 }
 #: Knobs of the speed-error studies, as scene keys.
 KNOBS = ("solver.tau_periods", "solver.hold_periods", "solver.dt_safety", "solver.damping_ratio",
-         "geometry.spacing")
+         "geometry.spacing", "solver.precision")
+#: Knobs whose settings are names, and the number that stands for each in the table's value
+#: column: solver.precision by its bits.
+NAMED_KNOBS = {"solver.precision": {"float64": 64.0, "float32": 32.0}}
+#: Knobs whose settings do the same work (particle-steps) at different speeds: the cheapest of
+#: them is the fastest by wall time (noisy on a shared machine: `dlsm bench` times it cleanly).
+SAME_WORK = ("solver.precision",)
+
+
+def knob_value(knob: str, setting) -> float:
+    """A knob's setting as the number of the table's value column."""
+    names = NAMED_KNOBS.get(knob)
+    if names is None:
+        return float(setting)
+    if str(setting) not in names:
+        raise ValueError(f"{knob} = {setting!r} is not a setting of the speed-error table: "
+                         f"allowed {', '.join(names)}")
+    return names[str(setting)]
+
+
+def knob_label(knob: str, value: float) -> str:
+    """The setting a table value stands for: its name for a named knob, else the number."""
+    for name, v in NAMED_KNOBS.get(knob, {}).items():
+        if math.isclose(v, value):
+            return name
+    return f"{value:g}"
 
 
 def _reference(ds: xr.Dataset, spec, datasets: dict) -> tuple[xr.Dataset, float, str]:
@@ -72,9 +97,11 @@ def _reference(ds: xr.Dataset, spec, datasets: dict) -> tuple[xr.Dataset, float,
         label = f"{spec['study']} "
     else:
         ref_ds, end, label = ds, spec, ""
-    values = ref_ds[study_param_dim(ref_ds)].values
-    ref = float(values.min() if end == "min" else values.max())
-    return ref_ds, ref, f"{label}{ref_ds.attrs.get('swept', study_param_dim(ref_ds))}={ref:g}"
+    knob = ref_ds.attrs.get("swept", study_param_dim(ref_ds))
+    settings = list(ref_ds[study_param_dim(ref_ds)].values)
+    numbers = [knob_value(knob, v) for v in settings]
+    pick = int(np.argmin(numbers) if end == "min" else np.argmax(numbers))
+    return ref_ds, settings[pick], f"{label}{knob}={knob_label(knob, numbers[pick])}"
 
 
 def knob_rows(ds: xr.Dataset, spec, datasets: dict | None = None, probes: dict | None = None) -> list[dict]:
@@ -93,6 +120,7 @@ def knob_rows(ds: xr.Dataset, spec, datasets: dict | None = None, probes: dict |
     own = not isinstance(spec, dict)
     rows = []
     for v in ds[dim].values:
+        value = knob_value(knob, v)
         wall = float(ds["wall_time_s"].sel({dim: v}).mean("seed"))
         work = (float((ds["total_steps"] * ds["n_particles"]).sel({dim: v}).mean("seed"))
                 if "total_steps" in ds and "n_particles" in ds else math.nan)
@@ -108,14 +136,14 @@ def knob_rows(ds: xr.Dataset, spec, datasets: dict | None = None, probes: dict |
             if metric not in ABSOLUTE:
                 scale = abs(ref_mean) if ref_mean else math.nan
                 err, sem = err / scale, sem / scale
-            rows.append({"knob": knob, "value": float(v), "wall_time_s": wall, "particle_steps": work,
+            rows.append({"knob": knob, "value": value, "wall_time_s": wall, "particle_steps": work,
                          "metric": metric, "reference": ref_label, "reference_value": ref_mean, "mean": m,
                          "error": float(err), "reference_sem": float(sem),
-                         "is_reference": bool(own and float(v) == ref)})
+                         "is_reference": bool(own and v == ref)})
         for metric in PROBES:
-            p = (probes or {}).get(float(v), {})
+            p = (probes or {}).get(value, {})
             if metric in p and p[metric] is not None and np.isfinite(p[metric]):
-                rows.append({"knob": knob, "value": float(v), "wall_time_s": wall, "particle_steps": work,
+                rows.append({"knob": knob, "value": value, "wall_time_s": wall, "particle_steps": work,
                              "metric": metric, "reference": "analytic", "reference_value": 0.0, "mean": p[metric],
                              "error": float(p[metric]), "reference_sem": 0.0, "is_reference": False})
     return rows
@@ -130,8 +158,8 @@ def meets(row: dict, tolerance: dict) -> bool:
 def choose_settings(rows: list[dict], tolerance: dict = TOLERANCE) -> dict:
     """Per knob, the cheapest setting that meets every tolerance it is measured in (an error
     counts as met when below max(tolerance, 2 x the reference's seed standard error)). Cheapest
-    by particle-steps (N x steps, deterministic) where known, else by wall time (noisy on a
-    shared machine).
+    by particle-steps (N x steps, deterministic) where known and where the knob changes the work
+    (not SAME_WORK), else by wall time (noisy on a shared machine).
     Returns {knob: {"value", "wall_time_s", "reason"}}; value None when no setting meets them."""
     out = {}
     for knob in sorted({r["knob"] for r in rows}):
@@ -142,7 +170,7 @@ def choose_settings(rows: list[dict], tolerance: dict = TOLERANCE) -> dict:
         ok = []
         for v, rs in by_value.items():
             if all(meets(r, tolerance) for r in rs):
-                cost = rs[0].get("particle_steps", math.nan)
+                cost = math.nan if knob in SAME_WORK else rs[0].get("particle_steps", math.nan)
                 ok.append((cost if np.isfinite(cost) else rs[0]["wall_time_s"], v, rs[0]["wall_time_s"]))
         if ok:
             _, v, wall = min(ok)
@@ -201,7 +229,8 @@ def load_probes(paths) -> dict:
     out: dict = {}
     for p in paths:
         rec = json.loads(Path(p).read_text())
-        out.setdefault(rec["study"], {})[float(rec["value"])] = rec["probe"]
+        value = knob_value(rec["knob"], rec["value"]) if rec.get("knob") else float(rec["value"])
+        out.setdefault(rec["study"], {})[value] = rec["probe"]
     return out
 
 

@@ -32,6 +32,12 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--threads", type=int, default=None)
     b.add_argument("--lammps", action="store_true",
                    help="also time LAMMPS harmonic bonds on the same bond graph and threads (pip install 'dlsm[bench]')")
+    b.add_argument("--precision", choices=("both", "float64"), default="both",
+                   help="both (default): also the float32 step, with its step-time ratios to float64")
+    b.add_argument("--scene", default=None, metavar="SCENE.yaml",
+                   help="also a scene's float32 / float64 step-time ratio (e.g. config/scenes/plate_2d.yaml)")
+    b.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE",
+                   help="override a parameter of --scene (repeatable)")
     b.add_argument("--analysis", action="store_true",
                    help="time the crack-network analysis of a 100,000-particle plate instead (one core)")
     return p
@@ -74,7 +80,10 @@ def main(argv: list[str] | None = None) -> int:
             else:
                 from .studies.bench import run_bench
 
-                res = run_bench(args.size, args.steps, args.repeats, args.threads, lammps=args.lammps)
+                scene = _scene_with_overrides(args.scene, args.set) if args.scene else None
+                precisions = ("float64", "float32") if args.precision == "both" else ("float64",)
+                res = run_bench(args.size, args.steps, args.repeats, args.threads, lammps=args.lammps,
+                                precisions=precisions, scene=scene)
             if args.json:
                 print(json.dumps(res))
             else:

@@ -1,4 +1,5 @@
-"""`dlsm bench`: throughput of the engine on a 3D lattice and a 2D plate (bond updates per second, bytes per bond)."""
+"""`dlsm bench`: throughput of the engine on a 3D lattice and a 2D plate (bond updates per second, bytes per bond),
+in both precisions of the step (solver.precision)."""
 from __future__ import annotations
 
 import resource
@@ -41,6 +42,14 @@ def bench_scene_2d(n_side: int) -> dict:
     return scene
 
 
+PRECISIONS = ("float64", "float32")
+
+
+def in_precision(scene: dict, precision: str) -> dict:
+    """The scene with solver.precision set."""
+    return {**scene, "solver": {**scene.get("solver", {}), "precision": precision}}
+
+
 def measure(scene: dict, steps: int, repeats: int, threads: int | None, keep: dict | None = None) -> dict:
     """Median throughput of `repeats` x `steps` steps of a scene; `keep` receives its lattice's
     positions, bonds and spacing."""
@@ -65,14 +74,44 @@ def measure(scene: dict, steps: int, repeats: int, threads: int | None, keep: di
             "repeat_times_s": times}
 
 
+def precision_figures(n_side: int, steps: int, repeats: int, threads: int | None, base: dict) -> dict:
+    """The float32 step on the bench scenes: throughput, bytes per bond and its step time over the
+    float64 step's (`base`: the float64 throughputs of the same run)."""
+    f32 = {name: measure(in_precision(sc, "float32"), steps, repeats, threads)
+           for name, sc in (("central", bench_scene(n_side, water=False)),
+                            ("dlsm", bench_scene(n_side, water=True)), ("dlsm_2d", bench_scene_2d(n_side)))}
+    out = {}
+    for name, fig in f32.items():
+        out[f"bond_updates_per_s_{name}_float32"] = fig["bond_updates_per_s"]
+        out[f"step_time_ratio_{name}"] = base[name] / fig["bond_updates_per_s"]  # float32 / float64
+    out["bytes_per_bond_float32"] = f32["dlsm"]["bytes_per_bond"]
+    return out
+
+
+def scene_ratio(scene: dict, steps: int, repeats: int, threads: int | None) -> dict:
+    """A scene's step time in float32 over float64, timed one after the other."""
+    t = {p: measure(in_precision(scene, p), steps, repeats, threads)["seconds_per_step"] for p in PRECISIONS}
+    return {"scene": scene.get("name", "scene"), "seconds_per_step_float64": t["float64"],
+            "seconds_per_step_float32": t["float32"], "step_time_ratio": t["float32"] / t["float64"]}
+
+
 def run_bench(n_side: int = 50, steps: int = 100, repeats: int = 5, threads: int | None = None,
-              lammps: bool = False) -> dict:
-    """The bench figures (docs/performance.md); with ``lammps``, LAMMPS harmonic bonds on the
-    central model's bond graph timed in the same run, and the engine's ratios to it."""
+              lammps: bool = False, precisions: tuple[str, ...] = PRECISIONS, scene: dict | None = None) -> dict:
+    """The bench figures (docs/performance.md), the default precision (float64) under the plain keys
+    and, with float32 in `precisions`, the float32 step's under keys ending in _float32 with their
+    step-time ratios (float32 / float64); with ``lammps``, LAMMPS harmonic bonds on the central
+    model's bond graph timed in the same run, and the engine's ratios to it; with ``scene``, its
+    step-time ratio of the two precisions (e.g. a paper plate)."""
+    for p in precisions:
+        if p not in PRECISIONS:
+            raise ValueError(f"bench precision = {p!r} is invalid: allowed {', '.join(PRECISIONS)}")
     kept: dict | None = {} if lammps else None  # the central lattice, for LAMMPS only
     central = measure(bench_scene(n_side, water=False), steps, repeats, threads, kept)
     full = measure(bench_scene(n_side, water=True), steps, repeats, threads)
     flat = measure(bench_scene_2d(n_side), steps, repeats, threads)
+    base = {"central": central["bond_updates_per_s"], "dlsm": full["bond_updates_per_s"],
+            "dlsm_2d": flat["bond_updates_per_s"]}
+    single = precision_figures(n_side, steps, repeats, threads, base) if "float32" in precisions else {}
     extra = {}
     if lammps:
         from .lammps_bench import measure_lammps
@@ -81,7 +120,14 @@ def run_bench(n_side: int = 50, steps: int = 100, repeats: int = 5, threads: int
         del extra["lammps_repeat_times_s"]
         extra["central_over_lammps"] = central["bond_updates_per_s"] / extra["lammps_bond_updates_per_s"]
         extra["dlsm_over_lammps"] = full["bond_updates_per_s"] / extra["lammps_bond_updates_per_s"]
+        for name in ("central", "dlsm"):
+            if f"bond_updates_per_s_{name}_float32" in single:
+                extra[f"{name}_over_lammps_float32"] = (single[f"bond_updates_per_s_{name}_float32"]
+                                                        / extra["lammps_bond_updates_per_s"])
+    if scene is not None:
+        extra["scene_precision"] = scene_ratio(scene, steps, repeats, threads)
     return {
+        "precision": "float64",
         "n_particles": central["n_particles"],
         "n_bonds": central["n_bonds"],
         "threads": central["threads"],
@@ -98,5 +144,6 @@ def run_bench(n_side: int = 50, steps: int = 100, repeats: int = 5, threads: int
         "laws_dlsm": full["laws"],
         "laws_dlsm_2d": flat["laws"],
         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
+        **single,
         **extra,
     }

@@ -63,8 +63,8 @@ def probe_case(scene_path, calibration_path, case, output) -> dict:
     from ..studies.accuracy import probe
 
     scene = scene_for_case(scene_path, calibration_path, case.overrides)
-    value = case.params[0][1] if case.params else None
-    rec = {"study": case.study, "point": case.point_id, "value": value, "probe": probe(scene)}
+    knob, value = case.params[0] if case.params else (None, None)
+    rec = {"study": case.study, "point": case.point_id, "knob": knob, "value": value, "probe": probe(scene)}
     out = Path(output)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(f".{out.name}.tmp")
