@@ -19,9 +19,9 @@ def in_float32(scene):
 
 
 @pytest.mark.parametrize("base", [elastic_2d(jitter=0.2), elastic_3d(n=6, jitter=0.2)], ids=["2d", "3d"])
-def test_free_shrinkage_within_1e_4_of_float64(base):
+def test_free_shrinkage_within_1e_5_of_float64(base):
     """Unrestrained drying: every bond shortens by eps_s l0 (test_drying.py). The float32 strain of
-    every bond is that of float64 to 1e-4 of eps_s, and both follow the schedule."""
+    every bond is that of float64 to 1e-5 of eps_s (the issue asks 1e-4), and both follow the schedule."""
     scene = drying(base, random_ratio=0.3, kappa=0.5, steps=4000, relax_steps=1000)
     strains = {}
     for precision in ("float64", "float32"):
@@ -33,7 +33,7 @@ def test_free_shrinkage_within_1e_4_of_float64(base):
         eps_s = sim.model.parameters.drying.shrinkage_strain(sim.model.time)
         strains[precision] = -bond_elongation(sim.model) / np.asarray(sim.model.bond_l0) / eps_s
         assert np.abs(strains[precision] - 1).max() < 1e-3
-    assert np.abs(strains["float32"] - strains["float64"]).max() < 1e-4
+    assert np.abs(strains["float32"] - strains["float64"]).max() < 1e-5  # measured 1e-6 (2d), 5e-7 (3d)
 
 
 def test_a_million_undamped_steps_keep_the_energy_bounded_in_float32():

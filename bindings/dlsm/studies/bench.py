@@ -74,17 +74,15 @@ def measure(scene: dict, steps: int, repeats: int, threads: int | None, keep: di
             "repeat_times_s": times}
 
 
-def precision_figures(n_side: int, steps: int, repeats: int, threads: int | None, base: dict) -> dict:
-    """The float32 step on the bench scenes: throughput, bytes per bond and its step time over the
-    float64 step's (`base`: the float64 throughputs of the same run)."""
-    f32 = {name: measure(in_precision(sc, "float32"), steps, repeats, threads)
-           for name, sc in (("central", bench_scene(n_side, water=False)),
-                            ("dlsm", bench_scene(n_side, water=True)), ("dlsm_2d", bench_scene_2d(n_side)))}
-    out = {}
-    for name, fig in f32.items():
-        out[f"bond_updates_per_s_{name}_float32"] = fig["bond_updates_per_s"]
-        out[f"step_time_ratio_{name}"] = base[name] / fig["bond_updates_per_s"]  # float32 / float64
-    out["bytes_per_bond_float32"] = f32["dlsm"]["bytes_per_bond"]
+def float32_figures(name: str, scene: dict, float64: dict, steps: int, repeats: int,
+                    threads: int | None) -> dict:
+    """The float32 step of a bench scene, timed right after its float64 step (`float64`, its
+    figures): throughput and its step time over the float64 step's."""
+    fig = measure(in_precision(scene, "float32"), steps, repeats, threads)
+    out = {f"bond_updates_per_s_{name}_float32": fig["bond_updates_per_s"],
+           f"step_time_ratio_{name}": float64["bond_updates_per_s"] / fig["bond_updates_per_s"]}
+    if name == "dlsm":
+        out["bytes_per_bond_float32"] = fig["bytes_per_bond"]
     return out
 
 
@@ -106,12 +104,14 @@ def run_bench(n_side: int = 50, steps: int = 100, repeats: int = 5, threads: int
         if p not in PRECISIONS:
             raise ValueError(f"bench precision = {p!r} is invalid: allowed {', '.join(PRECISIONS)}")
     kept: dict | None = {} if lammps else None  # the central lattice, for LAMMPS only
-    central = measure(bench_scene(n_side, water=False), steps, repeats, threads, kept)
-    full = measure(bench_scene(n_side, water=True), steps, repeats, threads)
-    flat = measure(bench_scene_2d(n_side), steps, repeats, threads)
-    base = {"central": central["bond_updates_per_s"], "dlsm": full["bond_updates_per_s"],
-            "dlsm_2d": flat["bond_updates_per_s"]}
-    single = precision_figures(n_side, steps, repeats, threads, base) if "float32" in precisions else {}
+    scenes = {"central": bench_scene(n_side, water=False), "dlsm": bench_scene(n_side, water=True),
+              "dlsm_2d": bench_scene_2d(n_side)}
+    figs, single = {}, {}
+    for name, sc in scenes.items():  # each scene's two precisions back to back
+        figs[name] = measure(sc, steps, repeats, threads, kept if name == "central" else None)
+        if "float32" in precisions:
+            single.update(float32_figures(name, sc, figs[name], steps, repeats, threads))
+    central, full, flat = figs["central"], figs["dlsm"], figs["dlsm_2d"]
     extra = {}
     if lammps:
         from .lammps_bench import measure_lammps
