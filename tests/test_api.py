@@ -128,12 +128,16 @@ def test_bench_json_has_the_figures():
 def test_bench_scene_ratio_of_the_two_precisions():
     from dlsm.studies.bench import run_bench, bench_scene_2d
 
-    res = run_bench(6, steps=3, repeats=1, precisions=("float64",), scene=bench_scene_2d(6))
-    assert "step_time_ratio_dlsm" not in res  # float64 only
+    res = run_bench(6, steps=3, repeats=1, scene=bench_scene_2d(6))
     sp = res["scene_precision"]
     assert sp["step_time_ratio"] == pytest.approx(sp["seconds_per_step_float32"] / sp["seconds_per_step_float64"])
-    with pytest.raises(ValueError, match="bench precision = 'float16' is invalid"):
-        run_bench(6, steps=1, repeats=1, precisions=("float16",))
+    assert "step_time_ratio_dlsm" not in run_bench(6, steps=1, repeats=1, float32=False)  # float64 only
+    with pytest.raises(ValueError, match="needs --precision both"):
+        run_bench(6, steps=1, repeats=1, float32=False, scene=bench_scene_2d(6))
+    soft = bench_scene_2d(6)
+    soft["material"].update(failure_law="softening", fracture_energy=5.0)
+    with pytest.raises(ValueError, match="solver.precision"):  # refused before any timing
+        run_bench(6, steps=1, repeats=1, scene=soft)
 
 
 def test_analysis_bench_reports_its_figures():

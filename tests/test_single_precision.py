@@ -33,7 +33,7 @@ def test_free_shrinkage_within_1e_5_of_float64(base):
         eps_s = sim.model.parameters.drying.shrinkage_strain(sim.model.time)
         strains[precision] = -bond_elongation(sim.model) / np.asarray(sim.model.bond_l0) / eps_s
         assert np.abs(strains[precision] - 1).max() < 1e-3
-    assert np.abs(strains["float32"] - strains["float64"]).max() < 1e-5  # measured 1e-6 (2d), 5e-7 (3d)
+    assert np.abs(strains["float32"] - strains["float64"]).max() < 1e-5  # measured 6.6e-7 (2d), 3.9e-7 (3d)
 
 
 def test_a_million_undamped_steps_keep_the_energy_bounded_in_float32():

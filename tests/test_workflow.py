@@ -140,6 +140,11 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
     se = list(csv.DictReader((out / "speed_error.csv").open()))
     hold = [r for r in se if r["knob"] == "solver.hold_periods" and r["metric"] == "graph_crack_density_per_m"]
     assert len(hold) == 2 and all(r["reference"] == "se_tau solver.tau_periods=12" for r in hold)
+    # The precision on the front: float32 (32) against float64 (64), and the report's defaults row.
+    prec = [r for r in se if r["knob"] == "solver.precision" and r["metric"] == "graph_n_cracks"]
+    assert sorted(float(r["value"]) for r in prec) == [32.0, 64.0]
+    assert all(r["reference"] == "solver.precision=float64" for r in prec)
+    assert "| solver.precision | float64 |" in report
     # (no wave-speed probe: the 0.1 m CI bar is shorter than 4 widths, not bar-like)
     assert {"free_shrinkage_error", "modulus_error"} <= {r["metric"] for r in se}
     simp = list(csv.DictReader((out / "simplifications.csv").open()))

@@ -18,8 +18,10 @@ from dlsm.analysis.study.speed_error import (
     PROBES,
     PURPOSES,
     TOLERANCE,
+    SAME_WORK,
     choose_settings,
     knob_label,
+    knob_value,
     meets,
     read_table,
     row_at,
@@ -40,6 +42,7 @@ def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, 
     rows = read_table(table_path)
     if knobs is not None:
         rows = [r for r in rows if r["knob"] in knobs]
+    defaults = {k: None if v is None else knob_value(k, v) for k, v in defaults.items()}
     tolerance = TOLERANCE if tolerance is None else tolerance
     choice = choose_settings(rows, tolerance)
     tol = ", ".join(f"{PROBES.get(k, METRICS.get(k, k))} <= {v:g}" for k, v in tolerance.items())
@@ -82,7 +85,7 @@ def _why_not(knob, defaults, choice, rows, tolerance) -> str:
     mine = [r for r in rows if r["knob"] == knob and r["metric"] in tolerance
             and math.isclose(r["value"], d, rel_tol=1e-9)]
     if mine and all(meets(r, tolerance) for r in mine):
-        return "within tolerance; the choice needs less work"
+        return "within tolerance; the choice needs less " + ("wall time" if knob in SAME_WORK else "work")
     return "no: outside tolerance"
 
 
@@ -191,6 +194,7 @@ def speed_error_caption(table_path, defaults: dict) -> str:
     parts = []
     for knob in sorted({r["knob"] for r in rows}):
         default = defaults.get(knob)
+        default = None if default is None else knob_value(knob, default)
         at = [r for r in rows if r["knob"] == knob and default is not None
               and math.isclose(float(r["value"]), float(default))]
         if not at:

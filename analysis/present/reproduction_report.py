@@ -29,7 +29,7 @@ from dlsm.analysis.study.convergence import convergence as convergence_result
 from dlsm.analysis.study.orientation import orientation_lines, orientation_study
 from dlsm.analysis.study.particle_size import particle_size_lines, particle_size_study
 from dlsm.analysis.study.quasi_static import damping_dependence, damping_dependence_text
-from dlsm.analysis.study.speed_error import KNOBS, PURPOSES, knob_value
+from dlsm.analysis.study.speed_error import KNOBS, PURPOSES
 from dlsm.analysis.study.thickness import thickness_series_points
 from dlsm.dataset import load_run
 from dlsm.soil_calibration import calibrate_soil
@@ -286,8 +286,7 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
              "crack_metrics": crack_metrics_note(), "earlier_rules": EARLIER_RULES}
     if speed_error_table is not None:
         def defaults_of(study):
-            values = {k: _get(scenes[paper[study]], k) for k in KNOBS}
-            return {k: None if v is None else knob_value(k, v) for k, v in values.items()}
+            return {k: _get(scenes[paper[study]], k) for k in KNOBS}  # named settings as given
 
         crack, curve = defaults_of("fig09"), defaults_of("fig03")
         table = speed_error_table

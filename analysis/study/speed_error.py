@@ -70,9 +70,12 @@ SAME_WORK = ("solver.precision",)
 
 
 def knob_value(knob: str, setting) -> float:
-    """A knob's setting as the number of the table's value column."""
+    """A knob's setting as the number of the table's value column (a number already in it is
+    returned as it is)."""
     names = NAMED_KNOBS.get(knob)
     if names is None:
+        return float(setting)
+    if isinstance(setting, (int, float)) and float(setting) in names.values():
         return float(setting)
     if str(setting) not in names:
         raise ValueError(f"{knob} = {setting!r} is not a setting of the speed-error table: "
@@ -216,11 +219,11 @@ def row_at(rows, knob, value, metric=None):
 
 
 def setting_work(rows, knob, value) -> float:
-    """Work of a setting: particle-steps where known, else wall time."""
+    """Work of a setting: particle-steps where known and the knob changes them, else wall time."""
     r = row_at(rows, knob, value)
     if r is None:
         return math.nan
-    c = r.get("particle_steps", math.nan)
+    c = math.nan if knob in SAME_WORK else r.get("particle_steps", math.nan)
     return c if math.isfinite(c) else r["wall_time_s"]
 
 

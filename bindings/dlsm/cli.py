@@ -35,7 +35,8 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--precision", choices=("both", "float64"), default="both",
                    help="both (default): also the float32 step, with its step-time ratios to float64")
     b.add_argument("--scene", default=None, metavar="SCENE.yaml",
-                   help="also a scene's float32 / float64 step-time ratio (e.g. config/scenes/plate_2d.yaml)")
+                   help="also a scene's float32 / float64 step-time ratio (e.g. config/scenes/plate_2d.yaml; "
+                        "needs --precision both)")
     b.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE",
                    help="override a parameter of --scene (repeatable)")
     b.add_argument("--analysis", action="store_true",
@@ -80,10 +81,11 @@ def main(argv: list[str] | None = None) -> int:
             else:
                 from .studies.bench import run_bench
 
+                if args.set and not args.scene:
+                    raise SceneError("bench --set needs --scene (it overrides a parameter of that scene)")
                 scene = _scene_with_overrides(args.scene, args.set) if args.scene else None
-                precisions = ("float64", "float32") if args.precision == "both" else ("float64",)
                 res = run_bench(args.size, args.steps, args.repeats, args.threads, lammps=args.lammps,
-                                precisions=precisions, scene=scene)
+                                float32=args.precision == "both", scene=scene)
             if args.json:
                 print(json.dumps(res))
             else:

@@ -147,6 +147,7 @@ void Model::prepare_single() {
   single_.l0.assign(bonds_.l0.begin(), bonds_.l0.end());
   single_.eps.assign(laws_.shear ? n * sym_size(D) : 0, 0.0f);
   single_.f.assign(n * D, 0.0f);
+  single_.active = true;
 }
 
 void Model::load_single() {
@@ -217,15 +218,16 @@ void Model::step_single(float eps_s) {
       for (int c = 0; c < D; ++c) v[c][p] += a2 * fr[c];
     }
     for (int c = 0; c < D; ++c)
-      for (int i = lo; i < hi; ++i) {  // u += dt v, compensated (Kahan)
-        const float y = dt * v[c][i] - u_lo[c][i], t = u[c][i] + y;
-        u_lo[c][i] = (t - u[c][i]) - y;
+      for (int i = lo; i < hi; ++i) {  // u += dt v, compensated (Kahan): u + u_lo is the sum
+        const float y = dt * v[c][i] + u_lo[c][i], t = u[c][i] + y;
+        u_lo[c][i] = y - (t - u[c][i]);  // what the rounding of t took from y
         u[c][i] = t;
       }
   });
 }
 
 void Model::advance_single(std::int64_t n) {
+  if (n == 0) return;  // positions set from outside stay as they are, bit for bit
   load_single();
   try {
     for (std::int64_t s = 0; s < n; ++s) {

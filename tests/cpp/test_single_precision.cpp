@@ -105,6 +105,33 @@ TEST(SinglePrecision, CentralDifferencesFollowTheHarmonicPair) {
   }
 }
 
+TEST(SinglePrecision, CompensatedSumKeepsIncrementsBelowHalfAnUlp) {
+  // A particle at u = 1e-4 m moving 3e-13 m a step, below half a float32 ulp of u (3.6e-12 m):
+  // plain float32 would never move it. The spring is too soft to matter (k_n = 1e-30 N/m).
+  Lattice L;
+  L.dim = 2;
+  L.spacing = 1e-3;
+  L.volume = 2e-9;
+  L.x0[0] = {0.0, 1e-3};
+  L.x0[1] = {0.0, 0.0};
+  L.bond_i = {0};
+  L.bond_j = {1};
+  auto p = in_float32(testing_::elastic(1e-30, 0.0, 1000.0));
+  p.dt = 1e-6;
+  Model m(L, p, Restraints{}, {});
+  ASSERT_TRUE(m.single_precision());
+  m.position(0)[1] += 1e-4;
+  m.velocity(0)[1] = 3e-13 / 1e-6;
+  const double u0 = m.position(0)[1] - m.reference_position(0)[1];
+  const float step = float(m.dt()) * float(m.velocity(0)[1]);  // the step's own increment
+  m.advance(400);
+  m.advance(600);  // the compensation carries over between calls
+  const double u = m.position(0)[1] - m.reference_position(0)[1];
+  const double exact = u0 + 1000.0 * double(step);
+  EXPECT_GT(u - u0, 0.99 * 1000.0 * double(step));  // it moved
+  EXPECT_LT(std::abs(u - exact), 1e-15);  // a float32 ulp of u is 7.3e-12 m
+}
+
 TEST(SinglePrecision, PatchTestGivesTheDoubleForcesIn2D) {
   auto L = hexagonal_lattice(0.03, 0.026, 0.001, 0.004);
   jitter(L, 0.2, 5);

@@ -8,6 +8,7 @@ import time
 
 import numpy as np
 
+from ..scene import validate_scene
 from ..simulation import build
 
 
@@ -94,22 +95,23 @@ def scene_ratio(scene: dict, steps: int, repeats: int, threads: int | None) -> d
 
 
 def run_bench(n_side: int = 50, steps: int = 100, repeats: int = 5, threads: int | None = None,
-              lammps: bool = False, precisions: tuple[str, ...] = PRECISIONS, scene: dict | None = None) -> dict:
-    """The bench figures (docs/performance.md), the default precision (float64) under the plain keys
-    and, with float32 in `precisions`, the float32 step's under keys ending in _float32 with their
-    step-time ratios (float32 / float64); with ``lammps``, LAMMPS harmonic bonds on the central
-    model's bond graph timed in the same run, and the engine's ratios to it; with ``scene``, its
-    step-time ratio of the two precisions (e.g. a paper plate)."""
-    for p in precisions:
-        if p not in PRECISIONS:
-            raise ValueError(f"bench precision = {p!r} is invalid: allowed {', '.join(PRECISIONS)}")
+              lammps: bool = False, float32: bool = True, scene: dict | None = None) -> dict:
+    """The bench figures (docs/performance.md): the default precision (float64) under the plain keys
+    and, with ``float32``, the float32 step's under keys ending in _float32 with their step-time
+    ratios (float32 / float64); with ``lammps``, LAMMPS harmonic bonds on the central model's bond
+    graph timed in the same run, and the engine's ratios to it; with ``scene`` (needs ``float32``),
+    its step-time ratio of the two precisions (e.g. a paper plate)."""
+    if scene is not None:
+        if not float32:
+            raise ValueError("bench --scene times the scene in both precisions: it needs --precision both")
+        validate_scene(in_precision(scene, "float32"), place="bench --scene in float32")  # before any timing
     kept: dict | None = {} if lammps else None  # the central lattice, for LAMMPS only
     scenes = {"central": bench_scene(n_side, water=False), "dlsm": bench_scene(n_side, water=True),
               "dlsm_2d": bench_scene_2d(n_side)}
     figs, single = {}, {}
     for name, sc in scenes.items():  # each scene's two precisions back to back
         figs[name] = measure(sc, steps, repeats, threads, kept if name == "central" else None)
-        if "float32" in precisions:
+        if float32:
             single.update(float32_figures(name, sc, figs[name], steps, repeats, threads))
     central, full, flat = figs["central"], figs["dlsm"], figs["dlsm_2d"]
     extra = {}

@@ -11,14 +11,15 @@ namespace dlsm {
 /// answer, a compensation term keeps it (u_lo).
 struct SingleState {
   std::vector<float> u[3];     ///< displacement x - x0 [m]
-  std::vector<float> u_lo[3];  ///< what rounding took from u in its updates (compensated sum)
+  std::vector<float> u_lo[3];  ///< what rounding took from u in its updates: u + u_lo is the sum
   std::vector<float> v[3];     ///< velocity [m/s]
   std::vector<float> X[3];     ///< reference vector x0_j - x0_i of each bond, rounded once [m]
   std::vector<float> l0;       ///< rest length of each bond [m]
   std::vector<float> eps;      ///< local strain, N x sym_size (shear law)
   std::vector<float> f;        ///< bond forces of the step, dim x N [N]
+  bool active = false;         ///< the model runs the float32 step (ModelParameters.precision)
 
-  bool on() const { return !l0.empty(); }
+  bool on() const { return active; }
   std::size_t bytes() const {
     std::size_t n = l0.size() + eps.size() + f.size();
     for (int c = 0; c < 3; ++c) n += u[c].size() + u_lo[c].size() + v[c].size() + X[c].size();

@@ -129,3 +129,6 @@ def test_same_work_knob_is_chosen_by_wall_time_and_only_within_tolerance():
 def test_a_setting_outside_the_named_ones_is_refused_by_name():
     with pytest.raises(ValueError, match="solver.precision = 'float16' is not a setting"):
         knob_value("solver.precision", "float16")
+    assert knob_value("solver.precision", "float32") == knob_value("solver.precision", 32.0) == 32.0
+    with pytest.raises(ValueError, match="solver.precision = 16.0 is not a setting"):
+        knob_value("solver.precision", 16.0)
