@@ -1,15 +1,17 @@
 // The float32 step (ModelParameters.precision = float32): the float64 step of integrator.cpp
 // with its state and bond law in single precision, in displacement form (bond_law_single.hpp).
 //
-// What stays in double, and why:
-// - the reference positions x0 (a float32 coordinate of a 0.3 m plate is good to 2e-8 m only);
-//   bonds and the local strain read float32 reference vectors X = x0_j - x0_i instead;
+// What float32 would lose, and what is done about it:
+// - the reference positions x0 stay in double (a float32 coordinate of a 0.3 m plate is good to
+//   3e-8 m only); bonds and the local strain read float32 reference vectors X = x0_j - x0_i,
+//   computed in double and rounded once;
 // - the displacement's running sum: u += dt v adds about 1e-12 m a step to u ~ 1e-4 m, below
-//   float32's resolution there (7e-12 m), so each update is a compensated (Kahan) sum whose
-//   lost part u_lo is carried to the next step;
-// - the drying law eps_s(t), the restraint anchors (slip moves them by tiny amounts), the time
-//   step coefficients (computed in double, rounded once), the energies and stresses (computed
-//   from the double state that advance() leaves in Model::position / velocity).
+//   float32's resolution there (7e-12 m), so each update is a compensated (Kahan) sum in float32
+//   whose lost part u_lo is carried to the next step (u + u_lo is the sum);
+// - kept in double: the restraint anchors (slip moves them by tiny amounts), A^-1 of the local
+//   strain (rounded at each use), the energies and stresses (computed from the double state that
+//   advance() leaves in Model::position / velocity); computed in double and rounded once: the
+//   drying law eps_s(t) (each step) and the step's coefficients.
 // The sweep is the fixed-block scatter sweep (scatter_sweep.hpp: sweep_blocks), so the sums
 // have one order for any thread count: bitwise the same result on any number of threads.
 #include <algorithm>
