@@ -11,6 +11,8 @@ namespace dlsm {
 
 namespace {
 
+using detail_::strain_from_sum;
+
 // (Tried: AVX2 over the 3 columns or over 4 half-bonds; both slower than this scalar loop.)
 /// H_p = sum_j (u_j - u_p) X_pj^T over the intact bonds of p, each element summed in row order.
 template <int D>
@@ -64,30 +66,6 @@ inline void strain_sum_lanes(int p, const double* const* x0, const double* const
   for (int a = 0; a < D; ++a)
     for (int b = 0; b < D; ++b)
       for (int l = 0; l < kLanes; ++l) H[a][b][l] = h[a][b][l];
-}
-
-/// eps of particle p = sym(H A_p^-1).
-template <int D>
-inline void strain_from_sum(const double H[D][D], const double* ai, double* e) {
-  double Ai[D][D];
-  if constexpr (D == 2) {
-    Ai[0][0] = ai[0]; Ai[1][1] = ai[1]; Ai[0][1] = Ai[1][0] = ai[2];
-  } else {
-    Ai[0][0] = ai[0]; Ai[1][1] = ai[1]; Ai[2][2] = ai[2];
-    Ai[0][1] = Ai[1][0] = ai[3]; Ai[0][2] = Ai[2][0] = ai[4]; Ai[1][2] = Ai[2][1] = ai[5];
-  }
-  double G[D][D] = {};
-  for (int a = 0; a < D; ++a)
-    for (int b = 0; b < D; ++b)
-      for (int c = 0; c < D; ++c) G[a][b] += H[a][c] * Ai[c][b];
-  if constexpr (D == 2) {
-    e[0] = G[0][0]; e[1] = G[1][1]; e[2] = 0.5 * (G[0][1] + G[1][0]);
-  } else {
-    e[0] = G[0][0]; e[1] = G[1][1]; e[2] = G[2][2];
-    e[3] = 0.5 * (G[0][1] + G[1][0]);
-    e[4] = 0.5 * (G[0][2] + G[2][0]);
-    e[5] = 0.5 * (G[1][2] + G[2][1]);
-  }
 }
 
 template <int D>

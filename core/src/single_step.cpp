@@ -21,6 +21,7 @@
 #include "dispatch.hpp"
 #include "dlsm/model.hpp"
 #include "scatter_sweep.hpp"
+#include "strain_inverse.hpp"
 
 namespace dlsm {
 
@@ -32,8 +33,8 @@ namespace {
 /// eps_p = sym(H A_p^-1), H = sum_j (u_j - u_p) X_pj^T over p's intact bonds in CSR order, with
 /// X_pj = +X_b where p is the bond's lower end, -X_b where it is the upper (negation is exact).
 template <int D>
-void single_strain(const SingleState& s, const BondNetwork& bn, const std::vector<double>& ainv,
-                   std::vector<float>& eps, int threads) {
+void single_strain(const std::vector<float>* u, const std::vector<float>* Xb, const BondNetwork& bn,
+                   const std::vector<double>& ainv, std::vector<float>& eps, int threads) {
   constexpr int S = sym_size(D);
   const int n = static_cast<int>(bn.n_particles());
 #pragma omp parallel for schedule(static) num_threads(threads)
@@ -45,32 +46,11 @@ void single_strain(const SingleState& s, const BondNetwork& bn, const std::vecto
       const int j = bn.nbr[k];
       const float sign = bn.i[b] == p ? 1.0f : -1.0f;
       float X[D], du[D];
-      for (int c = 0; c < D; ++c) { X[c] = sign * s.X[c][b]; du[c] = s.u[c][j] - s.u[c][p]; }
+      for (int c = 0; c < D; ++c) { X[c] = sign * Xb[c][b]; du[c] = u[c][j] - u[c][p]; }
       for (int a = 0; a < D; ++a)
         for (int c = 0; c < D; ++c) H[a][c] += du[a] * X[c];
     }
-    const double* ai = ainv.data() + std::size_t(p) * S;
-    float A[D][D];
-    if constexpr (D == 2) {
-      A[0][0] = float(ai[0]); A[1][1] = float(ai[1]); A[0][1] = A[1][0] = float(ai[2]);
-    } else {
-      A[0][0] = float(ai[0]); A[1][1] = float(ai[1]); A[2][2] = float(ai[2]);
-      A[0][1] = A[1][0] = float(ai[3]); A[0][2] = A[2][0] = float(ai[4]);
-      A[1][2] = A[2][1] = float(ai[5]);
-    }
-    float G[D][D] = {};
-    for (int a = 0; a < D; ++a)
-      for (int b = 0; b < D; ++b)
-        for (int c = 0; c < D; ++c) G[a][b] += H[a][c] * A[c][b];
-    float* e = eps.data() + std::size_t(p) * S;
-    if constexpr (D == 2) {
-      e[0] = G[0][0]; e[1] = G[1][1]; e[2] = 0.5f * (G[0][1] + G[1][0]);
-    } else {
-      e[0] = G[0][0]; e[1] = G[1][1]; e[2] = G[2][2];
-      e[3] = 0.5f * (G[0][1] + G[1][0]);
-      e[4] = 0.5f * (G[0][2] + G[2][0]);
-      e[5] = 0.5f * (G[1][2] + G[2][1]);
-    }
+    strain_from_sum<D>(H, ainv.data() + std::size_t(p) * S, eps.data() + std::size_t(p) * S);
   }
 }
 
@@ -180,7 +160,7 @@ void Model::store_single() {
 
 template <int D, bool Shear, bool Water, bool Check>
 void Model::step_single(float eps_s) {
-  if (Shear) single_strain<D>(single_, bonds_, strain_op_.inverse(), single_.eps, threads_);
+  if (Shear) single_strain<D>(single_.u, single_.X, bonds_, strain_op_.inverse(), single_.eps, threads_);
   const SingleView<D> w = single_view<D>(single_.u, single_.eps);
   const int n = static_cast<int>(n_particles()), B = bonds_.block;
   // integrator.cpp's coefficients, computed in double and rounded once.
@@ -265,11 +245,7 @@ void Model::forces_single(std::vector<double>* f) const {
   dispatch(laws_, [&](auto d, auto shear, auto water, auto, auto) {
     constexpr int Dc = decltype(d)::value;
     constexpr bool Shear = decltype(shear)::value, Water = decltype(water)::value;
-    if (Shear) {
-      SingleState s;
-      for (int c = 0; c < Dc; ++c) { s.u[c] = u[c]; s.X[c] = single_.X[c]; }
-      single_strain<Dc>(s, bonds_, strain_op_.inverse(), eps, threads_);
-    }
+    if (Shear) single_strain<Dc>(u, single_.X, bonds_, strain_op_.inverse(), eps, threads_);
     SingleView<Dc> w = single_view<Dc>(u, eps);
     float* fp[Dc];
     for (int c = 0; c < Dc; ++c) fp[c] = fs.data() + std::size_t(c) * n;

@@ -79,11 +79,8 @@ void expect_float64_forces(const Lattice& L, double nu, Formulation form) {
   EXPECT_LT(worst, 1e-5 * scale);
 }
 
-}  // namespace
-
-TEST(SinglePrecision, CentralDifferencesFollowTheHarmonicPair) {
-  // As Integrator.CentralDifferencesFollowTheHarmonicPair, in float32: u_n = u0 cos((n + 1/2)
-  // theta) / cos(theta / 2), cos theta = 1 - (omega dt)^2 / 2.
+/// Two particles 1 mm apart along x joined by one spring (as in test_integrator.cpp).
+Lattice spring_pair() {
   Lattice L;
   L.dim = 2;
   L.spacing = 1e-3;
@@ -92,6 +89,15 @@ TEST(SinglePrecision, CentralDifferencesFollowTheHarmonicPair) {
   L.x0[1] = {0.0, 0.0};
   L.bond_i = {0};
   L.bond_j = {1};
+  return L;
+}
+
+}  // namespace
+
+TEST(SinglePrecision, CentralDifferencesFollowTheHarmonicPair) {
+  // As Integrator.CentralDifferencesFollowTheHarmonicPair, in float32: u_n = u0 cos((n + 1/2)
+  // theta) / cos(theta / 2), cos theta = 1 - (omega dt)^2 / 2.
+  const Lattice L = spring_pair();
   auto p = in_float32(testing_::elastic(100.0, 0.0, 1000.0));
   p.dt_safety = 0.3;
   Model m(L, p, Restraints{}, {});
@@ -108,14 +114,7 @@ TEST(SinglePrecision, CentralDifferencesFollowTheHarmonicPair) {
 TEST(SinglePrecision, CompensatedSumKeepsIncrementsBelowHalfAnUlp) {
   // A particle at u = 1e-4 m moving 3e-13 m a step, below half a float32 ulp of u (3.6e-12 m):
   // plain float32 would never move it. The spring is too soft to matter (k_n = 1e-30 N/m).
-  Lattice L;
-  L.dim = 2;
-  L.spacing = 1e-3;
-  L.volume = 2e-9;
-  L.x0[0] = {0.0, 1e-3};
-  L.x0[1] = {0.0, 0.0};
-  L.bond_i = {0};
-  L.bond_j = {1};
+  const Lattice L = spring_pair();
   auto p = in_float32(testing_::elastic(1e-30, 0.0, 1000.0));
   p.dt = 1e-6;
   Model m(L, p, Restraints{}, {});
