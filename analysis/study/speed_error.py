@@ -65,7 +65,8 @@ KNOBS = ("solver.tau_periods", "solver.hold_periods", "solver.dt_safety", "solve
 #: column: solver.precision by its bits.
 NAMED_KNOBS = {"solver.precision": {"float64": 64.0, "float32": 32.0}}
 #: Knobs whose settings do the same work (particle-steps) at different speeds: the cheapest of
-#: them is the fastest by wall time (noisy on a shared machine; `dlsm bench` times the two back to back).
+#: them is the fastest by wall time (noisy on a shared machine; `dlsm bench` times the two
+#: back to back).
 SAME_WORK = ("solver.precision",)
 
 
