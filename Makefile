@@ -54,12 +54,10 @@ bench: setup
 	$(VENV)/bin/dlsm bench --json
 
 # The sweep-ceiling probe (tests/bench/sweep_ceiling.cpp): how fast an idealised kernel of the
-# bond sweep runs on this machine, each variant and precision (float64; float32 with 4 and 8
-# lanes) with 1 and 2 threads, one JSON line each.
+# bond sweep runs on this machine, each variant with 1 and 2 threads, one JSON line each.
 ceiling: test-cpp
-	@for p in "--precision float64" "--precision float32 --lanes 4" "--precision float32 --lanes 8"; do \
-	  for v in exact lane-major no-bond-data no-divider; do for s in "" --shear; do for t in 1 2; do \
-	  build-cpp/tests/bench/dlsm_sweep_ceiling $$p --variant $$v $$s --threads $$t || exit 1; done; done; done; done
+	@for v in exact lane-major no-bond-data no-divider; do for s in "" --shear; do for t in 1 2; do \
+	  build-cpp/tests/bench/dlsm_sweep_ceiling --variant $$v $$s --threads $$t || exit 1; done; done; done
 
 # Both resume where they stopped when run again, after a hard kill too (workflow/run_resumable.sh).
 paper: setup

@@ -134,6 +134,8 @@ PYBIND11_MODULE(_core, m) {
         py::arg("dim"), py::arg("positions"), py::arg("bonds"), py::arg("spacing"), py::arg("thickness"),
         py::arg("extent"));
   m.def("jitter", &jitter, py::arg("lattice"), py::arg("amplitude"), py::arg("seed"));
+  m.def("weak_bond_count", &weak_bond_count, py::arg("n_bonds"), py::arg("ratio"),
+        "round(ratio x n_bonds): how many water bonds are weak (the one rounding rule)");
   m.def("choose_weak_bonds", [](std::size_t n, double ratio, std::uint64_t seed) {
           auto v = choose_weak_bonds(n, ratio, seed);
           return py::array_t<std::int32_t>(v.size(), v.data()); },
@@ -165,9 +167,6 @@ PYBIND11_MODULE(_core, m) {
   // Every field starts unset (NaN, None, or kUnsetSteps for a step count): the Model refuses
   // an unset value, naming it.
   m.attr("UNSET_STEPS") = kUnsetSteps;
-  py::enum_<Precision>(m, "Precision")
-      .value("float64", Precision::float64)
-      .value("float32", Precision::float32);
   py::enum_<FailureLaw>(m, "FailureLaw")
       .value("brittle", FailureLaw::brittle)
       .value("softening", FailureLaw::softening);
@@ -179,7 +178,6 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("damping", &ModelParameters::damping)
       .def_readwrite("dt", &ModelParameters::dt)
       .def_readwrite("dt_safety", &ModelParameters::dt_safety)
-      .def_readwrite("precision", &ModelParameters::precision)
       .def_readwrite("water_bonds", &ModelParameters::water_bonds)
       .def_readwrite("air_entry_strain", &ModelParameters::air_entry_strain)
       .def_readwrite("weak_factor", &ModelParameters::weak_factor)
@@ -271,6 +269,5 @@ PYBIND11_MODULE(_core, m) {
       .def("count_broken_springs", &Model::count_broken_springs)
       .def("count_failed_water_bonds", &Model::count_failed_water_bonds)
       .def("bytes", &Model::bytes)
-      .def_property_readonly("laws", &Model::laws)
-      .def_property_readonly("single_precision", &Model::single_precision);
+      .def_property_readonly("laws", &Model::laws);
 }

@@ -17,7 +17,6 @@ function(dlsm_core_library name native)
     src/model.cpp
     src/sweep_choice.cpp
     src/integrator.cpp
-    src/single_step.cpp
     src/failure_events.cpp
     src/forces.cpp
     src/diagnostics.cpp

@@ -1,5 +1,8 @@
 // The bond force law in parts (paper eqs 8-13 and the DLSM shear spring), shared by the two
-// force sweeps (scatter_sweep.hpp, gather_sweep.hpp) and the particle stress.
+// force sweeps (scatter_sweep.hpp, gather_sweep.hpp and its vector lanes) and the particle
+// stress. Each rule of the law is written once, below, for one bond (T = double, B = bool) or
+// four bonds as vector lanes (T = Lanes, B = Mask): the same operations, so the same bits lane
+// by lane.
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -29,6 +32,43 @@ struct View {
 
 using Pending = std::vector<std::pair<std::int32_t, EventKind>>;
 
+/// A broken spring's force [N] at elongation un: compression-only contact, so crack faces
+/// cannot pass through each other.
+template <class T>
+inline T contact_force(double kn, const T& un) {
+  const T zero{};
+  return un < zero ? T(kn * un) : zero;
+}
+
+/// The spring's tension [N] (brittle law, eqs 8 and 9b): k_n u_n while intact, else the contact.
+template <class T, class B>
+inline T spring_tension(double kn, const T& un, const B& intact) {
+  return intact ? T(kn * un) : contact_force(kn, un);
+}
+
+/// F plus the water bond's suction F^w = k_n eps_s l0 (eq 9a; kne = k_n eps_s) where the spring
+/// and its water bond are intact (`on`).
+template <class T, class B>
+inline T with_suction(const T& F, double kne, const T& L, const B& on) {
+  return on ? T(F + kne * L) : F;
+}
+
+/// Air entry (eqs 10-12): the water bond's effective elongation u_n + eps_s l0 reaches
+/// u_w* = air_entry l0, or kappa u_w* for a weak bond.
+template <class T, class B>
+inline B air_enters(const T& un, const T& L, double eps_s, double air_entry, double kappa,
+                    const B& weak) {
+  const T one = T{} + 1.0, k = T{} + kappa;
+  return un + eps_s * L >= air_entry * L * (weak ? k : one);
+}
+
+/// Spring failure (eq 13): an intact spring's elongation reaches strain x l0 (u* = eps_t l0;
+/// under the softening law u_f = eps_f l0, the end of the softening branch).
+template <class T, class B>
+inline B spring_fails(const T& un, const T& L, double strain, const B& intact) {
+  return intact & (un >= strain * L);
+}
+
 // The bond law, in parts: the force fb on particle o from bond b to particle q > o (normal
 // spring + water bond, paper eqs 8-9; DLSM shear spring from the local strain). The force on q
 // is exactly -fb, so each bond is computed once and scattered to both ends. bond_force runs all
@@ -39,13 +79,9 @@ template <bool Water>
 inline double tension_over_length(const double kn, double L, std::uint8_t s, double r,
                                   double eps_s, double* un_out) {
   const double un = r - L;  // elongation, > 0 in tension
-  double F;  // bond tension [N]
-  if (s & kSpringIntact) {
-    F = kn * un;
-    if (Water && (s & kWaterIntact)) F += kn * eps_s * L;  // eq 9a: suction F^w = k_n eps_s l
-  } else {
-    F = un < 0.0 ? kn * un : 0.0;  // broken: compression-only contact
-  }
+  const bool intact = s & kSpringIntact;
+  double F = spring_tension(kn, un, intact);  // bond tension [N]
+  if (Water) F = with_suction(F, kn * eps_s, L, intact && (s & kWaterIntact));
   *un_out = un;
   return F / r;
 }
@@ -86,14 +122,13 @@ inline double soft_tension_over_length(const View<D>& w, int b, double r, double
   const double L = w.l0[b];
   const std::uint8_t s = w.state[b];
   const double un = r - L;
-  double F;
-  if (s & kSpringIntact) {
+  const bool intact = s & kSpringIntact;
+  double F = contact_force(w.kn, un);
+  if (intact) {
     const double m = un > w.u_max[b] ? un : w.u_max[b];
     F = softening_tension(w.kn, w.soft_start * L, w.soft_end * L, un, m);
-    if (Water && (s & kWaterIntact)) F += w.kn * eps_s * L;  // eq 9a
-  } else {
-    F = un < 0.0 ? w.kn * un : 0.0;  // broken: compression-only contact
   }
+  if (Water) F = with_suction(F, w.kn * eps_s, L, intact && (s & kWaterIntact));
   *un_out = un;
   return F / r;
 }
@@ -168,18 +203,13 @@ inline void shear_law_at(const View<D>& w, const double* us, int b, double eps_s
     }
   }
   if constexpr (Check) {
-    if (Water && (s & kWaterIntact)) {
-      const double limit = w.air_entry * L * ((s & kWeak) ? w.kappa : 1.0);
-      if (un + eps_s * L >= limit) pend->emplace_back(b, EventKind::water_bond_failure);
-    }
-    if constexpr (Soft) {
+    if (Water && (s & kWaterIntact) &&
+        air_enters(un, L, eps_s, w.air_entry, w.kappa, static_cast<bool>(s & kWeak)))
+      pend->emplace_back(b, EventKind::water_bond_failure);
+    if constexpr (Soft)
       if (intact && un > w.u_max[b]) w.u_max[b] = un;
-      if (w.spring_failure && intact && un >= w.soft_end * L)
-        pend->emplace_back(b, EventKind::spring_failure);
-    } else {
-      if (w.spring_failure && intact && un >= w.fail * L)
-        pend->emplace_back(b, EventKind::spring_failure);
-    }
+    if (w.spring_failure && spring_fails(un, L, Soft ? w.soft_end : w.fail, intact))
+      pend->emplace_back(b, EventKind::spring_failure);
   }
 }
 

@@ -82,11 +82,15 @@ std::size_t BondNetwork::bytes() const {
          nbr.size() * 4 + bond.size() * 4 + up.size() * 4 + split.size() * 4;
 }
 
-std::vector<std::int32_t> choose_weak_bonds(std::size_t n_bonds, double ratio,
-                                            std::uint64_t seed) {
+std::size_t weak_bond_count(std::size_t n_bonds, double ratio) {
   require_range("heterogeneity.random_ratio (fraction of weak water bonds)", ratio, 0.0, 1.0,
                 true, true);
-  const std::size_t k = static_cast<std::size_t>(std::llround(ratio * n_bonds));
+  return static_cast<std::size_t>(std::llround(ratio * n_bonds));
+}
+
+std::vector<std::int32_t> choose_weak_bonds(std::size_t n_bonds, double ratio,
+                                            std::uint64_t seed) {
+  const std::size_t k = weak_bond_count(n_bonds, ratio);
   std::vector<std::int32_t> idx(n_bonds);
   std::iota(idx.begin(), idx.end(), 0);
   SeededStream rng(seed);

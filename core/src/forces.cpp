@@ -81,7 +81,6 @@ void Model::restraint_forces(const std::vector<double>* x, std::vector<double>* 
 }
 
 void Model::compute_forces(std::vector<double>* f) const {
-  if (single_.on()) return forces_single(f);
   forces_at(x_, shrinkage_strain(), laws_.water, f);
   restraint_forces(x_, f);
 }

@@ -86,10 +86,9 @@ class GatherSweep {
         const Mask zero_m = {0, 0, 0, 0};
         const auto bit = [&](long long b) { return reinterpret_cast<Mask>((st & b) != zero_m); };
         const Mask intact = bit(kSpringIntact), water = bit(kWaterIntact), weak = bit(kWeak);
-        const Lanes r = sqrt_lanes(r2), un = r - L, zero = {0.0, 0.0, 0.0, 0.0};
-        Lanes F = w_.kn * un;
-        F = (intact | (un < zero)) ? F : zero;  // broken: compression-only contact
-        if (Water) F = (intact & water) ? F + kne_ * L : F;  // eq 9a
+        const Lanes r = sqrt_lanes(r2), un = r - L;
+        Lanes F = spring_tension(w_.kn, un, intact);
+        if (Water) F = with_suction(F, kne_, L, intact & water);
         const Lanes g = F / r;
         if (!Shear) {
           std::memcpy(&ring_.at(row, i), &g, sizeof g);
@@ -109,10 +108,9 @@ class GatherSweep {
         }
         if (Check) {
           // shear_law_at's failure tests, lane by lane: air entry (eqs 10-12), spring (eq 13).
-          const Lanes one = {1.0, 1.0, 1.0, 1.0}, kappa = {w_.kappa, w_.kappa, w_.kappa, w_.kappa};
           Mask air = {0, 0, 0, 0}, snap = {0, 0, 0, 0};
-          if (Water) air = water & (un + eps_s_ * L >= w_.air_entry * L * (weak ? kappa : one));
-          if (w_.spring_failure) snap = intact & (un >= w_.fail * L);
+          if (Water) air = water & air_enters(un, L, eps_s_, w_.air_entry, w_.kappa, weak);
+          if (w_.spring_failure) snap = spring_fails(un, L, w_.fail, intact);
           const Mask hit = air | snap;
           if (hit[0] | hit[1] | hit[2] | hit[3])
             for (int t = 0; t < kL; ++t) {

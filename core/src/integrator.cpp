@@ -128,8 +128,7 @@ void Model::one_step() {
   ++step_;
 }
 
-template <class T>
-void Model::check_velocities(const std::vector<T>* v) const {
+void Model::check_velocities(const std::vector<double>* v) const {
   const double limit = 0.25 * spacing_ / p_.dt;  // a quarter spacing per step is runaway
   for (int c = 0; c < laws_.dim; ++c)
     for (std::size_t i = 0; i < v[c].size(); ++i) {
@@ -145,12 +144,8 @@ void Model::check_velocities(const std::vector<T>* v) const {
     }
 }
 
-template void Model::check_velocities<double>(const std::vector<double>*) const;
-template void Model::check_velocities<float>(const std::vector<float>*) const;
-
 void Model::advance(std::int64_t n) {
   if (n < 0) throw_invalid("Model.advance: steps", n, ">= 0");
-  if (single_.on()) return advance_single(n);
   for (std::int64_t s = 0; s < n; ++s) {
     one_step();
     if ((step_ & 63) == 0 || s + 1 == n) check_velocities(v_);

@@ -39,7 +39,6 @@ Model::Model(const Lattice& lattice, const ModelParameters& params, const Restra
   if (laws_.softening) u_max_.assign(bonds_.size(), 0.0);
   if (laws_.shear) strain_op_ = LocalStrainOperator(laws_.dim, x0_, bonds_);
   prepare_sweep();
-  if (*p_.precision == Precision::float32) prepare_single();
   set_threads(omp_get_max_threads());
 
   // The time step: central differences are stable for dt <= 2 / omega_max (stable_step.cpp).
@@ -80,8 +79,7 @@ std::size_t Model::bytes() const {
   std::size_t b = bonds_.bytes() + restraints_.bytes() + eps_.size() * 8 + work_.size() * 8 +
                   u_max_.size() * 8 +
                   (restraint_order_.size() + restraint_block_.size()) * 4 + restraint_lane_.size() +
-                  strain_op_.bytes() + events_.size() * sizeof(Event) + gather_.bytes() +
-                  single_.bytes();
+                  strain_op_.bytes() + events_.size() * sizeof(Event) + gather_.bytes();
   for (const auto& r : rings_) b += r.size() * 8;
   for (int c = 0; c < 3; ++c) b += (x0_[c].size() + x_[c].size() + v_[c].size()) * 8;
   return b;

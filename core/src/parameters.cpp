@@ -41,11 +41,6 @@ void validate(const ModelParameters& p) {
   require("damping", "coefficient, 1/s", p.damping, 0.0, INFINITY, true);
   require("dt_safety", "fraction of the stability limit", p.dt_safety, 0.0, 1.0, false, true);
   require("dt", "s; 0 = dt_safety x the stability limit", p.dt, 0.0, INFINITY, true);
-  if (!p.precision)
-    throw InvalidParameter(kPrefix + "precision is not set: the engine has no defaults "
-                           "(float64, or float32)");
-  if (*p.precision != Precision::float64 && *p.precision != Precision::float32)
-    throw InvalidParameter(kPrefix + "precision is invalid: float64 or float32");
   require_flag("water_bonds", p.water_bonds);
   require_flag("spring_failure", p.spring_failure);
   if (*p.water_bonds) {
@@ -67,9 +62,6 @@ void validate(const ModelParameters& p) {
            << " (u_f <= u* would snap back: a smaller spacing or a larger fracture energy)";
         throw InvalidParameter(os.str());
       }
-      if (*p.precision == Precision::float32)
-        throw InvalidParameter(kPrefix + "failure_law = softening needs " + kPrefix +
-                               "precision = float64 (the float32 step runs the brittle law only)");
     } else if (*p.failure_law != FailureLaw::brittle) {
       throw InvalidParameter(kPrefix + "failure_law is invalid: brittle or softening");
     }

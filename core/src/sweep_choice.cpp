@@ -17,9 +17,7 @@ void Model::prepare_sweep() {
   constexpr std::size_t kMaxShearRing = std::size_t(1) << 20;  // bytes per thread
   // The softening law (a per-bond history) runs the scatter sweep only: the gather's halo pass
   // computes some bonds twice, on two threads, and its lanes know only the brittle law.
-  // The float32 step runs the scatter order with its own force arrays (single_step.cpp).
-  const bool single = *p_.precision == Precision::float32;
-  gather_on_ = !single && !laws_.softening && GatherPlan::fits(bonds_);
+  gather_on_ = !laws_.softening && GatherPlan::fits(bonds_);
   if (gather_on_) gather_ = GatherPlan(bonds_);
   if (gather_on_ && laws_.shear && laws_.dim == 3 &&
       gather_.ring_size(ring_width()) * 8 > kMaxShearRing) {
@@ -27,7 +25,7 @@ void Model::prepare_sweep() {
     gather_ = GatherPlan();
   }
   // The scatter sweep needs the bond forces of the step; the gather keeps its own.
-  work_.assign(gather_on_ || single ? 0 : n_particles() * laws_.dim, 0.0);
+  work_.assign(gather_on_ ? 0 : n_particles() * laws_.dim, 0.0);
   // Restraints by particle, cut at the sweep blocks: each block applies its own after its forces.
   const int nb = bonds_.n_blocks();
   restraint_order_.resize(restraints_.size());

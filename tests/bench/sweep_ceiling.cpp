@@ -21,17 +21,8 @@
 // and state constant: no per-bond memory), no-divider (also no sqrt or division: r = r^2, F * r;
 // wrong forces, timing only). The spread between them says what bounds the step.
 //
-// Precision (--precision float64 | float32, --lanes 4 | 8): float64 runs four doubles per vector
-// (one 256-bit AVX register), as the engine does. float32 is the ceiling of a single-precision
-// engine path: four floats (128-bit) or eight (256-bit) per vector, and the bond pass in
-// displacement form, which float32 needs: positions of about 0.05 m carry an absolute rounding of
-// 4e-9 m, which against an elongation of 1e-7 m (strain 1e-4 on a 1 mm bond) would be a 4 %
-// error, so the elongation is u_n = (2 X . du + du . du) / (r + L) from the reference bond X and
-// the small relative displacement du = u_q - u_o (no cancellation), and g = k_n u_n / r is formed
-// as k_n (2 X . du + du . du) / ((r + L) r) with one division. The gather takes the bond direction
-// from float positions x0 + u (a relative rounding of 4e-6 on the direction). Its forces are
-// checked bitwise against the same float law written out, and compared with the float64 law on
-// the float64 lattice (float32_vs_float64_rel_diff: the precision the path loses).
+// Four doubles per vector (one 256-bit AVX register), as the engine does. (A float32 path was
+// probed here and retired with the engine's float32 step: docs/numerics.md.)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -69,16 +60,6 @@ struct Vec<double, 4> {
   typedef double L __attribute__((vector_size(32)));
   typedef long long M __attribute__((vector_size(32)));
 };
-template <>
-struct Vec<float, 4> {
-  typedef float L __attribute__((vector_size(16)));
-  typedef int M __attribute__((vector_size(16)));
-};
-template <>
-struct Vec<float, 8> {
-  typedef float L __attribute__((vector_size(32)));
-  typedef int M __attribute__((vector_size(32)));
-};
 
 /// W bond states (bytes) as one vector.
 template <int W>
@@ -86,10 +67,6 @@ struct ByteVec;
 template <>
 struct ByteVec<4> {
   typedef std::uint8_t B __attribute__((vector_size(4)));
-};
-template <>
-struct ByteVec<8> {
-  typedef std::uint8_t B __attribute__((vector_size(8)));
 };
 
 template <class V, class T>
@@ -105,12 +82,7 @@ inline void store(T* a, V v) { std::memcpy(a, &v, sizeof v); }
 template <class V>
 inline V sqrt_lanes(V a) {
 #ifdef __AVX__
-  if constexpr (sizeof(a) == 32 && sizeof(a[0]) == 8)
-    return reinterpret_cast<V>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(a)));
-  else if constexpr (sizeof(a) == 32)
-    return reinterpret_cast<V>(_mm256_sqrt_ps(reinterpret_cast<__m256>(a)));
-  else
-    return reinterpret_cast<V>(_mm_sqrt_ps(reinterpret_cast<__m128>(a)));
+  return reinterpret_cast<V>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(a)));
 #else
   for (int t = 0; t < static_cast<int>(sizeof(a) / sizeof(a[0])); ++t) a[t] = std::sqrt(a[t]);
   return a;
@@ -127,9 +99,8 @@ struct Setup {
   std::vector<int> csr_off;     // q - p of each CSR slot
   std::vector<long> csr_g;      // where the bond quantity of CSR slot s lives, relative to p
   std::vector<int> csr_sign;    // +1: own bond (p is its lower end), -1: incoming
-  // x: positions; x0: reference positions; u: displacements x - x0 (the float32 path's state,
-  // which the bond pass reads; it keeps x = x0 + u for the gather's bond directions)
-  std::vector<T> x[3], x0[3], u[3], v[3], l0, eps[6];
+  // x: positions; x0: reference positions
+  std::vector<T> x[3], x0[3], v[3], l0, eps[6];
   std::vector<std::uint8_t> state;
   // lane-major: bond k of particle i at ((g m + k) W + i - W g - lane0, g = (i - lane0) / W;
   // every lane group of the sweep starts at lane0 modulo W.
@@ -145,7 +116,7 @@ struct Setup {
   }
 };
 
-/// The bench lattice in float64 (the reference of every precision).
+/// The bench lattice.
 Setup<double, 4> make_setup(double size, double spacing) {
   dlsm::Lattice lat = dlsm::cubic_lattice(size, size, size, spacing);
   dlsm::jitter(lat, 0.1, 7);
@@ -178,10 +149,6 @@ Setup<double, 4> make_setup(double size, double spacing) {
     s.v[d].assign(s.np, 0.0);
   }
   for (int i = 0; i < s.np; ++i) s.x[0][i] *= 1.0 + 1e-4 * std::sin(0.37 * i);  // some strain
-  for (int d = 0; d < 3; ++d) {
-    s.u[d].resize(s.np);
-    for (int i = 0; i < s.np; ++i) s.u[d][i] = s.x[d][i] - s.x0[d][i];
-  }
   // Rest lengths and states from the interior pattern, particle-major as in the engine's
   // BondNetwork (bond k of particle i at i m + k). One bond in 8 (a fixed hash) has a broken
   // spring: compression-only contact, no shear.
@@ -203,8 +170,7 @@ Setup<double, 4> make_setup(double size, double spacing) {
   return s;
 }
 
-/// The setup in precision T with W lanes: every array rounded to T; the float path's positions
-/// are x0 + u in T (its state is x0 and u); the lane-major copies laid out for W lanes.
+/// The setup with the lane-major copies laid out for W lanes.
 template <class T, int W>
 Setup<T, W> convert(const Setup<double, 4>& d) {
   Setup<T, W> s;
@@ -213,12 +179,7 @@ Setup<T, W> convert(const Setup<double, 4>& d) {
   s.state = d.state; s.n_bonds = d.n_bonds; s.bonds = d.bonds;
   const auto cast = [](const std::vector<double>& a) { return std::vector<T>(a.begin(), a.end()); };
   for (int c = 0; c < 3; ++c) {
-    s.x0[c] = cast(d.x0[c]); s.u[c] = cast(d.u[c]); s.v[c] = cast(d.v[c]);
-    if constexpr (std::is_same_v<T, double>) s.x[c] = d.x[c];
-    else {
-      s.x[c].resize(s.np);
-      for (int i = 0; i < s.np; ++i) s.x[c][i] = s.x0[c][i] + s.u[c][i];
-    }
+    s.x0[c] = cast(d.x0[c]); s.v[c] = cast(d.v[c]); s.x[c] = cast(d.x[c]);
   }
   for (int k = 0; k < 6; ++k) s.eps[k] = cast(d.eps[k]);
   s.l0 = cast(d.l0);
@@ -234,18 +195,13 @@ Setup<T, W> convert(const Setup<double, 4>& d) {
   return s;
 }
 
-/// Whether precision T runs the bond pass in displacement form (float32; module comment).
-template <class T>
-constexpr bool kDisplacementForm = std::is_same_v<T, float>;
-
 /// One chunk [lo, hi): bond pass over its particles' up bonds, then the gather of its particles.
 template <Variant V, bool Shear, class T, int W>
 void chunk(const Setup<T, W>& s, T* __restrict g, T* __restrict us, int lo, int hi, bool gather) {
   using Lanes = typename Vec<T, W>::L;
   using Mask = typename Vec<T, W>::M;
   using Elem = std::remove_reference_t<decltype(Mask{}[0])>;
-  constexpr bool Disp = kDisplacementForm<T>;
-  const T a1 = s.a1, a2 = s.a2, lconst = T(1e-3), knt = T(kn), two = T(2);
+  const T a1 = s.a1, a2 = s.a2, lconst = T(1e-3), knt = T(kn);
   const T* X = s.x[0].data();
   const T* Y = s.x[1].data();
   const T* Z = s.x[2].data();
@@ -253,13 +209,11 @@ void chunk(const Setup<T, W>& s, T* __restrict g, T* __restrict us, int lo, int 
   const Lanes zero = {};
   for (int i = lo; i + W <= hi; i += W) {
     const Lanes xo = load<Lanes>(X + i), yo = load<Lanes>(Y + i), zo = load<Lanes>(Z + i);
-    Lanes eo[6], x0o[3], uo[3];
-    if (Shear || Disp)
+    Lanes eo[6], x0o[3];
+    if (Shear) {
       for (int d = 0; d < 3; ++d) x0o[d] = load<Lanes>(s.x0[d].data() + i);
-    if (Disp)
-      for (int d = 0; d < 3; ++d) uo[d] = load<Lanes>(s.u[d].data() + i);
-    if (Shear)
       for (int k = 0; k < 6; ++k) eo[k] = load<Lanes>(s.eps[k].data() + i);
+    }
     for (int k = 0; k < s.m; ++k) {
       const int q = i + s.up_off[k];
       const std::size_t at = k * np + i;
@@ -282,23 +236,7 @@ void chunk(const Setup<T, W>& s, T* __restrict g, T* __restrict us, int lo, int 
         }
       }
       Lanes gq;
-      if constexpr (Disp) {
-        // u_n = (2 X . du + du . du) / (r + L); g = k_n u_n / r with one division.
-        Lanes Xr[3], du[3], dd[3];
-        for (int d = 0; d < 3; ++d) {
-          Xr[d] = load<Lanes>(s.x0[d].data() + q) - x0o[d];
-          du[d] = load<Lanes>(s.u[d].data() + q) - uo[d];
-          dd[d] = Xr[d] + du[d];
-        }
-        const Lanes r2 = dd[0] * dd[0] + dd[1] * dd[1] + dd[2] * dd[2];
-        const Lanes num = two * (Xr[0] * du[0] + Xr[1] * du[1] + Xr[2] * du[2]) +
-                          (du[0] * du[0] + du[1] * du[1] + du[2] * du[2]);
-        const Lanes r = V == Variant::NoDivider ? r2 : sqrt_lanes(r2);
-        const Lanes den = (r + L) * r;
-        Lanes G = knt * num;
-        G = (intact | (num < zero)) ? G : zero;
-        gq = V == Variant::NoDivider ? G * den : G / den;
-      } else {
+      {
         const Lanes dx = load<Lanes>(X + q) - xo, dy = load<Lanes>(Y + q) - yo, dz = load<Lanes>(Z + q) - zo;
         const Lanes r2 = dx * dx + dy * dy + dz * dz;
         const Lanes r = V == Variant::NoDivider ? r2 : sqrt_lanes(r2);
@@ -380,12 +318,7 @@ double run(Setup<T, W>& s, int threads, int chunk_size, int steps) {
 #pragma omp barrier
         for (long p = lo; p < hi; ++p)
           for (int d = 0; d < 3; ++d) {
-            if constexpr (kDisplacementForm<T>) {
-              s.u[d][p] += dt * s.v[d][p];
-              s.x[d][p] = s.x0[d][p] + s.u[d][p];
-            } else {
-              s.x[d][p] += dt * s.v[d][p];
-            }
+            s.x[d][p] += dt * s.v[d][p];
           }
       }
     }
@@ -405,8 +338,8 @@ double run(Setup<T, W>& s, int threads, int chunk_size, int steps) {
   return static_cast<double>(s.n_bonds) * steps / times[2];
 }
 
-/// The force law written out half-bond by half-bond on particle P of a setup, in precision T with
-/// the same operations as chunk (so the float32 law is the float32 kernel's, bit for bit).
+/// The force law written out half-bond by half-bond on particle P of a setup, with the same
+/// operations as chunk.
 template <bool Shear, class T, int W>
 void law_force(const Setup<T, W>& s, int P, T* f) {
   const dlsm::BondNetwork& bn = s.bonds;
@@ -425,19 +358,7 @@ void law_force(const Setup<T, W>& s, int P, T* f) {
     const bool intact = s.state[b] & dlsm::kSpringIntact;
     const T L = s.l0[b];
     T g;
-    if constexpr (kDisplacementForm<T>) {
-      T Xr[3], du[3], dd[3];
-      for (int d = 0; d < 3; ++d) {
-        Xr[d] = s.x0[d][upper] - s.x0[d][lower];
-        du[d] = s.u[d][upper] - s.u[d][lower];
-        dd[d] = Xr[d] + du[d];
-      }
-      const T r2 = dd[0] * dd[0] + dd[1] * dd[1] + dd[2] * dd[2];
-      const T num = T(2) * (Xr[0] * du[0] + Xr[1] * du[1] + Xr[2] * du[2]) +
-                    (du[0] * du[0] + du[1] * du[1] + du[2] * du[2]);
-      const T r = std::sqrt(r2);
-      g = intact || num < T(0) ? T(kn) * num / ((r + L) * r) : T(0);
-    } else {
+    {
       T lx[3];
       for (int d = 0; d < 3; ++d) lx[d] = s.x[d][upper] - s.x[d][lower];
       const T r = std::sqrt(lx[0] * lx[0] + lx[1] * lx[1] + lx[2] * lx[2]);
@@ -473,75 +394,62 @@ bool interior(const Setup<T, W>& s, int p) {
 }
 
 /// The probe's forces on every particle with the interior bond pattern, against the force law
-/// written out half-bond by half-bond in the same precision (law_force): the largest difference
-/// over the largest force (0 when bitwise equal), and against the float64 law on the float64
-/// lattice (`reference`): the precision lost. Proves the probe does the model's arithmetic.
+/// written out half-bond by half-bond (law_force): the largest difference over the largest force
+/// (0 when bitwise equal). Proves the probe does the model's arithmetic.
 template <Variant V, bool Shear, class T, int W>
-std::pair<double, double> check_forces(Setup<T, W>& s, const Setup<double, 4>& reference, int threads,
-                                       int chunk_size, int* checked) {
+double check_forces(Setup<T, W>& s, int threads, int chunk_size, int* checked) {
   std::vector<T> v0[3];
   for (int d = 0; d < 3; ++d) { v0[d] = s.v[d]; std::fill(s.v[d].begin(), s.v[d].end(), T(0)); }
   s.a1 = T(0); s.a2 = T(1);
   run<V, Shear>(s, threads, chunk_size, 0);  // one force evaluation: v = f
   s.a1 = T(0.999); s.a2 = T(1e-9);
-  double worst = 0.0, worst_ref = 0.0, fmax = 0.0;
+  double worst = 0.0, fmax = 0.0;
   *checked = 0;
   for (int p = 0; p < s.n; ++p) {
     if (!interior(s, p)) continue;
     ++*checked;
     const int P = p + s.pad;
     T f[3];
-    double fr[3];
     law_force<Shear>(s, P, f);
-    law_force<Shear>(reference, P, fr);
     for (int d = 0; d < 3; ++d) {
       // written so that a NaN difference is the worst (std::max would drop it)
       const double diff = std::abs(static_cast<double>(s.v[d][P]) - static_cast<double>(f[d]));
-      const double diff_ref = std::abs(static_cast<double>(s.v[d][P]) - fr[d]);
       if (!(diff <= worst)) worst = diff;
-      if (!(diff_ref <= worst_ref)) worst_ref = diff_ref;
-      fmax = std::max(fmax, std::abs(fr[d]));
+      fmax = std::max(fmax, std::abs(static_cast<double>(f[d])));
     }
   }
   for (int d = 0; d < 3; ++d) s.v[d] = v0[d];
-  return {fmax > 0.0 ? worst / fmax : 0.0, fmax > 0.0 ? worst_ref / fmax : 0.0};
+  return fmax > 0.0 ? worst / fmax : 0.0;
 }
 
 struct Result {
-  double rate, check, vs_float64;
+  double rate, check;
 };
 
-template <bool Shear, class T, int W>
+template <bool Shear>
 Result probe(const Setup<double, 4>& reference, const std::string& variant, int threads, int chunk_size,
              int steps) {
-  Setup<T, W> s = convert<T, W>(reference);
+  Setup<double, 4> s = convert<double, 4>(reference);
   int checked = 0;
   // The exact variants are checked themselves; the others, which do not compute the model's
   // forces, by the exact kernel they simplify.
-  const auto chk = variant == "lane-major" ? check_forces<Variant::LaneMajor, Shear>(s, reference, threads, chunk_size, &checked)
-                                           : check_forces<Variant::Exact, Shear>(s, reference, threads, chunk_size, &checked);
+  const double chk = variant == "lane-major" ? check_forces<Variant::LaneMajor, Shear>(s, threads, chunk_size, &checked)
+                                             : check_forces<Variant::Exact, Shear>(s, threads, chunk_size, &checked);
   if (checked == 0) throw std::runtime_error("no interior particle was checked");
   double rate;
   if (variant == "exact") rate = run<Variant::Exact, Shear>(s, threads, chunk_size, steps);
   else if (variant == "lane-major") rate = run<Variant::LaneMajor, Shear>(s, threads, chunk_size, steps);
   else if (variant == "no-bond-data") rate = run<Variant::NoBondData, Shear>(s, threads, chunk_size, steps);
   else rate = run<Variant::NoDivider, Shear>(s, threads, chunk_size, steps);
-  return {rate, chk.first, chk.second};
-}
-
-template <class T, int W>
-Result probe_law(bool shear, const Setup<double, 4>& reference, const std::string& variant, int threads,
-                 int chunk_size, int steps) {
-  return shear ? probe<true, T, W>(reference, variant, threads, chunk_size, steps)
-               : probe<false, T, W>(reference, variant, threads, chunk_size, steps);
+  return {rate, chk};
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  int threads = 1, chunk_size = 128, steps = 50, lanes = 4;
+  int threads = 1, chunk_size = 128, steps = 50;
   bool shear = false;
-  std::string variant = "exact", precision = "float64";
+  std::string variant = "exact";
   try {
     for (int a = 1; a < argc; ++a) {
       const std::string arg = argv[a];
@@ -553,8 +461,6 @@ int main(int argc, char** argv) {
       else if (arg == "--chunk") chunk_size = std::stoi(value());
       else if (arg == "--steps") steps = std::stoi(value());
       else if (arg == "--variant") variant = value();
-      else if (arg == "--precision") precision = value();
-      else if (arg == "--lanes") lanes = std::stoi(value());
       else if (arg == "--shear") shear = true;
       else throw std::invalid_argument("unknown argument " + arg);
     }
@@ -567,28 +473,20 @@ int main(int argc, char** argv) {
         variant != "no-divider")
       throw std::invalid_argument(
           "--variant must be exact, lane-major, no-bond-data or no-divider, not " + variant);
-    if (precision != "float64" && precision != "float32")
-      throw std::invalid_argument("--precision must be float64 or float32, not " + precision);
-    if (precision == "float64" ? lanes != 4 : lanes != 4 && lanes != 8)
-      throw std::invalid_argument("--lanes must be 4 with float64, 4 or 8 with float32, not " + std::to_string(lanes));
-    if (chunk_size < lanes || chunk_size % lanes)
-      throw std::invalid_argument("--chunk must be a positive multiple of --lanes");
+    if (chunk_size < 4 || chunk_size % 4)
+      throw std::invalid_argument("--chunk must be a positive multiple of 4 (the lanes)");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sweep_ceiling: %s\n", e.what());
     return 2;
   }
   const Setup<double, 4> reference = make_setup(0.05, 0.001);  // the bench lattice: 50^3 particles
-  Result r{};
-  if (precision == "float64") r = probe_law<double, 4>(shear, reference, variant, threads, chunk_size, steps);
-  else if (lanes == 4) r = probe_law<float, 4>(shear, reference, variant, threads, chunk_size, steps);
-  else r = probe_law<float, 8>(shear, reference, variant, threads, chunk_size, steps);
-  std::printf("{\"probe\": \"sweep_ceiling\", \"variant\": \"%s\", \"shear\": %s, \"precision\": \"%s\", "
-              "\"lanes\": %d, \"threads\": %d, \"chunk\": %d, \"n_particles\": %d, \"n_bonds\": %zu, "
-              "\"bond_updates_per_s\": %.4g, \"exact_force_check_rel_diff\": %.3g, "
-              "\"float32_vs_float64_rel_diff\": %.3g}\n",
-              variant.c_str(), shear ? "true" : "false", precision.c_str(), lanes, threads, chunk_size,
-              reference.n, reference.n_bonds, r.rate, r.check, r.vs_float64);
-  // Exit 1 for a probe that does not do the model's arithmetic, or a float32 path whose forces
-  // are more than 1e-5 (of the largest force) off the float64 law.
-  return r.check == 0.0 && r.vs_float64 <= 1e-5 ? 0 : 1;  // false for NaN too
+  const Result r = shear ? probe<true>(reference, variant, threads, chunk_size, steps)
+                         : probe<false>(reference, variant, threads, chunk_size, steps);
+  std::printf("{\"probe\": \"sweep_ceiling\", \"variant\": \"%s\", \"shear\": %s, "
+              "\"threads\": %d, \"chunk\": %d, \"n_particles\": %d, \"n_bonds\": %zu, "
+              "\"bond_updates_per_s\": %.4g, \"exact_force_check_rel_diff\": %.3g}\n",
+              variant.c_str(), shear ? "true" : "false", threads, chunk_size,
+              reference.n, reference.n_bonds, r.rate, r.check);
+  // Exit 1 for a probe that does not do the model's arithmetic.
+  return r.check == 0.0 ? 0 : 1;  // false for NaN too
 }

@@ -8,7 +8,6 @@ add_executable(dlsm_core_tests
   test_lattice.cpp
   test_local_strain.cpp
   test_parameters.cpp
-  test_single_precision.cpp
   test_softening.cpp
   test_stable_step.cpp
 )

@@ -1,5 +1,4 @@
-// Fingerprint of the engine's arithmetic: runs five small drying, cracking scenes (three in
-// float64, two in float32) and prints a
+// Fingerprint of the engine's arithmetic: runs three small drying, cracking scenes and prints a
 // hash of every bit of their final state (positions, velocities, failure events). The test
 // `cross_build_bits` (CMakeLists.txt) builds this program twice, against the engine tuned for the
 // build machine (-march=native) and against a generic x86-64 build, and requires the same output:
@@ -31,10 +30,9 @@ struct Hash {
 
 /// The jittered lattice L drying and cracking (cracking_drying.hpp) with restraints on every third
 /// particle, for steps steps: the hash of its final state.
-std::uint64_t run(Lattice L, bool shear, std::int64_t steps, Precision precision) {
+std::uint64_t run(Lattice L, bool shear, std::int64_t steps) {
   jitter(L, 0.2, 5);
   ModelParameters p = testing_::cracking_drying(L, shear, steps / 2);
-  p.precision = precision;
   Restraints r;
   for (std::size_t q = 0; q < L.n_particles(); q += 3) r.add(static_cast<int>(q), 200.0, 1.0, 3);
   Model m(L, p, r, testing_::cracking_weak_bonds(L));
@@ -98,17 +96,14 @@ int main(int argc, char** argv) {
     const char* name;
     Lattice lattice;
     bool shear;
-    Precision precision;
   } scenes[] = {
-      {"2d_shear", hexagonal_lattice(0.12, 0.04, 0.001, 0.004), true, Precision::float64},
-      {"3d_shear", cubic_lattice(0.016, 0.016, 0.008, 0.001), true, Precision::float64},
-      {"3d_central", cubic_lattice(0.016, 0.016, 0.008, 0.001), false, Precision::float64},
-      {"2d_shear_float32", hexagonal_lattice(0.12, 0.04, 0.001, 0.004), true, Precision::float32},
-      {"3d_shear_float32", cubic_lattice(0.016, 0.016, 0.008, 0.001), true, Precision::float32},
+      {"2d_shear", hexagonal_lattice(0.12, 0.04, 0.001, 0.004), true},
+      {"3d_shear", cubic_lattice(0.016, 0.016, 0.008, 0.001), true},
+      {"3d_central", cubic_lattice(0.016, 0.016, 0.008, 0.001), false},
   };
   for (const auto& s : scenes) {
     std::printf("%s:", s.name);
-    const std::uint64_t h = run(s.lattice, s.shear, 1200, s.precision);
+    const std::uint64_t h = run(s.lattice, s.shear, 1200);
     std::printf("  hash %016llx\n", static_cast<unsigned long long>(h));
   }
   return 0;

@@ -15,7 +15,6 @@ inline ModelParameters elastic(double k_n, double k_s, double density) {
   p.damping = 0.0;
   p.dt = 0.0;
   p.dt_safety = 0.5;
-  p.precision = Precision::float64;
   p.water_bonds = false;
   p.spring_failure = false;
   p.drying_steps = 1;

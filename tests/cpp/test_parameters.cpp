@@ -53,7 +53,6 @@ TEST(Parameters, EveryUnsetValueIsRefusedByName) {
       {"ModelParameters.damping", [](ModelParameters& p) { p.damping = kUnset; }},
       {"ModelParameters.dt ", [](ModelParameters& p) { p.dt = kUnset; }},
       {"ModelParameters.dt_safety", [](ModelParameters& p) { p.dt_safety = kUnset; }},
-      {"ModelParameters.precision", [](ModelParameters& p) { p.precision.reset(); }},
       {"ModelParameters.water_bonds", [](ModelParameters& p) { p.water_bonds.reset(); }},
       {"ModelParameters.spring_failure", [](ModelParameters& p) { p.spring_failure.reset(); }},
       {"ModelParameters.air_entry_strain", [](ModelParameters& p) { p.air_entry_strain = kUnset; }},

@@ -40,7 +40,11 @@ struct BondNetwork {
   std::size_t bytes() const;
 };
 
-/// Choose round(ratio * n_bonds) bonds by a seeded partial Fisher-Yates shuffle (the paper's
+/// How many of n_bonds water bonds are weak at random ratio r: round(r n_bonds), the one
+/// rounding rule of every draw (here and the random field's, bindings/dlsm/weak_bonds.py).
+/// ratio in [0, 1].
+std::size_t weak_bond_count(std::size_t n_bonds, double ratio);
+/// Choose weak_bond_count(n_bonds, ratio) bonds by a seeded partial Fisher-Yates shuffle (the paper's
 /// "random ratio"); returns their indices, sorted. ratio in [0, 1].
 std::vector<std::int32_t> choose_weak_bonds(std::size_t n_bonds, double ratio, std::uint64_t seed);
 

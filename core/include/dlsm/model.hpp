@@ -12,15 +12,12 @@
 #include "dlsm/local_strain.hpp"
 #include "dlsm/parameters.hpp"
 #include "dlsm/restraint.hpp"
-#include "dlsm/single_state.hpp"
 
 namespace dlsm {
 
 namespace detail_ {
 template <int D>
 struct View;  // raw pointers of the force sweep (bond_law.hpp)
-template <int D>
-struct SingleView;  // those of the float32 step (bond_law_single.hpp)
 }
 
 /// Which laws a model runs: picks the compiled kernel (dispatch.hpp).
@@ -45,8 +42,7 @@ class Model {
   void advance(std::int64_t n);
 
   /// Forces on every particle at the current positions and time, without changing the state
-  /// (for tests: equilibrium, Newton's third law, finite differences). In float32 (precision),
-  /// those of the float32 step at the positions' displacements rounded to float32.
+  /// (for tests: equilibrium, Newton's third law, finite differences).
   void compute_forces(std::vector<double>* f) const;
   /// Elastic energy: springs (1/2 k_n u_n^2, compression only once broken), shear
   /// (1/2 k_s |u_s|^2) and restraint springs [J]. Deterministic for any thread count.
@@ -87,8 +83,6 @@ class Model {
   std::int64_t drying_steps() const { return steps_.drying; }
   std::int64_t relax_steps() const { return steps_.relax; }
   std::int64_t hold_steps() const { return steps_.hold; }
-  /// Whether the step runs in float32 (ModelParameters.precision; single_step.cpp).
-  bool single_precision() const { return single_.on(); }
   /// Whether the forces come from the gather sweep (else the block scatter; sweep_choice.cpp).
   bool gather_sweep_on() const { return gather_on_; }
   std::int64_t step() const { return step_; }
@@ -116,18 +110,7 @@ class Model {
   bool restrain_four(int q, const double* const* x, double a2, double* const* v);
   void one_step();
   /// Throws NumericalInstability on a NaN velocity or one above d/4 per step.
-  template <class T>
-  void check_velocities(const std::vector<T>* v) const;
-  // single_step.cpp: the float32 step
-  template <int D>
-  detail_::SingleView<D> single_view(const std::vector<float>* u, const std::vector<float>& eps) const;
-  template <int D, bool Shear, bool Water, bool Check>
-  void step_single(float eps_s);
-  void prepare_single();
-  void load_single();   // x_, v_ -> single_ (particles changed from outside only)
-  void store_single();  // single_ -> x_, v_
-  void advance_single(std::int64_t n);
-  void forces_single(std::vector<double>* f) const;
+  void check_velocities(const std::vector<double>* v) const;
   // failure_events.cpp
   void apply_failures();
   void hold_drying(std::size_t first_new_event);
@@ -177,7 +160,6 @@ class Model {
   bool gather_on_ = false;                  // gather sweep (sweep_choice.cpp says where)
   GatherPlan gather_;                       // its plan
   std::vector<std::vector<double>> rings_;  // its bond quantities, one ring per thread
-  SingleState single_;                      // the float32 step's state (empty in float64)
 };
 
 }  // namespace dlsm

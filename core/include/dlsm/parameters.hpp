@@ -15,12 +15,6 @@ enum class FailureLaw {
   softening = 1,  ///< linear softening from u* to u_f = softening_strain x l0, then broken
 };
 
-/// The arithmetic of the step (single_step.cpp says what float32 changes and where it keeps more).
-enum class Precision {
-  float64 = 0,  ///< doubles throughout: the reference path
-  float32 = 1,  ///< the step's state and bond law in single precision, displacement form
-};
-
 /// Physical and numerical constants of a model (SI units). Durations come in seconds, or (the
 /// pseudo-time mode) in steps; the Model turns them into step counts once dt is known.
 struct ModelParameters {
@@ -30,7 +24,6 @@ struct ModelParameters {
   double damping = kUnset;    ///< mass-proportional damping coefficient c [1/s]
   double dt = kUnset;         ///< time step [s]; 0 = dt_safety x the stability limit
   double dt_safety = kUnset;  ///< fraction of the stability limit 2 / omega_max used when dt = 0
-  std::optional<Precision> precision;  ///< arithmetic of the step (float32: brittle failure only)
   std::optional<bool> water_bonds;     ///< suction force law (eqs 8-10); false skips it
   std::optional<bool> spring_failure;  ///< tension failure of springs (eq 13)
   double air_entry_strain = kUnset;  ///< sigma_s* / E (eq 12): u_w* = this x l0 (water bonds)
