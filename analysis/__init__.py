@@ -1,13 +1,13 @@
 """Crack analysis of DLSM desiccation runs (DESIGN.md sections 5 and 7).
 
-Metrics on the bond graph (clods, cracks, through-cracks), on a rasterised
-crack map (CIF, nodes, segments, widths, junction angles, as image-analysis
-tools such as CIAS report them for photographs), the first crack and the
-water-bond/spring failure order (claims C4, C7), and statistics over seeds.
+The crack network (cracks where the material has opened, skeletonised and measured as
+image-analysis tools such as CIAS report photographs: CIF, cells, nodes, segments, widths,
+junction angles), damage measures on the bond graph (clods, broken-bond clusters), the first
+crack and the water-bond/spring failure order (claims C4, C7), and statistics over seeds.
 
 Three layers, each importing only those below it:
 
-- ``measure/``: the cracks of one run (bond graph, crack raster, first crack);
+- ``measure/``: the cracks of one run (crack network, bond graph, first crack);
 - ``study/``: numbers over the runs of a study (datasets, statistics, claims C1-C9, speed
   against error, cost scaling);
 - ``present/``: figures and the report, made from those numbers (numbers never import pictures).
@@ -17,15 +17,10 @@ The names below are re-exported here so that ``from dlsm.analysis import crack_m
 
 from dlsm.analysis.measure.bond_graph import Clods, Cracks, bond_graph_metrics, find_clods, find_cracks
 from dlsm.analysis.measure.bond_lookup import BondLookup
-from dlsm.analysis.measure.crack_map import CrackMap, crack_map
 from dlsm.analysis.measure.crack_network import CrackNetwork, bond_openings, crack_network
-from dlsm.analysis.measure.crack_raster import CrackRaster, rasterize_cracks
 from dlsm.analysis.measure.events import SPRING_FAILURE, WATER_BOND_FAILURE
 from dlsm.analysis.measure.first_crack import failure_steps_from_events, first_crack, spring_after_water
-from dlsm.analysis.measure.junction_angles import JunctionAngles, junction_angle_summary, junction_angles
 from dlsm.analysis.measure.metrics import METRIC_UNITS, crack_metrics
-from dlsm.analysis.measure.raster_metrics import raster_metrics
-from dlsm.analysis.measure.skeleton_network import SkeletonNetwork, skeleton_network
 from dlsm.analysis.measure.top_layer import TopLayer, top_layer
 from dlsm.analysis.study.statistics import (
     mann_whitney,
@@ -42,26 +37,16 @@ __all__ = [
     "WATER_BOND_FAILURE",
     "BondLookup",
     "Clods",
-    "CrackMap",
-    "CrackRaster",
     "Cracks",
-    "JunctionAngles",
-    "SkeletonNetwork",
     "TopLayer",
     "bond_graph_metrics",
-    "crack_map",
     "crack_metrics",
     "failure_steps_from_events",
     "find_clods",
     "find_cracks",
     "first_crack",
-    "junction_angle_summary",
-    "junction_angles",
     "mann_whitney",
     "mean_confidence_interval",
-    "raster_metrics",
-    "rasterize_cracks",
-    "skeleton_network",
     "spring_after_water",
     "summarize_by_parameter",
     "summarize_over_seeds",

@@ -11,7 +11,7 @@ numerics: {solver.relax_periods: 1.0}   # a shorter relaxation after the drying 
 
 # The studies CI runs (the other speed-against-error studies are left to the full run).
 only_studies: [free_bar, bar, plate, sizes, plate_r0, sizes_r0, plate_12mm, plate_12mm_r0, kappa, se_tau,
-               se_hold, se_precision, qs_damping, conv_bar, conv_bar_paper, conv_plate, conv_plate_paper, packing,
+               se_hold, qs_damping, conv_bar, conv_bar_paper, conv_plate, conv_plate_paper, packing,
                sizes_law, bar_friction, plate_walls, thickness, thickness_r0, drying_stages]
 
 studies:
@@ -48,10 +48,6 @@ studies:
     seeds: 1
     set: {geometry.length: 0.1}
     sweep: {solver.hold_periods: [0.0, 0.5]}
-  se_precision:
-    seeds: 1
-    set: {geometry.length: 0.1}
-    sweep: {solver.precision: [float64, float32]}
   qs_damping:                 # the damping check at CI's slowest drying
     seeds: 1
     set: {geometry.length: 0.1, solver.tau_periods: 12}

@@ -190,12 +190,6 @@ studies:
     set: {heterogeneity.random_ratio: 0.10}
     sweep:
       geometry.spacing: [0.004, 0.003, 0.002, 0.0015, 0.001]
-  se_precision:               # arithmetic of the step: float32 against float64 (its reference)
-    scene: config/scenes/restrained_bar.yaml
-    seeds: 10
-    set: {heterogeneity.random_ratio: 0.10}
-    sweep:
-      solver.precision: [float64, float32]
 
   # A quasi-static reference that does not share the damping knob: the slowest drying of se_tau
   # (96 T1, no hold) at four dampings. If the crack statistics there do not depend on zeta, the
@@ -334,4 +328,3 @@ speed_error:
   se_dt: min
   se_damping: {study: se_tau, end: max}
   se_spacing: min
-  se_precision: max           # float64 (the table's value column gives a precision by its bits)

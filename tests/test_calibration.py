@@ -55,7 +55,6 @@ def patch_moduli(lat, form, E, nu, particles=None, alpha=None):
     prm = _core.ModelParameters()  # every value explicit: the engine has no defaults
     prm.k_n, prm.k_s, prm.density = k.k_n, k.k_s, 1000.0
     prm.damping, prm.dt, prm.dt_safety = 0.0, 0.0, 0.5
-    prm.precision = _core.Precision.float64
     prm.water_bonds = prm.spring_failure = False
     prm.drying_steps, prm.relax_steps, prm.hold_duration = 1, 0, 0.0
     m = _core.Model(lat, prm, _core.Restraints(), np.zeros(0, np.int32))

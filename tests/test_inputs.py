@@ -100,3 +100,45 @@ def test_cli_missing_and_malformed_scene_files(tmp_path):
     res = cli("run", str(bad), "-o", "x.nc", cwd=tmp_path)
     assert res.returncode == 2 and "not valid YAML" in res.stderr and "Traceback" not in res.stderr
     assert not (tmp_path / "x.nc").exists()
+
+
+def test_a_scene_is_validated_once_per_run(monkeypatch):
+    """run_scene of a file with overrides validates once; a Scene (validated when it was made) is
+    built and run without validating again; the workflow's case scene likewise."""
+    import dlsm.scene as scene_module
+
+    calls = []
+    real = scene_module.validate_scene
+    monkeypatch.setattr(scene_module, "validate_scene", lambda *a, **k: calls.append(1) or real(*a, **k))
+    scene = edit(BASE2D, "solver.steps", 20)
+    scene = edit(scene, "solver.relax_steps", 0)
+    dlsm.run_scene(scene, overrides={"heterogeneity.random_ratio": 0.2})
+    assert len(calls) == 1
+    validated = dlsm.load_scene(scene)
+    assert len(calls) == 2 and isinstance(validated, dlsm.Scene)
+    dlsm.run_scene(validated)
+    dlsm.build(validated)
+    assert len(calls) == 2  # taken as it is
+
+
+def test_a_validated_scene_is_read_only_and_copies_are_plain():
+    s = dlsm.load_scene(BASE2D)
+    with pytest.raises(TypeError, match="read-only"):
+        s["solver"]["steps"] = 5
+    with pytest.raises(TypeError, match="read-only"):
+        s.pop("drying")
+    c = copy.deepcopy(s)
+    c["solver"]["steps"] = 5  # a copy is a plain dict, validated again when it is used
+    assert type(c) is dict and s["solver"]["steps"] != 5
+    assert dlsm.load_scene(c)["solver"]["steps"] == 5
+    assert yaml.safe_load(yaml.safe_dump(s.to_dict())) == s
+
+
+def test_the_weak_bond_count_is_one_rule_and_refuses_a_ratio_outside_0_1():
+    from dlsm import _core
+
+    # round half away from zero (llround), for the white-noise draw and the random field alike
+    assert _core.weak_bond_count(1000, 0.1) == 100 and _core.weak_bond_count(5, 0.5) == 3
+    for bad_ratio in (-0.1, 1.5, float("nan")):
+        with pytest.raises(ValueError, match="heterogeneity.random_ratio"):
+            _core.weak_bond_count(10, bad_ratio)

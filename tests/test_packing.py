@@ -15,7 +15,7 @@ from dlsm import _core
 from dlsm.analysis.measure.crack_orientation import harmonic_amplitude
 from dlsm.errors import SceneError
 from dlsm.packing import RADIUS_PER_D, bond_angles, irregular_lattice
-from dlsm.studies.patch_test import (calibrated_springs, elastic_model, moduli, patch_sample,
+from dlsm.spring_calibration import (calibrated_springs, elastic_model, moduli, patch_sample,
                                      relaxed_stiffness, stiffness_matrix, stiffness_tensor)
 from scenes import drying, irregular_2d
 

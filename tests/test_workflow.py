@@ -1,6 +1,7 @@
 """The reproduction workflow: study expansion, calibration, lint, and the CI workflow run end to
 end through the cluster-generic executor (a local submit script), then resumed after a loss."""
 import csv
+import io
 import math
 import os
 import re
@@ -121,7 +122,7 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
     report = (out / "report.md").read_text()
     for claim in ("C1", "C2", "C3", "C4", "C5", "C6", "C7"):
         assert claim in report
-    claims = list(csv.DictReader((out / "claims.csv").open()))
+    claims = list(csv.DictReader(io.StringIO((out / "claims.csv").read_text())))
     assert [c["claim"] for c in claims] == [f"C{k}" for k in range(1, 14)]
     # C2 per crack scene: the bar's r = 0 point and the plates' control studies (config controls:,
     # the thickness series' controls and scene_controls:).
@@ -134,20 +135,15 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
     assert claims[5]["holds"] == "not testable here" and claims[0]["kind"] == "consistency check"
     assert claims[12]["holds"] == "not testable here"  # C13, Peron's counts
     # the stages table: every frame of both drying_stages runs (11 frames each in CI)
-    stages = list(csv.DictReader((out / "drying_stages.csv").open()))
+    stages = list(csv.DictReader(io.StringIO((out / "drying_stages.csv").read_text())))
     assert len(stages) == 2 * 11 and {r["seed"] for r in stages} == {"1", "2"}
     # Speed against error: hold runs measured against the tau study's slowest drying, probes in.
-    se = list(csv.DictReader((out / "speed_error.csv").open()))
+    se = list(csv.DictReader(io.StringIO((out / "speed_error.csv").read_text())))
     hold = [r for r in se if r["knob"] == "solver.hold_periods" and r["metric"] == "graph_crack_density_per_m"]
     assert len(hold) == 2 and all(r["reference"] == "se_tau solver.tau_periods=12" for r in hold)
-    # The precision on the front: float32 (32) against float64 (64), and the report's defaults row.
-    prec = [r for r in se if r["knob"] == "solver.precision" and r["metric"] == "graph_n_cracks"]
-    assert sorted(float(r["value"]) for r in prec) == [32.0, 64.0]
-    assert all(r["reference"] == "solver.precision=float64" for r in prec)
-    assert "| solver.precision | float64 |" in report
     # (no wave-speed probe: the 0.1 m CI bar is shorter than 4 widths, not bar-like)
     assert {"free_shrinkage_error", "modulus_error"} <= {r["metric"] for r in se}
-    simp = list(csv.DictReader((out / "simplifications.csv").open()))
+    simp = list(csv.DictReader(io.StringIO((out / "simplifications.csv").read_text())))
     assert {r["simplification"].split(" (")[0] for r in simp} >= {
         "restraint loop over restrained particles only", "sparse output", "2D plan view instead of 3D"}
     for section in ("Speed against error: the defaults", "Is the drying quasi-static?",
@@ -157,7 +153,7 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
         assert f"## {section}" in report
     # Crack directions: both packings of the packing study, the 2D sizes (6-fold) and the 3D plate
     # (4-fold), one row per sweep point.
-    orient = list(csv.DictReader((out / "orientation.csv").open()))
+    orient = list(csv.DictReader(io.StringIO((out / "orientation.csv").read_text())))
     assert {(r["study"], r["packing"], r["harmonic"]) for r in orient} >= {
         ("packing", "hexagonal", "6"), ("packing", "irregular", "12"), ("plate", "cubic", "8")}
     assert sum(r["study"] == "sizes" for r in orient) == 3 * 2  # 3 spacings x 2 harmonics

@@ -52,6 +52,7 @@ def test_killed_workflow_resumes_with_the_same_command(tmp_path):
     assert proc.poll() is None, "the workflow ended before it could be killed: " + proc.stdout.read()[-2000:]
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait(timeout=30)
+    proc.stdout.close()  # the pipe of the killed run (an unclosed pipe is a ResourceWarning)
     left = _temporaries(killed)
     assert left, "the kill left no temporary file: the test did not interrupt a job"
     assert any((ROOT / ".snakemake" / "locks").iterdir()), "the kill left no Snakemake lock"

@@ -1,4 +1,4 @@
-"""One flat dictionary of crack metrics per run (graph, raster, first crack, C7)."""
+"""One flat dictionary of crack metrics per run (bond graph, first crack, C7)."""
 
 from __future__ import annotations
 
@@ -13,13 +13,11 @@ from dlsm.analysis.measure._validation import (
     positive,
 )
 from dlsm.analysis.measure.bond_graph import bond_graph_metrics
-from dlsm.analysis.measure.crack_map import crack_map
 from dlsm.analysis.measure.first_crack import failure_steps_from_events, first_crack, spring_after_water
-from dlsm.analysis.measure.raster_metrics import raster_metrics
 from dlsm.analysis.measure.top_layer import top_layer
 
-#: Unit and meaning of every key returned by :func:`crack_metrics`. The graph_* and raster_* counts,
-#: lengths and junctions are damage measures: they count broken bonds and their clusters (fragments),
+#: Unit and meaning of every key returned by :func:`crack_metrics`. The graph_* counts and
+#: lengths are damage measures: they count broken bonds and their clusters (fragments),
 #: opened or not. The cracks a soil scientist counts are the crack network's (dlsm.analysis.crack_network,
 #: the net_* metrics of a run, crack_network.NETWORK_METRIC_UNITS).
 METRIC_UNITS: dict[str, tuple[str, str]] = {
@@ -37,29 +35,6 @@ METRIC_UNITS: dict[str, tuple[str, str]] = {
     "graph_crack_density_per_m": ("m-1", "damage length / surface area, not crack density (net_density_per_m)"),
     "graph_n_through_cracks": ("1", "broken-bond clusters (damage) spanning the bar width"),
     "graph_n_pieces": ("1", "clods spanning the bar width (pieces of the bar)"),
-    "raster_cif": ("1", "damage area fraction: broken-bond facets drawn at a fixed width / surface area, not the CIF from openings (net_cif)"),
-    "raster_crack_area_m2": ("m2", "area of the broken-bond facets drawn at a fixed width (damage, opened or not)"),
-    "raster_crack_length_m": ("m", "damage skeleton length (every broken bond), not crack length (net_total_length_m)"),
-    "raster_crack_density_per_m": ("m-1", "damage skeleton length / surface area, not crack density (net_density_per_m)"),
-    "raster_crack_width_mean_m": ("m", "damage pixel area / damage skeleton length"),
-    "raster_n_clods": ("1", "non-crack regions >= min_clod_area"),
-    "raster_n_small_clods": ("1", "non-crack regions ignored for being < min_clod_area"),
-    "raster_clod_area_mean_m2": ("m2", "mean clod area"),
-    "raster_clod_area_median_m2": ("m2", "median clod area"),
-    "raster_clod_area_max_m2": ("m2", "largest clod area"),
-    "raster_n_nodes": ("1", "damage skeleton junctions + free ends"),
-    "raster_n_ends": ("1", "free ends of the damage skeleton (border ends included)"),
-    "raster_n_junctions": ("1", "damage skeleton junctions (>= 3 branches), not crack junctions (net_n_junctions)"),
-    "raster_n_junctions_3": ("1", "three-branch damage skeleton junctions"),
-    "raster_n_junctions_4plus": ("1", "damage skeleton junctions with >= 4 branches"),
-    "raster_n_nodes_per_m2": ("m-2", "nodes / surface area"),
-    "raster_n_segments": ("1", "damage skeleton segments between nodes (loops included), not the crack count (net_n_segments)"),
-    "raster_n_segments_per_m2": ("m-2", "segments / surface area"),
-    "raster_segment_length_mean_m": ("m", "mean damage skeleton segment length"),
-    "raster_junction_min_angle_mean_deg": ("degree", "mean smallest branch angle of damage skeleton junctions"),
-    "raster_junction_max_angle_mean_deg": ("degree", "mean largest branch angle of damage skeleton junctions"),
-    "raster_frac_right_angle_junctions": ("1", "damage skeleton junctions whose smallest angle < 105 degrees"),
-    "raster_frac_t_junctions": ("1", "three-branch damage skeleton junctions whose largest angle > 150 degrees (crack T junctions: net_n_T)"),
     "first_crack_step": ("1", "step of the first spring failure (-1: none)"),
     "first_crack_w": ("1", "water content at the first spring failure"),
     "first_crack_bond": ("1", "bond index of the first spring failure (-1: none)"),
@@ -87,16 +62,9 @@ def crack_metrics(
     water_fail_step=None,
     min_particles: int = 3,
     min_bonds: int = 2,
-    min_clod_area=None,
     bar_axis: str = "x",
     through_tolerance: float = 2.5,
     connectivity: str = "triangle",
-    pixel_size=None,
-    crack_width=None,
-    junction_merge_distance=None,
-    prune_length=None,
-    length_step=None,
-    probe_distance=None,
 ) -> dict:
     """All crack metrics of one run as a flat ``dict[str, float | int]``.
 
@@ -121,17 +89,11 @@ def crack_metrics(
     spring_fail_step, water_fail_step : array_like, shape (M,), int, optional
         Failure step per bond, -1 if never; give the C7 keys.
     min_particles : int
-        Smallest clod counted, particles (graph); also sets the raster default
-        ``min_clod_area = min_particles * (Lx Ly / N) / 4`` (a quarter, since
-        the drawn crack band eats into small clods).
+        Smallest clod counted, particles.
     min_bonds : int
         Smallest crack counted, broken bonds.
-    min_clod_area : float, optional
-        Smallest raster clod counted, m^2.
     bar_axis, through_tolerance, connectivity
         See :func:`bond_graph_metrics`.
-    pixel_size, crack_width, junction_merge_distance, prune_length, length_step, probe_distance
-        See :func:`crack_map`.
 
     Returns
     -------
@@ -146,7 +108,6 @@ def crack_metrics(
     d = positive(d, "d")
     lx, ly = as_domain(domain)
     layer = top_layer(x, b, br, d)
-    n2 = layer.positions.shape[0]
 
     out = bond_graph_metrics(
         layer.positions,
@@ -160,28 +121,6 @@ def crack_metrics(
         through_tolerance=through_tolerance,
         connectivity=connectivity,
     )
-    if crack_width is not None and np.ndim(crack_width) == 1:
-        crack_width = np.asarray(crack_width, dtype=np.float64)
-        if crack_width.shape != (b.shape[0],):
-            raise ValueError(f"crack_width: expected a scalar or shape ({b.shape[0]},), got {crack_width.shape}")
-        crack_width = crack_width[layer.bond_index]
-    cmap = crack_map(
-        layer.positions,
-        layer.bonds,
-        layer.broken,
-        d,
-        (lx, ly),
-        pixel_size=pixel_size,
-        crack_width=crack_width,
-        junction_merge_distance=junction_merge_distance,
-        prune_length=prune_length,
-        length_step=length_step,
-        probe_distance=probe_distance,
-    )
-    if min_clod_area is None:
-        min_clod_area = max(min_particles, 1) * lx * ly / n2 / 4
-    out.update(raster_metrics(cmap, min_clod_area))
-
     if events is not None:
         out.update(first_crack(events, x, b, (lx, ly)))
         if spring_fail_step is None and water_fail_step is None:

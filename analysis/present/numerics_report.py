@@ -7,6 +7,7 @@ The numbers (the table's rows, the front's choice, the cost exponent) come from 
 from __future__ import annotations
 
 import csv
+import io
 import math
 from pathlib import Path
 
@@ -18,10 +19,7 @@ from dlsm.analysis.study.speed_error import (
     PROBES,
     PURPOSES,
     TOLERANCE,
-    SAME_WORK,
     choose_settings,
-    knob_label,
-    knob_value,
     meets,
     read_table,
     row_at,
@@ -42,7 +40,7 @@ def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, 
     rows = read_table(table_path)
     if knobs is not None:
         rows = [r for r in rows if r["knob"] in knobs]
-    defaults = {k: None if v is None else knob_value(k, v) for k, v in defaults.items()}
+    defaults = {k: None if v is None else float(v) for k, v in defaults.items()}
     tolerance = TOLERANCE if tolerance is None else tolerance
     choice = choose_settings(rows, tolerance)
     tol = ", ".join(f"{PROBES.get(k, METRICS.get(k, k))} <= {v:g}" for k, v in tolerance.items())
@@ -50,8 +48,7 @@ def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, 
            "graph_crack_density_per_m: broken-bond clusters, the statistics the defaults were chosen on) and "
            f"strain; absolute for the first-crack w and position, a fraction of the half-length): {tol}; a "
            "statistic counts as met when its error is within 2 seed standard errors of the reference. "
-           "The front's choice is the setting with the least work (particle-steps) that meets them; for "
-           "solver.precision, whose settings do the same work, the one with the least wall time.", ""]
+           "The front's choice is the setting with the least work (particle-steps) that meets them.", ""]
     body = []
     for knob in sorted({r["knob"] for r in rows}):
         d = defaults.get(knob)
@@ -67,8 +64,8 @@ def defaults_section(table_path, defaults: dict, tolerance: dict | None = None, 
         at_d = row_at(rows, knob, float(d)) if d is not None else None
         wall_d = at_d["wall_time_s"] if at_d else math.nan
         agree = c.get("value") is not None and d is not None and math.isclose(float(d), c["value"], rel_tol=1e-9)
-        body.append([knob, "n/a" if d is None else knob_label(knob, float(d)),
-                     "none" if c.get("value") is None else knob_label(knob, c["value"]),
+        body.append([knob, "n/a" if d is None else f"{float(d):g}",
+                     "none" if c.get("value") is None else f"{c['value']:g}",
                      _fmt(wall_d), "; ".join(errs) or "not measured at the default",
                      "yes" if agree else ("n/a" if not errs else _why_not(knob, defaults, choice, rows, tolerance))])
     out += markdown_table(["knob", "config default", "front's choice", "default: s per run", "default: errors",
@@ -85,7 +82,7 @@ def _why_not(knob, defaults, choice, rows, tolerance) -> str:
     mine = [r for r in rows if r["knob"] == knob and r["metric"] in tolerance
             and math.isclose(r["value"], d, rel_tol=1e-9)]
     if mine and all(meets(r, tolerance) for r in mine):
-        return "within tolerance; the choice needs less " + ("wall time" if knob in SAME_WORK else "work")
+        return "within tolerance; the choice needs less work"
     return "no: outside tolerance"
 
 
@@ -173,7 +170,7 @@ def cost_section(datasets: dict) -> list[str]:
 
 
 def simplifications_section(table_path) -> list[str]:
-    rows = list(csv.DictReader(Path(table_path).open()))
+    rows = list(csv.DictReader(io.StringIO(Path(table_path).read_text())))
     if not rows:
         return []
     head = [k for k in rows[0] if k]
@@ -190,18 +187,18 @@ def _is_number(s) -> bool:
 
 def speed_error_caption(table_path, defaults: dict) -> str:
     """What the figure shows and, per knob, the default's cost and errors."""
-    rows = list(csv.DictReader(Path(table_path).open()))
+    rows = list(csv.DictReader(io.StringIO(Path(table_path).read_text())))
     parts = []
     for knob in sorted({r["knob"] for r in rows}):
         default = defaults.get(knob)
-        default = None if default is None else knob_value(knob, default)
+        default = None if default is None else float(default)
         at = [r for r in rows if r["knob"] == knob and default is not None
               and math.isclose(float(r["value"]), float(default))]
         if not at:
             continue
         ref = at[0]["reference"]
         errs = ", ".join(f"{r['metric']} {float(r['error']):.3g}" for r in at)
-        parts.append(f"{knob} = {knob_label(knob, float(default))} ({float(at[0]['wall_time_s']):.1f} s per run; "
+        parts.append(f"{knob} = {float(default):g} ({float(at[0]['wall_time_s']):.1f} s per run; "
                      f"against {ref}): {errs}")
     return ("Wall time against error, one point per setting: crack statistics against each knob's reference "
             "(relative; first-crack w and position absolute), accuracy probes against analytic values. "

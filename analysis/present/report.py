@@ -56,7 +56,7 @@ def crack_metrics_note() -> str:
             f"crack tips joined to a crack they point at within {DEFAULTS['bridge_m'] * mm:g} mm, "
             "skeletonised and measured with skan; a crack is a segment between nodes (the CIAS count), "
             f"T and Y junctions are told apart by their largest angle ({DEFAULTS['t_angle_deg']:g} degrees). "
-            "The older `graph_*` and `raster_*` counts (e.g. `graph_n_cracks`, every cluster of broken bonds, and "
+            "The `graph_*` counts (e.g. `graph_n_cracks`, every cluster of broken bonds, and "
             "`graph_crack_length_m`, broken bonds times a fixed length) count broken springs and their fragments "
             "whether they opened or not: they are damage measures, not cracks, and the report uses them only as "
             "such (broken springs, C2, C7, the numerical tolerances). At d = 6 mm a crack is a chain of single "

@@ -8,7 +8,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from dlsm.analysis.present.figure_io import save_figure
-from dlsm.analysis.study.speed_error import METRICS, PROBES, knob_label
+from dlsm.analysis.study.speed_error import METRICS, PROBES
 
 #: Errors below this are drawn at it (log axis; the title says 1e-4).
 ERROR_FLOOR = 1e-4
@@ -40,7 +40,7 @@ def draw_speed_error(rows: list[dict]) -> Figure:
             ax.plot([p["wall_time_s"] for p in pts], [max(p["error"], ERROR_FLOOR) for p in pts], "o-",
                     color=f"C{k}", label=knob, ms=4)
             for p in pts:
-                ax.annotate(knob_label(knob, p["value"]), (p["wall_time_s"], max(p["error"], ERROR_FLOOR)), fontsize=6)
+                ax.annotate(f"{p['value']:g}", (p["wall_time_s"], max(p["error"], ERROR_FLOOR)), fontsize=6)
             sems = [2 * p["reference_sem"] for p in pts if np.isfinite(p["reference_sem"]) and p["reference_sem"] > 0]
             if sems:
                 ax.axhline(max(sems), color=f"C{k}", lw=0.6, ls=":")

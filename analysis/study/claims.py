@@ -24,7 +24,6 @@ per seed (C4), never as if every run were independent.
 from __future__ import annotations
 
 import csv
-import difflib
 import math
 from pathlib import Path
 
@@ -39,7 +38,7 @@ from dlsm.analysis.study.statistics import (binomial_test, combined_verdict, equ
                                             one_sample_greater, paired_trend_test, trend_test)
 from dlsm.atomic import atomic_write
 from dlsm.dataset import load_run
-from dlsm.errors import SceneError
+from dlsm.errors import SceneError, suggestion
 
 #: The decision rules' metrics and thresholds (the workflow config's ``claims:`` overrides them).
 DEFAULTS = {
@@ -137,9 +136,8 @@ def check_claim_settings(settings: dict) -> dict:
     refused (SceneError naming the key, its value and what is allowed)."""
     for key in settings:
         if key not in DEFAULTS:
-            close = difflib.get_close_matches(str(key), list(DEFAULTS), n=1, cutoff=0.6)
-            hint = f" (did you mean {close[0]!r}?)" if close else ""
-            raise SceneError(f"workflow config claims: unknown key {key!r}{hint}; known: {', '.join(DEFAULTS)}")
+            raise SceneError(f"workflow config claims: unknown key {key!r}{suggestion(key, DEFAULTS)}; "
+                             f"known: {', '.join(DEFAULTS)}")
     out = {**DEFAULTS, **settings}
     for key, value in out.items():
         if key in _METRIC_SETTINGS:

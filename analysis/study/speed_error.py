@@ -14,6 +14,7 @@ them dlsm.analysis.present.numerics_report.
 from __future__ import annotations
 
 import csv
+import io
 import json
 import math
 from pathlib import Path
@@ -60,37 +61,7 @@ PURPOSES = {
 }
 #: Knobs of the speed-error studies, as scene keys.
 KNOBS = ("solver.tau_periods", "solver.hold_periods", "solver.dt_safety", "solver.damping_ratio",
-         "geometry.spacing", "solver.precision")
-#: Knobs whose settings are names, and the number that stands for each in the table's value
-#: column: solver.precision by its bits.
-NAMED_KNOBS = {"solver.precision": {"float64": 64.0, "float32": 32.0}}
-#: Knobs whose settings do the same work (particle-steps) at different speeds: the cheapest of
-#: them is the fastest by wall time (noisy on a shared machine; `dlsm bench` times the two
-#: back to back).
-SAME_WORK = ("solver.precision",)
-
-
-def knob_value(knob: str, setting) -> float:
-    """A knob's setting as the number of the table's value column (a number already in it is
-    returned as it is)."""
-    names = NAMED_KNOBS.get(knob)
-    if names is None:
-        return float(setting)
-    if isinstance(setting, (int, float)) and float(setting) in names.values():
-        return float(setting)
-    if str(setting) not in names:
-        raise ValueError(f"{knob} = {setting!r} is not a setting of the speed-error table: "
-                         f"allowed {', '.join(names)}")
-    return names[str(setting)]
-
-
-def knob_label(knob: str, value: float) -> str:
-    """The setting a table value stands for: its name for a named knob, else the number."""
-    for name, v in NAMED_KNOBS.get(knob, {}).items():
-        if math.isclose(v, value):
-            return name
-    return f"{value:g}"
-
+         "geometry.spacing")
 
 def _reference(ds: xr.Dataset, spec, datasets: dict) -> tuple[xr.Dataset, float, str]:
     """(dataset holding the reference runs, reference value, label) for a study's spec:
@@ -103,9 +74,9 @@ def _reference(ds: xr.Dataset, spec, datasets: dict) -> tuple[xr.Dataset, float,
         ref_ds, end, label = ds, spec, ""
     knob = ref_ds.attrs.get("swept", study_param_dim(ref_ds))
     settings = list(ref_ds[study_param_dim(ref_ds)].values)
-    numbers = [knob_value(knob, v) for v in settings]
+    numbers = [float(v) for v in settings]
     pick = int(np.argmin(numbers) if end == "min" else np.argmax(numbers))
-    return ref_ds, settings[pick], f"{label}{knob}={knob_label(knob, numbers[pick])}"
+    return ref_ds, settings[pick], f"{label}{knob}={numbers[pick]:g}"
 
 
 def knob_rows(ds: xr.Dataset, spec, datasets: dict | None = None, probes: dict | None = None) -> list[dict]:
@@ -124,7 +95,7 @@ def knob_rows(ds: xr.Dataset, spec, datasets: dict | None = None, probes: dict |
     own = not isinstance(spec, dict)
     rows = []
     for v in ds[dim].values:
-        value = knob_value(knob, v)
+        value = float(v)
         wall = float(ds["wall_time_s"].sel({dim: v}).mean("seed"))
         work = (float((ds["total_steps"] * ds["n_particles"]).sel({dim: v}).mean("seed"))
                 if "total_steps" in ds and "n_particles" in ds else math.nan)
@@ -162,8 +133,8 @@ def meets(row: dict, tolerance: dict) -> bool:
 def choose_settings(rows: list[dict], tolerance: dict = TOLERANCE) -> dict:
     """Per knob, the cheapest setting that meets every tolerance it is measured in (an error
     counts as met when below max(tolerance, 2 x the reference's seed standard error)). Cheapest
-    by particle-steps (N x steps, deterministic) where known and where the knob changes the work
-    (not SAME_WORK), else by wall time (noisy on a shared machine).
+    by particle-steps (N x steps, deterministic) where known, else by wall time (noisy on a
+    shared machine).
     Returns {knob: {"value", "wall_time_s", "reason"}}; value None when no setting meets them."""
     out = {}
     for knob in sorted({r["knob"] for r in rows}):
@@ -174,7 +145,7 @@ def choose_settings(rows: list[dict], tolerance: dict = TOLERANCE) -> dict:
         ok = []
         for v, rs in by_value.items():
             if all(meets(r, tolerance) for r in rs):
-                cost = math.nan if knob in SAME_WORK else rs[0].get("particle_steps", math.nan)
+                cost = rs[0].get("particle_steps", math.nan)
                 ok.append((cost if np.isfinite(cost) else rs[0]["wall_time_s"], v, rs[0]["wall_time_s"]))
         if ok:
             _, v, wall = min(ok)
@@ -201,7 +172,7 @@ def write_table(rows: list[dict], path) -> Path:
 def read_table(table_path) -> list[dict]:
     """Rows of a table written by :func:`write_table`, numbers as floats (NaN where empty)."""
     rows = []
-    for r in csv.DictReader(Path(table_path).open()):
+    for r in csv.DictReader(io.StringIO(Path(table_path).read_text())):
         for k in ("value", "wall_time_s", "particle_steps", "reference_value", "mean", "error", "reference_sem"):
             if k in r:
                 r[k] = float(r[k]) if r[k] not in ("", None) else math.nan
@@ -220,11 +191,11 @@ def row_at(rows, knob, value, metric=None):
 
 
 def setting_work(rows, knob, value) -> float:
-    """Work of a setting: particle-steps where known and the knob changes them, else wall time."""
+    """Work of a setting: particle-steps where known, else wall time."""
     r = row_at(rows, knob, value)
     if r is None:
         return math.nan
-    c = math.nan if knob in SAME_WORK else r.get("particle_steps", math.nan)
+    c = r.get("particle_steps", math.nan)
     return c if math.isfinite(c) else r["wall_time_s"]
 
 
@@ -233,7 +204,7 @@ def load_probes(paths) -> dict:
     out: dict = {}
     for p in paths:
         rec = json.loads(Path(p).read_text())
-        value = knob_value(rec["knob"], rec["value"]) if rec.get("knob") else float(rec["value"])
+        value = float(rec["value"])
         out.setdefault(rec["study"], {})[value] = rec["probe"]
     return out
 

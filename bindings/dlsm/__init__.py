@@ -13,9 +13,9 @@ from . import _core  # noqa: E402
 from ._core import NumericalInstabilityError  # noqa: E402
 from .api import run_scene
 from .errors import SceneError
-from .scene import load_scene
+from .scene import Scene, load_scene
 from .simulation import Simulation, build
 
 __version__ = _core.__version__
 __all__ = ["_core", "NumericalInstabilityError", "SceneError", "Simulation", "build",
-           "load_scene", "run_scene", "__version__"]
+           "load_scene", "run_scene", "Scene", "__version__"]

@@ -32,13 +32,6 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--threads", type=int, default=None)
     b.add_argument("--lammps", action="store_true",
                    help="also time LAMMPS harmonic bonds on the same bond graph and threads (pip install 'dlsm[bench]')")
-    b.add_argument("--precision", choices=("both", "float64"), default="both",
-                   help="both (default): also the float32 step, with its step-time ratios to float64")
-    b.add_argument("--scene", default=None, metavar="SCENE.yaml",
-                   help="also a scene's float32 / float64 step-time ratio (e.g. config/scenes/plate_2d.yaml; "
-                        "needs --precision both)")
-    b.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE",
-                   help="override a parameter of --scene (repeatable)")
     b.add_argument("--analysis", action="store_true",
                    help="time the crack-network analysis of a 100,000-particle plate instead (one core)")
     return p
@@ -68,24 +61,20 @@ def main(argv: list[str] | None = None) -> int:
         elif args.command == "check":
             import yaml
 
-            print(yaml.safe_dump(_scene_with_overrides(args.scene, args.set), sort_keys=False))
+            print(yaml.safe_dump(_scene_with_overrides(args.scene, args.set).to_dict(), sort_keys=False))
         elif args.command == "keys":
             from .scene_schema import markdown
 
             print(markdown(), end="")
         elif args.command == "bench":
             if args.analysis:
-                from .studies.analysis_bench import run_analysis_bench
+                from dlsm.analysis.measure.crack_network_bench import run_analysis_bench
 
                 res = run_analysis_bench(repeats=args.repeats)
             else:
                 from .studies.bench import run_bench
 
-                if args.set and not args.scene:
-                    raise SceneError("bench --set needs --scene (it overrides a parameter of that scene)")
-                scene = _scene_with_overrides(args.scene, args.set) if args.scene else None
-                res = run_bench(args.size, args.steps, args.repeats, args.threads, lammps=args.lammps,
-                                float32=args.precision == "both", scene=scene)
+                res = run_bench(args.size, args.steps, args.repeats, args.threads, lammps=args.lammps)
             if args.json:
                 print(json.dumps(res))
             else:

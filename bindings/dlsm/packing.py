@@ -4,7 +4,7 @@ to their Delaunay neighbours. A regular lattice's bonds lie along three (2D hexa
 pattern owes no direction to the lattice (docs/model.md, "Packings").
 
 Eqs 1-2 are exact for the regular lattices only, so this packing's spring constants are not
-taken from them: the relaxed patch test (dlsm.studies.patch_test) measures its elastic constants
+taken from them: the relaxed patch test (dlsm.spring_calibration) measures its elastic constants
 and calibrates k_n and k_s to the continuum's E and nu (dlsm.simulation.spring_constants).
 """
 from __future__ import annotations

@@ -20,6 +20,41 @@ from .errors import SceneError, bad
 from .scene_schema import OPTIONAL, REQUIRED, Key, Section
 
 
+class _ReadOnly(dict):
+    """A section of a validated scene: reads as a dict, refuses every change."""
+
+    def _refuse(self, *args, **kwargs):
+        raise TypeError("a validated scene is read-only: change a copy (copy.deepcopy(scene) or "
+                        "scene.to_dict()) and validate it again (load_scene)")
+
+    __setitem__ = __delitem__ = clear = pop = popitem = setdefault = update = __ior__ = _refuse
+
+    def to_dict(self) -> dict:
+        """A plain, mutable deep copy (no longer validated)."""
+        return {k: v.to_dict() if isinstance(v, _ReadOnly) else copy.deepcopy(v) for k, v in self.items()}
+
+    def __deepcopy__(self, memo):
+        return self.to_dict()
+
+    def __copy__(self):
+        return dict(self)
+
+    def __reduce__(self):
+        return (_freeze, (self.to_dict(),))
+
+
+class Scene(_ReadOnly):
+    """A scene that passed validate_scene, defaults filled in: read-only, so `build` and
+    `run_scene` take it as it is, without validating it again."""
+
+
+def _freeze(node: dict) -> Scene:
+    def freeze(v):
+        return _ReadOnly({k: freeze(x) for k, x in v.items()}) if isinstance(v, dict) else v
+
+    return Scene({k: freeze(v) for k, v in node.items()})
+
+
 def read_scene_file(source: str | Path) -> dict:
     """The raw (unvalidated) scene of a YAML file, with clear errors for a missing or bad file."""
     path = Path(source)
@@ -34,8 +69,11 @@ def read_scene_file(source: str | Path) -> dict:
     return raw
 
 
-def load_scene(source: str | Path | dict) -> dict:
-    """Read a scene from a YAML file or a dict and return the validated, completed scene."""
+def load_scene(source: str | Path | dict) -> Scene:
+    """Read a scene from a YAML file or a dict and return the validated, completed scene (a
+    Scene is returned as it is: it was validated when it was made)."""
+    if isinstance(source, Scene):
+        return source
     if isinstance(source, dict):
         return validate_scene(copy.deepcopy(source))
     return validate_scene(read_scene_file(source), place=f"scene file {str(source)!r}")
@@ -154,8 +192,9 @@ def _check(scene: dict, path: str, key: Key, required: bool):
     return v
 
 
-def validate_scene(raw: dict, place: str = "scene") -> dict:
-    """Refuse unknown keys, fill numerical defaults and check every parameter; returns a new dict."""
+def validate_scene(raw: dict, place: str = "scene") -> Scene:
+    """Refuse unknown keys, fill numerical defaults and check every parameter; returns a new,
+    read-only Scene."""
     if not isinstance(raw, dict):
         raise SceneError(f"{place} must be a mapping of sections")
     _refuse_unknown(raw, schema.SCENE, "", place)
@@ -175,7 +214,7 @@ def validate_scene(raw: dict, place: str = "scene") -> dict:
             continue  # a key of an optional section that is absent (no drying, no walls, ...)
         _check(s, path, entry, required=entry.default is REQUIRED)
     _cross_rules(s, has_drying)
-    return s
+    return _freeze(s)
 
 
 # Poisson's ratios the irregular packing reaches with k_s >= 0, rounded down from its measured
@@ -206,9 +245,6 @@ def _cross_rules(s: dict, has_drying: bool) -> None:
         for k in ("tensile_strength", "fracture_energy"):
             if mat.get(k) is None:
                 raise SceneError(f"material.{k} is missing: material.failure_law = softening needs it")
-        if s["solver"]["precision"] == "float32":
-            raise bad("solver.precision", "float32", "float64 for material.failure_law = softening (the "
-                      "float32 step runs the brittle law only)")
     elif mat.get("fracture_energy") is not None:
         raise SceneError("material.fracture_energy is set but material.failure_law is brittle: "
                          "set material.failure_law: softening to use it")

@@ -12,10 +12,11 @@ only for notched bases, ...) are listed in `CROSS_RULES` and checked in `dlsm.sc
 """
 from __future__ import annotations
 
-import difflib
 import math
 from dataclasses import dataclass, field
 from typing import Any
+
+from .errors import closest, suggestion
 
 REQUIRED = object()  # no default: the scene must give it (a physical parameter)
 OPTIONAL = object()  # no default: absent means "not used" (e.g. no tensile strength, no failure)
@@ -170,9 +171,6 @@ SCENE = Section("a scene", {
         "dt": Key("number", "explicit time step (null: dt_safety x the limit)", "s", default=None, lo=0),
         "damping_ratio": Key("number", "mass-proportional damping, fraction of critical for the fundamental mode",
                              default=0.5, lo=0, hi=100, lo_open=False),
-        "precision": Key("choice", "arithmetic of the step: float64, or float32 (state and bond law in single "
-                         "precision, displacement form; brittle failure law only; docs/model.md)",
-                         default="float64", choices=("float64", "float32")),
         "threads": Key("integer", "OpenMP threads (null: all cores); never changes the result",
                        default=None, lo=1, hi=1024, lo_open=False),
     }),
@@ -181,7 +179,7 @@ SCENE = Section("a scene", {
                        lo_open=False),
         "frames": Key("integer", "number of displacement frames stored (first and last included)",
                       default=2, lo=1, hi=1000, lo_open=False),
-        "frame_dtype": Key("choice", "precision of the stored frames (the engine computes in solver.precision)",
+        "frame_dtype": Key("choice", "precision of the stored frames (the engine computes in float64)",
                            default="float32", choices=("float32", "float64")),
     }),
 })
@@ -193,7 +191,6 @@ CROSS_RULES = (
     "with a drying section: material.air_entry_stress is required and drying.w_final <= drying.w0",
     "material.failure_law = softening needs material.tensile_strength and material.fracture_energy "
     "(and geometry.spacing below the snap-back limit the error names); fracture_energy is refused with brittle",
-    "solver.precision = float32 only with material.failure_law = brittle",
     "restraint.base.notch_spacing and notch_width are required when restraint.base.region is notches",
     "restraint.base.friction only with restraint.base.region = notches",
     "packing.kind = irregular: geometry.model 2d, packing.jitter 0, material.failure_law brittle, and "
@@ -226,12 +223,6 @@ def lookup(path: str):
     return node
 
 
-def suggestion(name: str, options) -> str:
-    """' (did you mean X?)' for the closest option, or ''."""
-    close = difflib.get_close_matches(name, list(options), n=1, cutoff=0.6)
-    return f" (did you mean {close[0]!r}?)" if close else ""
-
-
 def unknown_key_message(path: str, place: str) -> str | None:
     """None when `path` is a known scene key; else why not, with a suggestion. place: where the
     key was written (a file, --set, a study's set:)."""
@@ -247,11 +238,11 @@ def unknown_key_message(path: str, place: str) -> str | None:
             full = ".".join(parts[: depth + 1])
             # A full-path suggestion catches a key given in the wrong section too.
             elsewhere = [p for p in key_paths() if p.split(".")[-1] == part]  # right key, wrong section
-            close = difflib.get_close_matches(part, list(node.keys), n=1, cutoff=0.6)
+            close = closest(part, node.keys)
             if elsewhere:
                 hint = f" (did you mean {elsewhere[0]!r}?)"
             elif close:
-                hint = f" (did you mean {'.'.join(parts[:depth] + [close[0]])!r}?)"
+                hint = f" (did you mean {'.'.join(parts[:depth] + [close])!r}?)"
             else:
                 hint = suggestion(full, key_paths())
             return f"{place}: unknown key {full!r}{hint}; {within} has: {known}"

@@ -10,7 +10,7 @@ import numpy as np
 from . import _core
 from .errors import SceneError
 from .packing import irregular_lattice
-from .studies.patch_test import SAMPLE_SIZE_D as PATCH_SIZE_D, calibrated_springs
+from .spring_calibration import SAMPLE_SIZE_D as PATCH_SIZE_D, calibrated_springs
 from .scene import load_scene
 from .weak_bonds import choose_weak_bonds
 
@@ -53,7 +53,7 @@ def build_lattice(scene: dict) -> _core.Lattice:
 def spring_constants(scene: dict, lat: _core.Lattice) -> tuple[float, float]:
     """(k_n, k_s): eqs 1-2 with the lattice's alpha (eq 3), exact for the regular lattices; for
     an irregular packing, calibrated by the relaxed patch test on a sample of the same packing
-    (dlsm.studies.patch_test), since eqs 1-2 over-estimate its E by about 10 %."""
+    (dlsm.spring_calibration), since eqs 1-2 over-estimate its E by about 10 %."""
     mat = scene["material"]
     if scene["packing"]["kind"] == "irregular":
         g = scene["geometry"]
@@ -158,7 +158,6 @@ SCENE_KEYS = {
     "ModelParameters.weak_factor": "heterogeneity.kappa",
     "ModelParameters.failure_strain": "material.tensile_strength",
     "ModelParameters.failure_law": "material.failure_law",
-    "ModelParameters.precision": "solver.precision",
     "ModelParameters.softening_strain": "material.fracture_energy, geometry.spacing",
     "ModelParameters.drying_duration": "solver.tau_periods",
     "ModelParameters.drying_steps": "solver.steps",
@@ -237,8 +236,9 @@ class Simulation:
 
 
 def build(scene_source, threads: int | None = None) -> Simulation:
-    """Validate a scene and build its lattice, springs, water bonds and restraints. Every engine
-    parameter is set here from the scene (the engine has no defaults)."""
+    """Build a scene's lattice, springs, water bonds and restraints (a path or dict is validated
+    first; a Scene is taken as it is). Every engine parameter is set here from the scene (the
+    engine has no defaults)."""
     scene = load_scene(scene_source)
     lat = build_lattice(scene)
     mat = scene["material"]
@@ -249,7 +249,6 @@ def build(scene_source, threads: int | None = None) -> Simulation:
     sol = scene["solver"]
     p.dt_safety = sol["dt_safety"]
     p.dt = sol["dt"] or 0.0  # 0: dt_safety x the stability limit
-    p.precision = getattr(_core.Precision, sol["precision"])
     # Mass-proportional damping c = 2 zeta omega_1, with omega_1 = pi c_bar / L of the longest
     # side: a physical coefficient [1/s], independent of the time step.
     c_bar = math.sqrt(mat["E"] / mat["density"])

@@ -82,16 +82,15 @@ def gaussian_field(points: np.ndarray, extent, correlation_length: float, seed: 
 def choose_weak_bonds(lattice: _core.Lattice, ratio: float, correlation_length: float, seed: int) -> np.ndarray:
     """Indices (sorted, int32) of the weak water bonds of ``lattice``: the paper's white noise
     for correlation_length 0, else the lowest bonds of a Gaussian random field (module
-    docstring). The count is round(ratio x bonds) either way."""
-    if not 0.0 <= ratio <= 1.0:
-        raise SceneError(f"heterogeneity.random_ratio = {ratio!r} is out of range: allowed 0 <= random_ratio <= 1")
+    docstring). The count is round(ratio x bonds) either way (_core.weak_bond_count, which also
+    refuses a ratio outside [0, 1])."""
     if not correlation_length >= 0.0:
         raise SceneError(f"heterogeneity.correlation_length = {correlation_length!r} is out of range: allowed >= 0")
     if correlation_length == 0.0:
         return np.asarray(_core.choose_weak_bonds(lattice.n_bonds, ratio, seed), np.int32)
     bonds = np.asarray(lattice.bonds, np.int64).reshape(-1, 2)
     x0 = np.asarray(lattice.x0, np.float64)
-    k = int(np.floor(ratio * len(bonds) + 0.5))  # as llround in _core.choose_weak_bonds
+    k = _core.weak_bond_count(len(bonds), ratio)
     if k == 0:
         return np.zeros(0, np.int32)
     mid = 0.5 * (x0[bonds[:, 0]] + x0[bonds[:, 1]])

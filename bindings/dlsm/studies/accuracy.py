@@ -45,11 +45,8 @@ def _moduli(C11: float, C12: float, formulation: str) -> float:
 
 def modulus_error(scene, particles: int = 30, h: float = 1e-6) -> float:
     """Median relative error of E over `particles` interior particles (central difference in
-    the strain h removes the geometric nonlinearity). NaN in float32 (solver.precision): the
-    virial stress is evaluated in float64, so it would not measure the float32 step."""
+    the strain h removes the geometric nonlinearity)."""
     s = _elastic(scene)
-    if s["solver"].get("precision") == "float32":
-        return float("nan")
     sim = build(s)
     m = sim.model
     x0 = np.stack([np.asarray(m.reference_position(c)) for c in range(m.dim)], axis=1)

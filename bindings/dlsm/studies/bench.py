@@ -1,5 +1,4 @@
-"""`dlsm bench`: throughput of the engine on a 3D lattice and a 2D plate (bond updates per second, bytes per bond),
-in both precisions of the step (solver.precision)."""
+"""`dlsm bench`: throughput of the engine on a 3D lattice and a 2D plate (bond updates per second, bytes per bond)."""
 from __future__ import annotations
 
 import resource
@@ -8,7 +7,6 @@ import time
 
 import numpy as np
 
-from ..scene import validate_scene
 from ..simulation import build
 
 
@@ -43,14 +41,6 @@ def bench_scene_2d(n_side: int) -> dict:
     return scene
 
 
-PRECISIONS = ("float64", "float32")
-
-
-def in_precision(scene: dict, precision: str) -> dict:
-    """The scene with solver.precision set."""
-    return {**scene, "solver": {**scene.get("solver", {}), "precision": precision}}
-
-
 def measure(scene: dict, steps: int, repeats: int, threads: int | None, keep: dict | None = None) -> dict:
     """Median throughput of `repeats` x `steps` steps of a scene; `keep` receives its lattice's
     positions, bonds and spacing."""
@@ -75,44 +65,15 @@ def measure(scene: dict, steps: int, repeats: int, threads: int | None, keep: di
             "repeat_times_s": times}
 
 
-def float32_figures(name: str, scene: dict, float64: dict, steps: int, repeats: int,
-                    threads: int | None) -> dict:
-    """The float32 step of a bench scene, timed right after its float64 step (`float64`, its
-    figures): throughput and its step time over the float64 step's."""
-    fig = measure(in_precision(scene, "float32"), steps, repeats, threads)
-    out = {f"bond_updates_per_s_{name}_float32": fig["bond_updates_per_s"],
-           f"step_time_ratio_{name}": float64["bond_updates_per_s"] / fig["bond_updates_per_s"]}
-    if name == "dlsm":
-        out["bytes_per_bond_float32"] = fig["bytes_per_bond"]
-    return out
-
-
-def scene_ratio(scene: dict, steps: int, repeats: int, threads: int | None) -> dict:
-    """A scene's step time in float32 over float64, timed one after the other."""
-    t = {p: measure(in_precision(scene, p), steps, repeats, threads)["seconds_per_step"] for p in PRECISIONS}
-    return {"scene": scene.get("name", "scene"), "seconds_per_step_float64": t["float64"],
-            "seconds_per_step_float32": t["float32"], "step_time_ratio": t["float32"] / t["float64"]}
-
-
 def run_bench(n_side: int = 50, steps: int = 100, repeats: int = 5, threads: int | None = None,
-              lammps: bool = False, float32: bool = True, scene: dict | None = None) -> dict:
-    """The bench figures (docs/performance.md): the default precision (float64) under the plain keys
-    and, with ``float32``, the float32 step's under keys ending in _float32 with their step-time
-    ratios (float32 / float64); with ``lammps``, LAMMPS harmonic bonds on the central model's bond
-    graph timed in the same run, and the engine's ratios to it; with ``scene`` (needs ``float32``),
-    its step-time ratio of the two precisions (e.g. a paper plate)."""
-    if scene is not None:
-        if not float32:
-            raise ValueError("bench --scene times the scene in both precisions: it needs --precision both")
-        validate_scene(in_precision(scene, "float32"), place="bench --scene in float32")  # before any timing
+              lammps: bool = False) -> dict:
+    """The bench figures (docs/performance.md); with ``lammps``, LAMMPS harmonic bonds on the central
+    model's bond graph timed in the same run, and the engine's ratios to it."""
     kept: dict | None = {} if lammps else None  # the central lattice, for LAMMPS only
     scenes = {"central": bench_scene(n_side, water=False), "dlsm": bench_scene(n_side, water=True),
               "dlsm_2d": bench_scene_2d(n_side)}
-    figs, single = {}, {}
-    for name, sc in scenes.items():  # each scene's two precisions back to back
-        figs[name] = measure(sc, steps, repeats, threads, kept if name == "central" else None)
-        if float32:
-            single.update(float32_figures(name, sc, figs[name], steps, repeats, threads))
+    figs = {name: measure(sc, steps, repeats, threads, kept if name == "central" else None)
+            for name, sc in scenes.items()}
     central, full, flat = figs["central"], figs["dlsm"], figs["dlsm_2d"]
     extra = {}
     if lammps:
@@ -122,14 +83,7 @@ def run_bench(n_side: int = 50, steps: int = 100, repeats: int = 5, threads: int
         del extra["lammps_repeat_times_s"]
         extra["central_over_lammps"] = central["bond_updates_per_s"] / extra["lammps_bond_updates_per_s"]
         extra["dlsm_over_lammps"] = full["bond_updates_per_s"] / extra["lammps_bond_updates_per_s"]
-        for name in ("central", "dlsm"):
-            if f"bond_updates_per_s_{name}_float32" in single:
-                extra[f"{name}_over_lammps_float32"] = (single[f"bond_updates_per_s_{name}_float32"]
-                                                        / extra["lammps_bond_updates_per_s"])
-    if scene is not None:
-        extra["scene_precision"] = scene_ratio(scene, steps, repeats, threads)
     return {
-        "precision": "float64",
         "n_particles": central["n_particles"],
         "n_bonds": central["n_bonds"],
         "threads": central["threads"],
@@ -146,6 +100,5 @@ def run_bench(n_side: int = 50, steps: int = 100, repeats: int = 5, threads: int
         "laws_dlsm": full["laws"],
         "laws_dlsm_2d": flat["laws"],
         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
-        **single,
         **extra,
     }

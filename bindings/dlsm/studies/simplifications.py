@@ -73,7 +73,7 @@ def skipped_laws(scene, repeats: int = 3, elastic_steps: int = 3000) -> list[dic
     """Rows (simplification, variant, wall_time_s, max_abs_difference) for the restraint loop
     and the failure checks of a scene (one thread: a shared machine's second core would only add
     noise to a ratio)."""
-    base = load_scene(scene)
+    base = copy.deepcopy(load_scene(scene))  # a mutable copy
     base["solver"]["threads"] = 1
     # Restraint loop: only restrained particles are visited.
     rows = _compare("restraint loop over restrained particles only", "inert law on every particle",
@@ -101,7 +101,7 @@ def sparse_output(scene, dense_samples: int = 2000, dense_frames: int = 100) -> 
     """Rows (simplification, variant, wall_time_s, file_mb, max_abs_difference) for the output
     sampling; the difference is of the final displacement (m) and, for float32 frames, the
     largest rounding of a frame relative to the largest displacement."""
-    base = load_scene(scene)
+    base = copy.deepcopy(load_scene(scene))  # a mutable copy
     base["solver"]["threads"] = 1
     dense = copy.deepcopy(base)
     dense["output"].update(samples=dense_samples, frames=dense_frames, frame_dtype="float64")

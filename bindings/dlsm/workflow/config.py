@@ -10,14 +10,13 @@ naming the key, where it was written and the closest known key.
 """
 from __future__ import annotations
 
-import difflib
 from pathlib import Path
 
 import jsonschema
 import yaml
 
 from .. import scene_schema
-from ..errors import SceneError
+from ..errors import SceneError, suggestion
 
 TOP_LEVEL = ("results", "figures", "report", "threads", "calibration", "numerics", "crack_network", "studies",
              "only_studies", "paper", "controls", "claims", "quasi_static",
@@ -38,11 +37,6 @@ def config_schema(root: str | Path = ".") -> dict:
     study["sweep"]["propertyNames"] = scene_keys
     study["table"]["items"]["propertyNames"] = scene_keys
     return schema
-
-
-def _suggest(name: str, options) -> str:
-    close = difflib.get_close_matches(str(name), list(options), n=1, cutoff=0.6)
-    return f" (did you mean {close[0]!r}?)" if close else ""
 
 
 def _scene_keys(keys, place: str) -> None:
@@ -67,7 +61,7 @@ def check_config(config: dict, root: str | Path = ".") -> None:
     check it against its JSON schema (jsonschema.ValidationError)."""
     for key in config:
         if key not in TOP_LEVEL:
-            raise SceneError(f"workflow config: unknown key {key!r}{_suggest(key, TOP_LEVEL)}; "
+            raise SceneError(f"workflow config: unknown key {key!r}{suggestion(key, TOP_LEVEL)}; "
                              f"known: {', '.join(TOP_LEVEL)}")
     numerics = config.get("numerics") or {}
     if not isinstance(numerics, dict):
@@ -79,7 +73,7 @@ def check_config(config: dict, root: str | Path = ".") -> None:
     for key in network:
         if key not in NETWORK_DEFAULTS:
             raise SceneError(f"workflow config crack_network: unknown key {key!r}"
-                             f"{_suggest(key, NETWORK_DEFAULTS)}; known: {', '.join(NETWORK_DEFAULTS)}")
+                             f"{suggestion(key, NETWORK_DEFAULTS)}; known: {', '.join(NETWORK_DEFAULTS)}")
     claims = config.get("claims") or {}
     if claims:  # imported only then, as for crack_network
         from dlsm.analysis.study.claims import check_claim_settings
@@ -92,7 +86,7 @@ def check_config(config: dict, root: str | Path = ".") -> None:
         for key in spec:
             if key not in STUDY_KEYS:
                 raise SceneError(f"workflow config: study {name!r}: unknown key {key!r}"
-                                 f"{_suggest(key, STUDY_KEYS)}; known: {', '.join(STUDY_KEYS)}")
+                                 f"{suggestion(key, STUDY_KEYS)}; known: {', '.join(STUDY_KEYS)}")
         for part in ("set", "sweep"):
             _scene_keys((spec.get(part) or {}), f"study {name!r} {part}")
         for i, row in enumerate(spec.get("table") or []):
@@ -132,7 +126,7 @@ def check_config(config: dict, root: str | Path = ".") -> None:
             uses.append(ref.get("study"))
     for name in only + uses:
         if name not in studies:
-            raise SceneError(f"workflow config: study {name!r} is not defined{_suggest(name, studies)}")
+            raise SceneError(f"workflow config: study {name!r} is not defined{suggestion(name, studies)}")
     active = active_studies(config)
     for name in uses:
         if name not in active:

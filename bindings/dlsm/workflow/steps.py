@@ -6,6 +6,7 @@ from pathlib import Path
 import yaml
 
 from ..api import run_scene
+from ..atomic import atomic_write, write_text_atomic
 from ..scene import load_scene, read_scene_file, set_path
 from ..soil_calibration import calibrate_soil
 
@@ -14,11 +15,7 @@ def write_calibration(anchors: dict, output) -> dict:
     """Calibrated parameters (with their derivation) as YAML, written atomically."""
     cal = calibrate_soil(anchors)
     cal["_anchors"] = dict(anchors)
-    out = Path(output)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp")
-    tmp.write_text(yaml.safe_dump(cal, sort_keys=False))
-    tmp.replace(out)
+    write_text_atomic(output, yaml.safe_dump(cal, sort_keys=False))
     return cal
 
 
@@ -43,7 +40,6 @@ def air_entry_case(scene_path, calibration_path, case, output) -> dict:
     atomically as JSON with the point's spacing and thickness."""
     import json
 
-    from ..atomic import atomic_write
     from ..studies.air_entry import air_entry_margin
 
     scene = scene_for_case(scene_path, calibration_path, case.overrides)
@@ -51,8 +47,7 @@ def air_entry_case(scene_path, calibration_path, case, output) -> dict:
     rec = {"study": case.study, "point": case.point_id, "model": geometry["model"],
            "spacing": geometry["spacing"], "thickness": geometry.get("thickness"),
            **air_entry_margin(scene)}
-    out = Path(output)
-    atomic_write(out, lambda tmp: tmp.write_text(json.dumps(rec, indent=2)))
+    write_text_atomic(output, json.dumps(rec, indent=2))
     return rec
 
 
@@ -65,11 +60,7 @@ def probe_case(scene_path, calibration_path, case, output) -> dict:
     scene = scene_for_case(scene_path, calibration_path, case.overrides)
     knob, value = case.params[0] if case.params else (None, None)
     rec = {"study": case.study, "point": case.point_id, "knob": knob, "value": value, "probe": probe(scene)}
-    out = Path(output)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp")
-    tmp.write_text(json.dumps(rec, indent=1))
-    tmp.replace(out)
+    write_text_atomic(output, json.dumps(rec, indent=1))
     return rec
 
 
@@ -85,14 +76,13 @@ def simplifications_case(scene_path, calibration_path, overrides: dict, plate_3d
     scene = scene_for_case(scene_path, calibration_path, overrides)
     with xr.open_dataset(plate_3d) as d3, xr.open_dataset(plate_2d) as d2:
         rows = simplification_table(scene, d3.load(), d2.load(), spacing, repeats=repeats)
-    out = Path(output)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp")
-    with tmp.open("w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=["simplification", "variant", "quantity", "value"])
-        w.writeheader()
-        w.writerows(rows)
-    tmp.replace(out)
+    def write(tmp: Path) -> None:
+        with tmp.open("w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=["simplification", "variant", "quantity", "value"])
+            w.writeheader()
+            w.writerows(rows)
+
+    atomic_write(output, write)
     return rows
 
 

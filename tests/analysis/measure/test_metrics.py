@@ -5,7 +5,7 @@ import numbers
 import numpy as np
 import pytest
 
-from dlsm.analysis import METRIC_UNITS, crack_map, crack_metrics
+from dlsm.analysis import METRIC_UNITS, crack_metrics
 from dlsm.analysis.measure.events import SPRING_FAILURE, WATER_BOND_FAILURE
 from .lattices import broken_by_lines, cubic_lattice, hex_lattice
 
@@ -29,24 +29,18 @@ def test_keys_types_and_units_are_documented():
 def test_no_crack_run():
     x, b, dom = hex_lattice(30, 20, D)
     m = crack_metrics(x, b, np.zeros(len(b), bool), D, dom)
-    assert m["graph_n_clods"] == 1 and m["raster_n_clods"] == 1
-    assert m["graph_n_cracks"] == 0 and m["raster_cif"] == 0.0
-    assert m["raster_n_junctions"] == 0
+    assert m["graph_n_clods"] == 1 and m["graph_n_cracks"] == 0 and m["graph_n_broken_bonds"] == 0
     # No event log or failure steps: placeholders.
     assert m["first_crack_step"] == -1 and np.isnan(m["first_crack_w"])
     assert m["n_spring_failures"] == -1 and np.isnan(m["frac_spring_after_water"])
 
 
-def test_graph_and_raster_agree_on_a_cross():
+def test_a_cross_cuts_four_clods_of_a_quarter_each():
     x, b, broken, (lx, ly) = _cross_case()
     m = crack_metrics(x, b, broken, D, (lx, ly))
-    assert m["graph_n_clods"] == m["raster_n_clods"] == 4
+    assert m["graph_n_clods"] == 4
     assert m["graph_clod_area_mean_m2"] == pytest.approx(lx * ly / 4, rel=0.05)
-    assert m["raster_clod_area_mean_m2"] == pytest.approx(m["graph_clod_area_mean_m2"], rel=0.1)
     assert m["graph_crack_length_m"] == pytest.approx(lx + ly, rel=0.1)
-    assert m["raster_crack_length_m"] == pytest.approx(lx + ly, rel=0.06)
-    assert m["raster_n_junctions"] == 1 and m["raster_frac_right_angle_junctions"] == 1.0
-    assert m["raster_junction_min_angle_mean_deg"] == pytest.approx(90.0, abs=3.0)
 
 
 def test_failure_log_fills_first_crack_and_c7():
@@ -80,19 +74,6 @@ def test_3d_run_is_analysed_on_its_top_layer():
     x, b, dom = cubic_lattice(30, 12, 3, D)
     broken = broken_by_lines(x, b, [((0.5 * dom[0] + 0.2 * D, -1.0), (0.5 * dom[0] + 0.2 * D, 1.0))])
     m = crack_metrics(x, b, broken, D, dom)
-    assert m["graph_n_clods"] == 2 and m["raster_n_clods"] == 2
+    assert m["graph_n_clods"] == 2
     assert m["graph_n_through_cracks"] == 1 and m["graph_n_pieces"] == 2
-    assert m["raster_n_ends"] == 2 and m["raster_n_junctions"] == 0
-    assert m["raster_crack_length_m"] == pytest.approx(dom[1], rel=0.1)
-    cmap = crack_map(x, b, broken, D, dom)
-    assert cmap.image.shape == (48, 120)
-
-
-def test_per_bond_crack_width():
-    x, b, broken, dom = _cross_case()
-    scalar = crack_metrics(x, b, broken, D, dom, crack_width=0.5 * D)
-    array = crack_metrics(x, b, broken, D, dom, crack_width=np.full(len(b), 0.5 * D))
-    assert array["raster_cif"] == scalar["raster_cif"]
-    wide = np.full(len(b), 0.5 * D)
-    wide[broken] = 1.0 * D
-    assert crack_metrics(x, b, broken, D, dom, crack_width=wide)["raster_cif"] > 1.3 * scalar["raster_cif"]
+    assert m["graph_crack_length_m"] == pytest.approx(dom[1], rel=0.15)

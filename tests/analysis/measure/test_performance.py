@@ -25,12 +25,9 @@ def test_million_bond_lattice_with_a_crack_grid():
     t2 = time.perf_counter()
     print(
         f"\n{len(b)} bonds, {int(broken.sum())} broken: bond graph {t1 - t0:.2f} s, "
-        f"full crack_metrics (graph + raster + junctions) {t2 - t1:.2f} s"
+        f"full crack_metrics (graph + top layer + first crack) {t2 - t1:.2f} s"
     )
     assert g["graph_n_clods"] == m["graph_n_clods"] == 121
-    assert m["raster_n_clods"] == 121
-    assert m["graph_n_cracks"] == 1
-    assert m["raster_n_junctions"] == 100 and m["raster_n_junctions_4plus"] == 100
-    assert m["raster_n_ends"] == 40
-    assert m["raster_n_segments"] == 220
-    assert np.isclose(m["raster_crack_length_m"], 10 * (lx + ly), rtol=0.06)
+    assert m["graph_n_cracks"] == 1  # the grid is one connected cluster of broken bonds
+    # Crofton: broken bonds x 0.453 d estimate the length of the 20 lines
+    assert np.isclose(m["graph_crack_length_m"], 10 * (lx + ly), rtol=0.1)

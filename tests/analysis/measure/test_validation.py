@@ -8,7 +8,6 @@ from dlsm.analysis import (
     crack_metrics,
     first_crack,
     mean_confidence_interval,
-    rasterize_cracks,
     spring_after_water,
     summarize_over_seeds,
     top_layer,
@@ -39,15 +38,12 @@ EV = {"step": [1], "w": [0.3], "bond": [0], "kind": [SPRING_FAILURE]}
         ({"d": -1e-3}, r"d: must be in \(0, inf\)"),
         ({"domain": (1.0,)}, r"domain: expected \(Lx, Ly\)"),
         ({"domain": (0.01, -1.0)}, r"domain: sizes must be in \(0, inf\)"),
-        ({"pixel_size": 0.0}, r"pixel_size: must be in \(0, inf\)"),
-        ({"probe_distance": -1.0}, r"probe_distance: must be in \(0, inf\)"),
         ({"bar_axis": "z"}, r"bar_axis: expected one of \['x', 'y'\], got 'z'"),
         ({"min_bonds": -2}, r"min_bonds: expected an integer >= 0, got -2"),
         ({"through_tolerance": -1.0}, r"through_tolerance: must be in \[0, inf\)"),
         ({"connectivity": "nearby"}, r"connectivity: expected one of"),
         ({"spring_fail_step": np.zeros(len(B), int)}, r"give both or neither"),
         ({"spring_fail_step": np.full(len(B), -3), "water_fail_step": np.zeros(len(B), int)}, r"spring_fail_step: steps must be >= -1"),
-        ({"crack_width": np.ones(3)}, r"crack_width: expected a scalar or shape"),
     ],
 )
 def test_crack_metrics_rejects(kwargs, match):
@@ -76,10 +72,6 @@ def test_bad_event_logs(events, match):
 
 
 def test_other_entry_points_validate_too():
-    with pytest.raises(ValueError, match=r"width: must be in \(0, inf\) m for broken bonds"):
-        rasterize_cracks(X, B, np.ones(len(B), bool), D, DOM, width=np.zeros(len(B)))
-    with pytest.raises(ValueError, match=r"pixel_size: .* gives a .* image"):
-        rasterize_cracks(X, B, BR, D, (1e3, 1e3))
     with pytest.raises(ValueError, match=r"d: must be in \(0, inf\)"):
         top_layer(np.c_[X, np.zeros(len(X))], B, BR, float("nan"))
     with pytest.raises(ValueError, match=r"x0: expected shape \(N, 2\)"):

@@ -39,17 +39,3 @@ def test_report_sections_state_the_front_choice_and_the_quasi_static_answer(tmp_
     assert "| 0 | none |" in row
 
 
-def test_defaults_row_names_the_precision(tmp_path):
-    """The named knob solver.precision: its default given as the scene gives it ('float64'), the
-    front's choice by wall time, both printed by name."""
-    counts = np.array([[20.0, 20.0], [20.0, 20.0]])
-    ds = xr.Dataset({"graph_n_cracks": (("precision", "seed"), counts),
-                     "wall_time_s": (("precision", "seed"), np.array([[6.0, 6.0], [4.0, 4.0]])),
-                     "total_steps": (("precision", "seed"), np.full((2, 2), 1000.0)),
-                     "n_particles": (("precision", "seed"), np.full((2, 2), 100.0))},
-                    coords={"precision": ["float32", "float64"], "seed": [1, 2]},
-                    attrs={"swept": "solver.precision"})
-    table = write_table(knob_rows(ds, "max"), tmp_path / "se.csv")
-    lines = defaults_section(table, {"solver.precision": "float64"}, {"graph_n_cracks": 0.05})
-    row = next(line for line in lines if line.startswith("| solver.precision"))
-    assert "| float64 | float64 |" in row and row.endswith("| yes |")  # float32 is slower here

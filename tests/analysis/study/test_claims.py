@@ -306,7 +306,8 @@ def test_c9_reference_exponent_is_the_one_on_record_in_config_experiments():
 
     from dlsm.analysis.study.claims import DEFAULTS
 
-    rows = {r["id"]: r for r in csv.DictReader((Path(__file__).parents[3] / "config" / "experiments"
-                                                / "published_trends.csv").open())}
+    path = Path(__file__).parents[3] / "config" / "experiments" / "published_trends.csv"
+    with path.open() as fh:
+        rows = {r["id"]: r for r in csv.DictReader(fh)}
     assert float(rows["ma2019_cell_area"]["exponent"]) == pytest.approx(DEFAULTS["c9_exponent"], abs=1e-4)
     assert "claim C9" in rows["ma2019_cell_area"]["used_by"]

@@ -8,9 +8,7 @@ import xarray as xr
 
 from dlsm.analysis.study.speed_error import (
     choose_settings,
-    knob_label,
     knob_rows,
-    knob_value,
     load_probes,
     read_table,
     row_at,
@@ -86,49 +84,3 @@ def test_choice_uses_the_deterministic_work_count_over_noisy_wall_time():
     rows = knob_rows(ds, "max")
     assert {r["particle_steps"] for r in rows} == {2.5e5, 5e5, 1e6}
     assert choose_settings(rows, {"graph_n_cracks": 0.5})["solver.steps"]["value"] == 2500.0
-
-
-# The named knob solver.precision: same work, so cheapest by wall time.
-def named_study(knob, settings, counts, wall, steps):
-    """A study dataset (setting, seed): graph_n_cracks per seed, wall time and steps per setting."""
-    dim = knob.split(".")[-1]
-    seeds = np.arange(len(counts[0]))
-    return xr.Dataset(
-        {"graph_n_cracks": ((dim, "seed"), np.array(counts, float)),
-         "wall_time_s": ((dim, "seed"), np.repeat(np.array(wall, float)[:, None], len(seeds), 1)),
-         "total_steps": ((dim, "seed"), np.repeat(np.array(steps, float)[:, None], len(seeds), 1)),
-         "n_particles": ((dim, "seed"), np.full((len(settings), len(seeds)), 100.0))},
-        coords={dim: settings, "seed": seeds}, attrs={"swept": knob})
-
-
-def test_named_knob_rows_give_the_bits_and_the_reference():
-    ds = named_study("solver.precision", ["float32", "float64"], [[10, 10, 11, 11], [10, 10, 10, 10]],
-               wall=[3.0, 4.0], steps=[1000, 1000])
-    rows = knob_rows(ds, "max")
-    by = {r["value"]: r for r in rows if r["metric"] == "graph_n_cracks"}
-    assert set(by) == {32.0, 64.0}
-    assert by[64.0]["is_reference"] and not by[32.0]["is_reference"]
-    assert by[32.0]["reference"] == "solver.precision=float64"
-    assert by[32.0]["error"] == pytest.approx(0.05)  # mean 10.5 against 10
-    assert knob_label("solver.precision", 32.0) == "float32" and knob_label("solver.dt_safety", 0.3) == "0.3"
-
-
-def test_same_work_knob_is_chosen_by_wall_time_and_only_within_tolerance():
-    ds = named_study("solver.precision", ["float32", "float64"], [[10, 10, 10, 10], [10, 10, 10, 10]],
-               wall=[3.0, 4.0], steps=[1000, 1000])
-    tol = {"graph_n_cracks": 0.05}
-    assert choose_settings(knob_rows(ds, "max"), tol)["solver.precision"]["value"] == 32.0  # faster, exact
-    slow = named_study("solver.precision", ["float32", "float64"], [[10, 10, 10, 10], [10, 10, 10, 10]],
-                 wall=[5.0, 4.0], steps=[1000, 1000])
-    assert choose_settings(knob_rows(slow, "max"), tol)["solver.precision"]["value"] == 64.0
-    off = named_study("solver.precision", ["float32", "float64"], [[12, 12, 12, 12], [10, 10, 10, 10]],
-                wall=[3.0, 4.0], steps=[1000, 1000])  # 20 % off, no seed scatter
-    assert choose_settings(knob_rows(off, "max"), tol)["solver.precision"]["value"] == 64.0
-
-
-def test_a_setting_outside_the_named_ones_is_refused_by_name():
-    with pytest.raises(ValueError, match="solver.precision = 'float16' is not a setting"):
-        knob_value("solver.precision", "float16")
-    assert knob_value("solver.precision", "float32") == knob_value("solver.precision", 32.0) == 32.0
-    with pytest.raises(ValueError, match="solver.precision = 16.0 is not a setting"):
-        knob_value("solver.precision", 16.0)

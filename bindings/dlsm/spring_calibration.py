@@ -1,4 +1,7 @@
-"""Elastic constants of a packing measured by the relaxed patch test (no drying, no failure).
+"""Spring constants of a packing, calibrated by the relaxed patch test (no drying, no failure).
+
+Beside soil_calibration (the soil parameters from the paper's anchors), this gives the springs of
+packings on which eqs 1-2 do not hold (the irregular packing): its elastic constants measured as follows.
 
 A square sample of the packing is strained homogeneously on its boundary: particles within one
 spacing of an edge get u = eps x. The interior relaxes to equilibrium (on an irregular packing
@@ -18,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import _core
+from . import _core
 
 # Sample size of the packing calibration, in spacings: E and nu changed by under 1 % from 20 d to
 # 30 d on the irregular packing (measured 2026-12-17); K of ~1,050 particles takes about 1 s to
@@ -41,7 +44,6 @@ def elastic_model(lattice, k_n: float, k_s: float):
     prm = _core.ModelParameters()  # every value explicit: the engine has no defaults
     prm.k_n, prm.k_s, prm.density = k_n, k_s, 1000.0
     prm.damping, prm.dt, prm.dt_safety = 0.0, 0.0, 0.5
-    prm.precision = _core.Precision.float64
     prm.water_bonds = prm.spring_failure = False
     prm.drying_steps, prm.relax_steps, prm.hold_duration = 1, 0, 0.0
     return _core.Model(lattice, prm, _core.Restraints(), np.zeros(0, np.int32))

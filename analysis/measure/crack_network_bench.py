@@ -12,8 +12,10 @@ import statistics
 import time
 
 import numpy as np
+from scipy.spatial import cKDTree
 
-from .. import _core
+from dlsm import _core
+from dlsm.analysis.measure.crack_network import bond_openings, crack_network
 
 
 def synthetic_cracked_plate(n_particles: int = 100_000, d: float = 2e-3, seed: int = 1):
@@ -32,8 +34,6 @@ def synthetic_cracked_plate(n_particles: int = 100_000, d: float = 2e-3, seed: i
         if len(seeds) >= int(dom[0] * dom[1] / 0.02**2 / 1.6):
             break
     seeds = np.array(seeds)
-    from scipy.spatial import cKDTree
-
     _, region = cKDTree(seeds).query(x0)
     broken = region[bonds[:, 0]] != region[bonds[:, 1]]
     u = -0.012 * (x0 - seeds[region])
@@ -41,8 +41,6 @@ def synthetic_cracked_plate(n_particles: int = 100_000, d: float = 2e-3, seed: i
 
 
 def run_analysis_bench(n_particles: int = 100_000, repeats: int = 3) -> dict:
-    from dlsm.analysis.measure.crack_network import bond_openings, crack_network
-
     x0, bonds, broken, u, dom = synthetic_cracked_plate(n_particles)
     opening = bond_openings(x0, u, bonds)
     times = []
