@@ -14,7 +14,7 @@ import numpy as np
 import xarray as xr
 
 from dlsm.analysis.study.aggregate import listed_runs
-from dlsm.analysis.study.claims import EARLIER_VERDICTS, verdict_change, verdict_text
+from dlsm.analysis.study.claims import verdict_text
 from dlsm.atomic import write_text_atomic
 from dlsm.dataset import load_run
 
@@ -147,8 +147,7 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
         results were produced, e.g. the command), ``captions`` (dict figure id -> caption),
         ``date``, ``git_commit``, ``crack_metrics`` (a paragraph on the crack metrics, e.g.
         :func:`crack_metrics_note`, placed before the figures), ``sections`` (list of (title,
-        Markdown lines), placed after the figures), ``earlier_rules`` (claim id -> how it was
-        decided before; a table after the claims).
+        Markdown lines), placed after the figures).
 
     Returns
     -------
@@ -188,16 +187,8 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
         [[c["claim"], c.get("kind", "claim"), c["statement"], _test_text(c), c.get("n", c.get("n_runs", "")),
           c.get("effect_text", ""), c.get("p_text", ""), c["measured"], verdict_text(c),
           c.get("figure") or "(none)"] for c in claims]) + [""]
-    if notes.get("earlier_rules"):
-        lines += ["### How the rules changed", "",
-                  "The claims were decided before on damage counts (broken-spring fragments) and on runs pooled "
-                  "as if independent; the crack network (`net_*`) and the tests above replace them, so a verdict "
-                  "can differ from an earlier report for the reason given here.", ""]
-        lines += markdown_table(["claim", "earlier rule", "earlier verdict", "now", "why the verdict changed"],
-                                [[c["claim"], notes["earlier_rules"].get(c["claim"], ""),
-                                  EARLIER_VERDICTS.get(c["claim"], ""), f"{c.get('kind', 'claim')}: {verdict_text(c)}",
-                                  verdict_change(c) or "(unchanged)"]
-                                 for c in claims]) + [""]
+    lines += ["The rules that changed after their data, with their earlier form and verdicts, are listed in "
+              "docs/claims.md ('Rules changed after their data')."] + [""]
     lines += ["## Where this reproduction differs from the paper", ""]
     lines += [f"- {d}" for d in notes.get("differences", [])] + [""]
     lines += ["## Run statistics", ""] + _run_statistics(datasets) + [""]

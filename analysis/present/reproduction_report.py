@@ -22,8 +22,7 @@ from dlsm.analysis.present.numerics_report import (
     speed_error_caption,
 )
 from dlsm.analysis.present.report import CAPTIONS, build_report, crack_metrics_note
-from dlsm.analysis.study.claims import EARLIER_RULES, evaluate_claims, write_claims_csv
-from dlsm.analysis.study.experiment_claims import experiment_claims
+from dlsm.analysis.study.claims import evaluate_claims, write_claims_csv
 from dlsm.analysis.study.boundary_conditions import boundary_lines, boundary_study
 from dlsm.analysis.study.convergence import convergence as convergence_result
 from dlsm.analysis.study.orientation import orientation_lines, orientation_study
@@ -263,6 +262,7 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
     conv = convergence or {}
     conv_result = (convergence_result(datasets, conv["scenes"], conv["metrics"], conv["tolerance"])
                    if conv.get("scenes") else None)
+    exp = experiments or {}
     claims = evaluate_claims(
         datasets.get(paper["fig03"]), datasets.get(paper["fig09"]), datasets.get(paper["fig10"]),
         datasets.get(paper["fig11"]), free_runs=[Path(p) for p in runs(paper["fig03"])],
@@ -271,11 +271,9 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
         settings=claim_settings, convergence=conv_result, convergence_tolerance=conv.get("tolerance"),
         thickness_series=thickness_series_points(thickness_series, datasets, scenes),
         scene_controls=[(_scene_label(scenes[e["study"]]), datasets.get(e["study"]), datasets.get(e["control"]))
-                        for e in scene_controls or []])
-    exp = experiments or {}
-    if exp:
-        claims += experiment_claims(claim_settings, pd.read_csv(drying_stages_table) if drying_stages_table else None,
-                                    datasets.get(exp.get("stages")), datasets.get(exp.get("junction_control")))
+                        for e in scene_controls or []],
+        stages_table=pd.read_csv(drying_stages_table) if exp and drying_stages_table else None,
+        stages=datasets.get(exp.get("stages")), stages_control=datasets.get(exp.get("junction_control")))
     write_claims_csv(claims, claims_path)
     calibration = yaml.safe_load(Path(calibration_path).read_text())
     figures = {}
@@ -283,7 +281,7 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
         stem = Path(png).with_suffix("")
         figures[stem.name] = [Path(f"{stem}.png"), Path(f"{stem}.pdf")]
     notes = {"differences": differences(calibration), "captions": model_captions(paper, scenes),
-             "crack_metrics": crack_metrics_note(), "earlier_rules": EARLIER_RULES}
+             "crack_metrics": crack_metrics_note()}
     if speed_error_table is not None:
         def defaults_of(study):
             return {k: _get(scenes[paper[study]], k) for k in KNOBS}  # named settings as given

@@ -3,9 +3,9 @@ from pathlib import Path
 import pandas as pd
 
 from dlsm.analysis.present.experiments_figure import experiments_figure
-from dlsm.analysis.study.claims import _flat, _ran, check_claim_settings
+from dlsm.analysis.study.claims import check_claim_settings
 from dlsm.analysis.study.drying_stages import per_run, read_histories
-from dlsm.analysis.study.experiment_claims import packing_groups, t_shares
+from dlsm.analysis.study.claims.data import flat, packing_groups, ran, t_shares
 from dlsm.analysis.study.thickness import area_exponent, thickness_series_points
 from dlsm.dataset import load_run
 from dlsm.workflow.steps import scene_for_case
@@ -20,7 +20,7 @@ for path in snakemake.input.control:
 datasets = {Path(p).stem: load_run(p) for p in snakemake.input.thickness}
 scenes = {name: scene_for_case(spec["scene"], None, spec.get("set") or {}) for name, spec in snakemake.params.scenes.items()}
 points = thickness_series_points([dict(e, control=None) for e in snakemake.params.thickness_series], datasets, scenes)
-thickness = {h: _flat(ds, s["c9_area"])[_ran(ds)] for h, ds, _, _ in points if ds is not None}
+thickness = {h: flat(ds, s["c9_area"])[ran(ds)] for h, ds, _, _ in points if ds is not None}
 experiments_figure({"histories": histories, "metric": s["c10_metric"], "fraction": s["c10_fraction"],
                     "runs": per_run(histories, s["c10_metric"], s["c10_fraction"], s["c11_level"]),
                     "thickness": thickness, "fit": area_exponent(thickness, s["alpha"]) if thickness else {},

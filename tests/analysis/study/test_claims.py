@@ -20,12 +20,13 @@ CLAIM_KEYS = {"claim", "kind", "statement", "figure", "holds", "test", "null", "
 
 
 def test_claim_rows_have_all_claims_and_keys(claims):
-    assert [c["claim"] for c in claims] == [f"C{k}" for k in range(1, 10)]
+    assert [c["claim"] for c in claims] == [f"C{k}" for k in range(1, 14)]
     for c in claims:
         assert CLAIM_KEYS <= set(c)
         assert c["holds"] in (True, False, None)
         assert c["kind"] in KINDS
-        assert c["measured"] and c["statement"] and "Rule" in c["statement"]
+        assert c["measured"] and c["statement"]
+        assert "Rule" in c["statement"] or "Not testable here" in c["statement"]
         assert c["figure"] in ("", "fig03", "fig09", "fig10", "fig11", "convergence", "experiments")
     kinds = {c["claim"]: c["kind"] for c in claims}
     assert kinds["C1"] == kinds["C7"] == "consistency check" and kinds["C6"] == "not testable here"
@@ -33,8 +34,22 @@ def test_claim_rows_have_all_claims_and_keys(claims):
 
 def test_claims_without_data_are_undecided():
     rows = evaluate_claims(None, None, None, None)
-    assert [r["holds"] for r in rows] == [None] * 9
-    assert all(r["measured"].startswith("no data") for r in rows)
+    assert [r["holds"] for r in rows] == [None] * 13
+    assert [r["claim"] for r in rows] == [f"C{k}" for k in range(1, 14)]
+    assert all(r["measured"].startswith("no data") for r in rows if r["kind"] != "not testable here")
+
+
+def test_the_registry_holds_one_object_per_claim_with_its_settings():
+    """Every claim module gives one Claim; the settings of claims: are the union of what the
+    rules read, each with a default that passes its own range check."""
+    from dlsm.analysis.study.claims import CLAIMS, SETTINGS
+
+    assert len({c.id for c in CLAIMS}) == len(CLAIMS) == 13
+    assert set(SETTINGS) == {"alpha"} | {k for c in CLAIMS for k in c.settings}
+    assert check_claim_settings({}) == DEFAULTS
+    for c in CLAIMS:
+        assert c.kind in KINDS
+        assert "Rule" in c.statement(DEFAULTS) or c.kind == "not testable here"
 
 
 def test_c1_free_runs_hold_restrained_runs_do_not(data, claims):
@@ -229,18 +244,6 @@ def test_the_docs_list_every_claim_setting_with_its_default():
     for key, value in DEFAULTS.items():
         shown = f"`{value}`" if isinstance(value, str) else f"{value:.2f}" if key == "c2_control_ratio" else f"{value:g}"
         assert f"| `{key}` | {shown} |" in text, key
-
-
-def test_a_changed_verdict_is_explained_from_the_rows_numbers():
-    from dlsm.analysis.study.claims import verdict_change
-
-    bar = crafted("random_ratio", [0.0, 0.1], 3, graph_n_broken_bonds=[[0, 0, 0], [5, 6, 7]])
-    plate_r0 = crafted("case", [0], 2, graph_n_broken_bonds=[[3, 0]], net_n_segments=[[1, 0]])
-    rows = evaluate_claims(None, bar, None, None, controls={"fig10": plate_r0})
-    assert verdict_change(rows[1]) == ("holds -> does not hold: the plates' r = 0 controls, which the earlier rule "
-                                       "did not run, crack: 1 of 5 r = 0 runs break springs")
-    intact = evaluate_claims(None, bar, None, None)
-    assert verdict_change(intact[1]) == ""  # holds, as before
 
 
 def _series(exponent, spread, seeds=6, thicknesses=(0.004, 0.012), seed=3):

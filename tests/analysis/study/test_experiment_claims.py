@@ -5,9 +5,8 @@ import pandas as pd
 import pytest
 import xarray as xr
 
-from dlsm.analysis.study.claims import CSV_COLUMNS
+from dlsm.analysis.study.claims import CSV_COLUMNS, evaluate_claims
 from dlsm.analysis.study.drying_stages import TABLE_COLUMNS
-from dlsm.analysis.study.experiment_claims import experiment_claims
 from dlsm.errors import SceneError
 
 W = np.linspace(0.32, 0.22, 41)
@@ -46,8 +45,13 @@ def _junctions_dataset(t, y):
                       coords={"case": [0], "seed": np.arange(1, n + 1)})
 
 
-def _rows(**kw):
-    return {r["claim"]: r for r in experiment_claims(**kw)}
+def experiment_claims(settings=None, **kw):
+    """The rows of C10-C13 (the claims against drying experiments) from the registry."""
+    return [r for r in evaluate_claims(settings=settings, **kw) if r["claim"] in ("C10", "C11", "C12", "C13")]
+
+
+def _rows(settings=None, **kw):
+    return {r["claim"]: r for r in experiment_claims(settings, **kw)}
 
 
 def test_three_stages_hold_for_sigmoids_and_not_without_a_slow_start():

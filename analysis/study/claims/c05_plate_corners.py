@@ -1,0 +1,114 @@
+"""C5: plate cracks start near a corner and meet at about right angles."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from dlsm.analysis.study.claims.claim import Claim, Setting
+from dlsm.analysis.study.claims.data import ci_text, flat, flat_paths, g, ran
+from dlsm.analysis.study.statistics import binomial_test, mean_confidence_interval
+from dlsm.dataset import load_run
+
+SETTINGS = {"c5_corner_distance": Setting(0.25, 0.0, 1.0 / math.sqrt(2.0)),  # "near": / half the diagonal
+            "c5_t_share": Setting(0.5, 0.0, 1.0)}  # share of degree-3 junctions that are T to exceed
+
+
+def statement(s: dict) -> str:
+    return ("Plate cracks start near a corner and meet at about right angles. Rule: the first crack "
+            f"lies within {s['c5_corner_distance']:g} half diagonals of a corner more often than random "
+            "initiation over the plate gives (exact binomial test against the corner area share), and more "
+            f"than {s['c5_t_share']:.0%} of the degree-3 junctions of the crack network are T junctions "
+            f"(exact binomial test), each with p < {s['alpha']:g}.")
+
+
+def plate_plan(plate) -> tuple[float, float] | None:
+    """Plan size (length, width) of the plate runs from the first run file, None without one."""
+    for p in flat_paths(plate):
+        if p and Path(p).is_file():
+            attrs = load_run(p).attrs
+            return float(attrs["domain_length"]), float(attrs["domain_width"])
+    return None
+
+
+def _corner_distance(plate, plan) -> np.ndarray | None:
+    """First crack to the nearest plan corner / half the diagonal, per run (NaN: no crack)."""
+    if "first_crack_corner_distance" in plate:
+        return flat(plate, "first_crack_corner_distance")
+    if plan is None:
+        return None
+    lx, ly = plan
+    x, y = flat(plate, "first_crack_x_m"), flat(plate, "first_crack_y_m")
+    dist = np.min([np.hypot(x - cx, y - cy) for cx in (0, lx) for cy in (0, ly)], axis=0)
+    return dist / (0.5 * np.hypot(lx, ly))
+
+
+def corner_area_share(corner_distance: float, plan=None) -> float:
+    """Share of the plan within ``corner_distance`` half diagonals of a corner: four quarter discs
+    of radius R = corner_distance * half diagonal over Lx Ly (a square when ``plan`` is None); the
+    chance that a first crack uniformly placed over the plate starts near a corner."""
+    lx, ly = plan if plan is not None else (1.0, 1.0)
+    radius = corner_distance * 0.5 * math.hypot(lx, ly)
+    if radius > 0.5 * min(lx, ly):
+        raise ValueError(f"corner_distance = {corner_distance}: the corner discs overlap on a {lx} x {ly} plan")
+    return math.pi * radius**2 / (lx * ly)
+
+
+def _plate_numbers(ds, s: dict, plan) -> dict | None:
+    ok = ran(ds)
+    dist = _corner_distance(ds, plan)
+    if dist is None or not ok.any():
+        return None
+    started = ok & np.isfinite(dist)
+    near = int((dist[started] < s["c5_corner_distance"]).sum())
+    t, y, x = (float(np.nansum(flat(ds, f"net_n_{k}")[ok])) for k in ("T", "Y", "X"))
+    return {"runs": int(ok.sum()), "started": int(started.sum()), "near": near, "T": t, "Y": y, "X": x,
+            "dist": dist[started]}
+
+
+def decide(rows, inp) -> dict:
+    """The first crack near a corner more often than random initiation gives, and most degree-3
+    junctions T-shaped (the crack network's junction types); the r = 0 control beside."""
+    plate, control = inp.plate, (inp.controls or {}).get("fig10")
+    if plate is None:
+        return rows.no_data("C5", "no plate dataset")
+    s = rows.s
+    plan = plate_plan(plate)
+    nums = _plate_numbers(plate, s, plan)
+    if nums is None:
+        return rows.no_data("C5", "first-crack positions or plate size missing")
+    p0 = corner_area_share(s["c5_corner_distance"], plan)
+    corner = binomial_test(nums["near"], nums["started"], p0)
+    t, y = int(nums["T"]), int(nums["Y"])
+    tee = binomial_test(t, t + y, s["c5_t_share"])
+    shape = "plan from the run files" if plan is not None else "a square plan assumed"
+    text = (f"first crack within {s['c5_corner_distance']:g} half diagonals of a corner in {nums['near']} of "
+            f"{nums['started']} runs (corner area share {g(p0)}, {shape}; binomial p = {g(corner['p'], 2)}); "
+            f"corner distance / half diagonal {ci_text(mean_confidence_interval(nums['dist']))}; crack-network "
+            f"junctions over the runs: T {t}, Y {y}, X {int(nums['X'])}; T share of degree-3 junctions "
+            f"{g(tee['share'])} (95 % CI {g(tee['ci_low'])} to {g(tee['ci_high'])}, n = {t + y} junctions, "
+            f"binomial p against {s['c5_t_share']:g} = {g(tee['p'], 2)}; junctions of one plate are not "
+            "independent)")
+    if control is not None:
+        c = _plate_numbers(control, s, plan)
+        if c is not None:
+            ct = c["T"] / (c["T"] + c["Y"]) if c["T"] + c["Y"] > 0 else np.nan
+            text += (f"; r = 0 control: first crack near a corner in {c['near']} of {c['started']} runs, T {int(c['T'])}, "
+                     f"Y {int(c['Y'])}, X {int(c['X'])} (T share {g(ct)})")
+    if t + y == 0:  # no junction to type: undecided, unless the corner test has already failed
+        failed = bool(np.isfinite(corner["p"]) and corner["p"] >= s["alpha"])
+        return rows.row("C5", False if failed else None, "no degree-3 junctions; " + text, nums["runs"],
+                        corner_share=corner["share"], p_corner=corner["p"])
+    a = s["alpha"]
+    holds = bool(corner["p"] < a and tee["p"] < a) if np.isfinite(corner["p"]) else None
+    return rows.row("C5", holds, text, nums["runs"], test="exact binomial tests (one-sided): first cracks near a "
+                    "corner against the corner area share; T junctions against c5_t_share",
+                    null=f"initiation uniform over the plate (p0 = {g(p0)}); T share <= {s['c5_t_share']:g}",
+                    n=nums["started"], effect="share of first cracks near a corner", estimate=corner["share"],
+                    ci=(corner["ci_low"], corner["ci_high"]), p=max(corner["p"], tee["p"]),
+                    corner_share=corner["share"], p_corner=corner["p"], t_share=tee["share"], p_t_share=tee["p"],
+                    corner_area_share=p0)
+
+
+CLAIM = Claim("C5", "fig10", "claim", SETTINGS, statement, decide)

@@ -1,0 +1,69 @@
+"""C8 (the model's own): the crack statistics converge as the lattice is refined."""
+from __future__ import annotations
+
+import numpy as np
+
+from dlsm.analysis.study.claims.claim import Claim
+from dlsm.analysis.study.claims.data import g
+from dlsm.analysis.study.statistics import combined_verdict
+
+SETTINGS: dict = {}  # its tolerance is the workflow config's convergence.tolerance
+
+
+def statement_with(tolerance) -> str:
+    """C8's statement with its tolerance (the workflow config's ``convergence.tolerance``)."""
+    tol = "the configured tolerance" if tolerance is None else f"{100 * tolerance:g} %"
+    return ("The crack statistics converge as the lattice is refined (mesh objectivity: a property this model's "
+            "fracture-energy law must have, not a claim of the paper). Rule: in every scene of the convergence "
+            "study, the 95 % interval of the relative change of every metric in the fracture-energy law between "
+            f"the two finest spacings lies within +-{tol} (undecided when an interval straddles it); paper mode "
+            "is reported beside.")
+
+
+def statement(s: dict) -> str:
+    return statement_with(None)
+
+
+def decide(rows, inp) -> dict:
+    """From dlsm.analysis.study.convergence.convergence: in the fracture-energy law, the change of
+    every metric between the two finest spacings, with its 95 % interval, within the tolerance (an
+    equivalence test: holds when every interval lies within +-tolerance, does not hold when one
+    lies wholly outside, undecided otherwise: more seeds needed)."""
+    convergence, tolerance = inp.convergence, inp.convergence_tolerance
+    said = statement_with(tolerance)
+    if not convergence or tolerance is None:
+        return rows.no_data("C8", "no convergence study", statement=said)
+    parts, changes, verdicts = [], [], []
+    for scene, laws in convergence.items():
+        law, paper = laws.get("law", {}), laws.get("paper", {})
+        items = []
+        for m, r in law.items():
+            c, lo, hi = r["change_signed"], r["change_ci_low"], r["change_ci_high"]
+            p = paper.get(m, {}).get("change_finest", np.nan)
+            d = r["spacing"]
+            fine = f"{g(r['mean'][0])} [{g(r['ci_low'][0])}, {g(r['ci_high'][0])}]"
+            verdict = {True: "within", False: "outside", None: "undecided"}[r["within"]]
+            items.append(f"{m} {100 * c:+.3g} % (95 % CI {g(100 * lo)} to {g(100 * hi)} %: {verdict}; paper mode "
+                         f"{g(100 * p)} %; at d = {d[0] * 1e3:g} mm {fine})")
+            changes.append(c)
+            verdicts.append(r["within"])
+        n_seeds = int(min((int(r["n"].min()) for r in law.values()), default=0))
+        parts.append(f"{scene} (n = {n_seeds} seeds per spacing): change between the two finest spacings: "
+                     + "; ".join(items))
+    finite = [abs(c) for c in changes if np.isfinite(c)]
+    worst = max(finite) if finite else np.nan
+    holds = combined_verdict(verdicts)
+    text = "; ".join(parts)
+    if holds is None and verdicts:
+        text = "undecided: some intervals are wider than the tolerance (more seeds needed); " + text
+    row = rows.row("C8", holds, text, len(verdicts), statement=said,
+                   test="equivalence: the 95 % Welch interval of each metric's relative change between the two "
+                   "finest spacings against +-tolerance", null="the change exceeds the tolerance",
+                   n=len(verdicts), effect="largest relative change", estimate=worst, change_max=worst,
+                   n_outside=int(sum(v is False for v in verdicts)),
+                   n_undecided=int(sum(v is None for v in verdicts)))
+    row["undecided"] = holds is None and bool(verdicts)
+    return row
+
+
+CLAIM = Claim("C8", "convergence", "claim", SETTINGS, statement, decide)

@@ -1,0 +1,48 @@
+"""C12: the cracks of a first drying meet at about right angles, in T junctions (Goehring et al. 2010)."""
+from __future__ import annotations
+
+import numpy as np
+
+from dlsm.analysis.study.claims.claim import Claim, Setting
+from dlsm.analysis.study.claims.data import ci_text, flat, g, packing_groups, ran, t_shares
+from dlsm.analysis.study.statistics import mean_confidence_interval, one_sample_greater
+
+SETTINGS = {"c12_t_share": Setting(0.5, 0.0, 1.0)}  # per-run share of T among degree-3 junctions, to exceed
+
+
+def statement(s: dict) -> str:
+    return ("The cracks of a first drying meet at about right angles, in T junctions (Goehring "
+            "et al. 2010: dominated by 90-degree joints). Rule: over the runs of the stages study, the mean "
+            f"per-run share of T junctions among the degree-3 junctions exceeds {s['c12_t_share']:g} "
+            f"(one-sided t test, p < {s['alpha']:g}); the regular and irregular packings of the junction control "
+            "study are set beside (the triangular lattice's own angles are 60 and 120 degrees).")
+
+
+def decide(rows, inp) -> dict:
+    """The mean per-run T share of the stages study above c12_t_share."""
+    s, stages, control = rows.s, inp.stages, inp.stages_control
+    if stages is None:
+        return rows.no_data("C12", "no stages study")
+    test = one_sample_greater(t_shares(stages), s["c12_t_share"])
+    if test["n"] == 0:
+        return rows.no_data("C12", "no degree-3 junctions")
+    t, y = (int(np.nansum(flat(stages, f"net_n_{k}")[ran(stages)])) for k in ("T", "Y"))
+    text = (f"T share of degree-3 junctions per run {ci_text(test)} (T {t}, Y {y} over the runs); one-sided t "
+            f"test against {s['c12_t_share']:g}: p = {g(test['p'], 2)}")
+    if control is not None:
+        parts = [f"{kind} packing {ci_text(mean_confidence_interval(t_shares(control, m)))}"
+                 for kind, m in packing_groups(control).items()]
+        text += "; junction control (per-run T share): " + ", ".join(parts)
+    if np.isfinite(test["p"]):
+        holds = bool(test["p"] < s["alpha"])
+    elif test["n"] >= 2:  # every run has the same share: no spread to test, the share decides
+        holds = bool(test["mean"] > s["c12_t_share"])
+        text += " (every run has the same share)"
+    else:
+        holds = None
+    return rows.row("C12", holds, text, test["n"], test="one-sided one-sample t test over runs",
+                    null=f"mean per-run T share <= {s['c12_t_share']:g}", effect="mean per-run T share",
+                    estimate=test["mean"], ci=(test["ci_low"], test["ci_high"]), p=test["p"])
+
+
+CLAIM = Claim("C12", "experiments", "claim", SETTINGS, statement, decide)
