@@ -303,6 +303,13 @@ claims: {}
 # Extra sweeps: studies whose crack statistics get a trend figure sweep_<study> in the report.
 extra: [kappa]
 
+# The report's sections after the figures, in this order; each is written by the rule that
+# computes its numbers (a study's figure rule, or report_section; dlsm.analysis.present.sections),
+# and one is left out when the config block it belongs to (speed_error for cost and
+# simplifications, else its own name) is not set.
+report_sections: [speed_error, quasi_static, cost, convergence, particle_size, boundary_conditions, orientation,
+                  air_entry_margin, simplifications]
+
 # The quasi-static check: crack statistics of `study` (swept in damping at the slowest drying)
 # must agree across the damping values within `tolerance` (relative, of their mean over zeta).
 quasi_static:

@@ -151,6 +151,13 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
                     "Crack directions and the packing", "Particle size: resolution or physics?",
                     "Boundary conditions the paper does not give"):
         assert f"## {section}" in report
+    # Each section written once by its own rule, then joined in the order config report_sections gives.
+    from dlsm.analysis.present.sections import TITLES
+
+    listed = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["report_sections"]
+    assert sorted(p.stem for p in (out / "results" / "sections").glob("*.md")) == sorted(listed)
+    at = [report.index(f"## {TITLES[name]}\n") for name in listed]
+    assert at == sorted(at)
     # Crack directions: both packings of the packing study, the 2D sizes (6-fold) and the 3D plate
     # (4-fold), one row per sweep point.
     orient = list(csv.DictReader(io.StringIO((out / "orientation.csv").read_text())))
@@ -181,8 +188,10 @@ def test_rerun_after_an_interruption_redoes_only_what_is_missing(ci_run):
     assert dry.returncode == 0, dry.stderr
     plan = dry.stdout + dry.stderr
     stats = dict(re.findall(r"^(\w+)\s+(\d+)$", plan.split("Job stats")[-1], flags=re.M))
-    assert stats == {"simulate": "1", "analyze_bar": "1", "fig09": "1", "report": "1",
-                     "all": "1", "total": "5"}, stats
+    # downstream of the bar's dataset: the claims, the one section that reads every dataset (cost)
+    # and the report that joins them
+    assert stats == {"simulate": "1", "analyze_bar": "1", "fig09": "1", "claims": "1", "report_section": "1",
+                     "report": "1", "all": "1", "total": "7"}, stats
     res = run_snakemake("--cores", "2", "--configfile", "config/ci.yaml", *overrides)
     assert res.returncode == 0, res.stderr[-3000:]
     assert all(p.exists() for p in lost)

@@ -34,6 +34,9 @@ CAPTIONS = {
                    "fracture-energy law (softening springs, weak bonds from a random field with a length in "
                    "metres) beside paper mode (brittle springs, bond-scale white noise); mean and 95 % CI over "
                    "seeds; each panel's title gives each law's change between the two finest spacings (claim C8).",
+    "speed_error": "Wall time against error, one point per setting: crack statistics against each knob's "
+                   "reference (relative; first-crack w and position absolute), accuracy probes against analytic "
+                   "values; the section 'Speed against error: the defaults' gives each default's cost and errors.",
     "experiments": "The model against drying experiments: (a) the crack intensity factor over the drying of each "
                    "run of the stages study, normalised by its final value, with the mean stage bounds (C10, "
                    "Tang et al. 2011); (b) junction count and network length, normalised, against the drying "
@@ -137,7 +140,7 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
     figures : dict of str -> list of Path
         Files of each figure (e.g. ``{"fig09": [pdf, png]}``), in report order.
     claims : list of dict
-        Rows of :func:`dlsm.analysis.study.claims.evaluate_claims`.
+        Rows of :func:`dlsm.analysis.study.claims.evaluate_claims` (or as read back from JSON).
     parameters : list of dict
         Rows with ``name``, ``value``, ``unit``, ``source``.
     datasets : dict of str -> xarray.Dataset
@@ -146,8 +149,8 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
         ``differences`` (list of str, required), optional ``title``, ``paper``, ``how`` (how the
         results were produced, e.g. the command), ``captions`` (dict figure id -> caption),
         ``date``, ``git_commit``, ``crack_metrics`` (a paragraph on the crack metrics, e.g.
-        :func:`crack_metrics_note`, placed before the figures), ``sections`` (list of (title,
-        Markdown lines), placed after the figures).
+        :func:`crack_metrics_note`, placed before the figures), ``sections`` (list of sections,
+        each the Markdown lines of one, its heading first; placed after the figures).
 
     Returns
     -------
@@ -172,8 +175,8 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
     lines += ["## Figures", ""]
     for fid, paths in figures.items():
         lines += _figure_section(fid, paths, out_dir, claims, notes.get("captions", {}))
-    for title, body in notes.get("sections", []):
-        lines += [f"## {title}", ""] + list(body) + [""]
+    for section in notes.get("sections", []):  # each begins with its own heading
+        lines += list(section) + [""]
     lines += ["## Parameters", ""]
     lines += markdown_table(["name", "value", "unit", "source"],
                     [[p["name"], p["value"], p.get("unit", ""), p.get("source", "")] for p in parameters]) + [""]

@@ -162,6 +162,12 @@ properties:
   extra:
     type: array
     items: {type: string}
+  report_sections:
+    description: >-
+      the report's sections after the figures, in this order (dlsm.analysis.present.sections);
+      a section is left out when the config block it belongs to is not set
+    type: array
+    items: {type: string}
   speed_error:
     description: >-
       knob studies for the speed-against-error figure, each with its reference: the finest end of

@@ -4,6 +4,7 @@ rule boundary_conditions:
         datasets=lambda wc: [dataset_of(e["study"]) for e in config["boundary_conditions"]],
     output:
         figure=multiext(f"{FIGS}/boundary_conditions", ".pdf", ".png"),
+        section=f"{RESULTS}/sections/boundary_conditions.md",
     params:
         entries=lambda wc: [dict(e) for e in config["boundary_conditions"]],
     log:

@@ -89,3 +89,44 @@ def simulate_priority(wildcards):
 def thickness_series_studies():
     """The studies of the config's thickness_series (claim C9; figure experiments)."""
     return [e["study"] for e in config.get("thickness_series") or []]
+
+
+# Sections a study's own rule writes beside its figure (dlsm.analysis.present.sections); the
+# others are written by report_section. A section is in the report when config
+# `report_sections` lists it and the config block it belongs to is set.
+STUDY_SECTIONS = {"speed_error", "convergence", "particle_size", "boundary_conditions", "orientation",
+                  "simplifications"}
+SECTION_BLOCK = {"cost": "speed_error", "simplifications": "speed_error"}  # else the section's own name
+# Files a generic section reads besides the datasets of the studies its block names.
+SECTION_FILES = {
+    "quasi_static": lambda: [os.path.join(os.path.dirname(config["report"]), "speed_error.csv")]
+    if config.get("speed_error") else [],
+    "air_entry_margin": lambda: air_entry_files() + [f"{RESULTS}/calibration.yaml"],
+}
+
+
+def report_sections():
+    return [s for s in config.get("report_sections") or [] if config.get(SECTION_BLOCK.get(s, s))]
+
+
+def section_studies(section):
+    """The studies a generic section reads: every study its config block names (every study for
+    `cost`; none for `air_entry_margin`, which reads its JSON records)."""
+    if section == "cost":
+        return list(config["studies"])
+    if section == "air_entry_margin":
+        return []
+    named = []
+
+    def walk(node):
+        if isinstance(node, str) and node in config["studies"] and node not in named:
+            named.append(node)
+        elif isinstance(node, dict):
+            for v in node.values():
+                walk(v)
+        elif isinstance(node, (list, tuple)):
+            for v in node:
+                walk(v)
+
+    walk(config.get(section))
+    return named

@@ -6,6 +6,7 @@ rule convergence:
     output:
         figure=multiext(f"{FIGS}/convergence", ".pdf", ".png"),
         table=os.path.join(os.path.dirname(config["report"]), "convergence.csv"),
+        section=f"{RESULTS}/sections/convergence.md",
     params:
         convergence=config.get("convergence"),
     log:

@@ -5,6 +5,7 @@ rule orientation:
     output:
         figure=multiext(f"{FIGS}/orientation", ".pdf", ".png"),
         table=os.path.join(os.path.dirname(config["report"]), "orientation.csv"),
+        section=f"{RESULTS}/sections/orientation.md",
     params:
         orientation=config.get("orientation"),
         scenes=lambda wc: {s: config["studies"][s] for s in config["orientation"]["studies"]},

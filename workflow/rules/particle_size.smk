@@ -5,6 +5,7 @@ rule particle_size:
         law=lambda wc: dataset_of(config["particle_size"]["law"]),
     output:
         figure=multiext(f"{FIGS}/particle_size", ".pdf", ".png"),
+        section=f"{RESULTS}/sections/particle_size.md",
     params:
         metrics=lambda wc: list(config["particle_size"]["metrics"]),
     log:

@@ -29,8 +29,11 @@ rule speed_error:
     output:
         table=os.path.join(os.path.dirname(config["report"]), "speed_error.csv"),
         figure=multiext(f"{FIGS}/speed_error", ".pdf", ".png"),
+        section=f"{RESULTS}/sections/speed_error.md",
     params:
         references=config.get("speed_error", {}),
+        paper=config["paper"],
+        scenes=lambda wc: {config["paper"][f]: config["studies"][config["paper"][f]] for f in ("fig03", "fig09")},
     log:
         f"{RESULTS}/logs/speed_error.log",
     script:
@@ -46,7 +49,8 @@ rule simplifications:
         plate_3d=f"{RESULTS}/datasets/{config['paper']['fig10']}.nc",
         plate_2d=f"{RESULTS}/datasets/{config['paper']['fig11']}.nc",
     output:
-        os.path.join(os.path.dirname(config["report"]), "simplifications.csv"),
+        table=os.path.join(os.path.dirname(config["report"]), "simplifications.csv"),
+        section=f"{RESULTS}/sections/simplifications.md",
     params:
         overrides={
             **(config["studies"][config["paper"]["fig09"]].get("set") or {}),

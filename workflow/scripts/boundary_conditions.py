@@ -1,9 +1,11 @@
 from pathlib import Path
 
 from dlsm.analysis.present.boundary_conditions_figure import boundary_conditions_figure
-from dlsm.analysis.study.boundary_conditions import boundary_study
+from dlsm.analysis.present.sections import write_section
+from dlsm.analysis.study.boundary_conditions import boundary_lines, boundary_study
 from dlsm.dataset import load_run
 
 datasets = {Path(p).stem: load_run(p) for p in snakemake.input.datasets}
-boundary_conditions_figure(boundary_study(datasets, list(snakemake.params.entries)),
-                           Path(snakemake.output.figure[0]).with_suffix(""))
+result = boundary_study(datasets, list(snakemake.params.entries))
+boundary_conditions_figure(result, Path(snakemake.output.figure[0]).with_suffix(""))
+write_section(snakemake.output.section, "boundary_conditions", boundary_lines(result))

@@ -1,6 +1,7 @@
 from pathlib import Path
 
 from dlsm.analysis.present.convergence_figure import convergence_figure
+from dlsm.analysis.present.sections import convergence_lines, write_section
 from dlsm.analysis.study.convergence import convergence, write_convergence_table
 from dlsm.dataset import load_run
 
@@ -9,3 +10,4 @@ datasets = {Path(p).stem: load_run(p) for p in snakemake.input.datasets}
 result = convergence(datasets, spec["scenes"], spec["metrics"], spec["tolerance"])
 convergence_figure(result, Path(snakemake.output.figure[0]).with_suffix(""), spec["tolerance"])
 write_convergence_table(result, snakemake.output.table)
+write_section(snakemake.output.section, "convergence", convergence_lines(result, spec["tolerance"]))

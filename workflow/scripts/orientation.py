@@ -1,7 +1,8 @@
 from pathlib import Path
 
 from dlsm.analysis.present.orientation_figure import orientation_figure
-from dlsm.analysis.study.orientation import orientation_study, write_orientation_table
+from dlsm.analysis.present.sections import write_section
+from dlsm.analysis.study.orientation import orientation_lines, orientation_study, write_orientation_table
 from dlsm.dataset import load_run
 from dlsm.workflow.steps import scene_for_case
 
@@ -11,3 +12,4 @@ scenes = {name: scene_for_case(s["scene"], None, s.get("set") or {}) for name, s
 result = orientation_study(datasets, scenes, list(spec["studies"]), spec.get("packing_study"))
 orientation_figure(result, Path(snakemake.output.figure[0]).with_suffix(""))
 write_orientation_table(result, snakemake.output.table)
+write_section(snakemake.output.section, "orientation", orientation_lines(result))

@@ -21,7 +21,7 @@ from ..errors import SceneError, suggestion
 TOP_LEVEL = ("results", "figures", "report", "threads", "calibration", "numerics", "crack_network", "studies",
              "only_studies", "paper", "controls", "claims", "quasi_static",
              "convergence", "orientation", "particle_size", "boundary_conditions", "thickness_series", "scene_controls", "experiments",
-             "air_entry_margin", "extra", "speed_error")
+             "air_entry_margin", "extra", "speed_error", "report_sections")
 STUDY_KEYS = ("scene", "seeds", "set", "sweep", "table")
 SCHEMA_FILE = "config/schemas/config.schema.yaml"
 
@@ -74,6 +74,14 @@ def check_config(config: dict, root: str | Path = ".") -> None:
         if key not in NETWORK_DEFAULTS:
             raise SceneError(f"workflow config crack_network: unknown key {key!r}"
                              f"{suggestion(key, NETWORK_DEFAULTS)}; known: {', '.join(NETWORK_DEFAULTS)}")
+    sections = config.get("report_sections") or []
+    if sections:  # imported only then, as for crack_network
+        from dlsm.analysis.present.sections import TITLES
+
+        for name in sections:
+            if name not in TITLES:
+                raise SceneError(f"workflow config report_sections: unknown section {name!r}"
+                                 f"{suggestion(name, TITLES)}; known: {', '.join(TITLES)}")
     claims = config.get("claims") or {}
     if claims:  # imported only then, as for crack_network
         from dlsm.analysis.study.claims import check_claim_settings

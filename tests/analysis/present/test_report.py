@@ -8,7 +8,8 @@ from pathlib import Path
 import yaml
 
 from dlsm.analysis.present.report import build_report
-from dlsm.analysis.present.reproduction_report import make_report
+from dlsm.analysis.present.reproduction_report import claim_rows, make_report, write_claims
+from dlsm.analysis.present.sections import write_section
 from dlsm.dataset import load_run, write_atomic
 
 
@@ -54,8 +55,9 @@ def test_report_links_claims_parameters_and_numbers(data, figures, claims, tmp_p
 
 
 def test_make_report_takes_plain_paths_and_values(data, figures, tmp_path):
-    """The workflow's last step: claims.csv and the report from files and plain dicts; the scene
-    values of the parameter table come from the scenes passed in (nothing reads a scene file)."""
+    """The workflow's last two steps: claims.csv (with every row as JSON) and the report from
+    files and plain dicts, the sections joined in the order given; the scene values of the
+    parameter table come from the scenes passed in (nothing reads a scene file)."""
     names = {"fig03": "free", "fig08": "free", "fig09": "bar", "fig10": "plate", "fig11": "sizes"}
     datasets = [write_atomic(ds, tmp_path / "datasets" / f"{key}.nc") for key, ds in data.datasets.items()]
     calibration = tmp_path / "calibration.yaml"
@@ -66,9 +68,13 @@ def test_make_report_takes_plain_paths_and_values(data, figures, tmp_path):
                                        "packing jitter": "chosen"}))
     scenes = {"free": {"material": {"nu": 0.25}}, "bar": {"material": {"nu": 0.3}},
               "plate": {"material": {"nu": 0.25}}, "sizes": {"material": {"nu": 0.3}}}
-    out = make_report(tmp_path / "paper" / "report.md", tmp_path / "paper" / "claims.csv", datasets, calibration,
-                      [png for _, png in figures.values()], names, scenes, {"bar": {"material.nu": [0.2, 0.3]}},
-                      sources)
+    rows = claim_rows(datasets, names, scenes)
+    write_claims(rows, tmp_path / "paper" / "claims.csv", tmp_path / "claims.json")
+    sections = [write_section(tmp_path / "sections" / "cost.md", "cost", ["the cost section's text"]),
+                write_section(tmp_path / "sections" / "orientation.md", "orientation", ["the orientation text"])]
+    out = make_report(tmp_path / "paper" / "report.md", tmp_path / "claims.json", datasets, calibration,
+                      [png for _, png in figures.values()], sections, names, scenes,
+                      {"bar": {"material.nu": [0.2, 0.3]}}, sources)
     text = out.read_text()
     assert (tmp_path / "paper" / "claims.csv").read_text().startswith("claim,kind,holds,figure,test,null,n,")
     assert "| material.nu | 0.25, 0.2, 0.3 |  | assumed |" in text  # the bar sweeps nu
@@ -76,7 +82,10 @@ def test_make_report_takes_plain_paths_and_values(data, figures, tmp_path):
     assert "| material.E | 100000 | Pa | anchor [restrained-test anchor] |" in text
     for fid in names:
         assert f"![{fid}](" in text
-    assert "Speed against error" not in text  # no table given: no section
+    assert "Speed against error" not in text  # not given: no section
+    assert text.index("## Cost against the number of particles\n\nthe cost section's text") < \
+        text.index("## Crack directions and the packing\n\nthe orientation text") < text.index("## Parameters")
+    assert [r["claim"] for r in rows] == [f"C{k}" for k in range(1, 14)]
     # The paragraph on the crack metrics: the crack network, the old counts as damage.
     para = next(line for line in text.splitlines() if line.startswith("Crack metrics:"))
     assert "`dlsm.analysis.crack_network`" in para and "skan" in para and "physical pixel size of 0.25 mm" in para
@@ -105,7 +114,7 @@ def test_every_paper_figure_states_its_law_packing_and_poisson_ratio():
 
 
 def test_the_air_entry_section_lists_each_scene_and_counts_those_past_air_entry():
-    from dlsm.analysis.present.reproduction_report import air_entry_lines
+    from dlsm.analysis.present.sections import air_entry_lines
 
     recs = [{"study": "bar", "point": "random_ratio=0", "model": "2d", "spacing": 0.002, "thickness": 0.012,
              "margin": 0.973, "share_above": 0.0, "peak_w": 0.22},
@@ -118,7 +127,7 @@ def test_the_air_entry_section_lists_each_scene_and_counts_those_past_air_entry(
 
 
 def test_the_air_entry_section_states_the_calibrated_margin():
-    from dlsm.analysis.present.reproduction_report import air_entry_lines
+    from dlsm.analysis.present.sections import air_entry_lines
 
     rec = {"study": "bar", "point": "random_ratio=0", "model": "2d", "spacing": 0.002, "thickness": 0.012,
            "margin": 0.973, "share_above": 0.0, "peak_w": 0.22}

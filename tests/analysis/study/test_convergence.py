@@ -74,7 +74,7 @@ def test_the_convergence_figure_draws_both_laws():
 
 
 def test_the_report_names_the_coarsest_spacing_each_statistic_allows():
-    from dlsm.analysis.present.reproduction_report import coarsest_spacing_lines
+    from dlsm.analysis.present.sections import convergence_lines as coarsest_spacing_lines
 
     datasets, scenes = _studies()
     lines = coarsest_spacing_lines(convergence(datasets, scenes, ["net_density_per_m"], 0.10), 0.10)

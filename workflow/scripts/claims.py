@@ -1,0 +1,17 @@
+from dlsm.analysis.present.reproduction_report import claim_rows, write_claims
+from dlsm.workflow.steps import scene_for_case
+
+studies = snakemake.params.studies
+rows = claim_rows(
+    dataset_paths=list(snakemake.input.datasets),
+    paper=dict(snakemake.params.paper),
+    scenes={name: scene_for_case(spec["scene"], None, spec.get("set") or {}) for name, spec in studies.items()},
+    controls=dict(snakemake.params.controls),
+    claim_settings=dict(snakemake.params.claims),
+    convergence=dict(snakemake.params.convergence),
+    thickness_series=[dict(e) for e in snakemake.params.thickness_series],
+    scene_controls=[dict(e) for e in snakemake.params.scene_controls],
+    experiments=dict(snakemake.params.experiments),
+    drying_stages_table=snakemake.input.drying_stages[0] if snakemake.input.drying_stages else None,
+)
+write_claims(rows, snakemake.output.csv, snakemake.output.rows)
