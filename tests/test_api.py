@@ -128,3 +128,23 @@ def test_analysis_bench_reports_its_figures():
     res = run_analysis_bench(n_particles=8000, repeats=1)
     assert res["analysis_n_particles"] == len(x0) and res["analysis_s"] > 0
     assert res["analysis_n_cells"] >= 2 and broken.any()
+
+
+def test_dlsm_run_ends_with_one_line_on_the_run(tmp_path):
+    """`dlsm run` says what came out: broken springs, the crack network's segments and cells, its
+    CIF and the wall time, on one thread unless asked for more."""
+    out = tmp_path / "demo.nc"
+    res = subprocess.run([sys.executable, "-m", "dlsm.cli", "run", "config/scenes/demo.yaml", "-o", str(out),
+                          "--quiet"], capture_output=True, text=True, timeout=300,
+                         cwd=Path(__file__).resolve().parents[1])
+    assert res.returncode == 0, res.stderr
+    line = res.stderr.strip().splitlines()[-1]
+    assert line.startswith(f"wrote {out}: ") and "broken springs" in line and "on 1 thread" in line
+    import xarray as xr
+
+    with xr.open_dataset(out) as ds:
+        broken = int(ds.bond_broken.values.sum())
+        assert f"{broken:,} broken springs" in line
+        assert ds.attrs["threads"] == 1
+    if broken:
+        assert "crack segments" in line and "cells" in line and "CIF" in line

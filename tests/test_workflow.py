@@ -213,3 +213,35 @@ def test_interrupted_simulation_leaves_no_output(tmp_path):
             proc.kill()
     assert proc.returncode != 0
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_dry_run_refuses_an_out_of_range_swept_value_in_one_line(tmp_path):
+    """Every run's scene is validated before any job: a swept value outside its range stops even a
+    dry run, with the study, the run, the key, the value, the range and the config files, no
+    traceback, and nothing written."""
+    mine = tmp_path / "mine.yaml"
+    ci = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())
+    mine.write_text(yaml.safe_dump({"only_studies": ci["only_studies"],
+                                    "studies": {"kappa": {"sweep": {"heterogeneity.kappa": [0.7, 1.3]}}}}))
+    res = run_snakemake("-n", "--configfile", "config/ci.yaml", str(mine), "--config",
+                        f"results={tmp_path}/results", timeout=300)
+    out = res.stdout + res.stderr
+    assert res.returncode != 0
+    line = next(x for x in out.splitlines() if x.startswith("dlsm: error"))
+    assert "study 'kappa', run kappa=1.3_seed=1: heterogeneity.kappa = 1.3 is invalid: allowed (0, 1]" in line
+    assert "config/ci.yaml" in line and str(mine) in line
+    assert "Traceback" not in out and not (tmp_path / "results").exists()
+
+
+def test_a_job_writes_its_output_and_its_error_to_its_log(tmp_path):
+    """log_job points the process's stdout and stderr (the C++ engine's file descriptors too) at
+    the job's log, so the log Snakemake names for a failed job holds its traceback."""
+    log = tmp_path / "logs" / "job.log"
+    code = ("import os, types; from dlsm.workflow.job_log import log_job; "
+            f"log_job(types.SimpleNamespace(log=[{str(log)!r}])); print('progress line'); "
+            "os.write(2, b'from a C library\\n'); raise ValueError('the reason the job failed')")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert res.returncode != 0 and res.stdout == res.stderr == ""  # nothing left on the terminal
+    text = log.read_text()
+    assert "progress line" in text and "from a C library" in text
+    assert "Traceback" in text and "ValueError: the reason the job failed" in text

@@ -14,6 +14,50 @@ from dlsm.atomic import write_text_atomic
 from dlsm.dataset import load_run
 
 
+#: Units and meaning of the run-level keys analyze_run adds to crack_metrics' and the network's.
+RUN_METRIC_UNITS: dict[str, tuple[str, str]] = {
+    "crack_length_mean_m": ("m", "damage length per damage fragment (graph_crack_length_m / graph_n_cracks)"),
+    "shrinkage_error_max": ("1", "max |strain_length - eps_s| over the time series (claim C1)"),
+    "n_broken_final": ("1", "broken springs at the end of the run"),
+    "wall_time_s": ("s", "wall time of the simulation"),
+    "n_particles": ("1", "particles"),
+    "total_steps": ("1", "explicit steps of the run"),
+    "held_steps": ("1", "steps in which the drying clock stood still (drying hold)"),
+    "first_crack_corner_distance": ("1", "first crack to the nearest plan corner / half the diagonal (claim C5)"),
+    "run_path": ("", "the run's NetCDF file ('' where no run)"),
+}
+
+
+def metric_attrs(name: str) -> dict:
+    """CF attributes (units, long_name) of a per-run metric or study-dataset variable, from the
+    one table of each source: crack_metrics (METRIC_UNITS), the crack network (net_*), the crack
+    orientation (orient_*) and analyze_run (RUN_METRIC_UNITS). The crack count is net_n_segments;
+    graph_* counts are damage measures (their long names say so)."""
+    from dlsm.analysis.measure.crack_network import NETWORK_METRIC_UNITS
+    from dlsm.analysis.measure.metrics import METRIC_UNITS
+
+    if name in METRIC_UNITS:
+        units, text = METRIC_UNITS[name]
+    elif name in RUN_METRIC_UNITS:
+        units, text = RUN_METRIC_UNITS[name]
+    elif name.startswith("net_") and name[4:] in NETWORK_METRIC_UNITS:
+        units, text = NETWORK_METRIC_UNITS[name[4:]]
+        if name == "net_n_segments":
+            text = "the crack count: " + text
+    elif name.startswith("orient_hist_"):
+        units, text = "1", f"length-weighted share of crack chords in the direction bin from {int(name[12:])} degrees"
+    elif name.startswith("orient_anisotropy_"):
+        k, _, null = name[18:].partition("_")
+        units = "1"
+        text = (f"amplitude of the {k}-fold harmonic of crack directions"
+                + (f", {null[4:]}th percentile of its branch-rotation null" if null else ""))
+    elif name in ("orient_n_chords", "orient_n_branches"):
+        units, text = "1", f"crack {name[9:]} the orientation was measured on"
+    else:
+        raise KeyError(f"{name}: no units on record (add it to the table of its source)")
+    return {"units": units, "long_name": text}
+
+
 def run_bonds(ds: xr.Dataset) -> np.ndarray:
     """Bonds of a run as (M, 2) int64 particle index pairs."""
     return np.stack([ds.bond_i.values, ds.bond_j.values], axis=1).astype(np.int64)
@@ -65,6 +109,20 @@ def network_metrics(ds: xr.Dataset, settings: dict | None = None) -> dict:
     out = {f"net_{k}": v for k, v in net.as_dict().items()}
     out.update(orientation_metrics(net.branch_paths_m))
     return out
+
+
+def run_summary(ds: xr.Dataset) -> str:
+    """One line on a run: broken springs, the crack network's segments (the crack count), cells and
+    CIF, and the wall time."""
+    broken = int(ds.bond_broken.values.sum())
+    parts = [f"{broken:,} broken springs"]
+    if broken:
+        net = network_metrics(ds)
+        parts += [f"{int(net['net_n_segments'])} crack segments", f"{int(net['net_n_cells'])} cells",
+                  f"CIF {net['net_cif']:.3g}"]
+    parts.append(f"{float(ds.attrs['wall_time_s']):.1f} s for {int(ds.attrs['total_steps']):,} steps "
+                 f"on {int(ds.attrs['threads'])} thread{'s' if int(ds.attrs['threads']) != 1 else ''}")
+    return ", ".join(parts)
 
 
 def orientation_metrics(paths) -> dict:

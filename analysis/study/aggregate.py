@@ -1,7 +1,8 @@
 """Collect per-run metrics of a study into one xarray Dataset with dims (swept parameter, seed).
 
 The study dataset is what every study-level number and figure reads: one float variable per crack
-metric, dims (<param>, seed), and ``run_path`` naming each run's file ('' where none).
+metric, dims (<param>, seed), and ``run_path`` naming each run's file ('' where none); every
+variable carries CF ``units`` and ``long_name`` (run_metrics.metric_attrs).
 """
 from __future__ import annotations
 
@@ -11,6 +12,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from dlsm import scene_schema
+from dlsm.analysis.measure.run_metrics import metric_attrs
 from dlsm.dataset import write_atomic
 
 
@@ -51,6 +54,16 @@ def aggregate_study(study: str, metric_files: list, run_files: list, swept: list
                     coords={**coords, "seed": seeds},
                     attrs={"study": study, "swept": ",".join(swept)})
     ds["run_path"] = ((dim, "seed"), paths.astype(str))
+    for name in ds.data_vars:  # every variable self-described: units and long_name (CF)
+        ds[name].attrs.update(metric_attrs(name))
+    ds["seed"].attrs.update(units="1", long_name="seed of the run (packing jitter and weak-bond draw)")
+    if dim == "case":
+        ds["case"].attrs.update(units="1", long_name="sweep point (its swept values are the other coordinates)")
+    for key in swept:  # the swept scene keys, with the unit and meaning of the scene schema
+        entry = scene_schema.lookup(key)
+        name = key.split(".")[-1]
+        if entry is not None and name in ds.coords:
+            ds[name].attrs.update(units="1" if entry.unit == "-" else entry.unit, long_name=f"{key}: {entry.doc}")
     return ds
 
 

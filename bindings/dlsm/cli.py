@@ -18,7 +18,9 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("-o", "--output", required=True, help="output NetCDF file")
     r.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE",
                    help="override a scene parameter (repeatable), e.g. --set solver.steps=2000")
-    r.add_argument("--threads", type=int, default=None, help="OpenMP threads (default: all cores)")
+    r.add_argument("--threads", type=int, default=None,
+                   help="OpenMP threads (default: the scene's solver.threads, else 1, as the workflow runs; "
+                        "any count gives the same bits)")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
     c = sub.add_parser("check", help="validate a scene and print it with its defaults filled in")
     c.add_argument("scene")
@@ -56,12 +58,20 @@ def main(argv: list[str] | None = None) -> int:
                 raise SceneError(f"--threads = {args.threads} is invalid: allowed >= 1")
             scene = _scene_with_overrides(args.scene, args.set)
             prepare_folder(args.output)  # a bad path fails now, before the run, in one line
-            run_scene(scene, threads=args.threads, progress=not args.quiet, output=args.output)
-            print(f"wrote {args.output}", file=sys.stderr)
+            threads = args.threads or scene["solver"].get("threads") or 1
+            ds = run_scene(scene, threads=threads, progress=not args.quiet, output=args.output)
+            from dlsm.analysis.measure.run_metrics import run_summary
+
+            print(f"wrote {args.output}: {run_summary(ds)}", file=sys.stderr)
         elif args.command == "check":
             import yaml
 
-            print(yaml.safe_dump(_scene_with_overrides(args.scene, args.set).to_dict(), sort_keys=False))
+            from .soil_calibration import broken_ties
+
+            scene = _scene_with_overrides(args.scene, args.set)
+            print(yaml.safe_dump(scene.to_dict(), sort_keys=False))
+            for why in broken_ties(scene):
+                print(f"dlsm: warning: {why}", file=sys.stderr)
         elif args.command == "keys":
             from .scene_schema import markdown
 

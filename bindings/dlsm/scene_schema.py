@@ -276,8 +276,11 @@ def markdown() -> str:
              " `optional`: absent means the feature is not used or takes the value the meaning gives. Unknown keys are refused with a suggestion.", ""]
     for path, entry in walk():
         if isinstance(entry, Section):
-            lines += [f"## `{path}`" + ("" if entry.required else " (optional section)"), "", entry.doc, "",
-                      "| key | unit | allowed | default | meaning |", "|---|---|---|---|---|"]
+            lines += [f"## `{path}`" + ("" if entry.required else " (optional section)"), "", entry.doc, ""]
+            if any(isinstance(e, Key) for e in entry.keys.values()):
+                lines += ["| key | unit | allowed | default | meaning |", "|---|---|---|---|---|"]
+            else:  # a section of sections: no key of its own, so no (empty) table
+                lines += ["Its sections: " + ", ".join(f"`{path}.{n}`" for n in entry.keys) + ".", ""]
             continue
         if "." not in path:
             continue  # top-level keys: table below

@@ -97,3 +97,30 @@ def calibrate_soil(anchors: dict) -> dict:
         },
         "_air_entry": {"w": air["w_ae"], "margin": air["margin"], "strain": eps_ae},
     }
+
+
+#: The keys the calibration ties together, and the rule that ties them (with the anchors'
+#: tensile_strength_ratio = 1): a weak water bond's air entry kappa sigma_s* is the first-crack
+#: stress, which is the tensile strength, so C7 (no spring breaks before its water bond) holds by
+#: construction. Sweeping one of these keys alone breaks the tie; move them together (or sweep the
+#: calibration anchors instead).
+TIES = {
+    "kappa x air entry = tensile strength": ("heterogeneity.kappa", "material.air_entry_stress",
+                                             "material.tensile_strength"),
+}
+
+
+def broken_ties(scene: dict, rel_tol: float = 1e-6) -> list[str]:
+    """Why a scene departs from the ties the calibration sets (:data:`TIES`), one line each; []
+    when it keeps them or lacks the keys (no drying, no spring failure)."""
+    mat, het = scene.get("material") or {}, scene.get("heterogeneity") or {}
+    kappa, air, strength = het.get("kappa"), mat.get("air_entry_stress"), mat.get("tensile_strength")
+    if scene.get("drying") is None or None in (kappa, air, strength):
+        return []
+    weak = kappa * air
+    if abs(weak - strength) <= rel_tol * abs(strength):
+        return []
+    return [f"heterogeneity.kappa x material.air_entry_stress = {weak:.6g} Pa differs from "
+            f"material.tensile_strength = {strength:.6g} Pa: the calibration ties them (a weak bond's air entry "
+            "is the tensile strength, so claim C7 holds by construction); changing one alone breaks the tie "
+            "(docs/model.md, 'Keys the calibration ties together')"]

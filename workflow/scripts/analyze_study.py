@@ -1,3 +1,7 @@
+from dlsm.workflow.job_log import log_job
+
+log_job(snakemake)  # the job's output and errors go to its log (results/logs/), first
+
 from dlsm.analysis.measure.run_metrics import analyze_run, write_metrics
 from dlsm.analysis.study.aggregate import aggregate_study, write_dataset
 

@@ -1,3 +1,7 @@
+from dlsm.workflow.job_log import log_job
+
+log_job(snakemake)  # the job's output and errors go to its log (results/logs/), first
+
 from dlsm.analysis.present.reproduction_report import claim_rows, write_claims
 from dlsm.workflow.steps import scene_for_case
 

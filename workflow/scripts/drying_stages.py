@@ -1,4 +1,8 @@
 """The crack network at every frame of the stages study's runs, as one table (paper/drying_stages.csv)."""
+from dlsm.workflow.job_log import log_job
+
+log_job(snakemake)  # the job's output and errors go to its log (results/logs/), first
+
 import numpy as np
 import pandas as pd
 from tqdm.auto import tqdm

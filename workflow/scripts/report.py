@@ -1,3 +1,7 @@
+from dlsm.workflow.job_log import log_job
+
+log_job(snakemake)  # the job's output and errors go to its log (results/logs/), first
+
 from pathlib import Path
 
 from dlsm.analysis.present.reproduction_report import make_report

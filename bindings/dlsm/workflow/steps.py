@@ -19,10 +19,14 @@ def write_calibration(anchors: dict, output) -> dict:
     return cal
 
 
-def scene_for_case(scene_path, calibration_path, overrides: dict) -> dict:
-    """Base scene, then the calibrated parameters, then the study's overrides (which win)."""
+def scene_for_case(scene_path, calibration, overrides: dict) -> dict:
+    """Base scene, then the calibrated parameters (the calibration file, or its values as a dict;
+    None: none), then the study's overrides (which win)."""
     scene = read_scene_file(scene_path)
-    cal = yaml.safe_load(Path(calibration_path).read_text()) if calibration_path else {}
+    if isinstance(calibration, dict):
+        cal = calibration
+    else:
+        cal = yaml.safe_load(Path(calibration).read_text()) if calibration else {}
     for key, value in cal.items():
         if not key.startswith("_"):
             if key.startswith("drying.") and "drying" not in scene:
