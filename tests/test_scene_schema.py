@@ -182,15 +182,32 @@ def test_a_typo_or_a_bad_value_in_the_claim_rules_is_refused():
         check_config(cfg, ROOT)
 
 
-def test_a_control_study_must_be_defined_and_run():
+def test_a_control_study_must_be_defined_and_what_only_studies_leaves_out_is_pruned():
     cfg = copy.deepcopy(FULL)
     cfg["controls"] = {"fig10": "plate_ro"}
     with pytest.raises(SceneError, match="did you mean 'plate_r0'"):
         check_config(cfg, ROOT)
     cfg["controls"] = {"fig10": "plate_r0"}
     cfg["only_studies"] = ["free_bar", "bar", "plate", "sizes", "sizes_r0"]
-    with pytest.raises(SceneError, match="'plate_r0' is used .* but not in only_studies"):
-        check_config(cfg, ROOT)
+    check_config(cfg, ROOT)  # a study used by a block but not run: the block's part is left out
+    res = resolved_config(cfg)
+    assert res["controls"] == {} and set(res["paper"].values()) == {"free_bar", "bar", "plate", "sizes"}
+    assert res["speed_error"] is None and res["convergence"] is None and res["quasi_static"] is None
+
+
+def test_a_researchers_own_study_runs_alone():
+    """only_studies with one study of one's own: every paper figure, control, section and knob
+    study that needs another study is left out without being named."""
+    cfg = copy.deepcopy(FULL)
+    cfg["studies"]["tstrength"] = {"scene": "config/scenes/restrained_bar.yaml", "seeds": 2,
+                                   "sweep": {"material.tensile_strength": [3000.0, 4500.0]}}
+    cfg.update(only_studies=["tstrength"], extra=["tstrength"])
+    check_config(cfg, ROOT)
+    res = resolved_config(cfg)
+    assert list(res["studies"]) == ["tstrength"] and res["extra"] == ["tstrength"] and res["paper"] == {}
+    assert not any(res[k] for k in ("controls", "speed_error", "convergence", "orientation", "particle_size",
+                                    "boundary_conditions", "thickness_series", "scene_controls", "experiments",
+                                    "air_entry_margin", "quasi_static"))
 
 
 def test_a_swept_number_that_yaml_reads_as_text_is_refused():

@@ -109,8 +109,8 @@ def _perturbed(damping_ratio, dt_safety=0.5, d=1e-3):
 def smallest_study_damping():
     """The lightest mass-proportional damping coefficient [1/s] of any study: se_damping's
     zeta = 0.1 on the 295 mm bar (the plates' zeta = 0.5 on 300 mm gives about 5 times more)."""
-    scene = load_scene(Path(__file__).parents[1] / "config" / "scenes" / "restrained_bar.yaml")
-    scene["solver"]["damping_ratio"] = 0.1
+    scene = load_scene(Path(__file__).parents[1] / "config" / "scenes" / "restrained_bar.yaml").to_dict()
+    scene["solver"]["damping_ratio"] = 0.1  # a copy: a validated scene is read-only
     return dlsm.build(scene).model.parameters.damping
 
 

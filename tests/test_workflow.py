@@ -245,3 +245,36 @@ def test_a_job_writes_its_output_and_its_error_to_its_log(tmp_path):
     text = log.read_text()
     assert "progress line" in text and "from a C library" in text
     assert "Traceback" in text and "ValueError: the reason the job failed" in text
+
+
+def test_a_researchers_own_study_from_its_own_config_file(tmp_path):
+    """The recipe of docs/workflow.md ('A study of one's own'): a new YAML with one study, layered
+    over the project's config, runs exactly that study and what it needs (no tracked file touched)
+    and gives its figure, its place in the report, a self-describing dataset and logs that hold
+    the jobs' output."""
+    mine = tmp_path / "mine.yaml"
+    mine.write_text(yaml.safe_dump({
+        "results": str(tmp_path / "results"), "figures": str(tmp_path / "figures"),
+        "report": str(tmp_path / "report.md"), "only_studies": ["tstrength"], "extra": ["tstrength"],
+        "studies": {"tstrength": {"scene": "config/scenes/restrained_bar.yaml", "seeds": 2,
+                                  "set": {"geometry.length": 0.1, "heterogeneity.random_ratio": 0.1},
+                                  "sweep": {"material.tensile_strength": [3000.0, 4500.0]}}}}))
+    listing = subprocess.run([sys.executable, "-m", "dlsm.cli", "studies", str(mine)], cwd=ROOT,
+                             capture_output=True, text=True, timeout=120)
+    assert listing.returncode == 0, listing.stderr
+    assert "| tstrength | 4 | 2 | material.tensile_strength |" in listing.stdout and "1 study, 4 runs" in listing.stdout
+    dry = run_snakemake("-n", "--configfile", str(mine), timeout=300)
+    stats = dict(re.findall(r"^(\w+)\s+(\d+)$", (dry.stdout + dry.stderr).split("Job stats")[-1], flags=re.M))
+    assert stats == {"calibrate": "1", "simulate": "4", "analyze_tstrength": "1", "claims": "1", "sweep_figure": "1",
+                     "report": "1", "all": "1", "total": "10"}, stats
+    assert "calibration ties them" in dry.stderr  # the tensile-strength sweep breaks a calibration tie
+    res = run_snakemake("--cores", "2", "--configfile", str(mine), timeout=600)
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert (tmp_path / "figures" / "sweep_tstrength.png").stat().st_size > 1000
+    report = (tmp_path / "report.md").read_text()
+    assert "### Figure sweep_tstrength" in report and "### Figure 9 (fig09)" not in report  # no paper figure
+    with xr.open_dataset(tmp_path / "results" / "datasets" / "tstrength.nc") as ds:
+        assert ds.tensile_strength.attrs["units"] == "Pa"
+        assert all("units" in ds[v].attrs for v in ds.variables)
+    logs = list((tmp_path / "results" / "logs" / "simulate" / "tstrength").glob("*.log"))
+    assert len(logs) == 4 and all("broken springs" in p.read_text() for p in logs)

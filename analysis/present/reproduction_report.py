@@ -17,6 +17,7 @@ import yaml
 
 from dlsm import _core
 from dlsm.analysis.present.report import CAPTIONS, build_report, crack_metrics_note
+from dlsm.analysis.present.sweep_figure import CAPTION as SWEEP_CAPTION
 from dlsm.analysis.study.claims import evaluate_claims, write_claims_csv
 from dlsm.analysis.study.convergence import convergence as convergence_result
 from dlsm.analysis.study.thickness import thickness_series_points
@@ -154,14 +155,15 @@ def claim_rows(dataset_paths, paper: dict, scenes: dict, controls: dict | None =
     ``experiments``) and the drying-stages table (paper/drying_stages.csv, C10 and C11).
     """
     datasets = {Path(p).stem: load_run(p) for p in dataset_paths}
-    runs = lambda study: [str(p) for p in datasets[study].run_path.values.ravel() if str(p)]  # noqa: E731
+    runs = lambda study: ([str(p) for p in datasets[study].run_path.values.ravel() if str(p)]  # noqa: E731
+                          if study in datasets else [])
     conv = convergence or {}
     conv_result = (convergence_result(datasets, conv["scenes"], conv["metrics"], conv["tolerance"])
                    if conv.get("scenes") else None)
     exp = experiments or {}
     return evaluate_claims(
-        datasets.get(paper["fig03"]), datasets.get(paper["fig09"]), datasets.get(paper["fig10"]),
-        datasets.get(paper["fig11"]), free_runs=[Path(p) for p in runs(paper["fig03"])],
+        datasets.get(paper.get("fig03")), datasets.get(paper.get("fig09")), datasets.get(paper.get("fig10")),
+        datasets.get(paper.get("fig11")), free_runs=[Path(p) for p in runs(paper.get("fig03"))],
         all_datasets=list(datasets.values()),
         controls={fig: datasets.get(study) for fig, study in (controls or {}).items()},
         settings=claim_settings, convergence=conv_result, convergence_tolerance=conv.get("tolerance"),
@@ -196,7 +198,9 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
     for png in figure_paths:
         stem = Path(png).with_suffix("")
         figures[stem.name] = [Path(f"{stem}.png"), Path(f"{stem}.pdf")]
-    notes = {"differences": differences(calibration), "captions": model_captions(paper, scenes),
+    captions = model_captions(paper, scenes)
+    captions.update({name: SWEEP_CAPTION for name in figures if name.startswith("sweep_")})
+    notes = {"differences": differences(calibration), "captions": captions,
              "crack_metrics": crack_metrics_note(),
              "sections": [Path(p).read_text().rstrip("\n").split("\n") for p in section_paths]}
     rows = parameter_rows(calibration, parameter_sources_path, scenes, sweeps)

@@ -1,46 +1,75 @@
-"""Trend figure of any one-parameter study: crack statistics against the swept value (mean, 95 % CI).
+"""Trend figure of any one-parameter study: crack statistics against the swept value.
 
-The crack count and density are the crack network's (net_n_segments, net_density_per_m:
-dlsm.analysis.crack_network); broken springs (graph_n_broken_bonds) are damage."""
+Per swept value, each seed's run (grey dots) and the mean over seeds with its 95 % percentile
+bootstrap interval (seeded; none with fewer than MIN_SEEDS_FOR_INTERVAL seeds), which stays within
+the range of the runs, so a count's interval never goes below zero. The Spearman trend over runs
+is printed only with at least MIN_LEVELS swept values and MIN_RUNS runs; otherwise the panel says
+"too few runs". The crack count and density are the crack network's (net_n_segments,
+net_density_per_m: dlsm.analysis.crack_network); broken springs (graph_n_broken_bonds) are damage.
+"""
 from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 from matplotlib.figure import Figure
 
+from dlsm import scene_schema
 from dlsm.analysis.present.figure_io import save_figure
 from dlsm.analysis.study.aggregate import study_param_dim
-from dlsm.analysis.study.statistics import mean_confidence_interval, trend_test
+from dlsm.analysis.study.statistics import bootstrap_mean_interval, trend_test
 from dlsm.dataset import load_run
 
 PANELS = [("net_n_segments", "crack segments (net_n_segments)"),
           ("net_density_per_m", "crack density [1/m] (net_density_per_m)"),
           ("graph_n_broken_bonds", "broken springs (damage)"), ("first_crack_w", "w at first crack")]
+MIN_SEEDS_FOR_INTERVAL = 3
+MIN_LEVELS, MIN_RUNS = 3, 6
+CAPTION = ("Crack statistics against the swept value: each seed's run (grey), the mean over seeds with its 95 % "
+           f"percentile bootstrap interval (none with fewer than {MIN_SEEDS_FOR_INTERVAL} seeds), and the Spearman "
+           f"trend over runs where there are at least {MIN_LEVELS} swept values and {MIN_RUNS} runs.")
 
 
 def sweep_figure(dataset_path, out_stem) -> list[Path]:
-    """One panel per statistic of PANELS: every seed as a dot, mean with its 95 % CI, and the
-    Spearman trend in the title; written as ``out_stem.pdf`` and ``out_stem.png``. Returns [pdf, png]."""
+    """One panel per statistic of PANELS (module docstring); written as ``out_stem.pdf`` and
+    ``out_stem.png``. Returns [pdf, png]."""
     return save_figure(draw_sweep_figure(dataset_path), out_stem)
+
+
+def axis_label(key: str, dim: str) -> str:
+    """The swept key with its unit from the scene schema, e.g. 'material.tensile_strength [Pa]'."""
+    entry = scene_schema.lookup(key) if key else None
+    unit = getattr(entry, "unit", "-")
+    return f"{key or dim}" + (f" [{unit}]" if unit and unit != "-" else "")
 
 
 def draw_sweep_figure(dataset_path) -> Figure:
     """The figure of :func:`sweep_figure`, not saved."""
     ds = load_run(dataset_path)
     dim = study_param_dim(ds)
-    x = ds[dim].values
-    fig = Figure(figsize=(4 * len(PANELS), 3.4))
+    x = np.asarray(ds[dim].values, dtype=float)
+    swept = ds.attrs.get("swept", "")
+    fig = Figure(figsize=(4 * len(PANELS), 3.6))
     axes = fig.subplots(1, len(PANELS))
     for ax, (var, label) in zip(axes, PANELS):
-        vals = ds[var].values
-        stats = mean_confidence_interval(vals, axis=1)
+        vals = np.asarray(ds[var].transpose(dim, "seed").values, dtype=float)
         ax.plot(x.repeat(vals.shape[1]), vals.ravel(), ".", color="0.6", label="seeds")
-        ax.errorbar(x, stats["mean"], yerr=[stats["mean"] - stats["ci_low"], stats["ci_high"] - stats["mean"]],
-                    fmt="o-", capsize=3, label="mean, 95 % CI")
-        t = trend_test(x.repeat(vals.shape[1]), vals.ravel())
-        ax.set_title(f"{label}\nSpearman rho = {t['spearman_rho']:.2f}, p = {t['spearman_p']:.2g}", fontsize=9)
-        ax.set_xlabel(dim)
-    axes[0].legend(fontsize=8)
-    fig.suptitle(f"Sweep '{ds.attrs.get('study', '')}': {ds.attrs.get('swept', dim)}")
+        m, lo, hi = np.array([bootstrap_mean_interval(row, MIN_SEEDS_FOR_INTERVAL) for row in vals]).T
+        has = np.isfinite(lo)
+        ax.plot(x, m, "o-", label="mean")
+        if has.any():
+            ax.errorbar(x[has], m[has], yerr=[m[has] - lo[has], hi[has] - m[has]], fmt="none", capsize=3,
+                        color="C0", label="95 % bootstrap interval")
+        runs = np.isfinite(vals)
+        n_runs, n_levels = int(runs.sum()), int(runs.any(axis=1).sum())
+        if n_levels >= MIN_LEVELS and n_runs >= MIN_RUNS:
+            t = trend_test(x.repeat(vals.shape[1]), vals.ravel())
+            trend = f"Spearman rho = {t['spearman_rho']:.2f}, p = {t['spearman_p']:.2g} (n = {n_runs})"
+        else:
+            trend = f"trend: too few runs ({n_runs} runs, {n_levels} values)"
+        ax.set_title(f"{label}\n{trend}", fontsize=9)
+        ax.set_xlabel(axis_label(swept if "," not in swept else "", dim))
+    axes[0].legend(fontsize=7)
+    fig.suptitle(f"Sweep '{ds.attrs.get('study', '')}': {swept or dim}")
     fig.tight_layout()
     return fig

@@ -350,3 +350,18 @@ def combined_verdict(verdicts):
     if False in verdicts:
         return False
     return True if verdicts and all(v is True for v in verdicts) else None
+
+
+def bootstrap_mean_interval(values, min_n: int = 3, confidence: float = 0.95, seed: int = 0) -> tuple:
+    """(mean, low, high) of the finite ``values``: the percentile bootstrap interval of the mean
+    (seeded), which stays within the range of the values, so a count's interval never goes below
+    zero; NaN bounds with fewer than ``min_n`` values or no spread."""
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        return np.nan, np.nan, np.nan
+    if v.size < min_n or np.ptp(v) == 0:
+        return float(v.mean()), np.nan, np.nan
+    ci = stats.bootstrap((v,), np.mean, confidence_level=confidence, method="percentile", n_resamples=2000,
+                         random_state=np.random.default_rng(seed)).confidence_interval
+    return float(v.mean()), float(ci.low), float(ci.high)

@@ -26,6 +26,19 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("scene")
     c.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE")
     sub.add_parser("keys", help="print the reference of every scene key (Markdown, docs/scene-keys.md)")
+    st = sub.add_parser("studies", help="list the studies a workflow config runs: runs, seeds, swept keys, files")
+    st.add_argument("configs", nargs="*", metavar="CONFIG.yaml",
+                    help="config files layered over config/config.yaml, as snakemake --configfile merges them")
+    pl = sub.add_parser("plot", help="draw a run's crack map and drying series (PNG and PDF)")
+    pl.add_argument("run", help="a run file (dlsm run's or the workflow's results/runs/...)")
+    pl.add_argument("-o", "--output", default=None,
+                    help="output file stem (default: the run file's, so RUN.png and RUN.pdf beside it)")
+    su = sub.add_parser("summary", help="mean, 95 %% interval and n per sweep point of a study dataset")
+    su.add_argument("dataset", help="a study dataset (results/datasets/STUDY.nc)")
+    su.add_argument("--metric", action="append", default=None,
+                    help="a metric to summarise (repeatable; default: crack segments, cells, density, CIF, "
+                         "broken springs, w at the first crack)")
+    su.add_argument("--csv", default=None, help="also write the rows as CSV there")
     b = sub.add_parser("bench", help="engine throughput on a 3D lattice (and a 2D DLSM plate)")
     b.add_argument("--json", action="store_true", help="print one JSON object")
     b.add_argument("--size", type=int, default=50, help="particles per cube side (default 50: 125,000)")
@@ -46,6 +59,36 @@ def _scene_with_overrides(path: str, sets: list[str]) -> dict:
     for text in sets:
         set_path(raw, *parse_assignment(text))
     return validate_scene(raw, place=f"scene file {path!r}" + (" with --set" if sets else ""))
+
+
+def _summary(args) -> None:
+    """dlsm summary: a table per metric of a study dataset, and optionally its CSV."""
+    import csv
+    import io
+    from pathlib import Path
+
+    from dlsm.analysis.study.summary import DEFAULT_METRICS, study_summary
+    from dlsm.dataset import load_run
+
+    from .atomic import write_text_atomic
+
+    if not Path(args.dataset).is_file():
+        raise SceneError(f"dataset {args.dataset!r} does not exist")
+    try:
+        rows = study_summary(load_run(args.dataset), args.metric or DEFAULT_METRICS)
+    except KeyError as err:
+        raise SceneError(str(err.args[0])) from None
+    point = next(iter(rows[0])) if rows else "point"
+    print(f"| {point} | metric | mean | 95 % interval | n |\n|---|---|---|---|---|")
+    for r in rows:
+        ci = "n/a (fewer than 3 seeds)" if r["ci_low"] != r["ci_low"] else f"{r['ci_low']:.4g} to {r['ci_high']:.4g}"
+        print(f"| {r[point]:g} | {r['metric']} [{r['units']}] | {r['mean']:.4g} | {ci} | {r['n']} |")
+    if args.csv:
+        text = io.StringIO()
+        writer = csv.DictWriter(text, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+        write_text_atomic(args.csv, text.getvalue())
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -76,6 +119,22 @@ def main(argv: list[str] | None = None) -> int:
             from .scene_schema import markdown
 
             print(markdown(), end="")
+        elif args.command == "studies":
+            from .workflow.listing import studies_text
+
+            print(studies_text(args.configs))
+        elif args.command == "plot":
+            from pathlib import Path
+
+            from dlsm.analysis.present.run_figure import run_figure
+
+            if not Path(args.run).is_file():
+                raise SceneError(f"run file {args.run!r} does not exist")
+            stem = Path(args.output).with_suffix("") if args.output else Path(args.run).with_suffix("")
+            for path in run_figure(args.run, stem):
+                print(f"wrote {path}", file=sys.stderr)
+        elif args.command == "summary":
+            _summary(args)
         elif args.command == "bench":
             if args.analysis:
                 from dlsm.analysis.measure.crack_network_bench import run_analysis_bench

@@ -28,6 +28,18 @@ SERIES = [
 ]
 
 
+#: Units of the run file's derived attributes (stored as the attribute units_of_attributes, JSON:
+#: netCDF has no units for global attributes; the scene.* attributes are SI, docs/scene-keys.md).
+ATTRIBUTE_UNITS = {
+    "alpha": "1/m (sum of l0^2 over the volume, eq 3)", "k_n": "N/m", "k_s": "N/m", "dt": "s",
+    "period_s": "s (T1 = 2 L / c)", "drying_steps": "1", "relax_steps": "1", "hold_steps": "1", "tau": "s",
+    "particle_mass": "kg", "damping": "1/s (mass-proportional coefficient c)", "threads": "1",
+    "wall_time_s": "s", "total_steps": "1", "held_steps": "1", "n_particles": "1", "n_bonds": "1",
+    "domain_length": "m", "domain_width": "m", "domain_thickness": "m", "spacing": "m", "dim": "1",
+    "engine_bytes": "byte",
+}
+
+
 def flatten(d: dict, prefix: str = "") -> dict:
     out = {}
     for k, v in d.items():
@@ -70,6 +82,7 @@ def to_dataset(sim: Simulation, result: dict) -> xr.Dataset:
             "domain_length": sim.lattice.extent[0], "domain_width": sim.lattice.extent[1],
             "domain_thickness": sim.lattice.extent[2] if dim == 3 else sim.lattice.thickness,
             "spacing": sim.lattice.spacing, "dim": dim, "engine_bytes": m.bytes(),
+            "units_of_attributes": json.dumps(ATTRIBUTE_UNITS, sort_keys=True),
             **provenance(),
         },
     )
@@ -98,7 +111,8 @@ def to_dataset(sim: Simulation, result: dict) -> xr.Dataset:
     ds["event_w"] = (("event",), ev["w"], {"long_name": "water content at event", "units": "1"})
     ds["event_bond"] = (("event",), ev["bond"], {"long_name": "bond of failure event"})
     ds["event_kind"] = (("event",), ev["kind"], {"long_name": "1 = water bond failure (air entry), 2 = spring failure"})
-    return ds
+    # The samples' step, time and water content are their coordinates: ds.strain_length.plot(x="w")
+    return ds.set_coords([name for name in ("step", "t", "w") if name in ds])
 
 
 def write_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:

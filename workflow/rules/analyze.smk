@@ -16,7 +16,7 @@ for _study, _cases in CASES.items():
         params:
             study=_study,
             cases=list(_cases.values()),
-            crack_network=config.get("crack_network", {}),
+            crack_network=(config.get("crack_network") or {}),
             swept=swept_keys(config["studies"][_study]),
         resources:
             mem_mb=2000,

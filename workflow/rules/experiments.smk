@@ -5,7 +5,7 @@ rule drying_stages:
     output:
         table=os.path.join(os.path.dirname(config["report"]), "drying_stages.csv"),
     params:
-        crack_network=config.get("crack_network", {}),
+        crack_network=(config.get("crack_network") or {}),
     log:
         f"{RESULTS}/logs/drying_stages.log",
     script:

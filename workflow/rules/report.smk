@@ -47,8 +47,8 @@ rule report:
     """The report (last target): the figures, the claims, the sections config `report_sections`
     lists (in that order), the parameter table with sources."""
     input:
-        figures=[f"{FIGS}/{f}.png" for f in ("fig03", "fig08", "fig09", "fig10", "fig11")]
-        + [f"{FIGS}/sweep_{s}.png" for s in config.get("extra", [])]
+        figures=[f"{FIGS}/{f}.png" for f in ("fig03", "fig08", "fig09", "fig10", "fig11") if f in config["paper"]]
+        + [f"{FIGS}/sweep_{s}.png" for s in (config.get("extra") or [])]
         + [f"{FIGS}/{f}.png" for f in ("speed_error", "convergence", "orientation", "particle_size",
                                        "boundary_conditions", "experiments") if config.get(f)],
         sections=[f"{RESULTS}/sections/{s}.md" for s in report_sections()],

@@ -24,14 +24,14 @@ rule probe:
 rule speed_error:
     """Speed against error of the numerical knobs (config 'speed_error': study -> reference)."""
     input:
-        datasets=[f"{RESULTS}/datasets/{s}.nc" for s in config.get("speed_error", {})],
-        probes=[p for s in config.get("speed_error", {}) for p in probes_of(s)],
+        datasets=[f"{RESULTS}/datasets/{s}.nc" for s in (config.get("speed_error") or {})],
+        probes=[p for s in (config.get("speed_error") or {}) for p in probes_of(s)],
     output:
         table=os.path.join(os.path.dirname(config["report"]), "speed_error.csv"),
         figure=multiext(f"{FIGS}/speed_error", ".pdf", ".png"),
         section=f"{RESULTS}/sections/speed_error.md",
     params:
-        references=config.get("speed_error", {}),
+        references=(config.get("speed_error") or {}),
         paper=config["paper"],
         scenes=lambda wc: {config["paper"][f]: config["studies"][config["paper"][f]] for f in ("fig03", "fig09")},
     log:
@@ -44,15 +44,15 @@ rule simplifications:
     """Cost saved and error paid by each simplification: skipped laws and sparse output on the
     bar (fig09 study's scene), 2D plan view against the 3D plate (fig10 / fig11 datasets)."""
     input:
-        scene=config["studies"][config["paper"]["fig09"]]["scene"],
+        scene=lambda wc: config["studies"][config["paper"]["fig09"]]["scene"],
         calibration=f"{RESULTS}/calibration.yaml",
-        plate_3d=f"{RESULTS}/datasets/{config['paper']['fig10']}.nc",
-        plate_2d=f"{RESULTS}/datasets/{config['paper']['fig11']}.nc",
+        plate_3d=lambda wc: dataset_of(config["paper"]["fig10"]),
+        plate_2d=lambda wc: dataset_of(config["paper"]["fig11"]),
     output:
         table=os.path.join(os.path.dirname(config["report"]), "simplifications.csv"),
         section=f"{RESULTS}/sections/simplifications.md",
     params:
-        overrides={
+        overrides=lambda wc: {
             **(config["studies"][config["paper"]["fig09"]].get("set") or {}),
             "heterogeneity.random_ratio": 0.1,
         },

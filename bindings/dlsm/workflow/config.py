@@ -135,11 +135,6 @@ def check_config(config: dict, root: str | Path = ".") -> None:
     for name in only + uses:
         if name not in studies:
             raise SceneError(f"workflow config: study {name!r} is not defined{suggestion(name, studies)}")
-    active = active_studies(config)
-    for name in uses:
-        if name not in active:
-            raise SceneError(f"workflow config: study {name!r} is used (paper, controls, quasi_static, "
-                             "convergence, orientation, particle_size, boundary_conditions, thickness_series, scene_controls, experiments, air_entry_margin, extra or speed_error) but not in only_studies")
     jsonschema.validate(config, config_schema(root))
 
 
@@ -152,10 +147,47 @@ def _is_number(text: str) -> bool:
 
 
 def speed_error_knobs(config: dict) -> dict:
-    """The speed-against-error knob studies among the active studies, with their references."""
-    only = config.get("only_studies")
+    """The speed-against-error knob studies among the active studies, with their references (a
+    knob whose reference study is not active is left out too)."""
+    active = active_studies(config)
     return {knob: ref for knob, ref in (config.get("speed_error") or {}).items()
-            if only is None or knob in only}
+            if knob in active and (not isinstance(ref, dict) or ref.get("study") in active)}
+
+
+def only_active(config: dict) -> dict:
+    """The config's blocks with every part that needs a study outside the active ones left out
+    (``only_studies``): a researcher's config that names its own studies runs exactly them and
+    what they need, and the paper's figures, sections and controls it does not ask for go
+    without being named. A block left with nothing is set to None (so the rules skip it)."""
+    act = set(active_studies(config))
+    ok = lambda *names: all(n in act for n in names if n)  # noqa: E731
+    out = {}
+    out["paper"] = {fig: s for fig, s in (config.get("paper") or {}).items() if ok(s)}
+    out["controls"] = {fig: s for fig, s in (config.get("controls") or {}).items()
+                       if ok(s) and fig in out["paper"]}
+    qs = config.get("quasi_static") or {}
+    out["quasi_static"] = qs if qs and ok(qs.get("study")) else None
+    conv = config.get("convergence") or {}
+    scenes = {k: v for k, v in (conv.get("scenes") or {}).items() if ok(v.get("law"), v.get("paper"))}
+    out["convergence"] = {**conv, "scenes": scenes} if scenes else None
+    orient = config.get("orientation") or {}
+    out["orientation"] = (orient if orient and ok(*(orient.get("studies") or []), orient.get("packing_study"))
+                          else None)
+    size = config.get("particle_size") or {}
+    out["particle_size"] = size if size and ok(size.get("paper"), size.get("law")) else None
+    out["boundary_conditions"] = [e for e in config.get("boundary_conditions") or [] if ok(e.get("study"))] or None
+    for key in ("thickness_series", "scene_controls"):
+        out[key] = [e for e in config.get(key) or [] if ok(e.get("study"), e.get("control"))]
+    exp = config.get("experiments") or {}
+    out["experiments"] = ({k: v for k, v in exp.items() if ok(v)} if exp and ok(exp.get("stages")) else None)
+    out["air_entry_margin"] = [s for s in config.get("air_entry_margin") or [] if ok(s)]
+    out["extra"] = [s for s in config.get("extra") or [] if ok(s)]
+    if "speed_error" in config:
+        knobs = speed_error_knobs(config)
+        # its simplifications table runs the bar of fig09 against the plates of fig10 and fig11
+        out["speed_error"] = knobs if knobs and all(f in out["paper"] for f in ("fig03", "fig09", "fig10", "fig11")) \
+            else None
+    return {k: v for k, v in out.items() if k in config}
 
 
 def study_settings(config: dict, study: str) -> dict:
@@ -167,11 +199,10 @@ def study_settings(config: dict, study: str) -> dict:
 
 def resolved_config(config: dict) -> dict:
     """The config the rules use: only the active studies, each study's `set:` with `numerics:`
-    merged under it (so every rule and the report see the settings a run really has), and the
-    speed-against-error knobs among the active studies."""
+    merged under it (so every rule and the report see the settings a run really has), and every
+    block pruned to the active studies (:func:`only_active`)."""
     out = dict(config)
     out["studies"] = {name: {**spec, "set": study_settings(config, name)}
                       for name, spec in active_studies(config).items()}
-    if "speed_error" in config:
-        out["speed_error"] = speed_error_knobs(config)
+    out.update(only_active(config))
     return out

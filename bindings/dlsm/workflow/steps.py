@@ -92,5 +92,10 @@ def simplifications_case(scene_path, calibration_path, overrides: dict, plate_3d
 
 def simulate_case(scene_path, calibration_path, overrides: dict, output, threads: int = 1,
                   progress: bool = False) -> None:
+    """One run of a study, written atomically; one line on it goes to the job's log."""
     scene = scene_for_case(scene_path, calibration_path, overrides)
-    run_scene(scene, threads=threads, progress=progress, output=output)
+    ds = run_scene(scene, threads=threads, progress=progress, output=output)
+    a = ds.attrs
+    print(f"wrote {output}: {int(a['n_particles']):,} particles, {int(ds.bond_broken.values.sum()):,} broken springs, "
+          f"{int(a['total_steps']):,} steps ({int(a['held_steps']):,} held), {float(a['wall_time_s']):.1f} s "
+          f"on {int(a['threads'])} thread(s)")

@@ -1,0 +1,54 @@
+"""`dlsm studies CONFIG...`: what a workflow config will run, before running it: each study with
+its runs, seeds, swept keys and the files it makes, from the project's config with the given
+files layered over it (as `snakemake --configfile` merges them)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+from .config import check_config, resolved_config
+from .study import expand_study, swept_keys
+
+PROJECT_CONFIG = "config/config.yaml"
+
+
+def layered_config(files, root: str | Path = ".") -> dict:
+    """The project's config with each file merged over it in turn: mappings merged key by key,
+    anything else replaced (Snakemake's update_config)."""
+    from snakemake.utils import update_config
+
+    config = yaml.safe_load((Path(root) / PROJECT_CONFIG).read_text())
+    for f in files:
+        update_config(config, yaml.safe_load(Path(f).read_text()) or {})
+    return config
+
+
+def study_rows(files=(), root: str | Path = ".") -> list[dict]:
+    """One row per study the layered config runs: study, runs, seeds, swept keys and the files it
+    makes (its dataset; its trend figure when listed in `extra`)."""
+    config = layered_config(files, root)
+    check_config(config, root)
+    config.update(resolved_config(config))
+    rows = []
+    for name, spec in config["studies"].items():
+        cases = expand_study(name, spec)
+        makes = [f"{config['results']}/datasets/{name}.nc"]
+        if name in (config.get("extra") or []):
+            makes.append(f"{config['figures']}/sweep_{name}.png")
+        makes += [f"{config['figures']}/{fig}.png" for fig, study in (config.get("paper") or {}).items()
+                  if study == name]
+        rows.append({"study": name, "runs": len(cases), "seeds": len({c.seed for c in cases}),
+                     "swept": ", ".join(swept_keys(spec)) or "(none)", "makes": ", ".join(makes)})
+    return rows
+
+
+def studies_text(files=(), root: str | Path = ".") -> str:
+    """study_rows as a Markdown table, with the totals and the report's path."""
+    rows = study_rows(files, root)
+    config = layered_config(files, root)
+    lines = ["| study | runs | seeds | swept | makes |", "|---|---|---|---|---|"]
+    lines += [f"| {r['study']} | {r['runs']} | {r['seeds']} | {r['swept']} | {r['makes']} |" for r in rows]
+    lines += ["", f"{len(rows)} stud{'y' if len(rows) == 1 else 'ies'}, {sum(r['runs'] for r in rows)} runs; the report: {config['report']} "
+              f"(claims.csv beside it)"]
+    return "\n".join(lines)
