@@ -186,10 +186,10 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
               "unless the code is wrong; a claim not testable here says why.", ""]
     lines += markdown_table(
         ["claim", "kind", "statement", "test (null)", "n", "effect: estimate [95 % CI]", "p", "measured", "holds",
-         "figure"],
+         "figure", "rule registered"],
         [[c["claim"], c.get("kind", "claim"), c["statement"], _test_text(c), c.get("n", c.get("n_runs", "")),
           c.get("effect_text", ""), c.get("p_text", ""), c["measured"], verdict_text(c),
-          c.get("figure") or "(none)"] for c in claims]) + [""]
+          c.get("figure") or "(none)", c.get("registered", "")] for c in claims]) + [""]
     lines += ["The rules that changed after their data, with their earlier form and verdicts, are listed in "
               "docs/claims.md ('Rules changed after their data')."] + [""]
     lines += ["## Where this reproduction differs from the paper", ""]

@@ -177,7 +177,7 @@ def claim_rows(dataset_paths, paper: dict, scenes: dict, controls: dict | None =
 def write_claims(rows: list[dict], csv_path, rows_path) -> None:
     """claims.csv (the table users read) and every row's fields as JSON (the report's input)."""
     write_claims_csv(rows, csv_path)
-    write_text_atomic(rows_path, json.dumps(rows, indent=1))
+    write_text_atomic(rows_path, json.dumps(rows, indent=1, default=lambda v: v.item() if hasattr(v, "item") else str(v)))
 
 
 def make_report(report_path, claims_path, dataset_paths, calibration_path, figure_paths, section_paths,

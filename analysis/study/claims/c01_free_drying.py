@@ -63,4 +63,4 @@ def decide(rows, inp) -> dict:
                     estimate=err.max(), strain_error_max=float(err.max()), n_broken_total=int(broken.sum()))
 
 
-CLAIM = Claim("C1", "fig03", "consistency check", SETTINGS, statement, decide)
+CLAIM = Claim("C1", "fig03", "consistency check", SETTINGS, statement, decide, registered="2026-12-17", rule_sha="26516949884f")

@@ -85,4 +85,4 @@ def decide(rows, inp) -> dict:
                     n_broken_max=worst, n_control_runs_cracked=cracked, n_scenes=len(scenes))
 
 
-CLAIM = Claim("C2", "fig09", "claim", SETTINGS, statement, decide)
+CLAIM = Claim("C2", "fig09", "claim", SETTINGS, statement, decide, registered="2026-12-17", rule_sha="31538a0d3480")

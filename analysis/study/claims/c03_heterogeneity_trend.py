@@ -59,4 +59,4 @@ def decide(rows, inp) -> dict:
     return row
 
 
-CLAIM = Claim("C3", "fig09", "claim", SETTINGS, statement, decide)
+CLAIM = Claim("C3", "fig09", "claim", SETTINGS, statement, decide, registered="2026-12-17", rule_sha="f372eb5c639f")

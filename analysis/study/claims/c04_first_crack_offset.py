@@ -1,4 +1,10 @@
-"""C4: the first crack of the bar is not at its middle."""
+"""C4: the first crack of the bar is not at its middle.
+
+The null is uniform initiation along the bar: with notches every 50 mm the middle is not special,
+and an offset from the middle (0 = middle, 1 = an end) uniform over the bar has mean 0.5. Kodikara
+& Choi (2006) expect the first crack at the middle (offset 0). The rule asks whether the first
+crack comes closer to the middle than uniform initiation does, by more than ``c4_margin``.
+"""
 from __future__ import annotations
 
 import numpy as np
@@ -7,17 +13,22 @@ from dlsm.analysis.study.claims.claim import Claim, Setting
 from dlsm.analysis.study.claims.data import g, grid, param_values
 from dlsm.analysis.study.statistics import one_sample_greater
 
-SETTINGS = {"c4_min_offset": Setting(0.1, 0.0, 1.0)}  # first-crack offset from the middle (0 middle, 1 end) to exceed
+UNIFORM_MEAN_OFFSET = 0.5  # mean of |x - L/2| / (L/2) for x uniform over the bar
+SETTINGS = {"c4_margin": Setting(0.15, 0.0, 0.5)}  # how much nearer the middle than uniform is still "not at it"
 
 
 def statement(s: dict) -> str:
-    return ("The first crack of the bar is not at its middle. Rule: the first crack's offset from the "
-            "middle (0 = middle, 1 = an end), averaged per seed over r > 0, has a mean above "
-            f"{s['c4_min_offset']:g} (one-sided t test, p < {s['alpha']:g}).")
+    bound = UNIFORM_MEAN_OFFSET - s["c4_margin"]
+    return ("The first crack of the bar is not at its middle. Rule: the first crack's offset from the middle "
+            "(0 = middle, 1 = an end), averaged per seed over r > 0, against uniform initiation along the bar "
+            f"(mean offset {UNIFORM_MEAN_OFFSET:g}): holds when its {1 - s['alpha']:.0%} interval lies above "
+            f"{UNIFORM_MEAN_OFFSET:g} - {s['c4_margin']:g} = {bound:g} (one-sided t test, p < {s['alpha']:g}), "
+            "does not hold when it lies below (the first crack prefers the middle), undecided otherwise.")
 
 
 def decide(rows, inp) -> dict:
-    """Offset of the bar's first crack from its middle, one mean per seed over r > 0."""
+    """Offset of the bar's first crack from its middle, one mean per seed over r > 0, against the
+    bound below uniform initiation."""
     bar = inp.bar
     if bar is None:
         return rows.no_data("C4", "no bar dataset")
@@ -25,20 +36,34 @@ def decide(rows, inp) -> dict:
     n_runs = int(np.isfinite(off).sum())
     with np.errstate(invalid="ignore"):
         per_seed = np.array([np.nanmean(c) if np.isfinite(c).any() else np.nan for c in off.T])
-    limit = rows.s["c4_min_offset"]
-    st = one_sample_greater(per_seed, limit)
+    bound = UNIFORM_MEAN_OFFSET - rows.s["c4_margin"]
+    st = one_sample_greater(per_seed, bound)
     if st["n"] < 2:
         return rows.row("C4", None, f"no data: {st['n']} seeds with a crack (need 2)", n_runs)
-    p = st["p"]
+    p, a = st["p"], rows.s["alpha"]
+    if not np.isfinite(p):
+        holds = None
+    elif p < a:
+        holds = True
+    elif st["ci_high"] < bound:  # the whole interval nearer the middle than the bound
+        holds = False
+    else:
+        holds = None
     text = (f"first_crack_offset_from_middle per seed (mean over r > 0): mean {g(st['mean'])} (95 % CI "
-            f"{g(st['ci_low'])} to {g(st['ci_high'])}, n = {st['n']} seeds, {n_runs} runs), one-sided t test "
-            f"against {limit:g}: p = {g(p, 2)}; runs range {g(np.nanmin(off))} to {g(np.nanmax(off))}")
-    return rows.row("C4", None if not np.isfinite(p) else bool(p < rows.s["alpha"]), text, n_runs,
-                    test=f"one-sided one-sample t test of the per-seed mean offset against {limit:g}",
-                    null=f"mean offset <= {limit:g} (the first crack at or near the middle)", n=st["n"],
-                    effect="mean first-crack offset from the middle", estimate=st["mean"],
-                    ci=(st["ci_low"], st["ci_high"]), p=p, offset_mean=st["mean"], offset_ci_low=st["ci_low"],
-                    offset_ci_high=st["ci_high"])
+            f"{g(st['ci_low'])} to {g(st['ci_high'])}, n = {st['n']} seeds, {n_runs} runs) against uniform "
+            f"initiation ({UNIFORM_MEAN_OFFSET:g}) less the margin: {g(bound)}; one-sided t test: p = {g(p, 2)}; runs "
+            f"range {g(np.nanmin(off))} to {g(np.nanmax(off))}")
+    if holds is None and np.isfinite(p):
+        text = f"undecided: the interval reaches both sides of {g(bound)}; " + text
+    row = rows.row("C4", holds, text, n_runs,
+                   test=f"one-sided one-sample t test of the per-seed mean offset against {g(bound)}",
+                   null=f"mean offset <= {g(bound)} (nearer the middle than uniform initiation by more than "
+                        f"{rows.s['c4_margin']:g})", n=st["n"],
+                   effect="mean first-crack offset from the middle", estimate=st["mean"],
+                   ci=(st["ci_low"], st["ci_high"]), p=p, offset_mean=st["mean"], offset_ci_low=st["ci_low"],
+                   offset_ci_high=st["ci_high"])
+    row["undecided"] = holds is None and np.isfinite(p)
+    return row
 
 
-CLAIM = Claim("C4", "fig09", "claim", SETTINGS, statement, decide)
+CLAIM = Claim("C4", "fig09", "claim", SETTINGS, statement, decide, registered="2026-12-23", rule_sha="4bd9cbd73bdc")

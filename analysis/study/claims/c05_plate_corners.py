@@ -111,4 +111,4 @@ def decide(rows, inp) -> dict:
                     corner_area_share=p0)
 
 
-CLAIM = Claim("C5", "fig10", "claim", SETTINGS, statement, decide)
+CLAIM = Claim("C5", "fig10", "claim", SETTINGS, statement, decide, registered="2026-12-17", rule_sha="b8e758969347")

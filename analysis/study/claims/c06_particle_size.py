@@ -46,4 +46,4 @@ def decide(rows, inp) -> dict:
                     p_density=dens["spearman_p"], rho_cracks=cracks["spearman_rho"], p_cracks=cracks["spearman_p"])
 
 
-CLAIM = Claim("C6", "fig11", "not testable here", SETTINGS, statement, decide)
+CLAIM = Claim("C6", "fig11", "not testable here", SETTINGS, statement, decide, registered="2026-12-17", rule_sha="a3640b42e7e8")

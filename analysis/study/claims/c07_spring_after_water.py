@@ -45,4 +45,4 @@ def decide(rows, inp) -> dict:
                     n_runs_violating=int(bad.sum()))
 
 
-CLAIM = Claim("C7", "", "consistency check", SETTINGS, statement, decide)
+CLAIM = Claim("C7", "", "consistency check", SETTINGS, statement, decide, registered="2026-12-17", rule_sha="6cb22e97f316")

@@ -66,4 +66,4 @@ def decide(rows, inp) -> dict:
     return row
 
 
-CLAIM = Claim("C8", "convergence", "claim", SETTINGS, statement, decide)
+CLAIM = Claim("C8", "convergence", "claim", SETTINGS, statement, decide, registered="2026-12-17", rule_sha="8b7dfa20e407")

@@ -56,4 +56,4 @@ def decide(rows, inp) -> dict:
     return row
 
 
-CLAIM = Claim("C9", "experiments", "claim", SETTINGS, statement, decide)
+CLAIM = Claim("C9", "experiments", "claim", SETTINGS, statement, decide, registered="2026-12-17", rule_sha="6664a276097e")

@@ -56,4 +56,4 @@ def decide(rows, inp) -> dict:
     return row
 
 
-CLAIM = Claim("C10", "experiments", "claim", SETTINGS, statement, decide)
+CLAIM = Claim("C10", "experiments", "claim", SETTINGS, statement, decide, registered="2026-12-17", rule_sha="51d2c99707ae")

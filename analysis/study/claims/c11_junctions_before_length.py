@@ -9,13 +9,17 @@ from dlsm.analysis.study.drying_stages import min_sign_runs
 from dlsm.analysis.study.statistics import mean_confidence_interval
 
 SETTINGS = {"c11_level": Setting(0.9, 0.0, 1.0)}  # "stable": the junction count or length at 90 % of its final value
+WHY = ("the drying clock stands still while a cascade of failures runs (the drying hold), and in this model "
+       "almost all cracking is one cascade, so the junction count and the network length reach their levels at "
+       "the same clock value: 7 of 8 runs tied at 31 frames and 8 of 8 at 61 (2026-12-17); the rule below is "
+       "computed and reported (rule_holds), but it cannot decide until cracking is sequential")
 
 
 def statement(s: dict) -> str:
     return ("The crack intersections become stable before the crack length does (Tang et al. "
-            f"2011). Rule: per run, the junction count reaches {s['c11_level']:g} of its final value at an "
-            "earlier step of the drying clock than the network length; over the runs with a difference, more "
-            f"than half do (exact sign test, one-sided, p < {s['alpha']:g}).")
+            f"2011). Not testable here: {WHY}. Rule: per run, the junction count reaches {s['c11_level']:g} of "
+            "its final value at an earlier step of the drying clock than the network length; over the runs with "
+            f"a difference, more than half do (exact sign test, one-sided, p < {s['alpha']:g}).")
 
 
 def decide(rows, inp) -> dict:
@@ -37,13 +41,14 @@ def decide(rows, inp) -> dict:
     if tests["holds_order"] is None and order["n"] < min_sign_runs(s["alpha"]):
         text = (f"undecided: {order['n']} runs with an order, fewer than the {min_sign_runs(s['alpha'])} a sign "
                 f"test needs to reach p < {s['alpha']:g}; " + text)
-    row = rows.row("C11", tests["holds_order"], text, tests["n_pairs"],
+    row = rows.row("C11", None, f"not testable here ({WHY}); " + text, tests["n_pairs"],
                    test="exact sign test (one-sided) over runs, ties left out",
                    null="the junctions become stable no earlier than the length (share of runs <= 0.5)",
                    n=order["n"], effect="share of runs whose junctions stabilise first", estimate=order["share"],
                    ci=(order["ci_low"], order["ci_high"]), p=order["p"], n_ties=tests["n_ties"])
-    row["undecided"] = tests["holds_order"] is None
+    rule = tests["holds_order"]
+    row["rule_holds"] = None if rule is None else bool(rule)  # what the rule gives (None: undecided)
     return row
 
 
-CLAIM = Claim("C11", "experiments", "claim", SETTINGS, statement, decide)
+CLAIM = Claim("C11", "experiments", "not testable here", SETTINGS, statement, decide, registered="2026-12-23", rule_sha="0c77eb2b98b9")

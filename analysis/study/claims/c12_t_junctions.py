@@ -45,4 +45,4 @@ def decide(rows, inp) -> dict:
                     estimate=test["mean"], ci=(test["ci_low"], test["ci_high"]), p=test["p"])
 
 
-CLAIM = Claim("C12", "experiments", "claim", SETTINGS, statement, decide)
+CLAIM = Claim("C12", "experiments", "claim", SETTINGS, statement, decide, registered="2026-12-17", rule_sha="7348aea43c18")

@@ -17,4 +17,4 @@ def decide(rows, inp) -> dict:
     return rows.row("C13", None, f"not testable here: {WHY}", 0)
 
 
-CLAIM = Claim("C13", "", "not testable here", SETTINGS, statement, decide)
+CLAIM = Claim("C13", "", "not testable here", SETTINGS, statement, decide, registered="2026-12-17", rule_sha="de57f409b6fc")

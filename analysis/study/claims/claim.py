@@ -3,6 +3,7 @@ workflow config's ``claims:`` it reads, its decider), the inputs every decider d
 builder of a claim's row (the columns of claims.csv)."""
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -65,7 +66,9 @@ class ClaimInputs:
 class Claim:
     """One claim: ``id`` (C1 ...), the ``figure`` it belongs to ('' for none), its ``kind``
     (KINDS), the ``settings`` it reads (besides ALPHA), ``statement(settings)`` (the claim and its
-    decision rule) and ``decide(rows, inputs)`` (its row, built with ``rows``)."""
+    decision rule) and ``decide(rows, inputs)`` (its row, built with ``rows``). Pre-registration:
+    ``registered`` is the date its rule was fixed and ``rule_sha`` the :func:`rule_hash` of that
+    rule; a test fails when the rule changes without both being renewed and a CHANGELOG line."""
 
     id: str
     figure: str
@@ -73,6 +76,16 @@ class Claim:
     settings: dict
     statement: Callable[[dict], str]
     decide: Callable[["Rows", ClaimInputs], dict]
+    registered: str = ""
+    rule_sha: str = ""
+
+
+def rule_hash(claim: Claim) -> str:
+    """The fingerprint of a claim's rule: its statement (which states the metric, test, null and
+    threshold) at the defaults of the settings it reads, and its kind; 12 hex digits."""
+    defaults = {**{k: v.default for k, v in ALPHA.items()}, **{k: v.default for k, v in claim.settings.items()}}
+    text = f"{claim.id}|{claim.kind}|{claim.statement(defaults)}"
+    return hashlib.sha256(text.encode()).hexdigest()[:12]
 
 
 class Rows:
@@ -92,7 +105,7 @@ class Rows:
                 "n": int(n_runs if n is None else n), "effect": effect, "estimate": float(estimate),
                 "ci_low": float(ci[0]), "ci_high": float(ci[1]), "p_value": float(p),
                 "effect_text": effect_text(effect, estimate, ci), "p_text": g(p, 2) if np.isfinite(p) else "",
-                "measured": measured, "n_runs": int(n_runs), **clean}
+                "measured": measured, "n_runs": int(n_runs), "registered": c.registered, **clean}
 
     def no_data(self, claim: str, why: str, **kw) -> dict:
         return self.row(claim, None, f"no data: {why}", 0, **kw)

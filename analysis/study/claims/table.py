@@ -9,7 +9,7 @@ import numpy as np
 from dlsm.atomic import atomic_write
 
 CSV_COLUMNS = ("claim", "kind", "holds", "figure", "test", "null", "n", "effect", "estimate", "ci_low", "ci_high",
-               "p_value", "measured")
+               "p_value", "measured", "registered")
 
 
 def holds_text(holds, kind: str = "claim", undecided: bool = False) -> str:

@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import csv
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -37,6 +39,29 @@ def test_claims_without_data_are_undecided():
     assert [r["holds"] for r in rows] == [None] * 13
     assert [r["claim"] for r in rows] == [f"C{k}" for k in range(1, 14)]
     assert all(r["measured"].startswith("no data") for r in rows if r["kind"] != "not testable here")
+
+
+def test_every_rule_is_pre_registered_and_cannot_change_quietly():
+    """Each claim's rule matches the fingerprint registered with its date, and CHANGELOG.md has a
+    line naming the claim and that date; a changed rule (here: another threshold) changes the
+    fingerprint, so this test fails until the rule is registered anew."""
+    import dataclasses
+    import re as _re
+
+    from dlsm.analysis.study.claims import CLAIMS
+    from dlsm.analysis.study.claims.claim import rule_hash
+
+    changelog = (Path(__file__).resolve().parents[3] / "CHANGELOG.md").read_text()
+    for c in CLAIMS:
+        assert _re.fullmatch(r"\d{4}-\d{2}-\d{2}", c.registered), c.id
+        assert rule_hash(c) == c.rule_sha, (f"the rule of {c.id} changed: give it a new `registered` date and "
+                                            f"rule_sha = {rule_hash(c)!r}, and a CHANGELOG line naming it")
+        assert any(_re.search(rf"\b{c.id}\b", line) and c.registered in line for line in changelog.splitlines()), c.id
+    c4 = next(c for c in CLAIMS if c.id == "C4")
+    moved = dataclasses.replace(c4, settings={"c4_margin": dataclasses.replace(c4.settings["c4_margin"], default=0.1)})
+    assert rule_hash(moved) != c4.rule_sha
+    rows = evaluate_claims(None, None, None, None)
+    assert [r["registered"] for r in rows] == [c.registered for c in CLAIMS]
 
 
 def test_the_registry_holds_one_object_per_claim_with_its_settings():
@@ -123,12 +148,18 @@ def test_c3_ignores_the_damage_fragments():
 
 
 def test_c4_follows_rule():
+    """Against uniform initiation (mean offset 0.5) less the margin (0.35): first cracks off towards
+    the ends hold; first cracks at the middle do not; an interval across the bound is undecided."""
     off_end = crafted("random_ratio", [0.1, 0.3], 3, first_crack_offset_from_middle=[[0.6, 0.7, np.nan], [0.5, 0.8, 0.65]])
     middle = crafted("random_ratio", [0.1, 0.3], 3, first_crack_offset_from_middle=[[0.01, 0.05, 0.0], [0.02, 0.3, 0.1]])
     row = evaluate_claims(None, off_end, None, None)[3]
     assert row["holds"] is True and row["n_runs"] == 5 and row["n"] == 3  # one mean per seed
     assert row["offset_mean"] == pytest.approx(np.mean([0.55, 0.75, 0.65])) and row["p_value"] < 0.05
+    assert "against 0.35" in row["test"]
     assert evaluate_claims(None, middle, None, None)[3]["holds"] is False
+    spread = crafted("random_ratio", [0.1, 0.3], 3, first_crack_offset_from_middle=[[0.1, 0.6, 0.3], [0.2, 0.7, 0.5]])
+    row = evaluate_claims(None, spread, None, None)[3]
+    assert row["holds"] is None and row["undecided"] and row["measured"].startswith("undecided")
 
 
 def _plates(t, y, near=(0.05, 0.1, 0.2, 0.6)):
@@ -164,17 +195,19 @@ def test_corner_area_share_is_the_uniform_chance_of_starting_near_a_corner():
 def test_a_threshold_in_the_config_changes_the_verdict():
     """The claims: settings of the workflow config decide: the same data, a stricter threshold, the
     other verdict."""
-    off_end = crafted("random_ratio", [0.1, 0.3], 3, first_crack_offset_from_middle=[[0.6, 0.7, np.nan], [0.5, 0.8, 0.65]])
-    assert evaluate_claims(None, off_end, None, None)[3]["holds"] is True
-    strict = evaluate_claims(None, off_end, None, None, settings={"c4_min_offset": 0.6})[3]
-    assert strict["holds"] is False and "against 0.6" in strict["measured"]
+    near = crafted("random_ratio", [0.1, 0.3], 3, first_crack_offset_from_middle=[[0.3, 0.35, 0.3], [0.3, 0.35, 0.3]])
+    assert evaluate_claims(None, near, None, None)[3]["holds"] is None  # mean 0.32, straddling 0.35
+    loose = evaluate_claims(None, near, None, None, settings={"c4_margin": 0.3})[3]
+    assert loose["holds"] is True and "against 0.2" in loose["test"]
+    strict = evaluate_claims(None, near, None, None, settings={"c4_margin": 0.05})[3]
+    assert strict["holds"] is False  # well below 0.45: the first crack prefers the middle
     right = _plates([8, 9, 7, 10], [2, 1, 3, 2])
     assert evaluate_claims(None, None, right, None, settings={"c5_t_share": 0.9})[4]["holds"] is False
 
 
 def test_claim_settings_are_checked():
-    with pytest.raises(SceneError, match="did you mean 'c4_min_offset'"):
-        check_claim_settings({"c4_min_ofset": 0.2})
+    with pytest.raises(SceneError, match="did you mean 'c4_margin'"):
+        check_claim_settings({"c4_margn": 0.2})
     with pytest.raises(SceneError, match="alpha = 1.5 is out of range: allowed 0 < alpha < 1"):
         check_claim_settings({"alpha": 1.5})
     with pytest.raises(SceneError, match="c3_count = 3 is invalid"):

@@ -61,9 +61,16 @@ def test_three_stages_hold_for_sigmoids_and_not_without_a_slow_start():
     assert fast["n"] == 6 and np.isfinite(fast["p_value"]) and "sign test" in fast["measured"]
 
 
-def test_intersections_before_length():
+def test_intersections_before_length_is_not_testable_here_but_its_rule_can_go_either_way():
+    """C11 is labelled not testable here (the drying clock cannot order the two in this model); its
+    rule is still computed: junctions settling first gives 'holds', length first 'does not hold'."""
     r = _rows(stages_table=_table(sigmoid))["C11"]
-    assert r["holds"] is True and r["estimate"] == 1.0 and r["n"] == 6
+    assert r["kind"] == "not testable here" and r["holds"] is None and "not testable here" in r["measured"]
+    assert r["rule_holds"] is True and r["estimate"] == 1.0 and r["n"] == 6
+    swapped = _table(sigmoid)
+    swapped[["n_junctions", "total_length_m"]] = swapped[["total_length_m", "n_junctions"]].to_numpy()
+    r = _rows(stages_table=swapped)["C11"]
+    assert r["rule_holds"] is False and r["estimate"] == 0.0
 
 
 def test_c12_t_share_and_its_threshold_turns_the_verdict():
