@@ -142,3 +142,19 @@ def test_the_weak_bond_count_is_one_rule_and_refuses_a_ratio_outside_0_1():
     for bad_ratio in (-0.1, 1.5, float("nan")):
         with pytest.raises(ValueError, match="heterogeneity.random_ratio"):
             _core.weak_bond_count(10, bad_ratio)
+
+
+def test_one_table_maps_every_engine_parameter_to_its_scene_keys():
+    """build() sets the engine's parameters from ENGINE_FIELDS alone, and that table covers every
+    ModelParameters field, each naming scene keys the schema knows; the engine's error for one of
+    them then names the scene key."""
+    from dlsm import _core, scene_schema
+    from dlsm.simulation import ENGINE_FIELDS, scene_error
+
+    fields = {name for name in dir(_core.ModelParameters()) if not name.startswith("_")}
+    assert {f for f, _, _ in ENGINE_FIELDS} == fields
+    for field, keys, _ in ENGINE_FIELDS:
+        for key in keys.split(", "):
+            assert scene_schema.lookup(key) is not None, (field, key)
+    err = scene_error(ValueError("ModelParameters.dt_safety = 2 is invalid: allowed (0, 1]"))
+    assert str(err).startswith("solver.dt_safety: ModelParameters.dt_safety")

@@ -145,36 +145,95 @@ def softening_strain(scene: dict, lat: _core.Lattice, k_n: float) -> float:
     return eps_f
 
 
+@dataclass
+class _Derived:
+    """What the engine's parameters are computed from: the scene and what its lattice gives."""
+
+    scene: dict
+    lattice: _core.Lattice
+    k_n: float
+    k_s: float
+    period: float   # T1 = 2 L / c of the longest side [s]: the unit of tau_periods, hold_periods
+    omega_1: float  # pi c / L [1/s]
+
+    @property
+    def mat(self) -> dict:
+        return self.scene["material"]
+
+    @property
+    def sol(self) -> dict:
+        return self.scene["solver"]
+
+    @property
+    def drying(self) -> bool:
+        return self.scene.get("drying") is not None
+
+    @property
+    def failure(self) -> bool:
+        return self.mat.get("tensile_strength") is not None
+
+    @property
+    def in_periods(self) -> bool:  # durations in seconds, else in steps (pseudo-time)
+        return self.drying and self.sol["tau_periods"] is not None
+
+
+def _schedule(c: _Derived) -> _core.DryingSchedule:
+    """The drying law (eqs 5-6, 14) of the scene's drying section."""
+    dry = c.scene["drying"]
+    sched = _core.DryingSchedule()
+    sched.law = _core.DryingLaw.exponential if dry["law"] == "exponential" else _core.DryingLaw.linear
+    sched.a = drying_exponent(c.scene) if dry["law"] == "exponential" else 0.0
+    sched.eps_v_final = dry["eps_v_final"]
+    sched.w0, sched.w_final = dry["w0"], dry["w_final"]
+    return sched
+
+
+def _failure_law(c: _Derived):
+    return _core.FailureLaw.softening if c.mat["failure_law"] == "softening" else _core.FailureLaw.brittle
+
+
+#: Every engine parameter (a ModelParameters field), the scene keys it comes from, and its value
+#: from the scene (None: left unset, as the engine expects of a law the scene does not run). The
+#: one table that drives build() and names the scene key in the engine's errors (scene_error).
+ENGINE_FIELDS = (
+    ("k_n", "material.E, material.nu", lambda c: c.k_n),
+    ("k_s", "material.nu", lambda c: c.k_s),
+    ("density", "material.density", lambda c: c.mat["density"]),
+    ("dt_safety", "solver.dt_safety", lambda c: c.sol["dt_safety"]),
+    ("dt", "solver.dt", lambda c: c.sol["dt"] or 0.0),  # 0: dt_safety x the stability limit
+    # mass-proportional damping c = 2 zeta omega_1: a physical coefficient [1/s], not per step
+    ("damping", "solver.damping_ratio", lambda c: 2.0 * c.sol["damping_ratio"] * c.omega_1),
+    ("drying_duration", "solver.tau_periods", lambda c: c.sol["tau_periods"] * c.period if c.in_periods else None),
+    ("drying_steps", "solver.steps", lambda c: None if c.in_periods else c.sol["steps"]),
+    ("relax_duration", "solver.relax_periods",
+     lambda c: None if c.sol["relax_periods"] is None else c.sol["relax_periods"] * c.period),
+    ("relax_steps", "solver.relax_steps", lambda c: c.sol["relax_steps"] if c.sol["relax_periods"] is None else None),
+    ("hold_duration", "solver.hold_periods", lambda c: c.sol["hold_periods"] * c.period if c.sol["hold_periods"] else 0.0),
+    ("water_bonds", "drying", lambda c: c.drying),
+    ("air_entry_strain", "material.air_entry_stress",  # eq 12
+     lambda c: c.mat["air_entry_stress"] / c.mat["E"] if c.drying else None),
+    ("weak_factor", "heterogeneity.kappa", lambda c: c.scene["heterogeneity"]["kappa"] if c.drying else None),
+    ("drying", "drying", lambda c: _schedule(c) if c.drying else None),
+    ("spring_failure", "material.tensile_strength", lambda c: c.failure),
+    ("failure_strain", "material.tensile_strength",  # eq 13
+     lambda c: c.mat["tensile_strength"] / c.mat["E"] if c.failure else None),
+    ("failure_law", "material.failure_law", lambda c: _failure_law(c) if c.failure else None),
+    ("softening_strain", "material.fracture_energy, geometry.spacing",
+     lambda c: softening_strain(c.scene, c.lattice, c.k_n)
+     if c.failure and c.mat["failure_law"] == "softening" else None),
+)
+#: The drying law's fields, as the engine's errors name them.
+SCHEDULE_KEYS = {"eps_v_final": "drying.eps_v_final", "w_final": "drying.w_final", "w0": "drying.w0",
+                 "a": "drying.a"}
 # Engine parameter names (as its error messages give them) -> the scene keys they come from.
-# Longer names first, so ModelParameters.dt_safety is not taken for ModelParameters.dt.
-SCENE_KEYS = {
-    "ModelParameters.dt_safety": "solver.dt_safety",
-    "ModelParameters.dt": "solver.dt",
-    "ModelParameters.k_n": "material.E, material.nu",
-    "ModelParameters.k_s": "material.nu",
-    "ModelParameters.density": "material.density",
-    "ModelParameters.damping": "solver.damping_ratio",
-    "ModelParameters.air_entry_strain": "material.air_entry_stress",
-    "ModelParameters.weak_factor": "heterogeneity.kappa",
-    "ModelParameters.failure_strain": "material.tensile_strength",
-    "ModelParameters.failure_law": "material.failure_law",
-    "ModelParameters.softening_strain": "material.fracture_energy, geometry.spacing",
-    "ModelParameters.drying_duration": "solver.tau_periods",
-    "ModelParameters.drying_steps": "solver.steps",
-    "ModelParameters.relax_duration": "solver.relax_periods",
-    "ModelParameters.relax_steps": "solver.relax_steps",
-    "ModelParameters.hold_duration": "solver.hold_periods",
-    "DryingSchedule.eps_v_final": "drying.eps_v_final",
-    "DryingSchedule.w_final": "drying.w_final",
-    "DryingSchedule.w0": "drying.w0",
-    "DryingSchedule.a": "drying.a",
-}
+SCENE_KEYS = {**{f"ModelParameters.{f}": keys for f, keys, _ in ENGINE_FIELDS},
+              **{f"DryingSchedule.{f}": keys for f, keys in SCHEDULE_KEYS.items()}}
 
 
 def scene_error(err: ValueError) -> ValueError:
     """The engine's error with the scene key of the parameter it names put in front."""
     msg = str(err)
-    for name, key in SCENE_KEYS.items():
+    for name, key in sorted(SCENE_KEYS.items(), key=lambda kv: -len(kv[0])):  # dt_safety before dt
         if msg.startswith(name):
             return SceneError(f"{key}: {msg}")
     return err
@@ -241,54 +300,23 @@ def build(scene_source, threads: int | None = None) -> Simulation:
     engine has no defaults)."""
     scene = load_scene(scene_source)
     lat = build_lattice(scene)
-    mat = scene["material"]
+    mat, sol = scene["material"], scene["solver"]
     alpha = lat.alpha()
+    k_n, k_s = spring_constants(scene, lat)
+    # omega_1 = pi c / L of the longest side, c = sqrt(E / rho): the fundamental mode of the body
+    omega_1 = math.pi * math.sqrt(mat["E"] / mat["density"]) / max(lat.extent[: lat.dim])
+    period = 2.0 * math.pi / omega_1  # T1 = 2 L / c
+    derived = _Derived(scene, lat, k_n, k_s, period, omega_1)
     p = _core.ModelParameters()
-    p.k_n, p.k_s = spring_constants(scene, lat)
-    p.density = mat["density"]
-    sol = scene["solver"]
-    p.dt_safety = sol["dt_safety"]
-    p.dt = sol["dt"] or 0.0  # 0: dt_safety x the stability limit
-    # Mass-proportional damping c = 2 zeta omega_1, with omega_1 = pi c_bar / L of the longest
-    # side: a physical coefficient [1/s], independent of the time step.
-    c_bar = math.sqrt(mat["E"] / mat["density"])
-    omega_1 = math.pi * c_bar / max(lat.extent[: lat.dim])
-    p.damping = 2.0 * sol["damping_ratio"] * omega_1
-    period = 2.0 * math.pi / omega_1  # T1 = 2 L / c: the unit of tau_periods, hold_periods
+    for field, _, value in ENGINE_FIELDS:
+        v = value(derived)
+        if v is not None:
+            setattr(p, field, v)
     weak = np.zeros(0, np.int32)
-    drying = scene.get("drying") is not None
-    # Durations: in seconds where the scene gives periods, else in steps (pseudo-time); the
-    # engine turns them into step counts once it knows dt.
-    if drying and sol["tau_periods"] is not None:
-        p.drying_duration = sol["tau_periods"] * period
-    else:
-        p.drying_steps = sol["steps"]
-    if sol["relax_periods"] is not None:
-        p.relax_duration = sol["relax_periods"] * period
-    else:
-        p.relax_steps = sol["relax_steps"]
-    p.hold_duration = sol["hold_periods"] * period if sol["hold_periods"] else 0.0
-    p.water_bonds = drying
-    if drying:
-        dry = scene["drying"]
-        sched = _core.DryingSchedule()
-        sched.law = _core.DryingLaw.exponential if dry["law"] == "exponential" else _core.DryingLaw.linear
-        sched.a = drying_exponent(scene) if dry["law"] == "exponential" else 0.0
-        sched.eps_v_final = dry["eps_v_final"]
-        sched.w0, sched.w_final = dry["w0"], dry["w_final"]
-        p.air_entry_strain = mat["air_entry_stress"] / mat["E"]  # eq 12
+    if derived.drying:
         het = scene["heterogeneity"]
-        p.weak_factor = het["kappa"]
         seed = het.get("seed", scene["seed"])
         weak = choose_weak_bonds(lat, het["random_ratio"], het["correlation_length"], 2 * int(seed) + 1)
-        p.drying = sched
-    p.spring_failure = mat.get("tensile_strength") is not None
-    if p.spring_failure:
-        p.failure_strain = mat["tensile_strength"] / mat["E"]  # eq 13
-        p.failure_law = _core.FailureLaw.brittle
-        if mat["failure_law"] == "softening":
-            p.failure_law = _core.FailureLaw.softening
-            p.softening_strain = softening_strain(scene, lat, p.k_n)
     restraints = restrained_particles(scene, lat)
     try:
         model = _core.Model(lat, p, restraints, weak)
