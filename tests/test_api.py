@@ -148,3 +148,53 @@ def test_dlsm_run_ends_with_one_line_on_the_run(tmp_path):
         assert ds.attrs["threads"] == 1
     if broken:
         assert "crack segments" in line and "cells" in line and "CIF" in line
+
+
+def test_dlsm_plot_and_summary_answer_one_run_and_one_study(tmp_path):
+    """`dlsm plot RUN.nc` draws the crack map and the drying series with the figures' code (PNG and
+    PDF); `dlsm summary STUDY.nc` gives mean, interval and n per point, and a CSV of the same rows."""
+    from dlsm.analysis.study.aggregate import aggregate_study, write_dataset
+    from dlsm.analysis.measure.run_metrics import analyze_run, write_metrics
+
+    root = Path(__file__).resolve().parents[1]
+    runs, metrics = [], []
+    for seed in (1, 2, 3):
+        run = tmp_path / f"seed={seed}.nc"
+        r = subprocess.run([sys.executable, "-m", "dlsm.cli", "run", "config/scenes/demo.yaml", "-o", str(run),
+                            "--quiet", "--set", f"seed={seed}"], cwd=root, capture_output=True, text=True,
+                           timeout=300)
+        assert r.returncode == 0, r.stderr
+        m = tmp_path / f"seed={seed}.json"
+        write_metrics(m, analyze_run(run), {"heterogeneity.random_ratio": 0.3, "seed": seed})
+        runs.append(run)
+        metrics.append(m)
+    plot = subprocess.run([sys.executable, "-m", "dlsm.cli", "plot", str(runs[0]), "-o", str(tmp_path / "map")],
+                          capture_output=True, text=True, timeout=300)
+    assert plot.returncode == 0, plot.stderr
+    assert (tmp_path / "map.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and (tmp_path / "map.pdf").exists()
+    dataset = tmp_path / "demo_study.nc"
+    write_dataset(aggregate_study("demo", metrics, runs, ["heterogeneity.random_ratio"]), dataset)
+    res = subprocess.run([sys.executable, "-m", "dlsm.cli", "summary", str(dataset), "--metric", "net_n_segments",
+                          "--csv", str(tmp_path / "summary.csv")], capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr
+    row = next(line for line in res.stdout.splitlines() if line.startswith("| 0.3 |"))
+    assert "net_n_segments [1]" in row and row.rstrip().endswith("| 3 |")
+    assert (tmp_path / "summary.csv").read_text().startswith("random_ratio,metric,units,mean,ci_low,ci_high,n")
+    bad = subprocess.run([sys.executable, "-m", "dlsm.cli", "summary", str(dataset), "--metric", "nope"],
+                         capture_output=True, text=True, timeout=300)
+    assert bad.returncode != 0 and "nope: not a variable" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_dlsm_check_warns_when_a_scene_breaks_a_calibration_tie():
+    """The calibrated scenes keep kappa x air-entry stress = tensile strength; changing the strength
+    alone is warned about (and still printed: a warning, not an error)."""
+    root = Path(__file__).resolve().parents[1]
+    ok = subprocess.run([sys.executable, "-m", "dlsm.cli", "check", "config/scenes/restrained_bar.yaml"], cwd=root,
+                        capture_output=True, text=True, timeout=120)
+    assert ok.returncode == 0 and "warning" not in ok.stderr
+    broken = subprocess.run([sys.executable, "-m", "dlsm.cli", "check", "config/scenes/restrained_bar.yaml",
+                             "--set", "material.tensile_strength=5000"], cwd=root, capture_output=True, text=True,
+                            timeout=120)
+    assert broken.returncode == 0 and "tensile_strength: 5000" in broken.stdout
+    assert "dlsm: warning: heterogeneity.kappa x material.air_entry_stress = 3700 Pa differs from " \
+           "material.tensile_strength = 5000 Pa" in broken.stderr
