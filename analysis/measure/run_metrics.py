@@ -6,9 +6,9 @@ import json
 import numpy as np
 import xarray as xr
 
-from dlsm.analysis.measure.crack_network import bond_openings, crack_network
+from dlsm.analysis.measure.crack_network import NETWORK_METRIC_UNITS, bond_openings, crack_network
 from dlsm.analysis.measure.crack_orientation import orientation
-from dlsm.analysis.measure.metrics import crack_metrics
+from dlsm.analysis.measure.metrics import METRIC_UNITS, crack_metrics
 from dlsm.analysis.measure.top_layer import top_layer
 from dlsm.atomic import write_text_atomic
 from dlsm.dataset import load_run
@@ -33,9 +33,6 @@ def metric_attrs(name: str) -> dict:
     one table of each source: crack_metrics (METRIC_UNITS), the crack network (net_*), the crack
     orientation (orient_*) and analyze_run (RUN_METRIC_UNITS). The crack count is net_n_segments;
     graph_* counts are damage measures (their long names say so)."""
-    from dlsm.analysis.measure.crack_network import NETWORK_METRIC_UNITS
-    from dlsm.analysis.measure.metrics import METRIC_UNITS
-
     if name in METRIC_UNITS:
         units, text = METRIC_UNITS[name]
     elif name in RUN_METRIC_UNITS:

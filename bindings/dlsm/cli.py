@@ -65,6 +65,7 @@ def _summary(args) -> None:
     """dlsm summary: a table per metric of a study dataset, and optionally its CSV."""
     import csv
     import io
+    import math
     from pathlib import Path
 
     from dlsm.analysis.study.summary import DEFAULT_METRICS, study_summary
@@ -81,7 +82,7 @@ def _summary(args) -> None:
     point = next(iter(rows[0])) if rows else "point"
     print(f"| {point} | metric | mean | 95 % interval | n |\n|---|---|---|---|---|")
     for r in rows:
-        ci = "n/a (fewer than 3 seeds)" if r["ci_low"] != r["ci_low"] else f"{r['ci_low']:.4g} to {r['ci_high']:.4g}"
+        ci = "n/a (fewer than 3 seeds)" if math.isnan(r["ci_low"]) else f"{r['ci_low']:.4g} to {r['ci_high']:.4g}"
         print(f"| {r[point]:g} | {r['metric']} [{r['units']}] | {r['mean']:.4g} | {ci} | {r['n']} |")
     if args.csv:
         text = io.StringIO()

@@ -40,7 +40,7 @@ class _ReadOnly(dict):
         return dict(self)
 
     def __reduce__(self):
-        return (_freeze, (self.to_dict(),))
+        return (_freeze, (self.to_dict(), type(self)))
 
 
 class Scene(_ReadOnly):
@@ -48,11 +48,12 @@ class Scene(_ReadOnly):
     `run_scene` take it as it is, without validating it again."""
 
 
-def _freeze(node: dict) -> Scene:
+def _freeze(node: dict, cls=None) -> _ReadOnly:
+    """A read-only copy of ``node`` (a Scene unless ``cls`` says otherwise), its sections too."""
     def freeze(v):
         return _ReadOnly({k: freeze(x) for k, x in v.items()}) if isinstance(v, dict) else v
 
-    return Scene({k: freeze(v) for k, v in node.items()})
+    return (cls or Scene)({k: freeze(v) for k, v in node.items()})
 
 
 def read_scene_file(source: str | Path) -> dict:

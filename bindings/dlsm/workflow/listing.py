@@ -24,10 +24,10 @@ def layered_config(files, root: str | Path = ".") -> dict:
     return config
 
 
-def study_rows(files=(), root: str | Path = ".") -> list[dict]:
-    """One row per study the layered config runs: study, runs, seeds, swept keys and the files it
-    makes (its dataset; its trend figure when listed in `extra`)."""
-    config = layered_config(files, root)
+def study_rows(config: dict, root: str | Path = ".") -> list[dict]:
+    """One row per study a (layered) workflow config runs: study, runs, seeds, swept keys and the
+    files it makes (its dataset; its trend figure when listed in `extra`)."""
+    config = dict(config)
     check_config(config, root)
     config.update(resolved_config(config))
     rows = []
@@ -45,8 +45,8 @@ def study_rows(files=(), root: str | Path = ".") -> list[dict]:
 
 def studies_text(files=(), root: str | Path = ".") -> str:
     """study_rows as a Markdown table, with the totals and the report's path."""
-    rows = study_rows(files, root)
     config = layered_config(files, root)
+    rows = study_rows(config, root)
     lines = ["| study | runs | seeds | swept | makes |", "|---|---|---|---|---|"]
     lines += [f"| {r['study']} | {r['runs']} | {r['seeds']} | {r['swept']} | {r['makes']} |" for r in rows]
     lines += ["", f"{len(rows)} stud{'y' if len(rows) == 1 else 'ies'}, {sum(r['runs'] for r in rows)} runs; the report: {config['report']} "
