@@ -60,9 +60,13 @@ ceiling: test-cpp
 	  build-cpp/tests/bench/dlsm_sweep_ceiling --variant $$v $$s --threads $$t || exit 1; done; done; done
 
 # Both resume where they stopped when run again, after a hard kill too (workflow/run_resumable.sh).
+# paper/ is one make paper of one commit: a tree with uncommitted changes to what the results
+# depend on is refused (ALLOW_DIRTY=1 runs it anyway, and provenance.json says so).
 paper: setup
-	start=$$(date +%s); PATH=$(abspath $(VENV))/bin:$$PATH workflow/run_resumable.sh --cores $(JOBS) && \
-	  $(PY) -m dlsm.workflow.paper_status --record --wall-seconds $$(( $$(date +%s) - start ))
+	$(PY) -m dlsm.workflow.paper_status --check-clean || [ -n "$(ALLOW_DIRTY)" ]
+	start=$$(date +%s); commit=$$(git rev-parse HEAD); \
+	  PATH=$(abspath $(VENV))/bin:$$PATH workflow/run_resumable.sh --cores $(JOBS) && \
+	  $(PY) -m dlsm.workflow.paper_status --record --since $$commit --wall-seconds $$(( $$(date +%s) - start ))
 
 paper-status: setup
 	$(PY) -m dlsm.workflow.paper_status

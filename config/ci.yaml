@@ -12,7 +12,7 @@ numerics: {solver.relax_periods: 1.0}   # a shorter relaxation after the drying 
 # The studies CI runs (the other speed-against-error studies are left to the full run).
 only_studies: [free_bar, bar, plate, sizes, plate_r0, sizes_r0, plate_12mm, plate_12mm_r0, kappa, se_tau,
                se_hold, qs_damping, conv_bar, conv_bar_paper, conv_plate, conv_plate_paper, packing,
-               sizes_law, bar_friction, plate_walls, thickness, thickness_r0, drying_stages]
+               sizes_law, bar_friction, plate_walls, thickness, thickness_r0, process_paper]
 
 studies:
   free_bar: {seeds: 1, set: {geometry.spacing: 0.004, geometry.length: 0.1, output.frames: 5}}
@@ -34,7 +34,7 @@ studies:
   plate_walls: {seeds: 1, set: {geometry.length: 0.06, geometry.width: 0.06}, sweep: {restraint.walls.strength: [100.0, 10000.0, 1.0e+6]}}
   thickness: {seeds: 2, set: {geometry.length: 0.04, geometry.width: 0.04}, sweep: {geometry.thickness: [0.004, 0.008]}}
   thickness_r0: {seeds: 1, set: {geometry.length: 0.04, geometry.width: 0.04}, sweep: {geometry.thickness: [0.004]}}
-  drying_stages: {seeds: 2, set: {geometry.length: 0.06, geometry.width: 0.06, output.samples: 10, output.frames: 11}}
+  process_paper: {seeds: 2, set: {geometry.length: 0.06, geometry.width: 0.06, output.samples: 10, output.frames: 11}}
   sizes_law:
     seeds: 1
     set: {geometry.length: 0.06, geometry.width: 0.06}

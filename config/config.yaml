@@ -48,19 +48,19 @@ studies:
   plate:                      # Fig 10: 3D plate in its mould, r = 10 %, four runs as in the paper
     scene: config/scenes/plate_3d.yaml
     seeds: 4
-  sizes:                      # Fig 11: particle size sweep on the plate (2D plan view)
-    scene: config/scenes/plate_2d.yaml
-    seeds: 10
+  sizes:                      # Fig 11: particle size sweep on the plate (2D plan view). Five seeds:
+    scene: config/scenes/plate_2d.yaml   # Page's trend test over 4 spacings gives p = 5e-5 when all five
+    seeds: 5                             # agree (C6 is not testable; d = 1 mm costs 86 % of the study)
     sweep:
       geometry.spacing: [0.006, 0.003, 0.002, 0.001]
 
   # Controls (random ratio r = 0) of the plate scenes: the same scenes, packings and seeds with no
   # weak water bonds, so the effect of the heterogeneity is read against no heterogeneity (the bar's
-  # control is the r = 0 point of its own sweep). Few seeds (C2 asks whether r = 0 cracks at all,
-  # which one cracking run refutes): the 3D plate's four pair with Fig 10's by seed; two per spacing.
+  # control is the r = 0 point of its own sweep). One seed each: C2 asks whether r = 0 cracks at
+  # all, which one cracking run refutes (seed 1 pairs with the first run of its figure).
   plate_r0:                   # control of Fig 10
     scene: config/scenes/plate_3d.yaml
-    seeds: 4
+    seeds: 1
     set: {heterogeneity.random_ratio: 0.0}
   # The paper's second plate (300 x 300 x 12 mm), at d = 3 mm so that four particle layers
   # resolve its thickness (the 4 mm plate has two at d = 2 mm; four would need d = 1 mm, about 16
@@ -71,11 +71,11 @@ studies:
     set: {geometry.thickness: 0.012, geometry.spacing: 0.003}
   plate_12mm_r0:
     scene: config/scenes/plate_3d.yaml
-    seeds: 2
+    seeds: 1
     set: {geometry.thickness: 0.012, geometry.spacing: 0.003, heterogeneity.random_ratio: 0.0}
   sizes_r0:                   # control of Fig 11, at every spacing
     scene: config/scenes/plate_2d.yaml
-    seeds: 2
+    seeds: 1
     set: {heterogeneity.random_ratio: 0.0}
     sweep:
       geometry.spacing: [0.006, 0.003, 0.002, 0.001]
@@ -143,17 +143,9 @@ studies:
     sweep:
       geometry.thickness: [0.004, 0.008, 0.012, 0.016]
 
-  # The course of cracking during drying (claims C10-C12, against drying experiments): Fig 11's
-  # plate at d = 2 mm with 61 frames of the displacement on the drying clock (60 samples, so that
-  # every frame has its sample's water content), for the crack network at each stage of drying.
-  # (With 31 frames, 7 of 8 runs had the junctions and the length reach 90 % between the same two
-  # frames, so C11 could not order them.)
-  drying_stages:
-    scene: config/scenes/plate_2d.yaml
-    seeds: 8
-    set: {geometry.spacing: 0.002, output.samples: 60, output.frames: 61}
-
-  # Drying as a process (section drying_process). The field's constants: D = 9e-8 m^2/s, the
+  # Drying as a process (section drying_process; process_paper is also the stages study of claims
+  # C10-C12: Fig 11's plate with 61 frames of the displacement on the drying clock, 60 samples so
+  # that every frame has its sample's water content). The field's constants: D = 9e-8 m^2/s, the
   # consolidation coefficient k E_oed / gamma_w of a silt (k = 0.06 cm/day, Carsel and Parrish
   # 1988; E_oed from the calibrated E); E0 = 2.3e-8 m/s (2 mm/day, an assumed laboratory
   # evaporation rate); T = 126,000 s, five time constants of the 4 mm plate's linear exchange.
@@ -163,7 +155,7 @@ studies:
     set: {geometry.spacing: 0.003, output.samples: 60, output.frames: 61}
   process_r0:
     scene: config/scenes/plate_2d.yaml
-    seeds: 2
+    seeds: 1
     set: {geometry.spacing: 0.003, heterogeneity.random_ratio: 0.0, output.samples: 60, output.frames: 61}
   process_field:
     scene: config/scenes/plate_2d.yaml
@@ -335,7 +327,7 @@ scene_controls:
 # and its final junctions are typed (Goehring et al. 2010); `junction_control` sets the
 # junctions of the regular beside the irregular packing (the lattice's own angles).
 experiments:
-  stages: drying_stages
+  stages: process_paper
   junction_control: packing
 
 # The decision rules of the claims (dlsm.analysis.study.claims.DEFAULTS; docs/claims.md): metrics
@@ -353,13 +345,14 @@ extra: [kappa]
 report_sections: [speed_error, quasi_static, cost, convergence, particle_size, boundary_conditions, orientation,
                   air_entry_margin, simplifications, drying_process]
 
-# Replication on fresh seeds: every study a claim reads gets a twin <study>_fresh whose seeds are
-# its own plus seed_offset; the claims are decided again on the twins (paper/claims_fresh_seeds.csv,
-# the report's column "on fresh seeds").
+# Replication on fresh seeds: every study a claim decides on gets a twin <study>_fresh whose seeds
+# are its own plus seed_offset; the claims are decided again on the twins (paper/claims_fresh_seeds.csv,
+# the report's column "on fresh seeds"). Not twinned: sizes and plate_12mm (C6 is not testable
+# here; the 12 mm plate enters a claim only through its control, C2).
 replication:
   seed_offset: 1000
-  studies: [free_bar, bar, plate, plate_r0, sizes, sizes_r0, plate_12mm, plate_12mm_r0, conv_bar, conv_bar_paper,
-            conv_plate, conv_plate_paper, thickness, thickness_r0, drying_stages, packing]
+  studies: [free_bar, bar, plate, plate_r0, sizes_r0, plate_12mm_r0, conv_bar, conv_bar_paper,
+            conv_plate, conv_plate_paper, thickness, thickness_r0, process_paper, packing]
 
 # Drying as a process (docs/model.md): Fig 11's 2D plate at d = 3 mm in paper mode, with the
 # moisture field, with the air-entry distribution, with both, and with both and the softening
@@ -375,10 +368,14 @@ drying_process:
 
 # The quasi-static check: crack statistics of `study` (swept in damping at the slowest drying)
 # must agree across the damping values within `tolerance` (relative, of their mean over zeta).
+# `usable_max`: the largest damping the crack studies can use (zeta <= 1: the fundamental mode is
+# not overdamped), whose spread and the default's deviation are reported apart, so that one
+# level outside the range does not drag the mean (set 2026-12-24, after the spread was seen).
 quasi_static:
   study: qs_damping
   tolerance: 0.05
   metrics: [net_n_segments, net_density_per_m]
+  usable_max: 1.0
 
 # The convergence study (figure convergence, claim C8): per scene the study in the fracture-energy
 # law and its paper-mode twin, swept in geometry.spacing. C8 holds when every metric of the law

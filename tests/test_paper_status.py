@@ -53,3 +53,14 @@ def test_code_defines_the_claims_and_sections_the_check_looks_for():
     claims, sections = ps.code_claims_and_sections(ROOT)
     assert "C1" in claims and "C13" in claims
     assert "Drying as a process: which ingredient breaks the avalanche" in sections
+
+
+def test_a_record_is_not_clean_when_commits_during_the_run_changed_the_code(tmp_path):
+    # a run started before the moisture field's commit and recorded after it: not one commit's paper/
+    old = subprocess.run(["git", "log", "--format=%H", "-n", "1", "--", "core/src/moisture.cpp"], cwd=ROOT,
+                         capture_output=True, text=True, check=True).stdout.strip()
+    assert "core/src/moisture.cpp" in ps.changed_between(ROOT, old + "^", old)
+    assert ps.changed_between(ROOT, old, old) == []
+    (tmp_path / "paper").mkdir()
+    prov = ps.record(ROOT, tmp_path / "paper", tmp_path / "results", 1.0, since=old + "^")
+    assert prov["clean"] is False and json.loads((tmp_path / "paper" / "provenance.json").read_text()) == prov

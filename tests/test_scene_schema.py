@@ -223,13 +223,13 @@ def test_a_swept_number_that_yaml_reads_as_text_is_refused():
 
 
 def test_the_experiment_and_scene_control_studies_must_be_defined():
-    for key, value, typo in (("experiments", {"stages": "drying_stage"}, "drying_stages"),
+    for key, value, typo in (("experiments", {"stages": "process_pape"}, "process_paper"),
                              ("scene_controls", [{"study": "plate_12mm", "control": "plate_12mm_ro"}], "plate_12mm_r0")):
         cfg = copy.deepcopy(FULL)
         cfg[key] = value
         with pytest.raises(SceneError, match=f"did you mean '{typo}'"):
             check_config(cfg, ROOT)
     cfg = copy.deepcopy(FULL)
-    cfg["experiments"] = {"stages": "drying_stages", "junctions": "packing"}  # not a key of the section
+    cfg["experiments"] = {"stages": "process_paper", "junctions": "packing"}  # not a key of the section
     with pytest.raises(Exception, match="junctions"):
         check_config(cfg, ROOT)

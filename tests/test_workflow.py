@@ -140,7 +140,7 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
     assert "h = 4 mm (d = 2 mm, 2 layers)" in c9 and "h = 8 mm (d = 2 mm, 4 layers)" in c9, c9
     assert claims[5]["holds"] == "not testable here" and claims[0]["kind"] == "consistency check"
     assert claims[12]["holds"] == "not testable here"  # C13, Peron's counts
-    # the stages table: every frame of both drying_stages runs (11 frames each in CI)
+    # the stages table: every frame of both runs of the stages study (process_paper, 11 frames each in CI)
     stages = list(csv.DictReader(io.StringIO((out / "drying_stages.csv").read_text())))
     assert len(stages) == 2 * 11 and {r["seed"] for r in stages} == {"1", "2"}
     # Speed against error: hold runs measured against the tau study's slowest drying, probes in.
@@ -161,9 +161,9 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
     from dlsm.analysis.present.sections import TITLES
 
     listed = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["report_sections"]
-    # The CI config runs none of the process_* studies, so only_active drops the drying_process
-    # block and its section (the section's own test: tests/analysis/present/test_drying_process_section.py).
-    listed = [name for name in listed if name != "drying_process"]
+    # The CI config runs process_paper (the stages study) alone of the drying-process variants, so
+    # the drying_process section has its paper-mode row only (the section's own test:
+    # tests/analysis/present/test_drying_process_section.py).
     assert sorted(p.stem for p in (out / "results" / "sections").glob("*.md")) == sorted(listed)
     at = [report.index(f"## {TITLES[name]}\n") for name in listed]
     assert at == sorted(at)

@@ -55,3 +55,19 @@ def test_idle_cores_tail_and_overhead():
 def test_an_empty_log_is_refused():
     with pytest.raises(ValueError, match="no finished job"):
         profile(parse_log("nothing here"), cores=2)
+
+
+def test_per_study_core_seconds():
+    res = profile(parse_log(LOG), cores=2)
+    # study a: its two simulations (30 s and 10 s); the report job belongs to no study
+    assert res["studies"] == {"a": {"jobs": 2, "simulate_s": 40.0, "other_s": 0.0, "total_s": 40.0}}
+
+
+def test_the_study_of_an_output():
+    from dlsm.workflow.profile import study_of
+
+    assert study_of("results/runs/bar_fresh/r=0.1_seed=2.nc") == "bar_fresh"
+    assert study_of("results/ci/datasets/plate.nc") == "plate"
+    assert study_of("results/stages/process_paper.csv") == "process_paper"
+    assert study_of("results/air_entry/bar/p0.json") == "bar"
+    assert study_of("paper/report.md") is None and study_of("results/sections/cost.md") is None

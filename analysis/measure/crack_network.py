@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections import Counter
 from dataclasses import dataclass, field
 
 import networkx as nx
@@ -464,6 +465,14 @@ def _skeleton_network(mask, pixel, s):
     return res, width_map, skeleton
 
 
+def _branches(summ):
+    """(branch index, type, source node, destination node, length [m]) of each row of skan's
+    branch summary, read as column arrays."""
+    return zip(summ.index.tolist(), summ["branch-type"].astype(int).tolist(),
+               summ["node-id-src"].astype(int).tolist(), summ["node-id-dst"].astype(int).tolist(),
+               summ["branch-distance"].astype(float).tolist())
+
+
 def _network(skeleton, width_map, pixel, s) -> dict:
     """Prune spurs, merge junctions, classify nodes, measure angles (skan + networkx)."""
     import pandas as pd
@@ -474,9 +483,10 @@ def _network(skeleton, width_map, pixel, s) -> dict:
     for _ in range(50):  # prune spurs until none is left (pruning can expose new ones)
         summ = summarize(skel, separator="-")
         spurs = {}  # junction node -> (length, branch): its shortest spur
-        ends_at = pd.concat([summ["node-id-src"], summ["node-id-dst"]]).value_counts()
-        for k, row in summ.iterrows():
-            if int(row["branch-type"]) != 1:
+        ends_at = Counter(pd.concat([summ["node-id-src"], summ["node-id-dst"]]).astype(int).tolist())
+        # the summary's columns as arrays (iterrows builds a Series per row: most of the time here)
+        for k, kind, src_node, dst_node, length in _branches(summ):
+            if kind != 1:
                 continue
             coords = skel.path_coordinates(k).astype(int)
             local_w = float(np.median(width_map[coords[:, 0], coords[:, 1]]))
@@ -486,7 +496,6 @@ def _network(skeleton, width_map, pixel, s) -> dict:
             # keeps reaching the edge.
             ends = coords[[0, -1]]
             at_edge = np.min(np.minimum(ends, shape - 1 - ends)) * pixel <= max(local_w, 2 * pixel)
-            src_node, dst_node = int(row["node-id-src"]), int(row["node-id-dst"])
             node = src_node if ends_at[src_node] > 1 else dst_node  # the junction end
             # A spur is measured against the band it leaves as well as its own (tapering)
             # width: a notch in a band's edge (damaged particles beside a real crack) is not a
@@ -496,7 +505,6 @@ def _network(skeleton, width_map, pixel, s) -> dict:
             w_junction = float(width_map[j_end[0], j_end[1]])
             limit = (max(1.5 * local_w, s["merge_min_m"], w_junction) if at_edge
                      else max(s["spur_widths"] * max(local_w, w_junction), 2 * pixel))
-            length = float(row["branch-distance"])
             if length < limit:
                 if node not in spurs or length < spurs[node][0]:
                     spurs[node] = (length, k)
@@ -508,11 +516,10 @@ def _network(skeleton, width_map, pixel, s) -> dict:
 
     pos = _node_positions(skel, summ)
     edges = []
-    for k, row in summ.iterrows():
+    for k, kind, src_node, dst_node, _ in _branches(summ):
         coords = skel.path_coordinates(k) * pixel  # (row, col) pixel indices -> metres
         xy = np.column_stack([coords[:, 1], coords[:, 0]])
-        edges.append((int(row["node-id-src"]), int(row["node-id-dst"]),
-                      _smoothed_length(xy, s["smooth_m"], pixel), xy, int(row["branch-type"])))
+        edges.append((src_node, dst_node, _smoothed_length(xy, s["smooth_m"], pixel), xy, kind))
     end_count: dict = {}
     for a, b, _, _, _ in edges:
         end_count[a] = end_count.get(a, 0) + 1

@@ -88,8 +88,16 @@ def quasi_static(inputs: SectionInputs) -> list[str]:
         solver = inputs.scenes[block["study"]].get("solver", {})
         setting = (f"the slowest drying (study {block['study']}: tau = {solver.get('tau_periods', 'n/a')} T1, "
                    f"hold {solver.get('hold_periods', 'n/a')} T1)")
-        result = damping_dependence(inputs.datasets[block["study"]], block["metrics"], block["tolerance"])
+        ds = inputs.datasets[block["study"]]
+        result = damping_dependence(ds, block["metrics"], block["tolerance"])
         lines += ["", damping_dependence_text(result, block["tolerance"], setting)]
+        if block.get("usable_max") is not None:
+            from dlsm import scene_schema
+            from dlsm.analysis.study.quasi_static import usable_range, usable_range_text
+
+            usable = damping_dependence(usable_range(ds, block["usable_max"]), block["metrics"], block["tolerance"])
+            default = scene_schema.lookup("solver.damping_ratio").default
+            lines += ["", usable_range_text(usable, block["tolerance"], block["usable_max"], default)]
     return lines
 
 

@@ -97,3 +97,34 @@ def damping_dependence_text(result: dict, tolerance: float, setting: str) -> str
     return head + (f"A deviation's 95 % interval lies wholly outside {100 * tolerance:g} %: even at the slowest "
                    f"drying the crack statistics depend on the dynamics, by up to {100 * worst:.0f} % across zeta, "
                    "and every crack result of this workflow carries that dependence.")
+
+
+def usable_range(ds: xr.Dataset, usable_max: float) -> xr.Dataset:
+    """The study's dampings the crack studies can use: zeta <= usable_max."""
+    dim = study_param_dim(ds)
+    return ds.sel({dim: ds[dim].values <= usable_max})
+
+
+def usable_range_text(result: dict, tolerance: float, usable_max: float, default: float) -> str:
+    """One paragraph on :func:`damping_dependence` over the usable dampings (``result``, computed
+    on :func:`usable_range`): each metric's spread there and the default zeta's deviation from the
+    mean over those levels, so that no level outside the range drags the reference."""
+    z = list(result["zeta"])
+    parts, at_default = [], []
+    for m, r in result["metrics"].items():
+        parts.append(f"{m} up to {100 * r['max_deviation']:.1f} %")
+        if default in z:
+            k = z.index(default)
+            lo, hi = r["deviation_ci_low"][k], r["deviation_ci_high"][k]
+            ci = f" [{100 * lo:+.1f}, {100 * hi:+.1f}]" if np.isfinite(lo) else ""
+            at_default.append(f"{m} {100 * r['deviation'][k]:+.1f} %{ci}")
+    verdict = {True: f"within {100 * tolerance:g} % at every level", False: f"outside {100 * tolerance:g} % at "
+               "some level", None: f"undecided at {100 * tolerance:g} % (intervals straddle it)"}[result["within"]]
+    text = (f"Over the dampings the crack studies can use (zeta <= {usable_max:g}: the fundamental mode is not "
+            f"overdamped; the levels {' / '.join(f'{v:g}' for v in z)}), each level's deviation from the mean over "
+            f"those levels (paired by seed) reaches {', '.join(parts)}: {verdict}.")
+    if at_default:
+        text += f" The default zeta = {default:g} deviates from that mean by " + "; ".join(at_default) + "."
+    else:
+        text += f" The default zeta = {default:g} is not among the levels run."
+    return text

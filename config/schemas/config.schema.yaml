@@ -141,6 +141,7 @@ properties:
       study: {type: string}
       tolerance: {type: number, exclusiveMinimum: 0}
       metrics: {type: array, items: {type: string}, minItems: 1}
+      usable_max: {type: number, exclusiveMinimum: 0}
   convergence:
     type: object
     description: the convergence study (figure convergence, claim C8)

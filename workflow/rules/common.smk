@@ -106,9 +106,27 @@ SECTION_FILES = {
 }
 
 
+def stages_study(fresh=False):
+    """The study of config `experiments: stages` (C10-C12), or its twin on fresh seeds; None
+    without one (a study without a twin has no stages on fresh seeds)."""
+    study = (config.get("experiments") or {}).get("stages")
+    if study and fresh:
+        study = FRESH_TWINS.get(study)
+    return study if study in config["studies"] else None
+
+
+def stage_tables(fresh=False):
+    """The stages table of the stages study (or of its fresh twin), as a list (empty without one)."""
+    study = stages_study(fresh)
+    return [f"{RESULTS}/stages/{study}.csv"] if study else []
+
+
 def stage_studies():
-    """The drying-process studies whose frames give a stages table (C10 per ingredient)."""
-    return [s for s in ((config.get("drying_process") or {}).get("variants") or {}).values() if s in config["studies"]]
+    """The studies whose frames give a stages table: the drying-process variants (C10 per
+    ingredient) and the stages study with its twin (C10-C12), each table computed once."""
+    variants = ((config.get("drying_process") or {}).get("variants") or {}).values()
+    out = [s for s in variants if s in config["studies"]]
+    return out + [s for s in (stages_study(), stages_study(fresh=True)) if s and s not in out]
 
 
 def report_sections():

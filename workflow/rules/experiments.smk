@@ -1,16 +1,18 @@
 rule drying_stages:
-    """paper/drying_stages.csv: the crack network at every frame of the stages study (claims C10, C11)."""
+    """paper/drying_stages.csv: the stages table of the stages study (claims C10-C12), as the
+    rule study_stages computed it."""
     input:
-        dataset=lambda wc: dataset_of(config["experiments"]["stages"]),
+        table=stage_tables(),
     output:
         table=os.path.join(os.path.dirname(config["report"]), "drying_stages.csv"),
-    params:
-        crack_network=(config.get("crack_network") or {}),
     log:
         f"{RESULTS}/logs/drying_stages.log",
-    script:
-        "../scripts/drying_stages.py"
+    run:
+        import shutil
 
+        from dlsm.atomic import atomic_write
+
+        atomic_write(output.table, lambda tmp: shutil.copyfile(input.table[0], tmp))
 
 
 rule study_stages:

@@ -24,7 +24,7 @@ rule claims:
     """Claims C1-C14 (dlsm.analysis.study.claims): claims.csv, and every row as JSON for the report."""
     input:
         datasets=[f"{RESULTS}/datasets/{s}.nc" for s in config["studies"]],
-        drying_stages=[rules.drying_stages.output.table] if config.get("experiments") else [],
+        drying_stages=stage_tables(),
         fresh=[f"{RESULTS}/claims_fresh.json"] if FRESH_TWINS else [],  # rule claims_fresh
     output:
         csv=CLAIMS_CSV,
@@ -51,7 +51,7 @@ rule claims_fresh:
     claims_fresh_seeds.csv beside claims.csv."""
     input:
         datasets=[f"{RESULTS}/datasets/{s}.nc" for s in FRESH_TWINS.values()],
-        drying_stages=[rules.drying_stages.output.table] if config.get("experiments") else [],
+        drying_stages=stage_tables(fresh=True),  # the twin's own frames
     output:
         csv=os.path.join(os.path.dirname(config["report"]), "claims_fresh_seeds.csv"),
         rows=f"{RESULTS}/claims_fresh.json",

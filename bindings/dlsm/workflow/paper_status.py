@@ -65,12 +65,20 @@ def simulation_seconds(results: Path) -> dict:
     return out
 
 
-def record(root: Path, paper: Path, results: Path, wall_seconds: float | None) -> dict:
-    """Write paper/provenance.json (atomically) and return it."""
+def changed_between(root: Path, since: str, head: str) -> list[str]:
+    """The files under RESULT_PATHS that differ between two commits."""
+    return _git("diff", "--name-only", since, head, "--", *RESULT_PATHS, cwd=root).split()
+
+
+def record(root: Path, paper: Path, results: Path, wall_seconds: float | None, since: str | None = None) -> dict:
+    """Write paper/provenance.json (atomically) and return it. ``since``: the commit the run
+    started at; the record is clean only if nothing results depend on changed since then either."""
     from dlsm import _core
     from dlsm.atomic import write_text_atomic
 
     head, clean = tree_state(root)
+    if since is not None and changed_between(root, since, head):
+        clean = False  # commits during the run changed what its results depend on
     prov = {
         "commit": head, "clean": clean, "config_hash": config_hash(root),
         "engine_build": str(_core.build_target),
@@ -147,10 +155,22 @@ def main(argv=None) -> int:
     ap.add_argument("--results", default="results")
     ap.add_argument("--record", action="store_true", help="write paper/provenance.json")
     ap.add_argument("--wall-seconds", type=float, default=None)
+    ap.add_argument("--since", default=None, help="with --record: the commit the run started at")
+    ap.add_argument("--check-clean", action="store_true",
+                    help="exit 1 when files the results depend on have uncommitted changes (make paper's start)")
     a = ap.parse_args(argv)
     root = Path(_git("rev-parse", "--show-toplevel", cwd=Path.cwd()))
+    if a.check_clean:
+        head, clean = tree_state(root)
+        if not clean:
+            print(f"make paper: uncommitted changes under {', '.join(RESULT_PATHS)} at {head[:10]}; commit them "
+                  "(paper/ is one make paper of one commit), or run with ALLOW_DIRTY=1 to make a paper/ "
+                  "that provenance.json and make paper-status mark as not clean", file=sys.stderr)
+            return 1
+        print(head)
+        return 0
     if a.record:
-        prov = record(root, Path(a.paper), Path(a.results), a.wall_seconds)
+        prov = record(root, Path(a.paper), Path(a.results), a.wall_seconds, a.since)
         print(f"recorded {Path(a.paper) / PROVENANCE}: {prov['commit'][:10]} clean={prov['clean']}")
         return 0
     current, lines = status(root, Path(a.paper))

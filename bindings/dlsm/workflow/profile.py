@@ -1,7 +1,9 @@
 """Where a workflow run's time went, from Snakemake's own log: per rule the jobs and their wall
 time, the cores left idle (over the run and at its end, where the last long jobs run alone), and
 per simulation the job's overhead (its wall time less the simulation's own, which the run file
-stores as ``wall_time_s``: start-up, imports, scene building, writing the NetCDF file).
+stores as ``wall_time_s``: start-up, imports, scene building, writing the NetCDF file), and per
+study the core-seconds of its simulations and of its other jobs (probes, air entry, analysis,
+stages).
 
     python -m dlsm.workflow.profile .snakemake/log/<stamp>.snakemake.log --cores 2 [--json]
 
@@ -51,6 +53,34 @@ def parse_log(text: str) -> list[dict]:
     return [j for j in jobs.values() if "end" in j]
 
 
+#: Where a job's first output names its study: runs/<study>/..., probes/<study>/...,
+#: air_entry/<study>/..., stages/<study>.csv, datasets/<study>.nc.
+_STUDY_OF_OUTPUT = re.compile(r"(?:^|/)(?:runs|probes|air_entry)/([^/]+)/|(?:^|/)(?:stages|datasets)/([^/]+)\.(?:csv|nc)$")
+
+
+def study_of(output: str) -> str | None:
+    """The study a job's output belongs to, None for a figure, section, claims or report job."""
+    m = _STUDY_OF_OUTPUT.search(output)
+    return (m.group(1) or m.group(2)) if m else None
+
+
+def per_study(jobs: list[dict]) -> dict:
+    """{study: jobs, simulate_s (the simulate jobs' wall time x threads), other_s (its probe,
+    air-entry, analysis and stages jobs), total_s}, the most expensive first."""
+    out: dict = {}
+    for j in jobs:
+        study = study_of(j["output"])
+        if study is None:
+            continue
+        row = out.setdefault(study, {"jobs": 0, "simulate_s": 0.0, "other_s": 0.0})
+        row["jobs"] += 1
+        row["simulate_s" if j["rule"] == "simulate" else "other_s"] += \
+            (j["end"] - j["start"]).total_seconds() * j["threads"]
+    for row in out.values():
+        row["total_s"] = row["simulate_s"] + row["other_s"]
+    return dict(sorted(out.items(), key=lambda kv: -kv[1]["total_s"]))
+
+
 def profile(jobs: list[dict], cores: int, run_walls: dict | None = None) -> dict:
     """Per-rule totals and the idle cores of a run.
 
@@ -95,7 +125,8 @@ def profile(jobs: list[dict], cores: int, run_walls: dict | None = None) -> dict
            "idle_core_s": cores * wall - busy, "idle_fraction": 1 - busy / (cores * wall) if wall else 0.0,
            "tail_s": tail, "tail_idle_core_s": cores * tail - tail_busy,
            "rules": {r: {"n": len(d), "total_s": sum(d), "median_s": statistics.median(d)}
-                     for r, d in sorted(rules.items(), key=lambda kv: -sum(kv[1]))}}
+                     for r, d in sorted(rules.items(), key=lambda kv: -sum(kv[1]))},
+           "studies": per_study(jobs)}
     if run_walls:
         over = [(j["end"] - j["start"]).total_seconds() - run_walls[j["output"]]
                 for j in jobs if j["rule"] == "simulate" and j["output"] in run_walls]
@@ -131,11 +162,14 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(res))
     else:
         for key, value in res.items():
-            if key != "rules":
+            if key not in ("rules", "studies"):
                 print(f"{key:28s} {value:.6g}" if isinstance(value, float) else f"{key:28s} {value}")
         print(f"{'rule':28s} {'jobs':>5s} {'total s':>10s} {'median s':>9s}")
         for rule, r in res["rules"].items():
             print(f"{rule:28s} {r['n']:5d} {r['total_s']:10.0f} {r['median_s']:9.1f}")
+        print(f"{'study':28s} {'jobs':>5s} {'simulate s':>10s} {'other s':>9s} {'total s':>9s}")
+        for study, r in res["studies"].items():
+            print(f"{study:28s} {r['jobs']:5d} {r['simulate_s']:10.0f} {r['other_s']:9.0f} {r['total_s']:9.0f}")
     return 0
 
 

@@ -46,3 +46,23 @@ def test_seed_scatter_wider_than_the_tolerance_leaves_the_check_undecided():
     res = damping_dependence(noisy, ["net_n_segments"], 0.05)
     assert res["within"] is None
     assert "Undecided at a tolerance of 5 %" in damping_dependence_text(res, 0.05, "the slowest drying")
+
+
+def test_one_level_outside_the_usable_range_does_not_drag_the_reference():
+    """Flat for zeta <= 1 (20, 22, 24 per seed at every level), 30 % lower at zeta = 2: over all
+    levels the check fails and zeta = 0.5 sits 8 % above the mean; over the usable levels every
+    deviation is 0 and the default's is 0."""
+    from dlsm.analysis.study.quasi_static import usable_range, usable_range_text
+
+    seeds = np.array([20.0, 22.0, 24.0])
+    grid = np.vstack([seeds, seeds, seeds, 0.7 * seeds])
+    ds = crafted("damping_ratio", ZETA, 3, net_n_segments=grid)
+    full = damping_dependence(ds, ["net_n_segments"], 0.05)
+    assert full["within"] is False
+    assert full["metrics"]["net_n_segments"]["deviation"][1] == pytest.approx(1 / 0.925 - 1)
+    usable = damping_dependence(usable_range(ds, 1.0), ["net_n_segments"], 0.05)
+    assert list(usable["zeta"]) == [0.25, 0.5, 1.0] and usable["within"] is True
+    text = usable_range_text(usable, 0.05, 1.0, 0.5)
+    assert "zeta <= 1" in text and "within 5 % at every level" in text
+    assert "The default zeta = 0.5 deviates from that mean by net_n_segments +0.0 %" in text
+    assert "is not among the levels run" in usable_range_text(usable, 0.05, 1.0, 0.3)
