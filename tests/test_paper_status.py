@@ -4,6 +4,8 @@ import json
 import subprocess
 from pathlib import Path
 
+import pytest
+
 from dlsm.workflow import paper_status as ps
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -64,3 +66,12 @@ def test_a_record_is_not_clean_when_commits_during_the_run_changed_the_code(tmp_
     (tmp_path / "paper").mkdir()
     prov = ps.record(ROOT, tmp_path / "paper", tmp_path / "results", 1.0, since=old + "^")
     assert prov["clean"] is False and json.loads((tmp_path / "paper" / "provenance.json").read_text()) == prov
+
+
+# paper/ as committed: until a make paper records its provenance, paper/ is the reproduction of
+# 2026-12-17 (C1-C9, no drying-process section) and this check is expected to fail; once a make
+# paper writes paper/provenance.json the marker falls away and the check holds paper/ to the code.
+@pytest.mark.xfail(not (ROOT / "paper" / ps.PROVENANCE).exists(), strict=True,
+                   reason="paper/ predates make paper's provenance record (written 2026-12-17); regenerate it")
+def test_the_committed_paper_has_every_claim_and_section_the_code_defines():
+    assert ps.missing_outputs(ROOT / "paper", *ps.code_claims_and_sections(ROOT)) == []
