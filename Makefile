@@ -63,10 +63,11 @@ ceiling: test-cpp
 # paper/ is one make paper of one commit: a tree with uncommitted changes to what the results
 # depend on is refused (ALLOW_DIRTY=1 runs it anyway, and provenance.json says so).
 paper: setup
-	$(PY) -m dlsm.workflow.paper_status --check-clean || [ -n "$(ALLOW_DIRTY)" ]
+	dirty=; $(PY) -m dlsm.workflow.paper_status --check-clean > /dev/null || \
+	  { [ "$(ALLOW_DIRTY)" = 1 ] && dirty=--dirty-start; } || exit 1; \
 	start=$$(date +%s); commit=$$(git rev-parse HEAD); \
 	  PATH=$(abspath $(VENV))/bin:$$PATH workflow/run_resumable.sh --cores $(JOBS) && \
-	  $(PY) -m dlsm.workflow.paper_status --record --since $$commit --wall-seconds $$(( $$(date +%s) - start ))
+	  $(PY) -m dlsm.workflow.paper_status --record --since $$commit $$dirty --wall-seconds $$(( $$(date +%s) - start ))
 
 paper-status: setup
 	$(PY) -m dlsm.workflow.paper_status

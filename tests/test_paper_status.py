@@ -75,3 +75,50 @@ def test_a_record_is_not_clean_when_commits_during_the_run_changed_the_code(tmp_
                    reason="paper/ predates make paper's provenance record (written 2026-12-17); regenerate it")
 def test_the_committed_paper_has_every_claim_and_section_the_code_defines():
     assert ps.missing_outputs(ROOT / "paper", *ps.code_claims_and_sections(ROOT)) == []
+
+
+def _run_file(path, commit, wall=2.0):
+    import xarray as xr
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    xr.Dataset(attrs={"git_commit": commit, "wall_time_s": wall}).to_netcdf(path)
+
+
+def test_runs_made_by_other_code_make_the_record_not_clean(tmp_path):
+    """Snakemake reuses a run file whatever code made it: a run of a commit whose result paths
+    differ from HEAD's, or of a dirty tree, makes the record not clean, and names it."""
+    head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True,
+                          check=True).stdout.strip()
+    old = subprocess.run(["git", "log", "--format=%H", "-n", "1", "--", "core/src/moisture.cpp"], cwd=ROOT,
+                         capture_output=True, text=True, check=True).stdout.strip()
+    results = tmp_path / "results"
+    _run_file(results / "runs" / "bar" / "a.nc", head)
+    _run_file(results / "runs" / "bar" / "b.nc", head, wall=3.0)
+    seconds, commits = ps.run_records(results)
+    assert seconds == {"bar": 5.0} and commits == {head: 2}
+    assert ps.foreign_runs(ROOT, commits, head) == []
+    _run_file(results / "runs" / "plate" / "c.nc", old + "^")
+    _run_file(results / "runs" / "plate" / "d.nc", head + "-dirty")
+    _, commits = ps.run_records(results)
+    assert ps.foreign_runs(ROOT, commits, head) == sorted([old + "^", head + "-dirty"])
+    (tmp_path / "paper").mkdir()
+    prov = ps.record(ROOT, tmp_path / "paper", results, 1.0, since=head)
+    assert prov["clean"] is False and prov["run_commits"][head] == 2
+    current, lines = ps.status(ROOT, tmp_path / "paper")
+    assert not current and any("runs made by other code" in line for line in lines)
+
+
+def test_a_dirty_start_is_recorded_as_not_clean(tmp_path):
+    (tmp_path / "paper").mkdir()
+    assert ps.record(ROOT, tmp_path / "paper", tmp_path / "results", 1.0, dirty_start=True)["clean"] is False
+
+
+def test_the_provenance_tools_are_not_what_results_depend_on():
+    # a change to the status or profile tool alone does not make paper/ stale
+    assert "bindings/dlsm/workflow/paper_status.py" in ps.NOT_RESULTS
+    commit = subprocess.run(["git", "log", "--format=%H", "-n", "1", "--", "bindings/dlsm/workflow/profile.py"],
+                            cwd=ROOT, capture_output=True, text=True, check=True).stdout.strip()
+    touched = subprocess.run(["git", "diff-tree", "--no-commit-id", "--name-only", "-r", commit], cwd=ROOT,
+                             capture_output=True, text=True, check=True).stdout.split()
+    assert set(ps.changed_between(ROOT, commit + "^", commit)) == {
+        p for p in touched if p.split("/")[0] in ps.RESULT_PATHS and p not in ps.NOT_RESULTS}

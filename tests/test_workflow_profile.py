@@ -70,4 +70,5 @@ def test_the_study_of_an_output():
     assert study_of("results/ci/datasets/plate.nc") == "plate"
     assert study_of("results/stages/process_paper.csv") == "process_paper"
     assert study_of("results/air_entry/bar/p0.json") == "bar"
+    assert study_of("results/ci/metrics/conv_plate/spacing=0.004_seed=1.json") == "conv_plate"  # analyze_<study>
     assert study_of("paper/report.md") is None and study_of("results/sections/cost.md") is None

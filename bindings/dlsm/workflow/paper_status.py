@@ -23,6 +23,11 @@ from pathlib import Path
 
 #: What the results depend on (paths in the repository).
 RESULT_PATHS = ("core", "bindings", "analysis", "workflow", "config", "CMakeLists.txt", "pyproject.toml")
+#: Files under RESULT_PATHS that no result depends on: the tools that read the results' provenance
+#: and timing (a change to them must not make paper/ stale).
+NOT_RESULTS = ("bindings/dlsm/workflow/paper_status.py", "bindings/dlsm/workflow/profile.py")
+#: RESULT_PATHS less NOT_RESULTS, as git pathspecs.
+_PATHSPEC = (*RESULT_PATHS, *(f":(exclude){p}" for p in NOT_RESULTS))
 #: Which outputs of paper/ a change under each path feeds (first match wins).
 FEEDS = (
     ("analysis/present", "report and figures (no simulation reruns)"),
@@ -40,7 +45,7 @@ def _git(*args: str, cwd: Path) -> str:
 def tree_state(root: Path) -> tuple[str, bool]:
     """(HEAD commit, clean): clean when no tracked file under RESULT_PATHS differs from HEAD."""
     head = _git("rev-parse", "HEAD", cwd=root)
-    dirty = _git("status", "--porcelain", "--untracked-files=no", "--", *RESULT_PATHS, cwd=root)
+    dirty = _git("status", "--porcelain", "--untracked-files=no", "--", *_PATHSPEC, cwd=root)
     return head, not dirty
 
 
@@ -51,41 +56,67 @@ def config_hash(root: Path) -> str:
     return h.hexdigest()[:16]
 
 
-def simulation_seconds(results: Path) -> dict:
-    """Each study's summed simulation wall time [s], from its run files' wall_time_s."""
+def run_records(results: Path) -> tuple[dict, dict]:
+    """From every run file under results/runs: each study's summed simulation wall time [s]
+    (wall_time_s) and how many runs each code version made ({git_commit: runs})."""
     import xarray as xr
 
-    out = {}
+    seconds, commits = {}, {}
     for study in sorted(p for p in (results / "runs").glob("*") if p.is_dir()):
         total = 0.0
         for run in study.glob("*.nc"):
             with xr.open_dataset(run) as ds:
                 total += float(ds.attrs.get("wall_time_s", 0.0))
-        out[study.name] = round(total, 1)
+                commit = str(ds.attrs.get("git_commit", "unknown"))
+            commits[commit] = commits.get(commit, 0) + 1
+        seconds[study.name] = round(total, 1)
+    return seconds, commits
+
+
+def foreign_runs(root: Path, commits: dict, head: str) -> list[str]:
+    """The run files' code versions that are not HEAD's in what results depend on: a commit
+    with uncommitted changes ("-dirty"), an unknown one, or one whose result paths differ from
+    HEAD's (Snakemake reuses an existing run whatever code made it)."""
+    out = []
+    for commit in sorted(commits):
+        try:
+            same = not commit.endswith("-dirty") and commit != "unknown" and not changed_between(root, commit, head)
+        except subprocess.CalledProcessError:  # not a commit of this history
+            same = False
+        if not same:
+            out.append(commit)
     return out
 
 
 def changed_between(root: Path, since: str, head: str) -> list[str]:
     """The files under RESULT_PATHS that differ between two commits."""
-    return _git("diff", "--name-only", since, head, "--", *RESULT_PATHS, cwd=root).split()
+    return _git("diff", "--name-only", since, head, "--", *_PATHSPEC, cwd=root).split()
 
 
-def record(root: Path, paper: Path, results: Path, wall_seconds: float | None, since: str | None = None) -> dict:
+def record(root: Path, paper: Path, results: Path, wall_seconds: float | None, since: str | None = None,
+           dirty_start: bool = False) -> dict:
     """Write paper/provenance.json (atomically) and return it. ``since``: the commit the run
-    started at; the record is clean only if nothing results depend on changed since then either."""
+    started at; ``dirty_start``: the tree had uncommitted changes then. The record is clean only
+    if the tree was clean at both ends, nothing results depend on changed since ``since``, and
+    every run file was made by code equal to HEAD's in those paths."""
     from dlsm import _core
     from dlsm.atomic import write_text_atomic
 
     head, clean = tree_state(root)
     if since is not None and changed_between(root, since, head):
         clean = False  # commits during the run changed what its results depend on
+    seconds, commits = run_records(results)
+    foreign = foreign_runs(root, commits, head)
+    clean = clean and not dirty_start and not foreign
     prov = {
         "commit": head, "clean": clean, "config_hash": config_hash(root),
         "engine_build": str(_core.build_target),
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "machine": f"{platform.node()} ({platform.machine()}, {os.cpu_count()} cores)",
         "wall_seconds": wall_seconds,
-        "simulation_seconds": simulation_seconds(results),
+        "simulation_seconds": seconds,
+        "run_commits": commits,  # {git commit of the code that made the runs: runs}
+        "foreign_run_commits": foreign,
     }
     write_text_atomic(paper / PROVENANCE, json.dumps(prov, indent=1, sort_keys=True) + "\n")
     return prov
@@ -106,14 +137,16 @@ def status(root: Path, paper: Path) -> tuple[bool, list[str]]:
     head, clean = tree_state(root)
     lines = []
     if not prov.get("clean", False):
-        lines.append(f"paper/ was made from a tree with uncommitted changes at {prov['commit'][:10]}")
+        foreign = ", ".join(c[:16] for c in prov.get("foreign_run_commits") or [])
+        lines.append(f"paper/ is not one clean make paper of {prov['commit'][:10]}: uncommitted changes, commits "
+                     "during the run, or runs made by other code" + (f" ({foreign})" if foreign else ""))
     try:
-        log = _git("log", "--format=%h %s", f"{prov['commit']}..HEAD", "--", *RESULT_PATHS, cwd=root)
+        log = _git("log", "--format=%h %s", f"{prov['commit']}..HEAD", "--", *_PATHSPEC, cwd=root)
     except subprocess.CalledProcessError:
         return False, [f"stale: commit {prov['commit'][:10]} of {f} is not in this history"]
     for entry in filter(None, log.splitlines()):
         sha = entry.split()[0]
-        paths = _git("diff-tree", "--no-commit-id", "--name-only", "-r", sha, "--", *RESULT_PATHS, cwd=root).splitlines()
+        paths = _git("diff-tree", "--no-commit-id", "--name-only", "-r", sha, "--", *_PATHSPEC, cwd=root).splitlines()
         fed = sorted({feeds(p) for p in paths})
         lines.append(f"changed since: {entry[:100]}  -> {'; '.join(fed)}")
     if not clean:
@@ -156,6 +189,7 @@ def main(argv=None) -> int:
     ap.add_argument("--record", action="store_true", help="write paper/provenance.json")
     ap.add_argument("--wall-seconds", type=float, default=None)
     ap.add_argument("--since", default=None, help="with --record: the commit the run started at")
+    ap.add_argument("--dirty-start", action="store_true", help="with --record: the tree was not clean at the start")
     ap.add_argument("--check-clean", action="store_true",
                     help="exit 1 when files the results depend on have uncommitted changes (make paper's start)")
     a = ap.parse_args(argv)
@@ -170,7 +204,7 @@ def main(argv=None) -> int:
         print(head)
         return 0
     if a.record:
-        prov = record(root, Path(a.paper), Path(a.results), a.wall_seconds, a.since)
+        prov = record(root, Path(a.paper), Path(a.results), a.wall_seconds, a.since, a.dirty_start)
         print(f"recorded {Path(a.paper) / PROVENANCE}: {prov['commit'][:10]} clean={prov['clean']}")
         return 0
     current, lines = status(root, Path(a.paper))

@@ -53,9 +53,10 @@ def parse_log(text: str) -> list[dict]:
     return [j for j in jobs.values() if "end" in j]
 
 
-#: Where a job's first output names its study: runs/<study>/..., probes/<study>/...,
-#: air_entry/<study>/..., stages/<study>.csv, datasets/<study>.nc.
-_STUDY_OF_OUTPUT = re.compile(r"(?:^|/)(?:runs|probes|air_entry)/([^/]+)/|(?:^|/)(?:stages|datasets)/([^/]+)\.(?:csv|nc)$")
+#: Where a job's first output names its study: runs/<study>/..., metrics/<study>/... (an
+#: analyze job's first output), probes/<study>/..., air_entry/<study>/..., stages/<study>.csv,
+#: datasets/<study>.nc.
+_STUDY_OF_OUTPUT = re.compile(r"(?:^|/)(?:runs|metrics|probes|air_entry)/([^/]+)/|(?:^|/)(?:stages|datasets)/([^/]+)\.(?:csv|nc)$")
 
 
 def study_of(output: str) -> str | None:
