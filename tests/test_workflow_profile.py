@@ -72,3 +72,26 @@ def test_the_study_of_an_output():
     assert study_of("results/air_entry/bar/p0.json") == "bar"
     assert study_of("results/ci/metrics/conv_plate/spacing=0.004_seed=1.json") == "conv_plate"  # analyze_<study>
     assert study_of("paper/report.md") is None and study_of("results/sections/cost.md") is None
+
+
+def test_a_resumed_run_adds_its_invocations_without_the_pause_between():
+    """The same log read as two invocations an hour apart (the second's job ids reused): the wall
+    time is 40 s + 40 s, not the hour between, and every job counts once per invocation."""
+    later = LOG.replace("10:00:", "11:00:")
+    jobs = [{**j, "log": k} for k, text in enumerate((LOG, later)) for j in parse_log(text)]
+    res = profile(jobs, cores=2)
+    assert res["wall_s"] == 80 and res["busy_core_s"] == 2 * 60
+    assert res["idle_core_s"] == 2 * 80 - 120 and res["rules"]["simulate"]["n"] == 4
+    assert res["studies"]["a"]["simulate_s"] == 2 * 40
+
+
+def test_the_command_reads_several_logs(tmp_path, capsys):
+    import json
+
+    from dlsm.workflow.profile import main
+
+    first, second = tmp_path / "a.log", tmp_path / "b.log"
+    first.write_text(LOG)
+    second.write_text(LOG.replace("10:00:", "11:00:"))
+    assert main([str(first), str(second), "--cores", "2", "--root", str(tmp_path), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["wall_s"] == 80

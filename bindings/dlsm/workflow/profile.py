@@ -5,7 +5,11 @@ stores as ``wall_time_s``: start-up, imports, scene building, writing the NetCDF
 study the core-seconds of its simulations and of its other jobs (probes, air entry, analysis,
 stages).
 
-    python -m dlsm.workflow.profile .snakemake/log/<stamp>.snakemake.log --cores 2 [--json]
+    python -m dlsm.workflow.profile .snakemake/log/<stamp>.snakemake.log [more logs] --cores 2 [--json]
+
+Several logs are one run resumed over several invocations (a stopped ``make paper`` run again):
+their jobs are added up, and the wall time is the sum of each invocation's own, without the
+pauses between them.
 
 Snakemake writes a job's start as ``[date]`` then ``rule <name>:`` (or ``localrule``) with
 ``jobid:``, ``output:`` and optionally ``threads:`` lines, and its end as ``[date]`` then
@@ -105,9 +109,15 @@ def profile(jobs: list[dict], cores: int, run_walls: dict | None = None) -> dict
     """
     if not jobs:
         raise ValueError("profile: no finished job in the log")
-    t0 = min(j["start"] for j in jobs)
-    spans = [((j["start"] - t0).total_seconds(), (j["end"] - t0).total_seconds(), j["threads"]) for j in jobs]
-    wall = max(e for _, e, _ in spans)
+    # One invocation after another (a job's "log": its index in the logs read): each invocation's
+    # times count from its own first start, and its wall time follows the ones before it.
+    spans, wall = [], 0.0
+    for log in sorted({j.get("log", 0) for j in jobs}):
+        part = [j for j in jobs if j.get("log", 0) == log]
+        t0 = min(j["start"] for j in part)
+        spans += [(wall + (j["start"] - t0).total_seconds(), wall + (j["end"] - t0).total_seconds(), j["threads"])
+                  for j in part]
+        wall = max(e for _, e, _ in spans)
     busy = sum((e - s) * t for s, e, t in spans)
     # Cores in use over time (a step function): the last moment all cores stopped being busy
     # (ends sort before starts at the same second, so a job that follows another at once is no gap).
@@ -152,12 +162,13 @@ def run_walls_of(jobs: list[dict], root: Path) -> dict:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m dlsm.workflow.profile", description=__doc__.splitlines()[0])
-    p.add_argument("log", help="a Snakemake log (.snakemake/log/*.snakemake.log)")
+    p.add_argument("log", nargs="+", help="Snakemake logs (.snakemake/log/*.snakemake.log): one, or the "
+                   "invocations of one resumed run in order")
     p.add_argument("--cores", type=int, required=True, help="the cores the run was given")
     p.add_argument("--root", default=".", help="the run directory (for the simulate jobs' run files)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     args = p.parse_args(argv)
-    jobs = parse_log(Path(args.log).read_text())
+    jobs = [{**j, "log": k} for k, log in enumerate(args.log) for j in parse_log(Path(log).read_text())]
     res = profile(jobs, args.cores, run_walls_of(jobs, Path(args.root)))
     if args.json:
         print(json.dumps(res))
