@@ -68,11 +68,7 @@ def test_a_record_is_not_clean_when_commits_during_the_run_changed_the_code(tmp_
     assert prov["clean"] is False and json.loads((tmp_path / "paper" / "provenance.json").read_text()) == prov
 
 
-# paper/ as committed: until a make paper records its provenance, paper/ is the reproduction of
-# 2026-12-17 (C1-C9, no drying-process section) and this check is expected to fail; once a make
-# paper writes paper/provenance.json the marker falls away and the check holds paper/ to the code.
-@pytest.mark.xfail(not (ROOT / "paper" / ps.PROVENANCE).exists(), strict=True,
-                   reason="paper/ predates make paper's provenance record (written 2026-12-17); regenerate it")
+# paper/ as committed holds a row for every claim and a section for every study the code defines.
 def test_the_committed_paper_has_every_claim_and_section_the_code_defines():
     assert ps.missing_outputs(ROOT / "paper", *ps.code_claims_and_sections(ROOT)) == []
 
