@@ -152,7 +152,8 @@ def status(root: Path, paper: Path) -> tuple[bool, list[str]]:
     if not clean:
         lines.append("uncommitted changes under " + ", ".join(RESULT_PATHS))
     current = not lines
-    return current, ([f"current: paper/ is make paper of {head[:10]} ({prov['date']})"] if current else ["stale:"] + lines)
+    return current, ([f"current: paper/ is make paper of {str(prov['commit'])[:10]} ({prov['date']}); nothing that results "
+                      f"depend on has changed up to {head[:10]}"] if current else ["stale:"] + lines)
 
 
 def missing_outputs(paper: Path, claim_ids, section_titles) -> list[str]:
