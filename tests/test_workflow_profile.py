@@ -1,7 +1,7 @@
 """dlsm.workflow.profile on a crafted Snakemake log whose timings are known."""
 import pytest
 
-from dlsm.workflow.profile import parse_log, profile
+from dlsm.workflow.profile import parse_log, parse_logs, profile
 
 LOG = """
 [Thu Dec 17 10:00:00 2026]
@@ -78,7 +78,7 @@ def test_a_resumed_run_adds_its_invocations_without_the_pause_between():
     """The same log read as two invocations an hour apart (the second's job ids reused): the wall
     time is 40 s + 40 s, not the hour between, and every job counts once per invocation."""
     later = LOG.replace("10:00:", "11:00:")
-    jobs = [{**j, "log": k} for k, text in enumerate((LOG, later)) for j in parse_log(text)]
+    jobs = parse_logs((LOG, later))
     res = profile(jobs, cores=2)
     assert res["wall_s"] == 80 and res["busy_core_s"] == 2 * 60
     assert res["idle_core_s"] == 2 * 80 - 120 and res["rules"]["simulate"]["n"] == 4

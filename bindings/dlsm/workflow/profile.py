@@ -57,6 +57,12 @@ def parse_log(text: str) -> list[dict]:
     return [j for j in jobs.values() if "end" in j]
 
 
+def parse_logs(texts) -> list[dict]:
+    """parse_log of each invocation of one resumed run, in order; each job carries ``log``, its
+    invocation's index (job ids restart in every invocation)."""
+    return [{**j, "log": k} for k, text in enumerate(texts) for j in parse_log(text)]
+
+
 #: Where a job's first output names its study: runs/<study>/..., metrics/<study>/... (an
 #: analyze job's first output), probes/<study>/..., air_entry/<study>/..., stages/<study>.csv,
 #: datasets/<study>.nc.
@@ -168,7 +174,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--root", default=".", help="the run directory (for the simulate jobs' run files)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     args = p.parse_args(argv)
-    jobs = [{**j, "log": k} for k, log in enumerate(args.log) for j in parse_log(Path(log).read_text())]
+    jobs = parse_logs(Path(log).read_text() for log in args.log)
     res = profile(jobs, args.cores, run_walls_of(jobs, Path(args.root)))
     if args.json:
         print(json.dumps(res))
