@@ -49,7 +49,7 @@ studies:
     scene: config/scenes/plate_3d.yaml
     seeds: 4
   sizes:                      # Fig 11: particle size sweep on the plate (2D plan view). Five seeds:
-    scene: config/scenes/plate_2d.yaml   # Page's trend test over 4 spacings gives p = 5e-5 when all five
+    scene: config/scenes/plate_2d.yaml   # Page's trend test over 4 spacings gives p = 1.3e-7 when all five
     seeds: 5                             # agree (C6 is not testable; d = 1 mm costs 86 % of the study)
     sweep:
       geometry.spacing: [0.006, 0.003, 0.002, 0.001]

@@ -47,7 +47,8 @@ def draw_convergence_figure(result: dict, tolerance: float) -> Figure:
             ax.minorticks_off()
             ax.set_xlabel("particle spacing d (mm)")
             ax.set_ylabel(metric, fontsize=8)
-            ax.set_title(f"{scene}: {metric}\nchange at the finest d: {', '.join(changes)}", fontsize=8)
+            # one line per law: side by side they run into the next panel's title
+            ax.set_title(f"{scene}: {metric}\nchange at the finest d:\n" + "\n".join(changes), fontsize=8)
     if scenes and metrics:
         fig.legend(handles=axes[0, 0].get_legend_handles_labels()[0], loc="outside lower center", ncols=2,
                    fontsize=8)

@@ -110,6 +110,9 @@ def usable_range_text(result: dict, tolerance: float, usable_max: float, default
     on :func:`usable_range`): each metric's spread there and the default zeta's deviation from the
     mean over those levels, so that no level outside the range drags the reference."""
     z = list(result["zeta"])
+    if len(z) < 2:
+        return (f"Over the dampings the crack studies can use (zeta <= {usable_max:g}) the study ran "
+                f"{'one level' if z else 'no level'}{f' (zeta = {z[0]:g})' if z else ''}: nothing to compare there.")
     parts, at_default = [], []
     for m, r in result["metrics"].items():
         parts.append(f"{m} up to {100 * r['max_deviation']:.1f} %")

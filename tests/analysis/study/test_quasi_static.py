@@ -66,3 +66,13 @@ def test_one_level_outside_the_usable_range_does_not_drag_the_reference():
     assert "zeta <= 1" in text and "within 5 % at every level" in text
     assert "The default zeta = 0.5 deviates from that mean by net_n_segments +0.0 %" in text
     assert "is not among the levels run" in usable_range_text(usable, 0.05, 1.0, 0.3)
+
+
+def test_one_usable_level_has_nothing_to_compare():
+    """The reduced workflow runs zeta = 0.25 and 2 only: one level within zeta <= 1, no verdict."""
+    from dlsm.analysis.study.quasi_static import usable_range, usable_range_text
+
+    ds = crafted("damping_ratio", [0.25, 2.0], 2, net_n_segments=np.array([[20.0, 22.0], [14.0, 15.0]]))
+    usable = damping_dependence(usable_range(ds, 1.0), ["net_n_segments"], 0.05)
+    text = usable_range_text(usable, 0.05, 1.0, 0.5)
+    assert "one level (zeta = 0.25): nothing to compare there" in text and "within 5 %" not in text
