@@ -269,6 +269,26 @@ studies:
     set: {geometry.length: 0.1, geometry.width: 0.1}
     sweep:
       geometry.spacing: [0.004, 0.002828, 0.002, 0.001414, 0.001]
+  # C8's controls (reported beside the law, not decided on): the law with air entry off (an
+  # air-entry stress no bond reaches, so only springs could fail; two seeds: whether anything
+  # cracks at any d), and the law in the drying-process model (the moisture field and the van
+  # Genuchten air entry on the random field's ranks).
+  conv_plate_no_air_entry:
+    scene: config/scenes/plate_2d.yaml
+    seeds: 2
+    set: {geometry.length: 0.1, geometry.width: 0.1, material.failure_law: softening,
+          material.fracture_energy: 1.0, heterogeneity.correlation_length: 0.01, material.air_entry_stress: 1.0e+12}
+    sweep:
+      geometry.spacing: [0.004, 0.002828, 0.002, 0.001414, 0.001]
+  conv_plate_process:
+    scene: config/scenes/plate_2d.yaml
+    seeds: 8
+    set: {geometry.length: 0.1, geometry.width: 0.1, material.failure_law: softening,
+          material.fracture_energy: 1.0, heterogeneity.correlation_length: 0.01, heterogeneity.air_entry: van_genuchten,
+          drying.field.diffusivity: 9.0e-8, drying.field.evaporation_rate: 2.3e-8, drying.field.duration: 126000.0,
+          drying.field.crack_faces: true}
+    sweep:
+      geometry.spacing: [0.004, 0.002828, 0.002, 0.001414, 0.001]
 
 # Which study feeds which paper figure.
 paper:
@@ -378,12 +398,13 @@ quasi_static:
   usable_max: 1.0
 
 # The convergence study (figure convergence, claim C8): per scene the study in the fracture-energy
-# law and its paper-mode twin, swept in geometry.spacing. C8 holds when every metric of the law
-# changes by at most `tolerance` (relative) between the two finest spacings in every scene.
+# law and its paper-mode twin, swept in geometry.spacing, and optionally controls beside them
+# (no_air_entry, process: reported, not decided). C8 holds when every metric of the law changes by
+# at most `tolerance` (relative) between the two finest spacings in every scene.
 convergence:
   scenes:
     bar: {law: conv_bar, paper: conv_bar_paper}
-    plate: {law: conv_plate, paper: conv_plate_paper}
+    plate: {law: conv_plate, paper: conv_plate_paper, no_air_entry: conv_plate_no_air_entry, process: conv_plate_process}
   metrics: [net_density_per_m, net_n_segments, net_cif, net_mean_width_m, dissipated_per_crack_area_J_m2]
   tolerance: 0.10
 

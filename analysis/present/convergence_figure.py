@@ -8,10 +8,13 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from dlsm.analysis.present.figure_io import save_figure
+from dlsm.analysis.study.convergence import MODE_LABELS
 
 MM = 1e3
-STYLE = {"law": ("o-", "C0", "fracture-energy law (softening, random field)"),
-         "paper": ("s--", "C3", "paper mode (brittle, white noise)")}
+STYLE = {mode: (fmt, color, MODE_LABELS[mode] + detail) for mode, fmt, color, detail in
+         (("law", "o-", "C0", " (softening, random field)"), ("paper", "s--", "C3", " (brittle, white noise)"),
+          ("no_air_entry", "^:", "C2", " (only springs fail)"),
+          ("process", "D-.", "C1", " (moisture field, van Genuchten air entry)"))}
 
 
 def convergence_figure(result: dict, out_stem, tolerance: float) -> list[Path]:
@@ -50,8 +53,11 @@ def draw_convergence_figure(result: dict, tolerance: float) -> Figure:
             # one line per law: side by side they run into the next panel's title
             ax.set_title(f"{scene}: {metric}\nchange at the finest d:\n" + "\n".join(changes), fontsize=8)
     if scenes and metrics:
-        fig.legend(handles=axes[0, 0].get_legend_handles_labels()[0], loc="outside lower center", ncols=2,
-                   fontsize=8)
+        handles = {}  # every mode once, whichever scene has it (the controls run on one scene)
+        for ax in axes.flat:
+            for h, label in zip(*ax.get_legend_handles_labels()):
+                handles.setdefault(label, h)
+        fig.legend(handles=list(handles.values()), loc="outside lower center", ncols=2, fontsize=8)
     fig.suptitle(f"Convergence with the particle spacing (C8: the 95 % interval of the law's change between the two "
                  f"finest d within +-{100 * tolerance:g} %); mean and 95 % CI over seeds", fontsize=10)
     return fig

@@ -18,8 +18,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
+import numpy as np
 import yaml
 
+from dlsm.analysis.study.convergence import MODE_LABELS
 from dlsm.atomic import write_text_atomic
 
 #: Title of every section, by its name (the config key that configures it); the generic sections
@@ -171,6 +173,10 @@ def convergence_lines(result: dict, tolerance: float) -> list[str]:
     rows = []
     for scene, laws in result.items():
         for law, per in laws.items():
+            if per and all(np.all(np.asarray(r["mean"]) == 0) for r in per.values()):
+                runs = int(np.sum(next(iter(per.values()))["n"]))
+                rows.append(f"- {scene}, {MODE_LABELS[law]}: no crack at any spacing ({runs} runs)")
+                continue
             cells = []
             for metric, r in per.items():
                 d = r["coarsest_within"]
@@ -180,7 +186,7 @@ def convergence_lines(result: dict, tolerance: float) -> list[str]:
                     continue
                 cells.append(f"{metric}: " + ("none" if not math.isfinite(d) or d <= finest
                                               else f"{d * 1e3:g} mm"))
-            rows.append(f"- {scene}, {'fracture-energy law' if law == 'law' else 'paper mode'}: " + "; ".join(cells))
+            rows.append(f"- {scene}, {MODE_LABELS[law]}: " + "; ".join(cells))
     return lines + rows
 
 

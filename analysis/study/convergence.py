@@ -3,7 +3,9 @@
 A result is a property of the soil only if it stops changing as the lattice is refined. Each scene
 of the convergence study runs at several spacings in the fracture-energy law (softening springs, a
 random field of weak bonds with a length in metres) and in paper mode (brittle springs, bond-scale
-white noise), with the same seeds. :func:`convergence` gives, per scene, law and metric, the mean
+white noise), with the same seeds; a scene may add controls beside the law (``CONTROLS``: air entry
+switched off, or the drying-process model), reported with the law and not decided on.
+:func:`convergence` gives, per scene, law and metric, the mean
 and 95 % CI at each d, the relative change between the two finest spacings, and the coarsest d
 whose mean is within the tolerance of the finest (the cheapest spacing that statistic allows).
 
@@ -25,6 +27,11 @@ from dlsm.analysis.study.statistics import (equivalence_verdict, mean_confidence
 from dlsm.dataset import load_run
 
 DISSIPATED = "dissipated_per_crack_area_J_m2"
+DECIDED = "law"  # the mode C8 decides on; "paper" is reported beside it
+CONTROLS = ("no_air_entry", "process")  # the law with air entry off; the law in the drying-process model
+MODES = (DECIDED, "paper", *CONTROLS)
+MODE_LABELS = {"law": "fracture-energy law", "paper": "paper mode", "no_air_entry": "the law with air entry off",
+               "process": "the law in the drying-process model"}
 
 
 def _dissipated_per_crack_area(ds: xr.Dataset) -> np.ndarray:
@@ -124,7 +131,8 @@ def convergence(datasets: dict, scenes: dict, metrics, tolerance: float) -> dict
     datasets : dict of str -> xarray.Dataset
         Study datasets by study name (dims (spacing, seed)).
     scenes : dict
-        Scene name -> {"law": study, "paper": study} (the workflow config's ``convergence.scenes``).
+        Scene name -> {"law": study, "paper": study} and optionally the controls of ``CONTROLS``
+        (the workflow config's ``convergence.scenes``).
     metrics : sequence of str
         Dataset variables (or ``dissipated_per_crack_area_J_m2``).
     tolerance : float
@@ -133,17 +141,18 @@ def convergence(datasets: dict, scenes: dict, metrics, tolerance: float) -> dict
     Returns
     -------
     dict
-        scene -> law ("law", "paper") -> metric -> :func:`metric_convergence`; missing studies are
-        left out.
+        scene -> mode (``MODES``: "law", "paper", a control) -> metric -> :func:`metric_convergence`;
+        missing studies are left out. Every mode's verdicts use the family of the law's intervals
+        (scenes x metrics), the ones C8 decides on together.
     """
     out = {}
+    family = len(scenes) * len(metrics)
     for scene, pair in scenes.items():
-        for law in ("law", "paper"):
-            ds = datasets.get(pair[law])
+        for law in MODES:
+            ds = datasets.get(pair.get(law))
             if ds is None:
                 continue
             d = np.asarray(ds[study_param_dim(ds)].values, dtype=np.float64)
-            family = len(scenes) * len(metrics)  # the law's intervals C8 decides on together
             out.setdefault(scene, {})[law] = {m: metric_convergence(d, metric_grid(ds, m), tolerance, family)
                                               for m in metrics}
     return out

@@ -156,8 +156,10 @@ properties:
           additionalProperties: false
           required: [law, paper]
           properties:
-            law: {type: string}
-            paper: {type: string}
+            law: {type: string, description: the fracture-energy law's study (C8 decides on it)}
+            paper: {type: string, description: paper mode's study (reported beside)}
+            no_air_entry: {type: string, description: "control: the law with air entry off"}
+            process: {type: string, description: "control: the law in the drying-process model"}
       metrics: {type: array, items: {type: string}, minItems: 1}
       tolerance: {type: number, exclusiveMinimum: 0}
   extra:

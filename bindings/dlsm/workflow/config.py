@@ -114,8 +114,8 @@ def check_config(config: dict, root: str | Path = ".") -> None:
             + list(config.get("extra") or []))
     if config.get("quasi_static"):
         uses.append(config["quasi_static"].get("study"))
-    for pair in ((config.get("convergence") or {}).get("scenes") or {}).values():
-        uses += [pair.get("law"), pair.get("paper")]
+    for modes in ((config.get("convergence") or {}).get("scenes") or {}).values():
+        uses += list(modes.values())  # law, paper and any controls
     uses += list(config.get("air_entry_margin") or [])
     uses += [entry.get("study") for entry in config.get("boundary_conditions") or []]
     size = config.get("particle_size") or {}
@@ -168,7 +168,9 @@ def only_active(config: dict) -> dict:
     qs = config.get("quasi_static") or {}
     out["quasi_static"] = qs if qs and ok(qs.get("study")) else None
     conv = config.get("convergence") or {}
-    scenes = {k: v for k, v in (conv.get("scenes") or {}).items() if ok(v.get("law"), v.get("paper"))}
+    # a scene needs its law and paper mode; a control whose study is not active is left out
+    scenes = {k: {m: s for m, s in v.items() if ok(s)} for k, v in (conv.get("scenes") or {}).items()
+              if ok(v.get("law"), v.get("paper"))}
     out["convergence"] = {**conv, "scenes": scenes} if scenes else None
     orient = config.get("orientation") or {}
     out["orientation"] = (orient if orient and ok(*(orient.get("studies") or []), orient.get("packing_study"))

@@ -114,3 +114,35 @@ def test_observed_order_and_richardson_limit_of_a_second_order_sequence():
     assert p == pytest.approx(2.0) and limit == pytest.approx(10.0)
     assert np.isnan(observed_order(h, [10.0, 11.0, 11.5])[0])
     assert np.isnan(observed_order([1.0, 2.0, 3.0], [1.0, 2.0, 4.0])[0])  # not a constant ratio
+
+
+def test_controls_are_reported_beside_the_law_and_do_not_decide_c8():
+    """A control (air entry off, the drying-process model) that grows like paper mode is reported
+    with its own change, drawn and listed, while C8 reads the law alone; the law's family of
+    intervals stays scenes x metrics."""
+    datasets, scenes = _studies()
+    scenes["bar"] = {**scenes["bar"], "no_air_entry": "bar_paper", "process": "bar_law"}
+    res = convergence(datasets, scenes, ["net_density_per_m"], 0.10)
+    assert set(res["bar"]) == {"law", "paper", "no_air_entry", "process"}
+    assert res["bar"]["no_air_entry"]["net_density_per_m"]["change_finest"] == pytest.approx(0.5)
+    alone = convergence(datasets, {"bar": {"law": "bar_law", "paper": "bar_paper"}}, ["net_density_per_m"], 0.10)
+    assert evaluate_claims(None, None, None, None, convergence=res, convergence_tolerance=0.10)[7] == \
+        evaluate_claims(None, None, None, None, convergence=alone, convergence_tolerance=0.10)[7]
+    title = draw_convergence_figure(res, 0.10).axes[0].get_title()
+    assert "no_air_entry 50 %" in title and "process 5 %" in title
+    from dlsm.analysis.present.sections import convergence_lines
+    lines = convergence_lines(res, 0.10)
+    assert "- bar, the law with air entry off: net_density_per_m: none" in lines
+    assert "- bar, the law in the drying-process model: net_density_per_m: 2 mm" in lines
+
+
+def test_a_control_without_any_crack_says_so_instead_of_n_a():
+    """Air entry off in this model: no spring fails at any spacing (measured, docs/claims.md); the
+    section says 'no crack at any spacing' with the runs behind it, not a row of n/a."""
+    from dlsm.analysis.present.sections import convergence_lines
+
+    datasets, scenes = _studies()
+    datasets["none"] = crafted("spacing", D, 2, net_density_per_m=np.zeros((3, 2)))
+    scenes["bar"] = {**scenes["bar"], "no_air_entry": "none"}
+    lines = convergence_lines(convergence(datasets, scenes, ["net_density_per_m"], 0.10), 0.10)
+    assert "- bar, the law with air entry off: no crack at any spacing (6 runs)" in lines
