@@ -25,6 +25,7 @@ RUN_METRIC_UNITS: dict[str, tuple[str, str]] = {
     "n_particles": ("1", "particles"),
     "total_steps": ("1", "explicit steps of the run"),
     "held_steps": ("1", "steps in which the drying clock stood still (drying hold)"),
+    "paper_air_entry": ("1", "1: the paper's two-valued air entry, switched on (the scope of C7); 0: drawn or off"),
     "first_crack_corner_distance": ("1", "first crack to the nearest plan corner / half the diagonal (claim C5)"),
     "run_path": ("", "the run's NetCDF file ('' where no run)"),
     "avalanche_share": ("1", "largest share of the spring failures at one value of the drying clock (one cascade)"),
@@ -143,12 +144,25 @@ def orientation_metrics(paths) -> dict:
     return out
 
 
+def paper_air_entry(attrs) -> float:
+    """1 when the run uses the paper's air entry, the scope of C7: two values (the weak fraction at
+    kappa sigma_s*, the rest at sigma_s*) with air entry on (sigma_s* below E: a stress a drying soil
+    can reach); 0 for air entry drawn from a retention curve or switched off; NaN without the
+    scene's attributes."""
+    if "scene.heterogeneity.air_entry" not in attrs:
+        return float("nan")
+    two_valued = attrs["scene.heterogeneity.air_entry"] == "two_valued"
+    on = float(attrs["scene.material.air_entry_stress"]) < float(attrs["scene.material.E"])
+    return float(two_valued and on)
+
+
 def analyze_run(path, crack_network_settings: dict | None = None) -> dict:
     """All crack metrics of a run plus its drying-curve error and cost.
 
     Extra keys: the crack network (``net_*``, network_metrics), ``crack_length_mean_m`` (graph crack length per crack, C3), ``shrinkage_error_max``
     (max |strain_length - eps_s| over the time series, C1), ``n_broken_final``, ``wall_time_s``,
     ``n_particles``, ``total_steps``, ``held_steps`` (steps the drying clock stood still),
+    ``paper_air_entry`` (:func:`paper_air_entry`),
     ``first_crack_corner_distance`` (distance of the first crack to the nearest corner of the plan,
     over half the diagonal; C5).
     """
@@ -165,6 +179,7 @@ def analyze_run(path, crack_network_settings: dict | None = None) -> dict:
     m["n_particles"] = int(ds.attrs["n_particles"])
     m["total_steps"] = int(ds.attrs["total_steps"])
     m["held_steps"] = int(ds.attrs.get("held_steps", 0))
+    m["paper_air_entry"] = paper_air_entry(ds.attrs)
     lx, ly = a["domain"]
     fx, fy = m.get("first_crack_x_m", np.nan), m.get("first_crack_y_m", np.nan)
     corners = np.array([[0, 0], [lx, 0], [0, ly], [lx, ly]])

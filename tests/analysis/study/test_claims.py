@@ -260,6 +260,23 @@ def test_c7_spring_failure_before_air_entry_does_not_hold(data):
     row = evaluate_claims(None, None, None, None, all_datasets=[good, bad])[6]
     assert row["holds"] is False and row["n_runs_violating"] == 1
     assert evaluate_claims(None, None, bad, None)[6]["holds"] is False
+    # Out of scope (air entry drawn from a retention curve, or off): counted in the text, not decided.
+    drawn = bad.assign(paper_air_entry=(bad.graph_n_broken_bonds.dims, [[0.0]]))
+    row = evaluate_claims(None, None, None, None, all_datasets=[good, drawn])[6]
+    assert row["holds"] is True and row["n_runs_outside_scope"] == 1 and row["n_runs_violating_outside_scope"] == 1
+    assert "1 with a spring broken while its water bond was intact" in row["measured"]
+    assert evaluate_claims(None, None, None, None, all_datasets=[drawn])[6]["holds"] is None
+
+
+def test_paper_air_entry_is_c7_scope():
+    from dlsm.analysis.measure.run_metrics import paper_air_entry
+
+    paper = {"scene.heterogeneity.air_entry": "two_valued", "scene.material.air_entry_stress": 5.07e3,
+             "scene.material.E": 9.55e4}
+    assert paper_air_entry(paper) == 1.0
+    assert paper_air_entry({**paper, "scene.heterogeneity.air_entry": "van_genuchten"}) == 0.0
+    assert paper_air_entry({**paper, "scene.material.air_entry_stress": 1e12}) == 0.0  # air entry off
+    assert np.isnan(paper_air_entry({}))
 
 
 def test_write_claims_csv(claims, tmp_path):
