@@ -61,11 +61,14 @@ ceiling: test-cpp
 
 # Both resume where they stopped when run again, after a hard kill too (workflow/run_resumable.sh).
 # paper/ is one make paper of one commit: a tree with uncommitted changes to what the results
-# depend on is refused (ALLOW_DIRTY=1 runs it anyway, and provenance.json says so).
+# depend on is refused (ALLOW_DIRTY=1 runs it anyway, and provenance.json says so). Run files made
+# by other simulation code are removed first; all analysis reruns when any code it depends on
+# changed (dlsm.workflow.code_version), the simulations only when theirs did.
 paper: setup
 	dirty=; $(PY) -m dlsm.workflow.paper_status --check-clean > /dev/null || \
 	  { [ "$(ALLOW_DIRTY)" = 1 ] && dirty=--dirty-start; } || exit 1; \
 	start=$$(date +%s); commit=$$(git rev-parse HEAD); \
+	  $(PY) -m dlsm.workflow.paper_status --remove-stale-runs && \
 	  PATH=$(abspath $(VENV))/bin:$$PATH workflow/run_resumable.sh --cores $(JOBS) && \
 	  $(PY) -m dlsm.workflow.paper_status --record --since $$commit $$dirty --wall-seconds $$(( $$(date +%s) - start ))
 

@@ -117,3 +117,42 @@ def test_the_provenance_tools_are_not_what_results_depend_on():
                              capture_output=True, text=True, check=True).stdout.split()
     assert set(ps.changed_between(ROOT, commit + "^", commit)) == {
         p for p in touched if p.split("/")[0] in ps.RESULT_PATHS and p not in ps.NOT_RESULTS}
+
+
+def _commit_touching(path):
+    return subprocess.run(["git", "log", "--format=%H", "-n", "1", "--", path], cwd=ROOT, capture_output=True,
+                          text=True, check=True).stdout.strip()
+
+
+def test_runs_are_reused_across_changes_a_simulation_does_not_depend_on(tmp_path):
+    """A commit that changed the analysis only (C7's scope, 7a50427) leaves its parent's runs
+    reusable; one that changed the engine (the moisture field) does not; nor does a dirty tree."""
+    analysis_only = "7a50427"
+    assert ps.run_commit_reusable(ROOT, analysis_only + "^", analysis_only)
+    engine = _commit_touching("core/src/moisture.cpp")
+    assert not ps.run_commit_reusable(ROOT, engine + "^", engine)
+    assert not ps.run_commit_reusable(ROOT, analysis_only + "-dirty", analysis_only)
+    assert not ps.run_commit_reusable(ROOT, "unknown", analysis_only)
+    assert not ps.run_commit_reusable(ROOT, "0" * 40, analysis_only)  # not in this history
+
+
+def test_make_paper_removes_only_the_runs_head_would_not_make(tmp_path):
+    head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True,
+                          check=True).stdout.strip()
+    engine = _commit_touching("core/src/moisture.cpp")
+    results = tmp_path / "results"
+    keep = results / "runs" / "bar" / "a.nc"
+    _run_file(keep, head)
+    stale = [results / "runs" / "bar" / "b.nc", results / "runs" / "plate" / "c.nc"]
+    _run_file(stale[0], engine + "^")
+    _run_file(stale[1], head + "-dirty")
+    assert sorted(ps.remove_stale_runs(ROOT, results)) == sorted(stale)
+    assert keep.exists() and not any(p.exists() for p in stale)
+
+
+def test_what_a_change_feeds():
+    assert ps.feeds("core/src/moisture.cpp") == ps.feeds("config/scenes/plate_2d.yaml") == ps.FEEDS[0]
+    assert ps.feeds("bindings/dlsm/simulation.py") == ps.FEEDS[0]
+    assert ps.feeds("config/config.yaml") == ps.FEEDS[1]
+    assert ps.feeds("analysis/study/claims/c07_spring_after_water.py") == ps.FEEDS[2]
+    assert ps.feeds("bindings/dlsm/workflow/config.py") == ps.feeds("workflow/rules/report.smk") == ps.FEEDS[2]

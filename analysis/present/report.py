@@ -163,7 +163,14 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
     lines = ["# Reproduction report: desiccation cracking with the DLSM", ""]
     lines += ["## How this report was made", ""]
     studies = ", ".join(f"{key} (study {ds.attrs.get('study', key)})" for key, ds in datasets.items())
-    lines += [f"- git commit: {', '.join(commits) if commits else 'unknown'}", f"- date: {date}",
+    from dlsm.provenance import git_commit
+
+    # The analysis reruns at every change to the code results depend on; a run is reused while
+    # the code a simulation depends on is unchanged (dlsm.workflow.code_version).
+    lines += [f"- analysis, figures and this report: git commit {git_commit()}",
+              f"- simulations: git commit {', '.join(commits) if commits else 'unknown'} (the commits that made the "
+              "runs, each equal to the report's in what a simulation depends on when paper/provenance.json says "
+              "clean)", f"- date: {date}",
               f"- datasets: {studies or '(none)'}", ""]
     if notes.get("crack_metrics"):
         lines += [str(notes["crack_metrics"]), ""]

@@ -7,6 +7,7 @@ rule air_entry_margin:
     output:
         f"{RESULTS}/air_entry/{{study}}/{{point}}.json",
     params:
+        code=SIMULATION_CODE,
         case=lambda wc: points_of(wc.study)[wc.point],
         overrides=lambda wc: points_of(wc.study)[wc.point].overrides,
     threads: config["threads"]

@@ -6,6 +6,7 @@ rule boundary_conditions:
         figure=multiext(f"{FIGS}/boundary_conditions", ".pdf", ".png"),
         section=f"{RESULTS}/sections/boundary_conditions.md",
     params:
+        code=RESULTS_CODE,
         entries=lambda wc: [dict(e) for e in config["boundary_conditions"]],
     log:
         f"{RESULTS}/logs/boundary_conditions.log",

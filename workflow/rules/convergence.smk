@@ -8,6 +8,7 @@ rule convergence:
         table=os.path.join(os.path.dirname(config["report"]), "convergence.csv"),
         section=f"{RESULTS}/sections/convergence.md",
     params:
+        code=RESULTS_CODE,
         convergence=config.get("convergence"),
     log:
         f"{RESULTS}/logs/convergence.log",

@@ -5,6 +5,8 @@ rule drying_stages:
         table=stage_tables(),
     output:
         table=os.path.join(os.path.dirname(config["report"]), "drying_stages.csv"),
+    params:
+        code=RESULTS_CODE,
     log:
         f"{RESULTS}/logs/drying_stages.log",
     run:
@@ -25,6 +27,7 @@ rule study_stages:
     wildcard_constraints:
         study="|".join(stage_studies()) or "none",
     params:
+        code=RESULTS_CODE,
         crack_network=(config.get("crack_network") or {}),
     log:
         f"{RESULTS}/logs/stages/{{study}}.log",
@@ -44,6 +47,7 @@ rule experiments_figure:
     output:
         figure=multiext(f"{FIGS}/experiments", ".pdf", ".png"),
     params:
+        code=RESULTS_CODE,
         claims=config.get("claims") or {},
         thickness_series=config.get("thickness_series") or [],
         scenes=lambda wc: {s: config["studies"][s] for s in thickness_series_studies()},

@@ -8,6 +8,8 @@ rule fig03:
         runs=lambda wc: runs_of(PAPER["fig03"]),
     output:
         multiext(f"{FIGS}/fig03", ".pdf", ".png"),
+    params:
+        code=RESULTS_CODE,
     log:
         f"{RESULTS}/logs/fig03.log",
     script:
@@ -20,6 +22,8 @@ rule fig08:
         runs=lambda wc: runs_of(PAPER["fig08"])[:1],
     output:
         multiext(f"{FIGS}/fig08", ".pdf", ".png"),
+    params:
+        code=RESULTS_CODE,
     log:
         f"{RESULTS}/logs/fig08.log",
     script:
@@ -34,6 +38,7 @@ rule fig09:
     output:
         multiext(f"{FIGS}/fig09", ".pdf", ".png"),
     params:
+        code=RESULTS_CODE,
         values=lambda wc: list(runs_of(PAPER["fig09"]).keys()),
     log:
         f"{RESULTS}/logs/fig09.log",
@@ -49,6 +54,8 @@ rule fig10:
         control=lambda wc: control_datasets("fig10"),
     output:
         multiext(f"{FIGS}/fig10", ".pdf", ".png"),
+    params:
+        code=RESULTS_CODE,
     log:
         f"{RESULTS}/logs/fig10.log",
     script:
@@ -64,6 +71,7 @@ rule fig11:
     output:
         multiext(f"{FIGS}/fig11", ".pdf", ".png"),
     params:
+        code=RESULTS_CODE,
         values=lambda wc: list(runs_of(PAPER["fig11"]).keys()),
     log:
         f"{RESULTS}/logs/fig11.log",
@@ -77,6 +85,8 @@ rule sweep_figure:
         dataset=f"{RESULTS}/datasets/{{study}}.nc",
     output:
         multiext(f"{FIGS}/sweep_{{study}}", ".pdf", ".png"),
+    params:
+        code=RESULTS_CODE,
     log:
         f"{RESULTS}/logs/sweep_{{study}}.log",
     script:

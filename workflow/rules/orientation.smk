@@ -7,6 +7,7 @@ rule orientation:
         table=os.path.join(os.path.dirname(config["report"]), "orientation.csv"),
         section=f"{RESULTS}/sections/orientation.md",
     params:
+        code=RESULTS_CODE,
         orientation=config.get("orientation"),
         scenes=lambda wc: {s: config["studies"][s] for s in config["orientation"]["studies"]},
     log:

@@ -7,6 +7,7 @@ rule particle_size:
         figure=multiext(f"{FIGS}/particle_size", ".pdf", ".png"),
         section=f"{RESULTS}/sections/particle_size.md",
     params:
+        code=RESULTS_CODE,
         metrics=lambda wc: list(config["particle_size"]["metrics"]),
     log:
         f"{RESULTS}/logs/particle_size.log",

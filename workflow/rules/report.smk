@@ -12,6 +12,7 @@ rule report_section:
     wildcard_constraints:
         section="|".join(sorted(set(config.get("report_sections") or ["none"]) - STUDY_SECTIONS)) or "none",
     params:
+        code=RESULTS_CODE,
         block=lambda wc: config.get(wc.section),
         scenes=lambda wc: {s: config["studies"][s] for s in section_studies(wc.section)},
     log:
@@ -30,6 +31,7 @@ rule claims:
         csv=CLAIMS_CSV,
         rows=f"{RESULTS}/claims.json",
     params:
+        code=RESULTS_CODE,
         paper=config["paper"],
         controls=config.get("controls") or {},
         claims=config.get("claims") or {},
@@ -56,6 +58,7 @@ rule claims_fresh:
         csv=os.path.join(os.path.dirname(config["report"]), "claims_fresh_seeds.csv"),
         rows=f"{RESULTS}/claims_fresh.json",
     params:
+        code=RESULTS_CODE,
         paper=with_fresh_studies(config["paper"], FRESH_TWINS),
         controls=with_fresh_studies(config.get("controls") or {}, FRESH_TWINS),
         claims=config.get("claims") or {},
@@ -85,6 +88,7 @@ rule report:
     output:
         report=config["report"],
     params:
+        code=RESULTS_CODE,
         paper=config["paper"],
         studies=config["studies"],
     log:

@@ -7,6 +7,7 @@ rule probe:
     output:
         f"{RESULTS}/probes/{{study}}/{{point}}.json",
     params:
+        code=SIMULATION_CODE,
         case=lambda wc: points_of(wc.study)[wc.point],
         # Snakemake tracks only params of builtin types (not the Case): the overrides dict makes
         # a changed study rerun its probes.
@@ -31,6 +32,7 @@ rule speed_error:
         figure=multiext(f"{FIGS}/speed_error", ".pdf", ".png"),
         section=f"{RESULTS}/sections/speed_error.md",
     params:
+        code=RESULTS_CODE,
         references=(config.get("speed_error") or {}),
         paper=config["paper"],
         scenes=lambda wc: {config["paper"][f]: config["studies"][config["paper"][f]] for f in ("fig03", "fig09")},
@@ -52,6 +54,7 @@ rule simplifications:
         table=os.path.join(os.path.dirname(config["report"]), "simplifications.csv"),
         section=f"{RESULTS}/sections/simplifications.md",
     params:
+        code=SIMULATION_CODE,
         overrides=lambda wc: {
             **(config["studies"][config["paper"]["fig09"]].get("set") or {}),
             "heterogeneity.random_ratio": 0.1,

@@ -4,7 +4,7 @@
 was clean in what results depend on (:data:`RESULT_PATHS`), the config's hash, the engine build,
 date, machine, wall time and each study's simulation seconds. ``status`` (``make paper-status``)
 reads it back and lists the commits since that changed what the results depend on, with the
-outputs each feeds (:data:`FEEDS`).
+outputs each feeds (:func:`feeds`).
 
     python -m dlsm.workflow.paper_status            # is paper/ current?
     python -m dlsm.workflow.paper_status --record --wall-seconds 3456
@@ -21,20 +21,16 @@ import subprocess
 import sys
 from pathlib import Path
 
-#: What the results depend on (paths in the repository).
-RESULT_PATHS = ("core", "bindings", "analysis", "workflow", "config", "CMakeLists.txt", "pyproject.toml")
-#: Files under RESULT_PATHS that no result depends on: the tools that read the results' provenance
-#: and timing (a change to them must not make paper/ stale).
-NOT_RESULTS = ("bindings/dlsm/workflow/paper_status.py", "bindings/dlsm/workflow/profile.py")
-#: RESULT_PATHS less NOT_RESULTS, as git pathspecs.
-_PATHSPEC = (*RESULT_PATHS, *(f":(exclude){p}" for p in NOT_RESULTS))
-#: Which outputs of paper/ a change under each path feeds (first match wins).
-FEEDS = (
-    ("analysis/present", "report and figures (no simulation reruns)"),
-    ("analysis", "metrics, claims, report and figures"),
-    ("config", "the runs of the studies whose settings changed, and everything after them"),
-    ("", "every simulation and everything after it"),
-)
+from .code_version import NOT_RESULTS, NOT_SIMULATION, RESULT_PATHS, SIMULATION_PATHS, pathspec
+
+_PATHSPEC = pathspec(RESULT_PATHS, NOT_RESULTS)
+_SIMULATION_PATHSPEC = pathspec(SIMULATION_PATHS, NOT_SIMULATION)
+#: What a change feeds: under SIMULATION_PATHS (less NOT_SIMULATION) every simulation; in the
+#: config, the runs of the studies whose settings changed; elsewhere the analysis only. Any change
+#: reruns all analysis (code_version.RESULTS_CODE).
+FEEDS = ("every simulation and everything after it",
+         "the runs of the studies whose settings changed, and all analysis",
+         "all analysis: metrics, claims, report and figures (no simulation reruns)")
 PROVENANCE = "provenance.json"
 
 
@@ -73,24 +69,45 @@ def run_records(results: Path) -> tuple[dict, dict]:
     return seconds, commits
 
 
+def run_commit_reusable(root: Path, commit: str, head: str) -> bool:
+    """Whether a run file made by ``commit`` is what HEAD would make: a commit of this history,
+    without uncommitted changes, equal to HEAD in what a simulation depends on
+    (code_version.SIMULATION_PATHS; the analysis reruns whenever any result path changes)."""
+    if commit.endswith("-dirty") or commit == "unknown":
+        return False
+    try:
+        return not changed_between(root, commit, head, _SIMULATION_PATHSPEC)
+    except subprocess.CalledProcessError:  # not a commit of this history
+        return False
+
+
 def foreign_runs(root: Path, commits: dict, head: str) -> list[str]:
-    """The run files' code versions that are not HEAD's in what results depend on: a commit
-    with uncommitted changes ("-dirty"), an unknown one, or one whose result paths differ from
-    HEAD's (Snakemake reuses an existing run whatever code made it)."""
-    out = []
-    for commit in sorted(commits):
-        try:
-            same = not commit.endswith("-dirty") and commit != "unknown" and not changed_between(root, commit, head)
-        except subprocess.CalledProcessError:  # not a commit of this history
-            same = False
-        if not same:
-            out.append(commit)
-    return out
+    """The run files' code versions that HEAD would not reuse (:func:`run_commit_reusable`):
+    Snakemake reuses an existing run whatever code made it, so the record must check."""
+    return [c for c in sorted(commits) if not run_commit_reusable(root, c, head)]
 
 
-def changed_between(root: Path, since: str, head: str) -> list[str]:
-    """The files under RESULT_PATHS that differ between two commits."""
-    return _git("diff", "--name-only", since, head, "--", *_PATHSPEC, cwd=root).split()
+def remove_stale_runs(root: Path, results: Path) -> list[Path]:
+    """Remove the run files under results/runs that HEAD would not reuse, so
+    the workflow makes them again; ``make paper`` calls this first. Returns the removed runs."""
+    import xarray as xr
+
+    head = _git("rev-parse", "HEAD", cwd=root)
+    verdict, removed = {}, []
+    for run in sorted((results / "runs").glob("*/*.nc")):
+        with xr.open_dataset(run) as ds:
+            commit = str(ds.attrs.get("git_commit", "unknown"))
+        if commit not in verdict:
+            verdict[commit] = run_commit_reusable(root, commit, head)
+        if not verdict[commit]:
+            run.unlink()
+            removed.append(run)
+    return removed
+
+
+def changed_between(root: Path, since: str, head: str, spec=_PATHSPEC) -> list[str]:
+    """The files under ``spec`` (default: RESULT_PATHS less NOT_RESULTS) that differ between two commits."""
+    return _git("diff", "--name-only", since, head, "--", *spec, cwd=root).split()
 
 
 def record(root: Path, paper: Path, results: Path, wall_seconds: float | None, since: str | None = None,
@@ -98,7 +115,7 @@ def record(root: Path, paper: Path, results: Path, wall_seconds: float | None, s
     """Write paper/provenance.json (atomically) and return it. ``since``: the commit the run
     started at; ``dirty_start``: the tree had uncommitted changes then. The record is clean only
     if the tree was clean at both ends, nothing results depend on changed since ``since``, and
-    every run file was made by code equal to HEAD's in those paths."""
+    every run file was made by code equal to HEAD's in what a simulation depends on."""
     from dlsm import _core
     from dlsm.atomic import write_text_atomic
 
@@ -123,7 +140,12 @@ def record(root: Path, paper: Path, results: Path, wall_seconds: float | None, s
 
 
 def feeds(path: str) -> str:
-    return next(text for prefix, text in FEEDS if path.startswith(prefix))
+    def under(paths):
+        return any(path == p or path.startswith(p.rstrip("/") + "/") for p in paths)
+
+    if under(SIMULATION_PATHS) and not under(NOT_SIMULATION):
+        return FEEDS[0]
+    return FEEDS[1] if under(("config",)) else FEEDS[2]
 
 
 def status(root: Path, paper: Path) -> tuple[bool, list[str]]:
@@ -191,6 +213,8 @@ def main(argv=None) -> int:
     ap.add_argument("--wall-seconds", type=float, default=None)
     ap.add_argument("--since", default=None, help="with --record: the commit the run started at")
     ap.add_argument("--dirty-start", action="store_true", help="with --record: the tree was not clean at the start")
+    ap.add_argument("--remove-stale-runs", action="store_true",
+                    help="remove the run files HEAD's simulation code would not reuse (make paper's start)")
     ap.add_argument("--check-clean", action="store_true",
                     help="exit 1 when files the results depend on have uncommitted changes (make paper's start)")
     a = ap.parse_args(argv)
@@ -203,6 +227,11 @@ def main(argv=None) -> int:
                   "that provenance.json and make paper-status mark as not clean", file=sys.stderr)
             return 1
         print(head)
+        return 0
+    if a.remove_stale_runs:
+        removed = remove_stale_runs(root, Path(a.results))
+        print(f"make paper: removed {len(removed)} run files made by other simulation code"
+              + (f" (e.g. {removed[0]})" if removed else ""))
         return 0
     if a.record:
         prov = record(root, Path(a.paper), Path(a.results), a.wall_seconds, a.since, a.dirty_start)

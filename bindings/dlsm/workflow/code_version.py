@@ -1,0 +1,79 @@
+"""Which code each kind of output depends on, so that a change reruns what it moves and no more.
+
+A simulation (a run file, a probe, an air-entry run) depends on the engine and the package that
+builds and runs a scene (:data:`SIMULATION_PATHS`), not on the crack analysis, the figures or how
+the workflow plans its studies (a changed study reaches its runs through the simulate rule's
+params, which Snakemake tracks). Everything after the simulations depends on all of
+:data:`RESULT_PATHS`. Two uses:
+
+- every rule after the simulations carries ``code=RESULTS_CODE`` (:func:`code_version` of
+  RESULT_PATHS) as a param, so Snakemake's params trigger reruns all analysis when any of that
+  code changes (Snakemake's own code trigger sees only a rule's text, not the modules it runs);
+- a run file records the commit that made it (``git_commit``), and is reused when that commit
+  equals HEAD in SIMULATION_PATHS (``paper_status``: foreign runs; ``make paper`` removes the
+  others before it starts, :func:`dlsm.workflow.paper_status.remove_stale_runs`).
+
+``tests/test_code_version.py`` checks that a simulation job imports no module outside
+SIMULATION_PATHS.
+"""
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+
+#: What the results depend on (paths in the repository).
+RESULT_PATHS = ("core", "bindings", "analysis", "workflow", "config", "CMakeLists.txt", "pyproject.toml")
+#: Files under RESULT_PATHS that no result depends on: the tools that read the results' provenance
+#: and timing (a change to them must not make paper/ stale).
+NOT_RESULTS = ("bindings/dlsm/workflow/paper_status.py", "bindings/dlsm/workflow/profile.py")
+#: What a simulation depends on: the engine, the package that builds and runs a scene, the base
+#: scenes, and the simulate and calibrate steps.
+SIMULATION_PATHS = ("core", "bindings", "CMakeLists.txt", "pyproject.toml", "config/scenes",
+                    "workflow/rules/simulate.smk", "workflow/rules/calibrate.smk",
+                    "workflow/scripts/simulate.py", "workflow/scripts/calibrate.py")
+#: Files under SIMULATION_PATHS that a simulation does not run: how the workflow reads its config,
+#: plans and lists studies (their effect on a run is its overrides, a tracked param), and this file.
+NOT_SIMULATION = (*NOT_RESULTS, "bindings/dlsm/workflow/config.py", "bindings/dlsm/workflow/cases.py",
+                  "bindings/dlsm/workflow/listing.py", "bindings/dlsm/workflow/study.py",
+                  "bindings/dlsm/workflow/code_version.py")
+
+_SKIP_DIRS = {"__pycache__", ".pytest_cache"}
+
+
+def pathspec(paths, exclude) -> tuple[str, ...]:
+    """``paths`` less ``exclude`` as git pathspecs."""
+    return (*paths, *(f":(exclude){p}" for p in exclude))
+
+
+def code_files(root: Path, paths, exclude) -> list[Path]:
+    """The files under ``paths`` (relative to ``root``) less ``exclude``, sorted; caches skipped."""
+    root = Path(root)
+    out = []
+    for rel in paths:
+        top = root / rel
+        candidates = [top] if top.is_file() else (p for p in top.rglob("*") if p.is_file())
+        for p in candidates:
+            r = p.relative_to(root).as_posix()
+            if _SKIP_DIRS.isdisjoint(p.relative_to(root).parts) and not r.endswith(".pyc") and r not in exclude:
+                out.append(p)
+    return sorted(set(out))
+
+
+def code_version(root: Path, paths, exclude=()) -> str:
+    """A fingerprint (16 hex digits) of the names and contents of :func:`code_files`: it changes
+    when any of those files changes, is added or removed, committed or not."""
+    h = hashlib.sha256()
+    for p in code_files(root, paths, exclude):
+        h.update(p.relative_to(root).as_posix().encode() + b"\0")
+        h.update(hashlib.sha256(p.read_bytes()).digest())
+    return h.hexdigest()[:16]
+
+
+def results_code(root: Path) -> str:
+    """:func:`code_version` of what the results depend on (RESULT_PATHS less NOT_RESULTS)."""
+    return code_version(root, RESULT_PATHS, NOT_RESULTS)
+
+
+def simulation_code(root: Path) -> str:
+    """:func:`code_version` of what a simulation depends on (SIMULATION_PATHS less NOT_SIMULATION)."""
+    return code_version(root, SIMULATION_PATHS, NOT_SIMULATION)

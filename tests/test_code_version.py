@@ -1,0 +1,68 @@
+"""What each kind of output depends on (dlsm.workflow.code_version): fingerprints that move with
+the code they cover and no other, and a simulation job that imports nothing outside its paths."""
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+from dlsm.workflow import code_version as cv
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_the_fingerprint_moves_with_the_files_it_covers_only(tmp_path):
+    (tmp_path / "core").mkdir()
+    (tmp_path / "core" / "a.cpp").write_text("int a;")
+    (tmp_path / "core" / "__pycache__").mkdir()
+    (tmp_path / "core" / "__pycache__" / "x.pyc").write_bytes(b"1")
+    (tmp_path / "analysis").mkdir()
+    (tmp_path / "analysis" / "m.py").write_text("x = 1")
+    (tmp_path / "core" / "skip.txt").write_text("1")
+    base = cv.code_version(tmp_path, ("core",), ("core/skip.txt",))
+    (tmp_path / "analysis" / "m.py").write_text("x = 2")          # outside the paths
+    (tmp_path / "core" / "__pycache__" / "x.pyc").write_bytes(b"2")  # a cache
+    (tmp_path / "core" / "skip.txt").write_text("2")                # excluded
+    assert cv.code_version(tmp_path, ("core",), ("core/skip.txt",)) == base
+    (tmp_path / "core" / "a.cpp").write_text("int b;")              # covered: moves
+    moved = cv.code_version(tmp_path, ("core",), ("core/skip.txt",))
+    assert moved != base
+    (tmp_path / "core" / "b.cpp").write_text("")                    # a new file: moves
+    assert cv.code_version(tmp_path, ("core",), ("core/skip.txt",)) != moved
+
+
+def test_simulation_paths_lie_within_the_result_paths():
+    sim = set(cv.code_files(ROOT, cv.SIMULATION_PATHS, cv.NOT_SIMULATION))
+    results = set(cv.code_files(ROOT, cv.RESULT_PATHS, cv.NOT_RESULTS))
+    assert sim and sim < results
+    assert not any(p.relative_to(ROOT).parts[0] == "analysis" for p in sim)
+
+
+# A calibration and a (coarse) bar run as the calibrate and simulate jobs make them; then every
+# module of this repository the process has loaded, which must be covered by SIMULATION_PATHS.
+_JOB = r"""
+import json, sys, yaml
+from pathlib import Path
+out = Path(sys.argv[1])
+from dlsm.workflow.job_log import log_job
+from dlsm.workflow.steps import simulate_case, write_calibration
+anchors = yaml.safe_load(open("config/config.yaml"))["calibration"]
+write_calibration(anchors, out / "calibration.yaml")
+for extra in ({}, {"heterogeneity.air_entry": "van_genuchten", "material.failure_law": "softening",
+                   "material.fracture_energy": 1.0, "drying.field.diffusivity": 9.0e-8,
+                   "drying.field.evaporation_rate": 2.3e-8, "drying.field.duration": 126000.0}):
+    simulate_case("config/scenes/restrained_bar.yaml", out / "calibration.yaml",
+                  {"geometry.spacing": 0.006, "output.frames": 2, **extra}, out / "run.nc")
+files = sorted({str(Path(m.__file__).resolve()) for m in list(sys.modules.values())
+                if getattr(m, "__file__", None)})
+print(json.dumps(files))
+"""
+
+
+def test_a_simulation_job_runs_only_code_under_the_simulation_paths(tmp_path):
+    done = subprocess.run([sys.executable, "-c", _JOB, str(tmp_path)], cwd=ROOT, capture_output=True, text=True,
+                          check=True)
+    loaded = [Path(f) for f in json.loads(done.stdout.splitlines()[-1])]
+    ours = [f for f in loaded if f.is_relative_to(ROOT) and f.relative_to(ROOT).parts[0] in cv.RESULT_PATHS]
+    covered = {p.resolve() for p in cv.code_files(ROOT, cv.SIMULATION_PATHS, cv.NOT_SIMULATION)}
+    assert any(f.name == "simulation.py" for f in ours)  # the package was read from this tree
+    assert [f for f in ours if f not in covered] == []
