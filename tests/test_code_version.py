@@ -28,6 +28,11 @@ def test_the_fingerprint_moves_with_the_files_it_covers_only(tmp_path):
     assert moved != base
     (tmp_path / "core" / "b.cpp").write_text("")                    # a new file: moves
     assert cv.code_version(tmp_path, ("core",), ("core/skip.txt",)) != moved
+    (tmp_path / "core" / "profiles").mkdir()                       # an excluded folder
+    (tmp_path / "core" / "profiles" / "p.yaml").write_text("a: 1")
+    before = cv.code_version(tmp_path, ("core",), ("core/profiles",))
+    (tmp_path / "core" / "profiles" / "p.yaml").write_text("a: 2")
+    assert cv.code_version(tmp_path, ("core",), ("core/profiles",)) == before
 
 
 def test_simulation_paths_lie_within_the_result_paths():

@@ -21,4 +21,8 @@ if [ -n "$(ls -A .snakemake/locks 2>/dev/null)" ]; then
   echo "run_resumable: clearing the stale Snakemake lock of an interrupted run" >&2
   "$SNAKEMAKE" -s workflow/Snakefile --unlock --quiet "$@" >/dev/null
 fi
-"$SNAKEMAKE" -s workflow/Snakefile --rerun-incomplete "$@"
+# Snakemake's default job rate limit (100/1s) re-runs a scheduling round every second, and each
+# round reads the size of every input of every ready job: with a study's analysis waiting on its
+# ~900 run files that kept Snakemake's own process at 76 % of a core (py-spy, 2026-12-24). Rounds
+# still follow every finished job; the limit below only re-checks once a minute.
+"$SNAKEMAKE" -s workflow/Snakefile --rerun-incomplete --max-jobs-per-timespan 10000/1m "$@"

@@ -23,9 +23,11 @@ from pathlib import Path
 
 #: What the results depend on (paths in the repository).
 RESULT_PATHS = ("core", "bindings", "analysis", "workflow", "config", "CMakeLists.txt", "pyproject.toml")
-#: Files under RESULT_PATHS that no result depends on: the tools that read the results' provenance
-#: and timing (a change to them must not make paper/ stale).
-NOT_RESULTS = ("bindings/dlsm/workflow/paper_status.py", "bindings/dlsm/workflow/profile.py")
+#: Files and folders under RESULT_PATHS that no result depends on: the tools that read the
+#: results' provenance and timing, and how the workflow is launched (the resumable wrapper, the
+#: executor profiles); a change to them must not make paper/ stale.
+NOT_RESULTS = ("bindings/dlsm/workflow/paper_status.py", "bindings/dlsm/workflow/profile.py",
+               "workflow/run_resumable.sh", "workflow/profiles")
 #: What a simulation depends on: the engine, the package that builds and runs a scene, the base
 #: scenes, and the simulate and calibrate steps.
 SIMULATION_PATHS = ("core", "bindings", "CMakeLists.txt", "pyproject.toml", "config/scenes",
@@ -54,7 +56,8 @@ def code_files(root: Path, paths, exclude) -> list[Path]:
         candidates = [top] if top.is_file() else (p for p in top.rglob("*") if p.is_file())
         for p in candidates:
             r = p.relative_to(root).as_posix()
-            if _SKIP_DIRS.isdisjoint(p.relative_to(root).parts) and not r.endswith(".pyc") and r not in exclude:
+            excluded = any(r == e or r.startswith(e.rstrip("/") + "/") for e in exclude)
+            if _SKIP_DIRS.isdisjoint(p.relative_to(root).parts) and not r.endswith(".pyc") and not excluded:
                 out.append(p)
     return sorted(set(out))
 
