@@ -146,8 +146,41 @@ def test_make_paper_removes_only_the_runs_head_would_not_make(tmp_path):
     stale = [results / "runs" / "bar" / "b.nc", results / "runs" / "plate" / "c.nc"]
     _run_file(stale[0], engine + "^")
     _run_file(stale[1], head + "-dirty")
-    assert sorted(ps.remove_stale_runs(ROOT, results)) == sorted(stale)
+    lock = tmp_path / ".snakemake" / "dlsm-run.flock"
+    assert sorted(ps.remove_stale_runs(ROOT, results, lock)) == sorted(stale)
     assert keep.exists() and not any(p.exists() for p in stale)
+
+
+def test_a_calibration_head_would_not_write_takes_every_run_with_it(tmp_path):
+    import yaml
+
+    from dlsm.workflow.steps import write_calibration
+
+    head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True,
+                          check=True).stdout.strip()
+    results, lock = tmp_path / "results", tmp_path / "lock"
+    _run_file(results / "runs" / "bar" / "a.nc", head)
+    anchors = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["calibration"]
+    write_calibration(anchors, results / "calibration.yaml")  # HEAD's: kept, and the run with it
+    assert ps.calibration_is_heads(ROOT, results) and ps.remove_stale_runs(ROOT, results, lock) == []
+    text = (results / "calibration.yaml").read_text()
+    (results / "calibration.yaml").write_text(text.replace("tensile_strength: 3700.0", "tensile_strength: 3600.0"))
+    assert not ps.calibration_is_heads(ROOT, results)
+    assert ps.remove_stale_runs(ROOT, results, lock) == [results / "calibration.yaml", results / "runs" / "bar" / "a.nc"]
+
+
+def test_nothing_is_removed_while_a_workflow_run_holds_the_lock(tmp_path):
+    import fcntl
+
+    import pytest
+
+    results, lock = tmp_path / "results", tmp_path / "lock"
+    _run_file(results / "runs" / "bar" / "a.nc", "unknown")
+    with open(lock, "w") as held:
+        fcntl.flock(held, fcntl.LOCK_EX)
+        with pytest.raises(SystemExit, match="holds"):
+            ps.remove_stale_runs(ROOT, results, lock)
+    assert (results / "runs" / "bar" / "a.nc").exists()
 
 
 def test_what_a_change_feeds():
@@ -155,4 +188,5 @@ def test_what_a_change_feeds():
     assert ps.feeds("bindings/dlsm/simulation.py") == ps.FEEDS[0]
     assert ps.feeds("config/config.yaml") == ps.FEEDS[1]
     assert ps.feeds("analysis/study/claims/c07_spring_after_water.py") == ps.FEEDS[2]
-    assert ps.feeds("bindings/dlsm/workflow/config.py") == ps.feeds("workflow/rules/report.smk") == ps.FEEDS[2]
+    assert ps.feeds("bindings/dlsm/workflow/study.py") == ps.feeds("workflow/rules/common.smk") == ps.FEEDS[1]
+    assert ps.feeds("workflow/rules/report.smk") == ps.feeds("analysis/present/report.py") == ps.FEEDS[2]

@@ -16,7 +16,6 @@ import xarray as xr
 from dlsm.analysis.study.aggregate import listed_runs
 from dlsm.analysis.study.claims import verdict_text
 from dlsm.atomic import write_text_atomic
-from dlsm.dataset import load_run
 
 CAPTIONS = {
     "fig03": "Shrinkage strains of the free bar against water content, with the saturation line and the "
@@ -79,15 +78,21 @@ def markdown_table(header: list[str], rows: list[list]) -> list[str]:
 
 
 def _commits(datasets: dict[str, xr.Dataset]) -> list[str]:
-    """git commits named by the datasets' attributes, else by the first readable run of each."""
+    """git commits that made the runs: the datasets' attribute, else every readable run's (runs
+    are reused across commits that leave the simulation code unchanged, so one study can hold
+    several)."""
     found = []
     for ds in datasets.values():
-        commit = ds.attrs.get("git_commit")
-        if commit is None:
-            path = next((p for p in listed_runs(ds) if Path(p).is_file()), None)
-            commit = load_run(path).attrs.get("git_commit") if path else None
-        if commit and str(commit) not in found:
-            found.append(str(commit))
+        commits = [ds.attrs.get("git_commit")]
+        if commits[0] is None:
+            commits = []
+            for path in listed_runs(ds):
+                if Path(path).is_file():
+                    with xr.open_dataset(path) as run:
+                        commits.append(run.attrs.get("git_commit"))
+        for commit in commits:
+            if commit and str(commit) not in found:
+                found.append(str(commit))
     return found
 
 

@@ -54,7 +54,7 @@ rule simplifications:
         table=os.path.join(os.path.dirname(config["report"]), "simplifications.csv"),
         section=f"{RESULTS}/sections/simplifications.md",
     params:
-        code=SIMULATION_CODE,
+        code=RESULTS_CODE,  # it runs its own scenes but also reads the analysis datasets
         overrides=lambda wc: {
             **(config["studies"][config["paper"]["fig09"]].get("set") or {}),
             "heterogeneity.random_ratio": 0.1,

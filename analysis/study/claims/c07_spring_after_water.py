@@ -7,8 +7,9 @@ from dlsm.analysis.study.claims.claim import Claim
 from dlsm.analysis.study.claims.data import flat, g, ran
 
 SETTINGS: dict = {}
-WHY = ("a weak bond's air-entry stress kappa sigma_s* equals the tensile strength by the calibration, so its "
-       "water bond fails before its spring by construction")
+WHY = ("with the paper's air entry, a weak bond's air-entry stress kappa sigma_s* equals the tensile strength by "
+       "the calibration, so its water bond fails before its spring by construction; the kappa study moves kappa "
+       "off that tie and is checked too")
 #: Where the check applies: runs with the paper's air entry (run metric paper_air_entry = 1). Runs
 #: whose air entry is drawn from a retention curve (no tie to the tensile strength) or switched off
 #: (a control) are counted apart, never hidden.

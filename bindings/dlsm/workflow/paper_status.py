@@ -25,11 +25,15 @@ from .code_version import NOT_RESULTS, NOT_SIMULATION, RESULT_PATHS, SIMULATION_
 
 _PATHSPEC = pathspec(RESULT_PATHS, NOT_RESULTS)
 _SIMULATION_PATHSPEC = pathspec(SIMULATION_PATHS, NOT_SIMULATION)
+#: The modules that turn the config into runs and their settings (a change reaches a run through
+#: the simulate rule's params, so it reruns the runs whose settings it changes).
+PLANNING = ("bindings/dlsm/workflow/config.py", "bindings/dlsm/workflow/cases.py",
+            "bindings/dlsm/workflow/study.py", "workflow/Snakefile", "workflow/rules/common.smk")
 #: What a change feeds: under SIMULATION_PATHS (less NOT_SIMULATION) every simulation; in the
-#: config, the runs of the studies whose settings changed; elsewhere the analysis only. Any change
-#: reruns all analysis (code_version.RESULTS_CODE).
+#: config or the modules that turn it into runs (PLANNING), the runs whose settings change; elsewhere
+#: the analysis only. Any change reruns all analysis (code_version.RESULTS_CODE).
 FEEDS = ("every simulation and everything after it",
-         "the runs of the studies whose settings changed, and all analysis",
+         "the runs whose settings change, and all analysis",
          "all analysis: metrics, claims, report and figures (no simulation reruns)")
 PROVENANCE = "provenance.json"
 
@@ -87,22 +91,57 @@ def foreign_runs(root: Path, commits: dict, head: str) -> list[str]:
     return [c for c in sorted(commits) if not run_commit_reusable(root, c, head)]
 
 
-def remove_stale_runs(root: Path, results: Path) -> list[Path]:
-    """Remove the run files under results/runs that HEAD would not reuse, so
-    the workflow makes them again; ``make paper`` calls this first. Returns the removed runs."""
+def calibration_is_heads(root: Path, results: Path) -> bool:
+    """Whether results/calibration.yaml is what HEAD's calibrate step would write from the
+    project's config (compared as text: the file records no commit, and every run is built on it)."""
+    import yaml
+
+    from ..soil_calibration import calibrate_soil
+
+    path = results / "calibration.yaml"
+    if not path.exists():
+        return True  # the workflow writes it
+    anchors = yaml.safe_load((root / "config" / "config.yaml").read_text())["calibration"]
+    expected = {**calibrate_soil(anchors), "_anchors": dict(anchors)}
+    return path.read_text() == yaml.safe_dump(expected, sort_keys=False)
+
+
+def remove_stale_runs(root: Path, results: Path, lock_file: Path = Path(".snakemake/dlsm-run.flock")) -> list[Path]:
+    """Remove the run files under results/runs that HEAD would not reuse, so the workflow makes
+    them again; if results/calibration.yaml is not HEAD's, remove it and every run (all were
+    built on it). ``make paper`` calls this first, holding the lock that workflow/run_resumable.sh
+    takes (``lock_file``, relative to the workflow's directory), so it never removes the files of a
+    run in progress. Returns the removed files."""
+    import fcntl
+
     import xarray as xr
 
-    head = _git("rev-parse", "HEAD", cwd=root)
-    verdict, removed = {}, []
-    for run in sorted((results / "runs").glob("*/*.nc")):
-        with xr.open_dataset(run) as ds:
-            commit = str(ds.attrs.get("git_commit", "unknown"))
-        if commit not in verdict:
-            verdict[commit] = run_commit_reusable(root, commit, head)
-        if not verdict[commit]:
+    lock_file.parent.mkdir(parents=True, exist_ok=True)
+    with open(lock_file, "a") as lock:
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise SystemExit(f"make paper: another workflow run holds {lock_file}; nothing removed, wait for it "
+                             "to finish") from None
+        head = _git("rev-parse", "HEAD", cwd=root)
+        runs = sorted((results / "runs").glob("*/*.nc"))
+        removed = []
+        if not calibration_is_heads(root, results):
+            (results / "calibration.yaml").unlink()
+            removed.append(results / "calibration.yaml")
+            stale = runs
+        else:
+            verdict, stale = {}, []
+            for run in runs:
+                with xr.open_dataset(run) as ds:
+                    commit = str(ds.attrs.get("git_commit", "unknown"))
+                if commit not in verdict:
+                    verdict[commit] = run_commit_reusable(root, commit, head)
+                if not verdict[commit]:
+                    stale.append(run)
+        for run in stale:
             run.unlink()
-            removed.append(run)
-    return removed
+        return removed + stale
 
 
 def changed_between(root: Path, since: str, head: str, spec=_PATHSPEC) -> list[str]:
@@ -145,7 +184,7 @@ def feeds(path: str) -> str:
 
     if under(SIMULATION_PATHS) and not under(NOT_SIMULATION):
         return FEEDS[0]
-    return FEEDS[1] if under(("config",)) else FEEDS[2]
+    return FEEDS[1] if under(("config", *PLANNING)) else FEEDS[2]
 
 
 def status(root: Path, paper: Path) -> tuple[bool, list[str]]:
@@ -230,8 +269,8 @@ def main(argv=None) -> int:
         return 0
     if a.remove_stale_runs:
         removed = remove_stale_runs(root, Path(a.results))
-        print(f"make paper: removed {len(removed)} run files made by other simulation code"
-              + (f" (e.g. {removed[0]})" if removed else ""))
+        print(f"make paper: removed {len(removed)} files made by other simulation code (run files, calibration)"
+              + (f", e.g. {removed[0]}" if removed else ""))
         return 0
     if a.record:
         prov = record(root, Path(a.paper), Path(a.results), a.wall_seconds, a.since, a.dirty_start)
