@@ -8,7 +8,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from dlsm.analysis.present.figure_io import save_figure
-from dlsm.analysis.study.convergence import MODE_LABELS
+from dlsm.analysis.study.convergence import MODE_LABELS, MODE_SHORT, no_crack
 
 MM = 1e3
 STYLE = {mode: (fmt, color, MODE_LABELS[mode] + detail) for mode, fmt, color, detail in
@@ -42,8 +42,12 @@ def draw_convergence_figure(result: dict, tolerance: float) -> Figure:
                                     mfc="none" if law == "paper" else color, label=label)
                 drawn.lines[0].set_gid(f"{law}:{scene}:{metric}")
                 order = r.get("order", np.nan)
-                changes.append((f"{law} {100 * r['change_finest']:.0f} %" if np.isfinite(r["change_finest"])
-                                else f"{law} n/a") + (f" (order {order:.2g})" if np.isfinite(order) else ""))
+                name = MODE_SHORT[law]
+                if no_crack({metric: r}) and no_crack(result[scene][law]):
+                    changes.append(f"{name}: no crack")
+                    continue
+                changes.append((f"{name} {100 * r['change_finest']:.0f} %" if np.isfinite(r["change_finest"])
+                                else f"{name} n/a") + (f" (order {order:.2g})" if np.isfinite(order) else ""))
             ax.set_xscale("log")
             ticks = sorted({float(v) for law in result[scene].values() for v in law[metric]["spacing"] * MM})
             ax.set_xticks(ticks, [f"{v:g}" for v in ticks])

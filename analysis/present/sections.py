@@ -21,7 +21,7 @@ from typing import Callable
 import numpy as np
 import yaml
 
-from dlsm.analysis.study.convergence import MODE_LABELS
+from dlsm.analysis.study.convergence import MODE_LABELS, no_crack
 from dlsm.atomic import write_text_atomic
 
 #: Title of every section, by its name (the config key that configures it); the generic sections
@@ -173,7 +173,7 @@ def convergence_lines(result: dict, tolerance: float) -> list[str]:
     rows = []
     for scene, laws in result.items():
         for law, per in laws.items():
-            if per and all(np.all(np.asarray(r["mean"]) == 0) for r in per.values()):
+            if no_crack(per):
                 runs = int(np.sum(next(iter(per.values()))["n"]))
                 rows.append(f"- {scene}, {MODE_LABELS[law]}: no crack at any spacing ({runs} runs)")
                 continue

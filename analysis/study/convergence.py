@@ -32,6 +32,14 @@ CONTROLS = ("no_air_entry", "process")  # the law with air entry off; the law in
 MODES = (DECIDED, "paper", *CONTROLS)
 MODE_LABELS = {"law": "fracture-energy law", "paper": "paper mode", "no_air_entry": "the law with air entry off",
                "process": "the law in the drying-process model"}
+MODE_SHORT = {"law": "law", "paper": "paper", "no_air_entry": "air entry off", "process": "drying process"}
+
+
+def no_crack(per_metric: dict) -> bool:
+    """Whether a mode's results ({metric: metric_convergence}) hold no crack at any spacing: every
+    mean zero, or undefined (a mean width or an energy per crack area without cracks)."""
+    return bool(per_metric) and all(np.all(np.nan_to_num(np.asarray(r["mean"], dtype=float)) == 0)
+                                    for r in per_metric.values())
 
 
 def _dissipated_per_crack_area(ds: xr.Dataset) -> np.ndarray:

@@ -129,7 +129,7 @@ def test_controls_are_reported_beside_the_law_and_do_not_decide_c8():
     assert evaluate_claims(None, None, None, None, convergence=res, convergence_tolerance=0.10)[7] == \
         evaluate_claims(None, None, None, None, convergence=alone, convergence_tolerance=0.10)[7]
     title = draw_convergence_figure(res, 0.10).axes[0].get_title()
-    assert "no_air_entry 50 %" in title and "process 5 %" in title
+    assert "air entry off 50 %" in title and "drying process 5 %" in title
     from dlsm.analysis.present.sections import convergence_lines
     lines = convergence_lines(res, 0.10)
     assert "- bar, the law with air entry off: net_density_per_m: none" in lines
@@ -142,7 +142,11 @@ def test_a_control_without_any_crack_says_so_instead_of_n_a():
     from dlsm.analysis.present.sections import convergence_lines
 
     datasets, scenes = _studies()
-    datasets["none"] = crafted("spacing", D, 2, net_density_per_m=np.zeros((3, 2)))
+    # no crack: zero counts, and a mean width that has no value without cracks (NaN)
+    datasets["none"] = crafted("spacing", D, 2, net_density_per_m=np.zeros((3, 2)),
+                               net_mean_width_m=np.full((3, 2), np.nan))
     scenes["bar"] = {**scenes["bar"], "no_air_entry": "none"}
-    lines = convergence_lines(convergence(datasets, scenes, ["net_density_per_m"], 0.10), 0.10)
+    res = convergence(datasets, scenes, ["net_density_per_m", "net_mean_width_m"], 0.10)
+    lines = convergence_lines(res, 0.10)
     assert "- bar, the law with air entry off: no crack at any spacing (6 runs)" in lines
+    assert "air entry off: no crack" in draw_convergence_figure(res, 0.10).axes[0].get_title()
