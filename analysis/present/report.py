@@ -16,6 +16,7 @@ import xarray as xr
 from dlsm.analysis.study.aggregate import listed_runs
 from dlsm.analysis.study.claims import verdict_text
 from dlsm.atomic import write_text_atomic
+from dlsm.dataset import load_run
 
 CAPTIONS = {
     "fig03": "Shrinkage strains of the free bar against water content, with the saturation line and the "
@@ -78,21 +79,16 @@ def markdown_table(header: list[str], rows: list[list]) -> list[str]:
 
 
 def _commits(datasets: dict[str, xr.Dataset]) -> list[str]:
-    """git commits that made the runs: the datasets' attribute, else every readable run's (runs
-    are reused across commits that leave the simulation code unchanged, so one study can hold
-    several)."""
+    """git commits named by the datasets' attributes, else by the first readable run of each
+    (paper/provenance.json's run_commits counts every run's)."""
     found = []
     for ds in datasets.values():
-        commits = [ds.attrs.get("git_commit")]
-        if commits[0] is None:
-            commits = []
-            for path in listed_runs(ds):
-                if Path(path).is_file():
-                    with xr.open_dataset(path) as run:
-                        commits.append(run.attrs.get("git_commit"))
-        for commit in commits:
-            if commit and str(commit) not in found:
-                found.append(str(commit))
+        commit = ds.attrs.get("git_commit")
+        if commit is None:
+            path = next((p for p in listed_runs(ds) if Path(p).is_file()), None)
+            commit = load_run(path).attrs.get("git_commit") if path else None
+        if commit and str(commit) not in found:
+            found.append(str(commit))
     return found
 
 
@@ -174,8 +170,8 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
     # the code a simulation depends on is unchanged (dlsm.workflow.code_version).
     lines += [f"- analysis, figures and this report: git commit {git_commit()}",
               f"- simulations: git commit {', '.join(commits) if commits else 'unknown'} (the commits that made the "
-              "runs, each equal to the report's in what a simulation depends on when paper/provenance.json says "
-              "clean)", f"- date: {date}",
+              "first run of each study; paper/provenance.json counts every run's commit, and says clean only if each "
+              "equals the report's in what a simulation depends on)", f"- date: {date}",
               f"- datasets: {studies or '(none)'}", ""]
     if notes.get("crack_metrics"):
         lines += [str(notes["crack_metrics"]), ""]
