@@ -56,18 +56,24 @@ def config_hash(root: Path) -> str:
     return h.hexdigest()[:16]
 
 
+def _run_attrs(run: Path) -> dict:
+    """A run file's attributes only (its arrays are not read)."""
+    import xarray as xr
+
+    with xr.open_dataset(run) as ds:
+        return dict(ds.attrs)
+
+
 def run_records(results: Path) -> tuple[dict, dict]:
     """From every run file under results/runs: each study's summed simulation wall time [s]
     (wall_time_s) and how many runs each code version made ({git_commit: runs})."""
-    import xarray as xr
-
     seconds, commits = {}, {}
     for study in sorted(p for p in (results / "runs").glob("*") if p.is_dir()):
         total = 0.0
         for run in study.glob("*.nc"):
-            with xr.open_dataset(run) as ds:
-                total += float(ds.attrs.get("wall_time_s", 0.0))
-                commit = str(ds.attrs.get("git_commit", "unknown"))
+            attrs = _run_attrs(run)
+            total += float(attrs.get("wall_time_s", 0.0))
+            commit = str(attrs.get("git_commit", "unknown"))
             commits[commit] = commits.get(commit, 0) + 1
         seconds[study.name] = round(total, 1)
     return seconds, commits
@@ -94,16 +100,20 @@ def foreign_runs(root: Path, commits: dict, head: str) -> list[str]:
 def calibration_is_heads(root: Path, results: Path) -> bool:
     """Whether results/calibration.yaml is what HEAD's calibrate step would write from the
     project's config (compared as text: the file records no commit, and every run is built on it)."""
+    import tempfile
+
     import yaml
 
-    from ..soil_calibration import calibrate_soil
+    from .steps import write_calibration
 
     path = results / "calibration.yaml"
     if not path.exists():
         return True  # the workflow writes it
     anchors = yaml.safe_load((root / "config" / "config.yaml").read_text())["calibration"]
-    expected = {**calibrate_soil(anchors), "_anchors": dict(anchors)}
-    return path.read_text() == yaml.safe_dump(expected, sort_keys=False)
+    with tempfile.TemporaryDirectory() as tmp:  # the calibrate step itself, into a scratch file
+        expected = Path(tmp) / "calibration.yaml"
+        write_calibration(anchors, expected)
+        return path.read_text() == expected.read_text()
 
 
 def remove_stale_runs(root: Path, results: Path, lock_file: Path = Path(".snakemake/dlsm-run.flock")) -> list[Path]:
@@ -113,8 +123,6 @@ def remove_stale_runs(root: Path, results: Path, lock_file: Path = Path(".snakem
     takes (``lock_file``, relative to the workflow's directory), so it never removes the files of a
     run in progress. Returns the removed files."""
     import fcntl
-
-    import xarray as xr
 
     lock_file.parent.mkdir(parents=True, exist_ok=True)
     with open(lock_file, "a") as lock:
@@ -133,8 +141,7 @@ def remove_stale_runs(root: Path, results: Path, lock_file: Path = Path(".snakem
         else:
             verdict, stale = {}, []
             for run in runs:
-                with xr.open_dataset(run) as ds:
-                    commit = str(ds.attrs.get("git_commit", "unknown"))
+                commit = str(_run_attrs(run).get("git_commit", "unknown"))
                 if commit not in verdict:
                     verdict[commit] = run_commit_reusable(root, commit, head)
                 if not verdict[commit]:
