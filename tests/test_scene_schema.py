@@ -260,3 +260,29 @@ def test_the_experiment_and_scene_control_studies_must_be_defined():
     cfg["experiments"] = {"stages": "process_paper", "junctions": "packing"}  # not a key of the section
     with pytest.raises(Exception, match="junctions"):
         check_config(cfg, ROOT)
+
+
+def test_a_new_report_section_is_its_registration_and_its_config_block(monkeypatch):
+    """A section registered with its block's schema needs nothing else: the config check accepts
+    its block, refuses a value outside the schema and an undefined study in it, and only_studies
+    leaves the block out once its study is not run."""
+    import jsonschema
+
+    from dlsm.analysis.present import sections
+
+    monkeypatch.setattr(sections, "SECTIONS", dict(sections.SECTIONS))
+    monkeypatch.setattr(sections, "TITLES", dict(sections.TITLES))
+    sections.generic_section("my_section", "Mine", schema={
+        "type": "object", "additionalProperties": False, "required": ["study"],
+        "properties": {"study": sections.STUDY, "level": {"type": "number", "minimum": 0}}})(lambda inputs: [])
+    cfg = copy.deepcopy(FULL)
+    cfg.update(my_section={"study": "bar", "level": 1.0}, report_sections=[*FULL["report_sections"], "my_section"])
+    check_config(cfg, ROOT)
+    with pytest.raises(jsonschema.ValidationError, match="-1.0 is less than the minimum of 0"):
+        check_config({**cfg, "my_section": {"study": "bar", "level": -1.0}}, ROOT)
+    with pytest.raises(SceneError, match=r"study 'baar' is not defined \(did you mean 'bar'\?\)"):
+        check_config({**cfg, "my_section": {"study": "baar"}}, ROOT)
+    assert resolved_config(cfg)["my_section"] == {"study": "bar", "level": 1.0}
+    assert resolved_config({**cfg, "only_studies": ["plate"]})["my_section"] is None
+    with pytest.raises(SceneError, match=r"unknown key 'my_sektion' \(did you mean 'my_section'\?\)"):
+        check_config({**cfg, "my_sektion": {}}, ROOT)

@@ -4,11 +4,13 @@ A section is a Markdown file, ``results/sections/<name>.md``, written by the wor
 computes its numbers: a study that also draws a figure writes its section beside the figure from
 the same result (convergence, particle_size, boundary_conditions, orientation, speed_error,
 simplifications); the others are written by the generic rule ``report_section`` from the datasets
-of the studies their config block names (:data:`GENERIC`). The report joins the sections the
+of the studies their config block names (:data:`SECTIONS`). The report joins the sections the
 workflow config's ``report_sections`` lists, in that order (docs/workflow.md, "Adding a sweep").
 
 Adding a section is one config entry (its name in ``report_sections``, and its block naming the
-studies it reads) and one function here, registered with :func:`generic_section`.
+studies it reads) and one function here, registered with :func:`generic_section` with its block's
+JSON schema: the workflow config's check, its pruning to the active studies and the rule
+report_section take all they need from the registration.
 """
 from __future__ import annotations
 
@@ -24,18 +26,6 @@ import yaml
 from dlsm.analysis.study.convergence import MODE_LABELS, no_crack
 from dlsm.atomic import write_text_atomic
 
-#: Title of every section, by its name (the config key that configures it); the generic sections
-#: add theirs where they are registered (:func:`generic_section`).
-TITLES = {
-    "speed_error": "Speed against error: the defaults",
-    "convergence": "Convergence: the coarsest spacing each statistic allows",
-    "particle_size": "Particle size: resolution or physics?",
-    "boundary_conditions": "Boundary conditions the paper does not give",
-    "orientation": "Crack directions and the packing",
-    "simplifications": "Model only what a scene needs",
-}
-
-
 @dataclass(frozen=True)
 class SectionInputs:
     """What a generic section reads: its config ``block`` (None when absent), the ``datasets``
@@ -48,17 +38,56 @@ class SectionInputs:
     scenes: dict = field(default_factory=dict)
 
 
-#: The sections written by the rule report_section: name -> lines of Markdown from SectionInputs.
-GENERIC: dict[str, Callable[[SectionInputs], list[str]]] = {}
+#: A study's name inside a section block's JSON schema: the workflow checks that it names a defined
+#: study, and drops it when that study is not among the active ones (dlsm.workflow.config).
+STUDY = {"type": "string", "x-study": True}
 
 
-def generic_section(name: str, title: str):
-    """Register a section the rule report_section writes (decorator)."""
+@dataclass(frozen=True)
+class Section:
+    """One section of the report: its ``title``, the config ``block`` whose presence puts it in the
+    report (its own name unless stated), and for a section the rule report_section writes, its
+    function ``write`` (SectionInputs -> lines), the JSON ``schema`` of its block when the section
+    owns the block, the workflow products it ``reads`` besides datasets (names of
+    workflow/rules/common.smk's SECTION_PRODUCTS) and whose datasets it reads (``studies``: "block",
+    the studies its block names; "all"; "none"). A section without ``write`` is written by its
+    study's own rule beside its figure."""
+
+    title: str
+    block: str
+    write: Callable[[SectionInputs], list[str]] | None = None
+    schema: dict | None = None
+    reads: tuple[str, ...] = ()
+    studies: str = "block"
+
+
+#: Every section, by name (the name config ``report_sections`` lists).
+SECTIONS: dict[str, Section] = {name: Section(title, block) for name, title, block in (
+    ("speed_error", "Speed against error: the defaults", "speed_error"),
+    ("convergence", "Convergence: the coarsest spacing each statistic allows", "convergence"),
+    ("particle_size", "Particle size: resolution or physics?", "particle_size"),
+    ("boundary_conditions", "Boundary conditions the paper does not give", "boundary_conditions"),
+    ("orientation", "Crack directions and the packing", "orientation"),
+    ("simplifications", "Model only what a scene needs", "speed_error"),
+)}
+#: Title of every section, by its name.
+TITLES = {name: s.title for name, s in SECTIONS.items()}
+
+
+def generic_section(name: str, title: str, schema: dict | None = None, reads: tuple[str, ...] = (),
+                    studies: str = "block", block: str | None = None):
+    """Register a section the rule report_section writes (decorator); see :class:`Section`.
+    Adding a section is this function, its name in config ``report_sections`` and its block."""
     def register(fn):
+        SECTIONS[name] = Section(title, block or name, fn, schema, reads, studies)
         TITLES[name] = title
-        GENERIC[name] = fn
         return fn
     return register
+
+
+def owned_block_schemas() -> dict[str, dict]:
+    """{config key: JSON schema} of the config blocks the sections own."""
+    return {s.block: s.schema for s in SECTIONS.values() if s.schema is not None}
 
 
 def write_section(path, name: str, lines: list[str]) -> Path:
@@ -67,15 +96,20 @@ def write_section(path, name: str, lines: list[str]) -> Path:
 
 
 def write_generic_section(path, name: str, inputs: SectionInputs) -> Path:
-    """Write the generic section `name` (one of :data:`GENERIC`)."""
-    return write_section(path, name, GENERIC[name](inputs))
+    """Write the section `name`, one the rule report_section writes (:data:`SECTIONS`)."""
+    return write_section(path, name, SECTIONS[name].write(inputs))
 
 
 def _files(inputs: SectionInputs, suffix: str) -> list[Path]:
     return [Path(p) for p in inputs.files if str(p).endswith(suffix)]
 
 
-@generic_section("quasi_static", "Is the drying quasi-static?")
+@generic_section("quasi_static", "Is the drying quasi-static?", reads=("speed_error_table",), schema={
+    "type": "object", "additionalProperties": False, "required": ["study", "tolerance", "metrics"],
+    "description": "the damping check at the slowest drying (a study swept in solver.damping_ratio)",
+    "properties": {"study": STUDY, "tolerance": {"type": "number", "exclusiveMinimum": 0},
+                   "metrics": {"type": "array", "items": {"type": "string"}, "minItems": 1},
+                   "usable_max": {"type": "number", "exclusiveMinimum": 0}}})
 def quasi_static(inputs: SectionInputs) -> list[str]:
     """How long tau must be and what the drying hold buys (from the speed-error table, when the
     workflow has one), and the damping's effect at the slowest drying (the block's study)."""
@@ -103,7 +137,16 @@ def quasi_static(inputs: SectionInputs) -> list[str]:
     return lines
 
 
-@generic_section("drying_process", "Drying as a process: which ingredient breaks the avalanche")
+@generic_section("drying_process", "Drying as a process: which ingredient breaks the avalanche",
+                 reads=("stage_tables",), schema={
+    "type": "object", "additionalProperties": False, "required": ["variants", "metrics", "goal"],
+    "description": "each ingredient's study (labels paper, paper_r0, field, distribution, both, "
+                   "both_softening), the metrics it tabulates and the goal for the full model's avalanche share, "
+                   "fixed before the runs",
+    "properties": {"variants": {"type": "object", "minProperties": 1, "additionalProperties": STUDY},
+                   "metrics": {"type": "array", "items": {"type": "string"}, "minItems": 1},
+                   "goal": {"type": "number", "exclusiveMinimum": 0, "maximum": 1},
+                   "thickness": {"type": "object", "additionalProperties": STUDY}}})
 def drying_process(inputs: SectionInputs) -> list[str]:
     """The avalanche share and crack counts of each ingredient (drying_process_section)."""
     from dlsm.analysis.present.drying_process_section import drying_process_lines
@@ -112,7 +155,7 @@ def drying_process(inputs: SectionInputs) -> list[str]:
     return drying_process_lines(inputs.block, inputs.datasets, inputs.scenes, tables)
 
 
-@generic_section("cost", "Cost against the number of particles")
+@generic_section("cost", "Cost against the number of particles", studies="all", block="speed_error")
 def cost(inputs: SectionInputs) -> list[str]:
     """The cost exponent of every study swept in size (numerics_report.cost_section)."""
     from dlsm.analysis.present.numerics_report import cost_section
@@ -120,7 +163,10 @@ def cost(inputs: SectionInputs) -> list[str]:
     return cost_section(inputs.datasets)
 
 
-@generic_section("air_entry_margin", "Air-entry margin of each crack scene (C2)")
+@generic_section("air_entry_margin", "Air-entry margin of each crack scene (C2)", studies="none",
+                 reads=("air_entry_records", "calibration"), schema={
+    "type": "array", "items": STUDY,
+    "description": "studies whose r = 0 sweep points get the air-entry margin (claim C2's diagnostic)"})
 def air_entry_margin(inputs: SectionInputs) -> list[str]:
     """The air-entry margin of each crack scene at r = 0 (the JSON records of
     dlsm.workflow.steps.air_entry_case), after the calibrated margin (the calibration file)."""

@@ -70,10 +70,6 @@ properties:
     properties:
       fig10: {type: string}
       fig11: {type: string}
-  air_entry_margin:
-    type: array
-    description: studies whose r = 0 sweep points get the air-entry margin (claim C2's diagnostic)
-    items: {type: string}
   boundary_conditions:
     type: array
     description: studies swept in one restraint parameter the paper does not give, with the metrics whose trends are tested
@@ -132,16 +128,6 @@ properties:
   claims:
     type: object
     description: decision rules of the claims (dlsm.analysis.study.claims DEFAULTS), fixed before the data
-  quasi_static:
-    type: object
-    description: the damping check at the slowest drying (a study swept in solver.damping_ratio)
-    additionalProperties: false
-    required: [study, tolerance, metrics]
-    properties:
-      study: {type: string}
-      tolerance: {type: number, exclusiveMinimum: 0}
-      metrics: {type: array, items: {type: string}, minItems: 1}
-      usable_max: {type: number, exclusiveMinimum: 0}
   convergence:
     type: object
     description: the convergence study (figure convergence, claim C8)
@@ -175,19 +161,6 @@ properties:
     properties:
       seed_offset: {type: integer, minimum: 1}
       studies: {type: array, items: {type: string}}
-  drying_process:
-    description: >-
-      the drying-process section: each ingredient's study (labels paper, paper_r0, field,
-      distribution, both, both_softening), the metrics it tabulates and the goal for the full
-      model's avalanche share, fixed before the runs
-    type: object
-    additionalProperties: false
-    required: [variants, metrics, goal]
-    properties:
-      variants: {type: object, minProperties: 1, additionalProperties: {type: string}}
-      metrics: {type: array, items: {type: string}, minItems: 1}
-      goal: {type: number, exclusiveMinimum: 0, maximum: 1}
-      thickness: {type: object, additionalProperties: {type: string}}
   report_sections:
     description: >-
       the report's sections after the figures, in this order (dlsm.analysis.present.sections);

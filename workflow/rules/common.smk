@@ -91,19 +91,26 @@ def thickness_series_studies():
     return [e["study"] for e in config.get("thickness_series") or []]
 
 
-# Sections a study's own rule writes beside its figure (dlsm.analysis.present.sections); the
-# others are written by report_section. A section is in the report when config
-# `report_sections` lists it and the config block it belongs to is set.
-STUDY_SECTIONS = {"speed_error", "convergence", "particle_size", "boundary_conditions", "orientation",
-                  "simplifications"}
-SECTION_BLOCK = {"cost": "speed_error", "simplifications": "speed_error"}  # else the section's own name
-# Files a generic section reads besides the datasets of the studies its block names.
-SECTION_FILES = {
-    "quasi_static": lambda: [os.path.join(os.path.dirname(config["report"]), "speed_error.csv")]
+# The report's sections (dlsm.analysis.present.sections.SECTIONS): those without a function are
+# written by their study's own rule beside its figure, the others by report_section. A section is
+# in the report when config `report_sections` lists it and the config block it belongs to is set.
+from dlsm.analysis.present.sections import SECTIONS
+from dlsm.workflow.config import study_refs
+
+STUDY_SECTIONS = {name for name, s in SECTIONS.items() if s.write is None}
+# The workflow products a section may read besides datasets (Section.reads).
+SECTION_PRODUCTS = {
+    "speed_error_table": lambda: [os.path.join(os.path.dirname(config["report"]), "speed_error.csv")]
     if config.get("speed_error") else [],
-    "air_entry_margin": lambda: air_entry_files() + [f"{RESULTS}/calibration.yaml"],
-    "drying_process": lambda: [f"{RESULTS}/stages/{s}.csv" for s in stage_studies()],
+    "air_entry_records": lambda: air_entry_files(),
+    "calibration": lambda: [f"{RESULTS}/calibration.yaml"],
+    "stage_tables": lambda: [f"{RESULTS}/stages/{s}.csv" for s in stage_studies()],
 }
+
+
+def section_files(section):
+    """The files a section reads besides the datasets of its studies."""
+    return [f for product in SECTIONS[section].reads for f in SECTION_PRODUCTS[product]()]
 
 
 def stages_study(fresh=False):
@@ -130,27 +137,16 @@ def stage_studies():
 
 
 def report_sections():
-    return [s for s in config.get("report_sections") or [] if config.get(SECTION_BLOCK.get(s, s))]
+    return [s for s in config.get("report_sections") or [] if config.get(SECTIONS[s].block)]
 
 
 def section_studies(section):
-    """The studies a generic section reads: every study its config block names (every study for
-    `cost`; none for `air_entry_margin`, which reads its JSON records)."""
-    if section == "cost":
+    """The studies a section reads (Section.studies): every study its config block names, every
+    study, or none."""
+    which = SECTIONS[section].studies
+    if which == "all":
         return list(config["studies"])
-    if section == "air_entry_margin":
+    if which == "none":
         return []
-    named = []
-
-    def walk(node):
-        if isinstance(node, str) and node in config["studies"] and node not in named:
-            named.append(node)
-        elif isinstance(node, dict):
-            for v in node.values():
-                walk(v)
-        elif isinstance(node, (list, tuple)):
-            for v in node:
-                walk(v)
-
-    walk(config.get(section))
-    return named
+    section = SECTIONS[section]
+    return list(dict.fromkeys(study_refs(section.schema or {}, config.get(section.block))))

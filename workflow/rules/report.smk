@@ -3,10 +3,10 @@ CLAIMS_CSV = os.path.join(os.path.dirname(config["report"]), "claims.csv")
 
 rule report_section:
     """A report section from the datasets of the studies its config block names
-    (dlsm.analysis.present.sections.GENERIC)."""
+    (dlsm.analysis.present.sections.SECTIONS)."""
     input:
         datasets=lambda wc: [dataset_of(s) for s in section_studies(wc.section)],
-        files=lambda wc: SECTION_FILES.get(wc.section, lambda: [])(),
+        files=lambda wc: section_files(wc.section),
     output:
         f"{RESULTS}/sections/{{section}}.md",
     wildcard_constraints:

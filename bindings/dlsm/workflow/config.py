@@ -18,18 +18,28 @@ import yaml
 from .. import scene_schema
 from ..errors import SceneError, suggestion
 
+#: The workflow config's keys, besides the blocks the report's sections own (section_blocks).
 TOP_LEVEL = ("results", "figures", "report", "threads", "calibration", "numerics", "crack_network", "studies",
-             "only_studies", "paper", "controls", "claims", "quasi_static",
-             "convergence", "orientation", "particle_size", "boundary_conditions", "thickness_series", "scene_controls", "experiments",
-             "air_entry_margin", "extra", "speed_error", "report_sections", "drying_process", "replication")
+             "only_studies", "paper", "controls", "claims", "convergence", "orientation", "particle_size",
+             "boundary_conditions", "thickness_series", "scene_controls", "experiments", "extra", "speed_error",
+             "report_sections", "replication")
 STUDY_KEYS = ("scene", "seeds", "set", "sweep", "table")
 SCHEMA_FILE = "config/schemas/config.schema.yaml"
 
 
+def section_blocks() -> dict[str, dict]:
+    """{config key: JSON schema} of the blocks the report's sections own
+    (dlsm.analysis.present.sections, where a section is registered with its block's schema)."""
+    from dlsm.analysis.present.sections import owned_block_schemas
+
+    return owned_block_schemas()
+
+
 def config_schema(root: str | Path = ".") -> dict:
     """The workflow config's JSON schema, with the scene keys a study may set taken from the scene
-    schema (so the two cannot drift apart)."""
+    schema and the sections' blocks from their registrations (so none can drift apart)."""
     schema = yaml.safe_load((Path(root) / SCHEMA_FILE).read_text())
+    schema["properties"].update(section_blocks())
     scene_keys = {"enum": scene_schema.key_paths()}
     schema["properties"]["numerics"]["propertyNames"] = scene_keys
     study = schema["properties"]["studies"]["additionalProperties"]["properties"]
@@ -59,10 +69,11 @@ def active_studies(config: dict) -> dict:
 def check_config(config: dict, root: str | Path = ".") -> None:
     """Refuse unknown keys anywhere in the workflow config, with a suggestion (SceneError), then
     check it against its JSON schema (jsonschema.ValidationError)."""
+    known = (*TOP_LEVEL, *section_blocks())
     for key in config:
-        if key not in TOP_LEVEL:
-            raise SceneError(f"workflow config: unknown key {key!r}{suggestion(key, TOP_LEVEL)}; "
-                             f"known: {', '.join(TOP_LEVEL)}")
+        if key not in known:
+            raise SceneError(f"workflow config: unknown key {key!r}{suggestion(key, known)}; "
+                             f"known: {', '.join(known)}")
     numerics = config.get("numerics") or {}
     if not isinstance(numerics, dict):
         raise SceneError("workflow config: numerics must be a mapping of scene keys to values")
@@ -112,11 +123,10 @@ def check_config(config: dict, root: str | Path = ".") -> None:
     only = list(config.get("only_studies") or [])
     uses = (list((config.get("paper") or {}).values()) + list((config.get("controls") or {}).values())
             + list(config.get("extra") or []))
-    if config.get("quasi_static"):
-        uses.append(config["quasi_static"].get("study"))
     for modes in ((config.get("convergence") or {}).get("scenes") or {}).values():
         uses += list(modes.values())  # law, paper and any controls
-    uses += list(config.get("air_entry_margin") or [])
+    for key, block_schema in section_blocks().items():
+        uses += study_refs(block_schema, config.get(key))
     uses += [entry.get("study") for entry in config.get("boundary_conditions") or []]
     size = config.get("particle_size") or {}
     uses += [size[k] for k in ("paper", "law") if size.get(k)]
@@ -136,6 +146,39 @@ def check_config(config: dict, root: str | Path = ".") -> None:
         if name not in studies:
             raise SceneError(f"workflow config: study {name!r} is not defined{suggestion(name, studies)}")
     jsonschema.validate(config, config_schema(root))
+
+
+def _sub_schema(schema: dict, key):
+    extra = schema.get("additionalProperties")
+    return schema.get("properties", {}).get(key, extra if isinstance(extra, dict) else None)
+
+
+def study_refs(schema: dict, value) -> list[str]:
+    """The study names in a config block, at the places its JSON schema marks as one
+    (``"x-study": true``, dlsm.analysis.present.sections.STUDY)."""
+    if schema.get("x-study"):
+        return [value] if isinstance(value, str) else []
+    if isinstance(value, dict):
+        return [r for k, v in value.items() if (sub := _sub_schema(schema, k)) for r in study_refs(sub, v)]
+    if isinstance(value, list) and isinstance(schema.get("items"), dict):
+        return [r for v in value for r in study_refs(schema["items"], v)]
+    return []
+
+
+_DROPPED = object()
+
+
+def _without_studies(schema: dict, value, keep: set):
+    """A config block with every study name not in ``keep`` dropped (at the places its schema
+    marks as study names); _DROPPED when the block itself is such a name."""
+    if schema.get("x-study"):
+        return value if value in keep else _DROPPED
+    if isinstance(value, dict):
+        out = {k: (_without_studies(sub, v, keep) if (sub := _sub_schema(schema, k)) else v) for k, v in value.items()}
+        return {k: v for k, v in out.items() if v is not _DROPPED}
+    if isinstance(value, list) and isinstance(schema.get("items"), dict):
+        return [v for v in (_without_studies(schema["items"], v, keep) for v in value) if v is not _DROPPED]
+    return value
 
 
 def _is_number(text: str) -> bool:
@@ -165,8 +208,6 @@ def only_active(config: dict) -> dict:
     out["paper"] = {fig: s for fig, s in (config.get("paper") or {}).items() if ok(s)}
     out["controls"] = {fig: s for fig, s in (config.get("controls") or {}).items()
                        if ok(s) and fig in out["paper"]}
-    qs = config.get("quasi_static") or {}
-    out["quasi_static"] = qs if qs and ok(qs.get("study")) else None
     conv = config.get("convergence") or {}
     # a scene needs its law and paper mode; a control whose study is not active is left out
     scenes = {k: {m: s for m, s in v.items() if ok(s)} for k, v in (conv.get("scenes") or {}).items()
@@ -182,12 +223,11 @@ def only_active(config: dict) -> dict:
         out[key] = [e for e in config.get(key) or [] if ok(e.get("study"), e.get("control"))]
     exp = config.get("experiments") or {}
     out["experiments"] = ({k: v for k, v in exp.items() if ok(v)} if exp and ok(exp.get("stages")) else None)
-    out["air_entry_margin"] = [s for s in config.get("air_entry_margin") or [] if ok(s)]
     out["extra"] = [s for s in config.get("extra") or [] if ok(s)]
-    proc = config.get("drying_process") or {}
-    variants = {k: s for k, s in (proc.get("variants") or {}).items() if ok(s)}
-    thick = {k: s for k, s in (proc.get("thickness") or {}).items() if ok(s)}
-    out["drying_process"] = {**proc, "variants": variants, "thickness": thick} if variants else None
+    for key, block_schema in section_blocks().items():  # a section's block: its inactive studies dropped
+        kept = _without_studies(block_schema, config.get(key), act)
+        out[key] = kept if kept is not _DROPPED and jsonschema.Draft202012Validator(block_schema).is_valid(kept) \
+            else None
     if "speed_error" in config:
         knobs = speed_error_knobs(config)
         # its simplifications table runs the bar of fig09 against the plates of fig10 and fig11
