@@ -53,9 +53,14 @@ def test_retention_curve_outside_its_range_is_refused():
 def test_field_without_a_drying_surface_is_refused():
     scene = demo()
     scene["drying"]["field"] = {**FIELD, "exposed": "none"}
-    with pytest.raises(SceneError, match="drying.field.exposed = 'none' is invalid: allowed top, sides"):
+    refusal = "drying.field.exposed = 'none' is invalid: allowed one of top, sides, top_and_sides"
+    with pytest.raises(SceneError, match=refusal):
         validate_scene(scene)
-    scene["drying"]["field"]["crack_faces"] = True  # crack faces are a drying surface
+    # crack faces open only after a crack, which a body that never dries does not make
+    scene["drying"]["field"]["crack_faces"] = True
+    with pytest.raises(SceneError, match=refusal):
+        validate_scene(scene)
+    scene["drying"]["field"]["exposed"] = "sides"
     validate_scene(scene)
 
 

@@ -260,9 +260,6 @@ def _cross_rules(s: dict, has_drying: bool) -> None:
             if not dry["w_final"] < dry["w0"]:
                 raise bad("drying.w_final", dry["w_final"], f"[0, {dry['w0']:g}) with drying.field (w0 - w_final "
                           "scales the shrinkage of each particle's water content)")
-            if fld["exposed"] == "none" and not fld["crack_faces"]:
-                raise bad("drying.field.exposed", "none", "top, sides or top_and_sides, or crack_faces: true "
-                          "(without a drying surface the field never dries)")
     pk = s["packing"]
     if pk["kind"] == "irregular":
         if model != "2d":

@@ -132,8 +132,9 @@ SCENE = Section("a scene", {
                             lo=0, hi=1e9),
             "exposed": Key("choice", "drying surfaces: top (3d: the top face; 2d plan view: the whole plan area, "
                            "the layer's depth average), sides (the four side faces: a mould opened), "
-                           "top_and_sides, or none (crack faces only)", default="top",
-                           choices=("top", "sides", "top_and_sides", "none")),
+                           "or top_and_sides; there is no none: crack faces open only after a crack, which "
+                           "a body that cannot dry never makes", default="top",
+                           choices=("top", "sides", "top_and_sides")),
             "crack_faces": Key("choice", "a failed spring's two ends become drying surfaces (area V / l0)",
                                default=False, choices=(False, True)),
             "updates": Key("integer", "implicit diffusion steps over the drying (eps_s interpolated between them)",
@@ -219,8 +220,7 @@ CROSS_RULES = (
     "material.formulation is required in 2d (plane_stress or plane_strain) and must be 3d (or absent) in 3d",
     "material.nu is at most 1/3 for plane_stress and at most 1/4 otherwise (k_s >= 0)",
     "with a drying section: material.air_entry_stress is required and drying.w_final <= drying.w0",
-    "drying.field needs drying.w_final < drying.w0 and a drying surface "
-    "(drying.field.exposed other than none, or crack_faces true)",
+    "drying.field needs drying.w_final < drying.w0",
     "material.failure_law = softening needs material.tensile_strength and material.fracture_energy "
     "(and geometry.spacing below the snap-back limit the error names); fracture_energy is refused with brittle",
     "restraint.base.notch_spacing and notch_width are required when restraint.base.region is notches",
