@@ -35,16 +35,6 @@ double block_sum(std::size_t n, int threads, Term term) {
   return s;
 }
 
-template <int D>
-inline void load_sym(const double* e, double E[D][D]) {
-  if constexpr (D == 2) {
-    E[0][0] = e[0]; E[1][1] = e[1]; E[0][1] = E[1][0] = e[2];
-  } else {
-    E[0][0] = e[0]; E[1][1] = e[1]; E[2][2] = e[2];
-    E[0][1] = E[1][0] = e[3]; E[0][2] = E[2][0] = e[4]; E[1][2] = E[2][1] = e[5];
-  }
-}
-
 }  // namespace
 
 double Model::kinetic_energy() const {
@@ -74,33 +64,22 @@ double Model::elastic_energy() const {
     }
     return (intact || un < 0.0) ? 0.5 * p_.k_n * un * un : 0.0;
   });
-  // DLSM shear springs, 1/2 k_s |u_s|^2 with u_s = l0 (eps_b n0 - (n0 . eps_b n0) n0).
+  // DLSM shear springs, 1/2 k_s |u_s|^2: u_s as the force law forms it (bond_law.hpp,
+  // shear_direction: t - sn X = 2 u_s from eps_o + eps_q = 2 eps_b), so 1/8 k_s |t - sn X|^2.
   if (laws_.shear) {
     std::vector<double> eps;
     strain_op_.compute(x_, bn, eps, threads_);
-    const int S = sym_size(D);
-    e += block_sum(n_bonds(), threads_, [&](std::size_t b) {
-      if (!(bn.state[b] & kSpringIntact)) return 0.0;
-      double n0[3], t[3] = {0, 0, 0}, sn = 0.0, E[3][3];
-      for (int c = 0; c < D; ++c) n0[c] = (x0_[c][bn.j[b]] - x0_[c][bn.i[b]]) / bn.l0[b];
-      double e2[6];
-      for (int s = 0; s < S; ++s)
-        e2[s] = 0.5 * (eps[bn.i[b] * S + s] + eps[bn.j[b] * S + s]);
-      if (D == 2) {
-        E[0][0] = e2[0]; E[1][1] = e2[1]; E[0][1] = E[1][0] = e2[2];
-      } else {
-        load_sym<3>(e2, E);
-      }
-      for (int a = 0; a < D; ++a) {
-        for (int c = 0; c < D; ++c) t[a] += E[a][c] * n0[c];
-        sn += n0[a] * t[a];
-      }
-      double us2 = 0.0;
-      for (int c = 0; c < D; ++c) {
-        const double us = bn.l0[b] * (t[c] - sn * n0[c]);
-        us2 += us * us;
-      }
-      return 0.5 * p_.k_s * us2;
+    dispatch_dim(D, [&](auto d) {
+      constexpr int Dc = decltype(d)::value, S = sym_size(Dc);
+      e += block_sum(n_bonds(), threads_, [&](std::size_t b) {
+        if (!(bn.state[b] & kSpringIntact)) return 0.0;
+        double e2[S], X[Dc], t[Dc], us2 = 0.0;
+        for (int k = 0; k < S; ++k) e2[k] = eps[bn.i[b] * S + k] + eps[bn.j[b] * S + k];
+        for (int c = 0; c < Dc; ++c) X[c] = x0_[c][bn.j[b]] - x0_[c][bn.i[b]];
+        const double sn = strain_along<Dc>(e2, X, bn.l0[b], t);
+        for (int c = 0; c < Dc; ++c) us2 += (t[c] - sn * X[c]) * (t[c] - sn * X[c]);
+        return 0.125 * p_.k_s * us2;
+      });
     });
   }
   // Restraint springs, in restraint order.
