@@ -113,3 +113,30 @@ def test_each_law_runs_only_where_the_scene_uses_it():
     assert dlsm.build(wet).model.laws == "normal+shear+water"
     wet["restraint"] = {"base": {"region": "ends", "stiffness": 1e6, "strength": 1e3}}
     assert dlsm.build(wet).model.laws == "normal+shear+water+restraint"
+
+
+@pytest.mark.parametrize("scene", [elastic_3d(nu=0.2, jitter=0.2), elastic_2d(nu=0.2, jitter=0.2)], ids=["3d", "2d"])
+def test_shear_spring_energy_under_a_uniform_strain_is_the_closed_form(scene):
+    """An affine displacement u = eps x: every particle's local strain is eps, each spring's shear
+    elongation l0 (eps n0 - (n0 . eps n0) n0) and its normal one l0 n0 . eps n0 (to first order);
+    the engine's energy against that sum in numpy, with k_s > 0 (nu < 1/4)."""
+    sim = dlsm.build(scene)
+    m = sim.model
+    k_n, k_s = m.parameters.k_n, m.parameters.k_s
+    assert k_s > 0.0
+    rng = np.random.default_rng(3)
+    a = 1e-6 * rng.standard_normal((m.dim, m.dim))
+    eps = 0.5 * (a + a.T)
+    x0 = x0_of(m)
+    set_displacement(m, x0 @ eps.T)
+    i, j = np.asarray(sim.lattice.bonds).T
+    X = x0[j] - x0[i]
+    l0 = np.linalg.norm(X, axis=1)
+    n0 = X / l0[:, None]
+    t = n0 @ eps.T
+    sn = np.einsum("bc,bc->b", n0, t)
+    us = l0[:, None] * (t - sn[:, None] * n0)
+    shear = 0.5 * k_s * np.sum(us * us)
+    normal = 0.5 * k_n * np.sum((np.linalg.norm(X + X @ eps.T, axis=1) - l0) ** 2)
+    assert m.elastic_energy() == pytest.approx(shear + normal, rel=1e-9)
+    assert shear > 0.1 * normal  # the shear springs carry a part the test can see
