@@ -117,6 +117,10 @@ def test_bench_json_has_the_figures():
     # the 2D drying step of the paper's DLSM scenes, on about as many particles
     assert out["laws_dlsm_2d"] == out["laws_dlsm"] == "normal+shear+water+failure"
     assert out["bond_updates_per_s_dlsm_2d"] > 0 and 0.8 < out["n_particles_2d"] / 1000 < 1.25
+    # the drying-process ingredients timed apart: drawn air entry, then the moisture field on top
+    assert out["laws_dlsm_2d_field"] == "normal+shear+water+failure+moisture+air_entry_draw"
+    assert out["bond_updates_per_s_dlsm_2d_draw"] > 0 and out["bond_updates_per_s_dlsm_2d_field"] > 0
+    assert out["field_over_mechanics"] > -1.0
 
 
 def test_analysis_bench_reports_its_figures():

@@ -41,6 +41,22 @@ def bench_scene_2d(n_side: int) -> dict:
     return scene
 
 
+def bench_scene_2d_process(n_side: int, field: bool) -> dict:
+    """The 2D plate of bench_scene_2d with the drying-process ingredients: the air entry drawn
+    from the retention curve (the scatter sweep instead of the gather sweep), and with ``field``
+    the moisture field too, dried through the top with a solve every 32 steps as in the
+    workflow's 2D process plates (6,434 drying steps, 200 solves); no spring fails here, so no
+    crack face is exposed and refactorised."""
+    scene = bench_scene_2d(n_side)
+    scene["name"] = "bench-dlsm-2d-" + ("field" if field else "draw")
+    scene["heterogeneity"] = {"air_entry": "van_genuchten", "correlation_length": 0.0}
+    if field:
+        scene["solver"]["steps"] = 3200
+        scene["drying"]["field"] = {"diffusivity": 9.0e-8, "evaporation_rate": 2.3e-8, "duration": 126000.0,
+                                    "exposed": "top", "updates": 100}
+    return scene
+
+
 def measure(scene: dict, steps: int, repeats: int, threads: int | None, keep: dict | None = None) -> dict:
     """Median throughput of `repeats` x `steps` steps of a scene; `keep` receives its lattice's
     positions, bonds and spacing."""
@@ -71,7 +87,8 @@ def run_bench(n_side: int = 50, steps: int = 100, repeats: int = 5, threads: int
     model's bond graph timed in the same run, and the engine's ratios to it."""
     kept: dict | None = {} if lammps else None  # the central lattice, for LAMMPS only
     scenes = {"central": bench_scene(n_side, water=False), "dlsm": bench_scene(n_side, water=True),
-              "dlsm_2d": bench_scene_2d(n_side)}
+              "dlsm_2d": bench_scene_2d(n_side), "dlsm_2d_draw": bench_scene_2d_process(n_side, field=False),
+              "dlsm_2d_field": bench_scene_2d_process(n_side, field=True)}
     figs = {name: measure(sc, steps, repeats, threads, kept if name == "central" else None)
             for name, sc in scenes.items()}
     central, full, flat = figs["central"], figs["dlsm"], figs["dlsm_2d"]
@@ -92,6 +109,10 @@ def run_bench(n_side: int = 50, steps: int = 100, repeats: int = 5, threads: int
         "bond_updates_per_s_central": central["bond_updates_per_s"],
         "bond_updates_per_s_dlsm": full["bond_updates_per_s"],
         "bond_updates_per_s_dlsm_2d": flat["bond_updates_per_s"],
+        "bond_updates_per_s_dlsm_2d_draw": figs["dlsm_2d_draw"]["bond_updates_per_s"],
+        "bond_updates_per_s_dlsm_2d_field": figs["dlsm_2d_field"]["bond_updates_per_s"],
+        # the field's cost per step over the mechanics' on the same (scatter) sweep
+        "field_over_mechanics": figs["dlsm_2d_field"]["seconds_per_step"] / figs["dlsm_2d_draw"]["seconds_per_step"] - 1,
         "n_particles_2d": flat["n_particles"],
         "n_bonds_2d": flat["n_bonds"],
         "bytes_per_bond": full["bytes_per_bond"],
@@ -99,6 +120,7 @@ def run_bench(n_side: int = 50, steps: int = 100, repeats: int = 5, threads: int
         "laws_central": central["laws"],
         "laws_dlsm": full["laws"],
         "laws_dlsm_2d": flat["laws"],
+        "laws_dlsm_2d_field": figs["dlsm_2d_field"]["laws"],
         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
         **extra,
     }
