@@ -28,10 +28,12 @@ from pathlib import Path
 RESULT_PATHS = ("core", "bindings", "analysis", "workflow", "config", "CMakeLists.txt", "pyproject.toml")
 #: Files and folders under RESULT_PATHS that no result depends on: the tools that read the
 #: results' provenance and timing, how the workflow is launched (the resumable wrapper, the
-#: executor profiles) and the command line, which no workflow job runs; a change to them must
-#: not make paper/ stale.
+#: executor profiles), the command line and the benchmarks it runs (`dlsm bench`), which no
+#: workflow job runs; a change to them must not make paper/ stale.
 NOT_RESULTS = ("bindings/dlsm/workflow/paper_status.py", "bindings/dlsm/workflow/profile.py",
-               "workflow/run_resumable.sh", "workflow/profiles", "bindings/dlsm/cli.py")
+               "workflow/run_resumable.sh", "workflow/profiles", "bindings/dlsm/cli.py",
+               "bindings/dlsm/studies/bench.py", "bindings/dlsm/studies/lammps_bench.py",
+               "analysis/measure/crack_network_bench.py")
 #: What a simulation depends on: the engine, the package that builds and runs a scene, the base
 #: scenes, and the simulate and calibrate steps.
 SIMULATION_PATHS = ("core", "bindings", "CMakeLists.txt", "pyproject.toml", "config/scenes",
