@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from dlsm.analysis.measure.crack_network import bond_openings, crack_network
+from dlsm.analysis.measure.crack_network import bond_openings, crack_network, facet_geometry
 from dlsm.analysis.measure.top_layer import top_layer
 
 #: The crack-network metrics followed over the frames (crack_network.NETWORK_METRIC_UNITS).
@@ -58,6 +58,8 @@ def crack_history(ds: xr.Dataset, settings: dict | None = None) -> dict:
         if x0.shape[1] == 3 else None
     out = {k: np.zeros(len(steps)) for k in HISTORY_METRICS}
     out["n_broken"] = np.zeros(len(steps), np.int64)
+    xs, bs = (top.positions, top.bonds) if top is not None else (x0, bonds)
+    facets = None  # the reference body's facets: the same at every frame, computed once
     for f, step in enumerate(steps):
         # A failure event of step k is applied within step k, so a frame taken at step s (after
         # s steps) holds the failures of steps < s.
@@ -66,11 +68,14 @@ def crack_history(ds: xr.Dataset, settings: dict | None = None) -> dict:
         if not broken.any():
             continue  # no crack yet: every metric is 0
         u = ds.frame_displacement.values[f].astype(float)
-        xs, bs, br = x0, bonds, broken
+        br = broken
         if top is not None:  # the top layer's bonds and their state at this frame
-            xs, bs, br = top.positions, top.bonds, broken[top.bond_index]
+            br = broken[top.bond_index]
             u = u[top.particle_index, :2]
-        net = crack_network(xs, bs, br, bond_openings(xs, u, bs), domain, displacement=u, **(settings or {}))
+        if facets is None:
+            facets = facet_geometry(xs, bs)
+        net = crack_network(xs, bs, br, bond_openings(xs, u, bs), domain, displacement=u, facets=facets,
+                            **(settings or {}))
         d = net.as_dict()
         for k in HISTORY_METRICS:
             out[k][f] = float(d[k])
