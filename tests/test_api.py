@@ -120,7 +120,9 @@ def test_bench_json_has_the_figures():
     # the drying-process ingredients timed apart: drawn air entry, then the moisture field on top
     assert out["laws_dlsm_2d_field"] == "normal+shear+water+failure+moisture+air_entry_draw"
     assert out["bond_updates_per_s_dlsm_2d_draw"] > 0 and out["bond_updates_per_s_dlsm_2d_field"] > 0
-    assert out["field_over_mechanics"] > -1.0
+    # the same plate (one bond count): the field's share is the ratio of the two throughputs less 1
+    assert out["field_over_mechanics"] == pytest.approx(
+        out["bond_updates_per_s_dlsm_2d_draw"] / out["bond_updates_per_s_dlsm_2d_field"] - 1.0, rel=1e-9)
 
 
 def test_analysis_bench_reports_its_figures():

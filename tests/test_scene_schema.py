@@ -286,3 +286,11 @@ def test_a_new_report_section_is_its_registration_and_its_config_block(monkeypat
     assert resolved_config({**cfg, "only_studies": ["plate"]})["my_section"] is None
     with pytest.raises(SceneError, match=r"unknown key 'my_sektion' \(did you mean 'my_section'\?\)"):
         check_config({**cfg, "my_sektion": {}}, ROOT)
+    with pytest.raises(ValueError, match="its block 'my_section' is owned by section 'my_section' already"):
+        sections.generic_section("another", "Another", schema={"type": "object"}, block="my_section")
+    with pytest.raises(ValueError, match="studies = 'blok' is invalid: allowed block, all or none"):
+        sections.generic_section("typo", "Typo", studies="blok")
+    sections.generic_section("claims_again", "Claims again", schema={"type": "object"}, block="claims")(
+        lambda inputs: [])  # a block the workflow config itself defines
+    with pytest.raises(SceneError, match="the block.s. claims belong to the workflow config"):
+        check_config(cfg, ROOT)

@@ -78,6 +78,12 @@ def generic_section(name: str, title: str, schema: dict | None = None, reads: tu
                     studies: str = "block", block: str | None = None):
     """Register a section the rule report_section writes (decorator); see :class:`Section`.
     Adding a section is this function, its name in config ``report_sections`` and its block."""
+    if studies not in ("block", "all", "none"):
+        raise ValueError(f"section {name}: studies = {studies!r} is invalid: allowed block, all or none")
+    owner = next((n for n, s in SECTIONS.items() if s.schema is not None and s.block == (block or name)), None)
+    if schema is not None and owner not in (None, name):
+        raise ValueError(f"section {name}: its block {block or name!r} is owned by section {owner!r} already")
+
     def register(fn):
         SECTIONS[name] = Section(title, block or name, fn, schema, reads, studies)
         TITLES[name] = title

@@ -95,7 +95,7 @@ def thickness_series_studies():
 # written by their study's own rule beside its figure, the others by report_section. A section is
 # in the report when config `report_sections` lists it and the config block it belongs to is set.
 from dlsm.analysis.present.sections import SECTIONS
-from dlsm.workflow.config import study_refs
+from dlsm.workflow.config import section_blocks, study_refs
 
 STUDY_SECTIONS = {name for name, s in SECTIONS.items() if s.write is None}
 # The workflow products a section may read besides datasets (Section.reads).
@@ -148,5 +148,9 @@ def section_studies(section):
         return list(config["studies"])
     if which == "none":
         return []
-    section = SECTIONS[section]
-    return list(dict.fromkeys(study_refs(section.schema or {}, config.get(section.block))))
+    spec = SECTIONS[section]
+    schema = section_blocks().get(spec.block)  # the block's schema, whichever section owns it
+    if schema is None:
+        raise SceneError(f"report section {section}: it reads the studies of block {spec.block!r}, "
+                         "which no section registers a schema for")
+    return list(dict.fromkeys(study_refs(schema, config.get(spec.block))))

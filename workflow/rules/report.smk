@@ -13,7 +13,7 @@ rule report_section:
         section="|".join(sorted(set(config.get("report_sections") or ["none"]) - STUDY_SECTIONS)) or "none",
     params:
         code=RESULTS_CODE,
-        block=lambda wc: config.get(wc.section),
+        block=lambda wc: config.get(SECTIONS[wc.section].block),
         scenes=lambda wc: {s: config["studies"][s] for s in section_studies(wc.section)},
     log:
         f"{RESULTS}/logs/section/{{section}}.log",

@@ -32,7 +32,12 @@ def section_blocks() -> dict[str, dict]:
     (dlsm.analysis.present.sections, where a section is registered with its block's schema)."""
     from dlsm.analysis.present.sections import owned_block_schemas
 
-    return owned_block_schemas()
+    owned = owned_block_schemas()
+    clash = sorted(set(owned) & set(TOP_LEVEL))
+    if clash:  # its pruning and schema are the workflow's own
+        raise SceneError(f"report sections: the block(s) {', '.join(clash)} belong to the workflow config, "
+                         "not to a section's registration")
+    return owned
 
 
 def config_schema(root: str | Path = ".") -> dict:
@@ -79,14 +84,14 @@ def check_config(config: dict, root: str | Path = ".") -> None:
         raise SceneError("workflow config: numerics must be a mapping of scene keys to values")
     _scene_keys(numerics, "workflow config numerics")
     network = config.get("crack_network") or {}
-    if network:  # imported only then: the analysis package is slow to import at every start
+    if network:
         from dlsm.analysis.measure.crack_network import DEFAULTS as NETWORK_DEFAULTS
     for key in network:
         if key not in NETWORK_DEFAULTS:
             raise SceneError(f"workflow config crack_network: unknown key {key!r}"
                              f"{suggestion(key, NETWORK_DEFAULTS)}; known: {', '.join(NETWORK_DEFAULTS)}")
     sections = config.get("report_sections") or []
-    if sections:  # imported only then, as for crack_network
+    if sections:
         from dlsm.analysis.present.sections import TITLES
 
         for name in sections:
@@ -94,7 +99,7 @@ def check_config(config: dict, root: str | Path = ".") -> None:
                 raise SceneError(f"workflow config report_sections: unknown section {name!r}"
                                  f"{suggestion(name, TITLES)}; known: {', '.join(TITLES)}")
     claims = config.get("claims") or {}
-    if claims:  # imported only then, as for crack_network
+    if claims:
         from dlsm.analysis.study.claims import check_claim_settings
 
         check_claim_settings(claims)
