@@ -192,3 +192,19 @@ def test_what_a_change_feeds():
     assert ps.feeds("workflow/rules/report.smk") == ps.feeds("analysis/present/report.py") == ps.FEEDS[3]
     assert ps.feeds("analysis/measure/crack_network.py") == ps.feeds("workflow/scripts/analyze_study.py") == ps.FEEDS[2]
     assert ps.feeds("analysis/study/statistics.py") == ps.FEEDS[3]  # the claims' statistics: runs kept
+
+
+def test_run_progress_counts_the_planned_runs_head_reuses(tmp_path):
+    """Of the planned runs, those on disk made by HEAD's simulation code count, with their wall
+    time; a run of a dirty tree or one the config does not plan does not."""
+    head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True,
+                          check=True).stdout.strip()
+    results = tmp_path / "results"
+    _run_file(results / "runs" / "bar" / "a.nc", head, wall=2.0)
+    _run_file(results / "runs" / "bar" / "b.nc", head + "-dirty", wall=3.0)
+    _run_file(results / "runs" / "bar" / "unplanned.nc", head, wall=5.0)
+    planned = {"bar": ["a.nc", "b.nc", "c.nc"], "plate": ["d.nc"]}
+    assert ps.run_progress(ROOT, results, planned) == {"done": 1, "planned": 4, "seconds": 2.0}
+    # the config's plan: every study with its twins, as many runs as the workflow's simulate jobs
+    plan = ps.planned_runs(ROOT)
+    assert "bar" in plan and "bar_fresh" in plan and all(f.endswith(".nc") for f in plan["bar"])

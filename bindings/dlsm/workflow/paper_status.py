@@ -229,6 +229,41 @@ def status(root: Path, paper: Path) -> tuple[bool, list[str]]:
                       f"depend on has changed up to {head[:10]}"] if current else ["stale:"] + lines)
 
 
+def planned_runs(root: Path) -> dict[str, list[str]]:
+    """{study: its runs' file names} that the workflow's config (config/config.yaml, the studies
+    with their twins on fresh seeds) plans for ``make paper``."""
+    import yaml
+
+    from .config import resolved_config
+    from .study import expand_study
+
+    cfg = yaml.safe_load((root / "config" / "config.yaml").read_text())
+    cfg.update(resolved_config(cfg))
+    return {name: [f"{c.id}.nc" for c in expand_study(name, spec)] for name, spec in cfg["studies"].items()}
+
+
+def run_progress(root: Path, results: Path, planned: dict[str, list[str]]) -> dict:
+    """How far the simulations of ``make paper`` are: of the ``planned`` runs, how many are on
+    disk made by code HEAD reuses (:func:`run_commit_reusable`), and their summed wall time [s]
+    (one core each); a long run that was stopped resumes from these."""
+    head = _git("rev-parse", "HEAD", cwd=root)
+    reusable: dict[str, bool] = {}
+    done, seconds = 0, 0.0
+    for study, files in planned.items():
+        for name in files:
+            run = results / "runs" / study / name
+            if not run.exists():
+                continue
+            attrs = _run_attrs(run)
+            commit = str(attrs.get("git_commit", "unknown"))
+            if commit not in reusable:
+                reusable[commit] = run_commit_reusable(root, commit, head)
+            if reusable[commit]:
+                done += 1
+                seconds += float(attrs.get("wall_time_s", 0.0))
+    return {"done": done, "planned": sum(len(f) for f in planned.values()), "seconds": seconds}
+
+
 def missing_outputs(paper: Path, claim_ids, section_titles) -> list[str]:
     """What paper/ lacks against the code: claims the code defines that paper/claims.csv has no
     row for, and sections the config lists that paper/report.md has no heading for."""
@@ -293,6 +328,10 @@ def main(argv=None) -> int:
     if lacking:
         current = False
         lines += ["paper/ lacks what the code defines:"] + [f"  {m}" for m in lacking]
+    if not current:
+        runs = run_progress(root, Path(a.results), planned_runs(root))
+        lines.append(f"runs for make paper at HEAD: {runs['done']} of {runs['planned']} on disk under {a.results}/runs "
+                     f"({runs['seconds']:,.0f} core-seconds of simulation; make paper resumes from them)")
     print("\n".join(lines))
     return 0 if current else 1
 
