@@ -117,6 +117,19 @@ def thickness_lines(variants: dict, datasets: dict, scenes: dict) -> list[str]:
     return lines
 
 
+def unrun_series_lines(variants: dict, series: dict, datasets: dict) -> list[str]:
+    """The ingredients whose C9 (the thickness exponent) the report cannot give because no 3D
+    thickness series of them is run, with what one series of the config costs (the summed
+    simulation time of a series that ran)."""
+    missing = [VARIANT_TEXT.get(label, label) for label in variants if label not in series]
+    if not missing:
+        return []
+    cost = [float(np.nansum(datasets[s]["wall_time_s"].values)) for s in series.values()
+            if datasets.get(s) is not None and "wall_time_s" in datasets[s]]
+    return ["", "C9 is not decided for " + "; ".join(missing) + ": no 3D thickness series of them is run"
+            + (f" (one series took {max(cost):,.0f} core-seconds of simulation here)" if cost else "") + "."]
+
+
 def field_lines(variants: dict, datasets: dict, scenes: dict) -> list[str]:
     """The Fourier number and the diffusion length of each 2D variant with a field, against the
     plate's size: whether the field can make gradients in plan at all."""
@@ -191,6 +204,7 @@ def drying_process_lines(block: dict, datasets: dict, scenes: dict | None = None
     lines += field_lines(block["variants"], datasets, scenes or {})
     lines += claim_verdicts(datasets, tables or {}, block["variants"])
     lines += thickness_lines(block.get("thickness") or {}, datasets, scenes or {})
+    lines += unrun_series_lines(block["variants"], block.get("thickness") or {}, datasets)
     full = next((k for k in ("both_softening", "both") if k in shares), None)
     if full is not None:
         lines += ["", f"The full model ({VARIANT_TEXT[full]}) {_goal_text(shares[full], goal)}."]

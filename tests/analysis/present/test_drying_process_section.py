@@ -47,6 +47,14 @@ def test_thickness_exponent_per_ingredient_from_a_sweep_and_a_table():
     assert rows and "| 12 | 2 [" in rows[0] and "spacing proportional to thickness" in rows[0]
     both = next(line for line in text.splitlines() if "| tt |" in line)
     assert "| 12 | 1.3" in both and "Ma, Lowensohn & Burton 2019" in both and "spacing" not in both
+    # the ingredient without a series is named, with what a series cost (here none has wall times)
+    assert "C9 is not decided for air-entry distribution alone" in text and "core-seconds" not in text
+    timed = table.assign(wall_time_s=(("case", "seed"), np.full((4, 3), 10.0)))
+    text = "\n".join(drying_process_lines(block, {"p": study([0.9, 0.9]), "ts": swept, "tt": timed},
+                                          {"ts": scene, "tt": scene}))
+    assert "(one series took 120 core-seconds of simulation here)" in text
+    full = {**block, "thickness": {"paper": "ts", "both": "tt", "distribution": "tt"}}
+    assert "C9 is not decided" not in "\n".join(drying_process_lines(full, {"tt": timed}, {"tt": scene}))
 
 
 def test_c10_and_c14_are_decided_per_ingredient():
