@@ -9,10 +9,11 @@ from dlsm.analysis.study.drying_stages import min_sign_runs
 from dlsm.analysis.study.statistics import mean_confidence_interval
 
 SETTINGS = {"c11_level": Setting(0.9, 0.0, 1.0)}  # "stable": the junction count or length at 90 % of its final value
-WHY = ("the drying clock stands still while a cascade of failures runs (the drying hold), and in this model "
-       "almost all cracking is one cascade, so the junction count and the network length reach their levels at "
-       "the same clock value: 7 of 8 runs tied at 31 frames and 8 of 8 at 61 (2026-12-17); the rule below is "
-       "computed and reported (rule_holds), but it cannot decide until cracking is sequential")
+WHY = ("the drying clock stands still while a cascade of failures runs (the drying hold), and in paper mode "
+       "most of the cracking is one cascade (the row gives the share of the spring failures the largest cascade "
+       "of each run holds), so the junction count and the network length are set within one cascade and the "
+       "order the rule reads comes from the frames of that cascade and the widening after it, not from the "
+       "order in which cracks form; the rule below is computed and reported (rule_holds), but it does not decide")
 
 
 def statement(s: dict) -> str:
@@ -38,6 +39,12 @@ def decide(rows, inp) -> dict:
             f"{ci_text(mean_confidence_interval(j))}, network length {ci_text(mean_confidence_interval(ln))}; "
             + (sign_text("junctions first", order) if order["n"] else "every run tied")
             + f"; ties (both reached between the same two frames) {tests['n_ties']} of {tests['n_pairs']}")
+    stages = inp.stages
+    if stages is not None and "avalanche_share" in stages:
+        share = np.asarray(stages["avalanche_share"].values, float).ravel()
+        share = share[np.isfinite(share)]
+        if share.size:
+            text = f"largest cascade's share of a run's spring failures {ci_text(mean_confidence_interval(share))}; " + text
     if tests["holds_order"] is None and order["n"] < min_sign_runs(s["alpha"]):
         text = (f"undecided: {order['n']} runs with an order, fewer than the {min_sign_runs(s['alpha'])} a sign "
                 f"test needs to reach p < {s['alpha']:g}; " + text)
@@ -51,4 +58,5 @@ def decide(rows, inp) -> dict:
     return row
 
 
-CLAIM = Claim("C11", "experiments", "not testable here", SETTINGS, statement, decide, registered="2026-12-23", rule_sha="0c77eb2b98b9")
+CLAIM = Claim("C11", "experiments", "not testable here", SETTINGS, statement, decide, registered="2026-12-24",
+              rule_sha="b4a007fc3ea5")
