@@ -271,7 +271,6 @@ def test_a_new_report_section_is_its_registration_and_its_config_block(monkeypat
     from dlsm.analysis.present import sections
 
     monkeypatch.setattr(sections, "SECTIONS", dict(sections.SECTIONS))
-    monkeypatch.setattr(sections, "TITLES", dict(sections.TITLES))
     sections.generic_section("my_section", "Mine", schema={
         "type": "object", "additionalProperties": False, "required": ["study"],
         "properties": {"study": sections.STUDY, "level": {"type": "number", "minimum": 0}}})(lambda inputs: [])

@@ -159,14 +159,14 @@ def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
                     "Boundary conditions the paper does not give"):
         assert f"## {section}" in report
     # Each section written once by its own rule, then joined in the order config report_sections gives.
-    from dlsm.analysis.present.sections import TITLES
+    from dlsm.analysis.present.sections import SECTIONS
 
     listed = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["report_sections"]
     # The CI config runs process_paper (the stages study) alone of the drying-process variants, so
     # the drying_process section has its paper-mode row only (the section's own test:
     # tests/analysis/present/test_drying_process_section.py).
     assert sorted(p.stem for p in (out / "results" / "sections").glob("*.md")) == sorted(listed)
-    at = [report.index(f"## {TITLES[name]}\n") for name in listed]
+    at = [report.index(f"## {SECTIONS[name].title}\n") for name in listed]
     assert at == sorted(at)
     # Crack directions: both packings of the packing study, the 2D sizes (6-fold) and the 3D plate
     # (4-fold), one row per sweep point.

@@ -245,20 +245,11 @@ def _crack_raster(x0, u, bonds, crack, facets, domain, pixel, debris):
 
 
 def _closing(mask, radius):
-    """Binary closing with a disk (morphology.disk(radius): offsets with dx^2 + dy^2 <= r^2); the
-    image is extended by its edge values first, so cracks that reach the edge of the body keep
-    reaching it. Dilation and erosion by the disk are thresholds of exact Euclidean distance
-    transforms (a pixel is within r of a set when its distance to it is at most r; sqrt of an
-    integer is correctly rounded, so the test is exact): the same pixels as
-    ndimage.binary_closing with that disk, several times faster."""
-    pad = radius + 1
-    padded = np.pad(mask, pad, mode="edge")
-    dilated = ndimage.distance_transform_edt(~padded) <= radius
-    if dilated.all():  # no background left to erode from
-        closed = dilated
-    else:
-        closed = ndimage.distance_transform_edt(dilated) > radius
-    return closed[pad:-pad, pad:-pad]
+    """Binary closing with a disk; the image is extended by its edge values first, so cracks that
+    reach the edge of the body keep reaching it."""
+    padded = np.pad(mask, radius + 1, mode="edge")
+    closed = ndimage.binary_closing(padded, structure=morphology.disk(radius))
+    return closed[radius + 1:-radius - 1, radius + 1:-radius - 1]
 
 
 def _large_holes(mask, max_pixels):
@@ -388,7 +379,7 @@ def crack_network(x0, bonds, broken, opening, domain, displacement=None, facets=
     debris = (intact_deg == 0) & (np.bincount(bonds.ravel(), minlength=n) > 0)
     if facets is None:
         facets = facet_geometry(x0, bonds) if broken.any() else (np.full((len(bonds), 2, 2), np.nan), np.zeros(len(bonds)))
-    facets, fl = facets
+    facets, fl = facets  # the facets' end points and lengths
     # Debris's broken bonds are drawn too: the band's opening is shared among them.
     drawn = crack | (broken & (debris[bonds[:, 0]] | debris[bonds[:, 1]]))
     raw = _crack_raster(x0, u, bonds, drawn, facets, (lx, ly), pixel, debris)

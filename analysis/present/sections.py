@@ -70,8 +70,6 @@ SECTIONS: dict[str, Section] = {name: Section(title, block) for name, title, blo
     ("orientation", "Crack directions and the packing", "orientation"),
     ("simplifications", "Model only what a scene needs", "speed_error"),
 )}
-#: Title of every section, by its name.
-TITLES = {name: s.title for name, s in SECTIONS.items()}
 
 
 def generic_section(name: str, title: str, schema: dict | None = None, reads: tuple[str, ...] = (),
@@ -86,7 +84,6 @@ def generic_section(name: str, title: str, schema: dict | None = None, reads: tu
 
     def register(fn):
         SECTIONS[name] = Section(title, block or name, fn, schema, reads, studies)
-        TITLES[name] = title
         return fn
     return register
 
@@ -98,7 +95,7 @@ def owned_block_schemas() -> dict[str, dict]:
 
 def write_section(path, name: str, lines: list[str]) -> Path:
     """A section file: its title as a level-2 heading, then its lines, atomically."""
-    return write_text_atomic(path, "\n".join([f"## {TITLES[name]}", "", *lines, ""]) + "\n")
+    return write_text_atomic(path, "\n".join([f"## {SECTIONS[name].title}", "", *lines, ""]) + "\n")
 
 
 def write_generic_section(path, name: str, inputs: SectionInputs) -> Path:

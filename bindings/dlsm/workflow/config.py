@@ -92,12 +92,12 @@ def check_config(config: dict, root: str | Path = ".") -> None:
                              f"{suggestion(key, NETWORK_DEFAULTS)}; known: {', '.join(NETWORK_DEFAULTS)}")
     sections = config.get("report_sections") or []
     if sections:
-        from dlsm.analysis.present.sections import TITLES
+        from dlsm.analysis.present.sections import SECTIONS
 
         for name in sections:
-            if name not in TITLES:
+            if name not in SECTIONS:
                 raise SceneError(f"workflow config report_sections: unknown section {name!r}"
-                                 f"{suggestion(name, TITLES)}; known: {', '.join(TITLES)}")
+                                 f"{suggestion(name, SECTIONS)}; known: {', '.join(SECTIONS)}")
     claims = config.get("claims") or {}
     if claims:
         from dlsm.analysis.study.claims import check_claim_settings

@@ -284,11 +284,11 @@ def code_claims_and_sections(root: Path) -> tuple[list[str], list[str]]:
     """The claim ids the code defines and the titles of the sections the workflow config lists."""
     import yaml
 
-    from dlsm.analysis.present.sections import TITLES
+    from dlsm.analysis.present.sections import SECTIONS
     from dlsm.analysis.study.claims import CLAIMS
 
     config = yaml.safe_load((root / "config/config.yaml").read_text())
-    return [c.id for c in CLAIMS], [TITLES[s] for s in config.get("report_sections") or [] if s in TITLES]
+    return [c.id for c in CLAIMS], [SECTIONS[s].title for s in config.get("report_sections") or [] if s in SECTIONS]
 
 
 def main(argv=None) -> int:

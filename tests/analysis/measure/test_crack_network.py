@@ -179,26 +179,3 @@ def test_skan_on_the_exact_drawing_agrees(pattern):
     assert ref_length == pytest.approx(pat.total_length, rel=0.08)
     assert net.total_length_m == pytest.approx(ref_length, rel=0.08)
 
-
-
-def test_closing_by_distance_transforms_is_scipys_closing_with_the_disk():
-    """_closing thresholds exact distance transforms; scipy's binary_closing with skimage's disk
-    (on the same edge-extended image) is the independent truth, pixel for pixel."""
-    from scipy import ndimage
-    from skimage import morphology
-
-    from dlsm.analysis.measure.crack_network import _closing
-
-    rng = np.random.default_rng(0)
-    for k in range(60):
-        radius = int(rng.integers(1, 9))
-        shape = (int(rng.integers(5, 90)), int(rng.integers(5, 90)))
-        mask = rng.random(shape) < rng.uniform(0.01, 0.6)
-        if k % 3 == 0:  # thin strokes with gaps, as crack drawings have
-            mask = ndimage.binary_dilation(rng.random(shape) < 0.01, iterations=2)
-        padded = np.pad(mask, radius + 1, mode="edge")
-        truth = ndimage.binary_closing(padded, structure=morphology.disk(radius))[radius + 1:-radius - 1,
-                                                                               radius + 1:-radius - 1]
-        assert np.array_equal(_closing(mask, radius), truth)
-    full = np.ones((7, 9), bool)
-    assert _closing(full, 3).all()
