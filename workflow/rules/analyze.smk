@@ -13,6 +13,9 @@ for _study, _cases in CASES.items():
         output:
             metrics=[f"{RESULTS}/metrics/{_study}/{c}.json" for c in _cases],
             dataset=f"{RESULTS}/datasets/{_study}.nc",
+        # Above every simulation (simulate_priority), so that a study is measured as soon as its
+        # runs exist and the measuring (with the stages tables after it) does not queue up at the end.
+        priority: 100
         params:
             code=MEASURE_CODE,
             study=_study,

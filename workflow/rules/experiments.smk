@@ -26,6 +26,10 @@ rule study_stages:
         table=f"{RESULTS}/stages/{{study}}.csv",
     wildcard_constraints:
         study="|".join(stage_studies()) or "none",
+    # Above every simulation (simulate_priority is at most about 30), as the analyze rules are: a
+    # stages table is one long serial job, so it starts as soon as its study is measured rather
+    # than last and alone.
+    priority: 100
     params:
         code=MEASURE_CODE,
         crack_network=(config.get("crack_network") or {}),
