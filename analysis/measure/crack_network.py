@@ -23,8 +23,8 @@ analysis is physical (metres), never a multiple of the particle spacing d.
    not a branch) are pruned, junctions closer than `merge_widths` local widths are merged into
    one node (networkx). Junction angles come from each branch's direction fitted (principal axis) over its
    first `angle_fit_m` from the node, not from one pixel.
-4. Junction types. Degree 4 or more: X. Degree 3: T when its largest angle is at least
-   `t_angle_deg` (a T has one pair of branches near 180 degrees), else Y. Ends: degree 1.
+4. Junction types. Degree 4 or more: X. Degree 3: T when one of its angles lies between
+   `t_angle_deg` and 360 - `t_angle_deg` (one pair of branches near straight; junction_null), else Y. Ends: degree 1.
    A crack segment is a branch between two nodes (the CIAS crack count); an isolated loop is one
    segment. Connections per branch (Sanderson & Nixon 2015): with N_I ends, N_Y degree-3 and
    N_X degree-4 nodes, N_B = (N_I + 3 N_Y + 4 N_X) / 2 and C_B = (3 N_Y + 4 N_X) / N_B.
@@ -46,6 +46,7 @@ from scipy.spatial import Voronoi
 from skimage import morphology
 
 from dlsm.analysis.measure.crack_bridging import bridge_tips
+from dlsm.analysis.measure.junction_null import straight_pair_gap
 
 #: Defaults of the crack-network analysis (the workflow config's `crack_network:` overrides any
 #: of them). Lengths in metres.
@@ -64,7 +65,7 @@ DEFAULTS = {
     "angle_fit_m": 1.2e-2,     # branch direction fitted over its first 12 mm (at most half of it),
     "angle_skip_m": 1.5e-3,    # ... leaving out the first 1.5 mm, where the skeleton bends into the node
     "smooth_m": 5.0e-3,        # branch lengths measured along the path smoothed over 5 mm
-    "t_angle_deg": 150.0,      # degree-3 node is a T when its largest angle >= 150 deg
+    "t_angle_deg": 150.0,      # degree-3 node is a T when an angle is within 150-210 deg
     "min_crack_m": 5.0e-3,     # an isolated crack (end to end) shorter than 5 mm is damage
     "bridge_m": 8.0e-3,        # a crack tip pointing at a crack within 8 mm is joined to it,
     "bridge_cone_deg": 30.0,   # ... looking within 30 degrees of the tip's own direction
@@ -75,7 +76,7 @@ DEFAULTS = {
 NETWORK_METRIC_UNITS = {
     "n_cells": ("1", "cells (clods): pieces of material bounded by cracks, at least min_cell_m2"),
     "n_junctions": ("1", "crack nodes of degree >= 3"),
-    "n_T": ("1", "degree-3 nodes with an angle >= t_angle_deg"),
+    "n_T": ("1", "degree-3 nodes with an angle in [t_angle_deg, 360 - t_angle_deg] (a near-straight pair)"),
     "n_Y": ("1", "other degree-3 nodes"),
     "n_X": ("1", "nodes of degree >= 4"),
     "n_ends": ("1", "crack ends (degree 1), at the edge of the body included"),
@@ -586,7 +587,7 @@ def _network(skeleton, width_map, pixel, s) -> dict:
         angles.extend(gaps.tolist())
         j_sets[-1] = sorted(gaps.tolist())
         j_dirs[-1] = np.asarray(dirs, np.float64)
-        if gaps.max() >= s["t_angle_deg"]:
+        if straight_pair_gap(gaps, s["t_angle_deg"]) >= 0:
             n_t += 1
         else:
             n_y += 1

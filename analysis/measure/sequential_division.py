@@ -18,6 +18,8 @@ import math
 
 import numpy as np
 
+from dlsm.analysis.measure.junction_null import straight_pair_gap
+
 #: Half-width of the sector along a branch in which its broken springs are looked for [deg].
 SECTOR_DEG = 30.0
 #: The stem is the youngest of three branches with probability 1/3 when their order is random.
@@ -59,12 +61,12 @@ def sequential_division(net, x0, bonds, spring_fail_step) -> dict:
         az = np.degrees(np.arctan2(dirs[:, 1], dirs[:, 0])) % 360.0
         order = np.argsort(az)
         gaps = np.diff(np.concatenate([az[order], [az[order][0] + 360.0]]))
-        largest = int(np.argmax(gaps))  # between branches order[largest] and order[largest + 1]
-        t = bool(gaps[largest] >= s["t_angle_deg"])
+        straight = straight_pair_gap(gaps, s["t_angle_deg"])  # between order[straight], order[straight + 1]
+        t = straight >= 0
         is_t.append(t)
         ages.append(float(np.median(a)))
         if t:
-            stem = order[(largest + 2) % 3]  # the branch not bounding the largest angle
+            stem = order[(straight + 2) % 3]  # the branch not bounding the straight pair's angle
             stems.append(bool(a[stem] > max(a[k] for k in range(3) if k != stem)))
     out = {"seq_n_T": len(stems),
            "seq_stem_youngest_share": float(np.mean(stems)) if stems else math.nan}

@@ -23,6 +23,7 @@ from matplotlib.figure import Figure
 
 from dlsm.analysis.measure.crack_network import CrackNetwork
 from dlsm.analysis.measure.first_crack import first_crack
+from dlsm.analysis.measure.junction_null import is_t_junction
 from dlsm.analysis.measure.run_metrics import run_bonds, run_domain, run_events, run_network
 from dlsm.analysis.measure.top_layer import top_layer
 from dlsm.analysis.present.figure_io import save_figure
@@ -42,14 +43,14 @@ CRACK_COLOR = "C0"
 def junction_types(net: CrackNetwork) -> np.ndarray:
     """Type of each junction of a crack network ('T', 'Y', 'X'; '' for a degree-3 node whose
     three directions could not be fitted, which crack_network leaves uncounted), by its rule:
-    degree >= 4 is X, degree 3 is T when its largest angle is at least t_angle_deg, else Y."""
+    degree >= 4 is X, degree 3 is T when a pair of its branches is near straight
+    (junction_null.is_t_junction), else Y."""
     out = np.full(net.junction_degrees.shape, "", dtype="<U1")
     sets = np.asarray(net.junction_angle_sets_deg, dtype=np.float64).reshape(-1, 3)
     fitted = np.isfinite(sets).all(axis=1)
-    largest = np.where(fitted, np.nan_to_num(sets).max(axis=1, initial=0.0), np.nan)
     out[net.junction_degrees >= 4] = "X"
     three = (net.junction_degrees == 3) & fitted
-    t = three & (largest >= net.settings["t_angle_deg"])
+    t = three & is_t_junction(np.nan_to_num(sets), net.settings["t_angle_deg"])
     out[t] = "T"
     out[three & ~t] = "Y"
     return out

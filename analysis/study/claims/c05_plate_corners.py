@@ -137,4 +137,4 @@ def detectable_difference(values, alpha: float, power: float = 0.8) -> float:
     return float((stats.t.ppf(1 - alpha, df) + stats.t.ppf(power, df)) * v.std(ddof=1) / np.sqrt(v.size))
 
 
-CLAIM = Claim("C5", "fig10", "claim", SETTINGS, statement, decide, registered="2026-12-24", rule_sha="f8d34170a64e")
+CLAIM = Claim("C5", "fig10", "claim", SETTINGS, statement, decide, registered="2026-12-24", rule_sha="ff0b052d1784")

@@ -10,7 +10,7 @@ from dlsm.analysis.study.statistics import mean_confidence_interval, one_sample_
 from dlsm.analysis.measure.crack_network import DEFAULTS as NETWORK_DEFAULTS
 from dlsm.analysis.measure.junction_null import random_branch_t_share
 
-#: The T share of random branch directions under the network's T rule (0.9375 at 150 degrees).
+#: The T share of random branch directions under the network's T rule (5/12 at 150 degrees).
 RANDOM_T_SHARE = random_branch_t_share(NETWORK_DEFAULTS["t_angle_deg"])
 SETTINGS = {"c12_t_share": Setting(RANDOM_T_SHARE, 0.0, 1.0)}  # per-run T share to exceed: the random-branch null
 
@@ -52,4 +52,4 @@ def decide(rows, inp) -> dict:
                     estimate=test["mean"], ci=(test["ci_low"], test["ci_high"]), p=test["p"])
 
 
-CLAIM = Claim("C12", "experiments", "claim", SETTINGS, statement, decide, registered="2026-12-24", rule_sha="7996d6dd4774")
+CLAIM = Claim("C12", "experiments", "claim", SETTINGS, statement, decide, registered="2026-12-24", rule_sha="a745c774ffcf")

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from dlsm.analysis.measure.crack_network import DEFAULTS, bond_openings, crack_network
+from dlsm.analysis.measure.junction_null import is_t_junction
 
 from . import crack_patterns as cp
 
@@ -120,7 +121,7 @@ def test_junction_types():
     assert brick.n_T == 15 and brick.n_Y == 0
     vor_pat = cp.voronoi()
     vor = measure(vor_pat)
-    true_t = sum(1 for a in vor_pat.junction_angles if len(a) == 3 and max(a) >= DEFAULTS["t_angle_deg"])
+    true_t = sum(1 for a in vor_pat.junction_angles if len(a) == 3 and is_t_junction(a, DEFAULTS["t_angle_deg"]))
     true_y = sum(1 for a in vor_pat.junction_angles if len(a) == 3) - true_t
     assert vor.n_Y == pytest.approx(true_y, abs=max(2, 0.2 * true_y))
 

@@ -172,15 +172,15 @@ def _plates(t, y, near=(0.05, 0.1, 0.2, 0.6)):
 
 def test_c5_follows_rule():
     """Three of four first cracks near a corner (p0 = pi/32) and, per plate, more T junctions than
-    random branch directions give (0.9375): holds; the 0.81 T share of mostly-T plates is below that
-    null, and first cracks where random initiation puts them fail too."""
+    random branch directions give (5/12): holds; a T share of 0.3 is below that null, and first
+    cracks where random initiation puts them fail too."""
     right = _plates([98, 99, 97, 100], [2, 1, 2, 1])
     row = evaluate_claims(None, None, right, None)[4]
     assert row["holds"] is True and row["corner_area_share"] == pytest.approx(np.pi / 32)
     assert row["p_corner"] == pytest.approx(stats.binomtest(3, 4, np.pi / 32, alternative="greater").pvalue)
     assert row["t_share"] == pytest.approx(np.mean([98 / 100, 99 / 100, 97 / 99, 100 / 101]))
     assert "detected with 80 % power" in row["measured"]
-    assert evaluate_claims(None, None, _plates([8, 9, 7, 10], [2, 1, 3, 2]), None)[4]["holds"] is False
+    assert evaluate_claims(None, None, _plates([3, 4, 2, 3], [7, 6, 8, 7]), None)[4]["holds"] is False
     far = _plates([98, 99, 97, 100], [2, 1, 2, 1], near=(0.05, 0.5, 0.6, 0.7))
     assert evaluate_claims(None, None, far, None)[4]["holds"] is False
 
