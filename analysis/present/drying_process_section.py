@@ -78,7 +78,7 @@ def thickness_lines(variants: dict, datasets: dict, scenes: dict) -> list[str]:
         if datasets.get(study) is None or study not in scenes:
             continue
         points = series_points(datasets[study], scenes[study])
-        fit = area_exponent({h: flat(ds, "net_mean_cell_area_m2")[ran(ds)] for h, ds in points})
+        fit = area_exponent({h: np.where(ran(ds), flat(ds, "net_mean_cell_area_m2"), np.nan) for h, ds in points})
         inside = [name.split(" (")[0] for name, b in REFERENCE_EXPONENTS.items()
                   if np.isfinite(fit["ci_low"]) and fit["ci_low"] <= b <= fit["ci_high"]]
         share = (np.asarray(datasets[study]["avalanche_share"].values, float).ravel()
@@ -104,7 +104,7 @@ def thickness_lines(variants: dict, datasets: dict, scenes: dict) -> list[str]:
               "proportional to h), with each series' avalanche share over all its runs (mean [95 % bootstrap "
               "interval]) and its Fourier numbers Fo = D T / h^2 (Fo >> 1: the water content is nearly uniform "
               "through the depth by the end of the drying):", ""]
-             + markdown_table(["ingredients", "study", "n runs", "b [95 % CI]",
+             + markdown_table(["ingredients", "study", "n seeds", "b [95 % CI]",
                                "reference exponents inside the interval", "avalanche share", "Fo"], rows))
     if few:
         lines += ["", "Cells as large as the plate: " + "; ".join(few) + ". A plate that holds about one cell bounds "

@@ -24,7 +24,7 @@ def experiments_figure(data: dict, out_stem):
 
 def draw_experiments_figure(data: dict) -> Figure:
     """``data``: ``histories`` (seed -> (history, clock steps); drying_stages.read_histories),
-    ``runs`` (drying_stages.per_run), ``fraction`` (C10's), ``thickness`` (h [m] -> per-run mean cell
+    ``runs`` (drying_stages.per_run), ``fraction`` (C10's), ``thickness`` (h [m] -> per-seed mean cell
     areas [m^2]) and ``fit`` (thickness.area_exponent of it), ``t_shares`` (label -> per-run T
     shares), ``t_share_threshold`` (C12's). Missing parts leave their panel with a note."""
     fig = Figure(figsize=(13.5, 3.4), layout="constrained")

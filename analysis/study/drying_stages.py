@@ -26,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 
 from dlsm.analysis.measure.crack_history import TABLE_COLUMNS
-from dlsm.analysis.study.statistics import binomial_test, mean_confidence_interval
+from dlsm.analysis.study.statistics import binomial_test, combined_verdict, directional_verdict, mean_confidence_interval
 
 
 def _first_crossing(x: np.ndarray, s: np.ndarray, level: float) -> float:
@@ -122,8 +122,10 @@ def stage_tests(runs: list[dict], alpha: float = 0.05) -> dict:
         main stage is no faster than that stage); ``order``: binomial_test of the runs whose
         junctions stabilise before their length, ties (the same step) left out; ``ratios``: the
         mean and t interval of log10 of each ratio over the runs where it is finite and positive;
-        ``n_after_drying``; ``holds_stages`` and ``holds_order`` (p < alpha; None, undecided, where
-        there are fewer runs than a sign test needs to reach alpha: min_sign_runs).
+        ``n_after_drying``; ``holds_stages`` and ``holds_order`` (True when the sign test rejects its
+        null, False when the test the other way rejects, None (undecided) otherwise or where there
+        are fewer runs than a sign test needs to reach alpha: min_sign_runs; the stages need both
+        ends: False when either is False, True when both are True).
     """
     cracked = [r for r in runs if np.isfinite(r.get("w_lo", np.nan))]
     res = {}
@@ -139,8 +141,9 @@ def stage_tests(runs: list[dict], alpha: float = 0.05) -> dict:
     res["n_pairs"], res["n_ties"] = len(pairs), len(pairs) - len(untied)
     res["n_runs"], res["n_cracked"] = len(runs), len(cracked)
     res["n_after_drying"] = sum(1 for r in cracked if r["after_drying"])
-    res["holds_stages"] = _sign_verdict(max(res["initial"]["p"], res["final"]["p"]), len(cracked), alpha)
-    res["holds_order"] = _sign_verdict(res["order"]["p"], len(untied), alpha)
+    res["holds_initial"], res["holds_final"] = (_sign_verdict(res[k], alpha) for k in ("initial", "final"))
+    res["holds_stages"] = combined_verdict([res["holds_initial"], res["holds_final"]])
+    res["holds_order"] = _sign_verdict(res["order"], alpha)
     return res
 
 
@@ -149,11 +152,12 @@ def min_sign_runs(alpha: float) -> int:
     return int(np.floor(np.log(alpha) / np.log(0.5))) + 1
 
 
-def _sign_verdict(p: float, n: int, alpha: float):
-    """p < alpha; None (undecided) where p is NaN or n runs could not reach alpha whatever the data."""
-    if not np.isfinite(p) or n < min_sign_runs(alpha):
+def _sign_verdict(test: dict, alpha: float):
+    """directional_verdict of a sign test (binomial_test against 0.5); None (undecided) where its
+    n runs could not reach alpha whatever the data."""
+    if test["n"] < min_sign_runs(alpha):
         return None
-    return bool(p < alpha)
+    return directional_verdict(test["p"], test["p_less"], alpha)
 
 
 def read_histories(table) -> dict:

@@ -142,26 +142,31 @@ def paired_trend_test(blocks, increasing: bool = True) -> dict:
         trend), ``rho_mean``, ``rho_ci_low``, ``rho_ci_high`` (per-block Spearman rho of the
         metric against the level, its mean and 95 % t interval: the effect size; constant
         rows give no rho). NaN where fewer than 2 complete rows or 3 levels.
+        ``p_falling`` is Page's test the other way (the trend opposite to ``increasing``).
     """
     b = np.asarray(blocks, dtype=np.float64)
     if b.ndim != 2:
         raise ValueError(f"blocks: expected a 2-D array (blocks, levels), got shape {b.shape}")
     b = b[np.isfinite(b).all(axis=1)]
     out = {"n_blocks": int(b.shape[0]), "n_levels": int(b.shape[1]), "page_l": np.nan, "p": np.nan,
-           "rho_mean": np.nan, "rho_ci_low": np.nan, "rho_ci_high": np.nan}
+           "p_falling": np.nan, "rho_mean": np.nan, "rho_ci_low": np.nan, "rho_ci_high": np.nan}
     if b.shape[0] < 2 or b.shape[1] < 3:
         return out
     levels = np.arange(b.shape[1], dtype=np.float64)
     rhos = [stats.spearmanr(levels, row)[0] for row in b if np.ptp(row) > 0]
-    ci = mean_confidence_interval(np.asarray(rhos, dtype=np.float64))
-    out.update(rho_mean=float(ci["mean"]), rho_ci_low=float(ci["ci_low"]), rho_ci_high=float(ci["ci_high"]))
+    # A bootstrap interval of the mean stays within [-1, 1] (a t interval of a bounded, discrete
+    # statistic does not).
+    mean, lo, hi = bootstrap_mean_interval(rhos, min_n=2)
+    out.update(rho_mean=mean, rho_ci_low=lo, rho_ci_high=hi)
     if not np.ptp(b):  # every value equal: no ranks to test
         return out
     # The exact null distribution assumes no ties within a block; counts tie, so then the normal
     # approximation (which takes average ranks).
     ties = any(len(np.unique(row)) < row.size for row in b)
-    res = stats.page_trend_test(b if increasing else b[:, ::-1], method="asymptotic" if ties else "auto")
-    out.update(page_l=float(res.statistic), p=float(res.pvalue))
+    method = "asymptotic" if ties else "auto"
+    res = stats.page_trend_test(b if increasing else b[:, ::-1], method=method)
+    other = stats.page_trend_test(b[:, ::-1] if increasing else b, method=method)
+    out.update(page_l=float(res.statistic), p=float(res.pvalue), p_falling=float(other.pvalue))
     return out
 
 
@@ -189,20 +194,22 @@ def binomial_test(successes: int, trials: int, p0: float, confidence: float = 0.
     Returns
     -------
     dict
-        ``k``, ``n``, ``share`` (k / n), ``p`` (one-sided; H0: probability <= p0), ``ci_low``,
-        ``ci_high`` (two-sided Clopper-Pearson interval of the share); NaN for n = 0.
+        ``k``, ``n``, ``share`` (k / n), ``p`` (one-sided; H0: probability <= p0), ``p_less`` (the
+        test the other way; H0: probability >= p0), ``ci_low``, ``ci_high`` (two-sided
+        Clopper-Pearson interval of the share); NaN for n = 0.
     """
     k, n = int(successes), int(trials)
     if not 0 < p0 < 1:
         raise ValueError(f"p0: must be in (0, 1), got {p0!r}")
-    out = {"k": k, "n": n, "share": np.nan, "p": np.nan, "ci_low": np.nan, "ci_high": np.nan}
+    out = {"k": k, "n": n, "share": np.nan, "p": np.nan, "p_less": np.nan, "ci_low": np.nan, "ci_high": np.nan}
     if n == 0:
         return out
     res = stats.binomtest(k, n, p0, alternative="greater")
     # The interval of a one-sided test is one-sided ((low, 1]); the two-sided Clopper-Pearson
     # interval comes from the two-sided test.
     ci = stats.binomtest(k, n, p0).proportion_ci(confidence_level=_confidence(confidence), method="exact")
-    out.update(share=k / n, p=float(res.pvalue), ci_low=float(ci.low), ci_high=float(ci.high))
+    out.update(share=k / n, p=float(res.pvalue), p_less=float(stats.binomtest(k, n, p0, alternative="less").pvalue),
+               ci_low=float(ci.low), ci_high=float(ci.high))
     return out
 
 
@@ -213,28 +220,45 @@ def one_sample_greater(values, threshold: float) -> dict:
     -------
     dict
         ``n``, ``mean``, ``ci_low``, ``ci_high`` (two-sided 95 % t interval), ``p`` (H0: mean <=
-        threshold); p is NaN for n < 2 or no spread.
+        threshold) and ``p_less`` (the test the other way, H0: mean >= threshold); both NaN for
+        n < 2 or no spread.
     """
     v = np.asarray(values, dtype=np.float64).ravel()
     v = v[np.isfinite(v)]
     ci = mean_confidence_interval(v)
     out = {"n": int(v.size), "mean": float(ci["mean"]), "ci_low": float(ci["ci_low"]),
-           "ci_high": float(ci["ci_high"]), "p": np.nan}
+           "ci_high": float(ci["ci_high"]), "p": np.nan, "p_less": np.nan}
     if v.size >= 2 and np.ptp(v) > 0:
         out["p"] = float(stats.ttest_1samp(v, threshold, alternative="greater").pvalue)
+        out["p_less"] = float(stats.ttest_1samp(v, threshold, alternative="less").pvalue)
     return out
+
+
+def directional_verdict(p_greater: float, p_less: float, alpha: float):
+    """The verdict of a claim that a quantity exceeds its null, from the one-sided tests both ways
+    at the same level: True when the test for "above" rejects, False when the test for "below"
+    rejects (the data place it on the null's side), None (undecided: failing to reject is not
+    evidence against the claim) otherwise or when a test could not be made."""
+    if not (np.isfinite(p_greater) and np.isfinite(p_less)):
+        return None
+    if p_greater < alpha:
+        return True
+    return False if p_less < alpha else None
 
 
 def paired_relative_change_interval(finest, other, confidence: float = 0.95) -> dict:
     """The relative change of ``other`` from ``finest`` paired by position (the same seed at two
     spacings: the same random field), pairs with a NaN dropped: change = mean(other) / mean(finest)
-    - 1 over the pairs, with the t interval of the mean paired difference over the finest mean.
+    - 1 over the pairs, with the delta-method t interval of the ratio: the spread of the residuals
+    other - R finest (R = mean(other) / mean(finest)) over the finest mean, so that the
+    denominator's own scatter counts (the spread of other - finest alone understates it when
+    R differs from 1).
 
     Returns
     -------
     dict
-        ``change``, ``ci_low``, ``ci_high``, ``n`` (pairs), ``sd`` (of the paired differences,
-        relative to the finest mean); the interval is NaN with fewer than 2 pairs or a zero mean.
+        ``change``, ``ci_low``, ``ci_high``, ``n`` (pairs), ``sd`` (of the residuals, relative to
+        the finest mean); the interval is NaN with fewer than 2 pairs or a zero mean.
     """
     a = np.asarray(finest, dtype=np.float64).ravel()
     b = np.asarray(other, dtype=np.float64).ravel()
@@ -247,7 +271,7 @@ def paired_relative_change_interval(finest, other, confidence: float = 0.95) -> 
     out["change"] = float(b.mean() / ma - 1.0)
     if a.size < 2:
         return out
-    sd = float((b - a).std(ddof=1) / abs(ma))
+    sd = float((b - (b.mean() / ma) * a).std(ddof=1) / abs(ma))
     half = stats.t.ppf(0.5 * (1 + _confidence(confidence)), a.size - 1) * sd / np.sqrt(a.size)
     out.update(ci_low=out["change"] - half, ci_high=out["change"] + half, sd=sd)
     return out

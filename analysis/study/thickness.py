@@ -8,7 +8,8 @@ is the alternative C9 must also tell apart."""
 from __future__ import annotations
 
 import numpy as np
-from scipy import stats
+
+from dlsm.analysis.study.statistics import mean_confidence_interval
 
 #: Reference exponents of the cell area against the thickness: the published ones and b = 1.
 REFERENCE_EXPONENTS = {
@@ -19,37 +20,58 @@ REFERENCE_EXPONENTS = {
 
 
 def area_exponent(areas_by_thickness: dict, alpha: float = 0.05) -> dict:
-    """Least-squares slope of ln(area) on ln(h) over the runs, with its (1 - alpha) t interval.
+    """The exponent b of A ~ h^b with seeds as the unit: per seed, the least-squares slope of
+    ln(area) on ln(h) over the thicknesses it has a cell at; b is the mean over seeds, with its
+    (1 - alpha) t interval over seeds. A thickness series reuses its seeds at every thickness, so
+    the runs are not independent: a slope over all runs would count each seed once per thickness.
 
     Parameters
     ----------
     areas_by_thickness : dict
-        Thickness [m] -> per-run mean cell areas [m^2] (NaN and non-positive values dropped).
+        Thickness [m] -> per-seed mean cell areas [m^2], aligned by seed (position k is the same
+        seed at every thickness); NaN and non-positive values are runs without a cell.
     alpha : float
         1 - confidence of the interval.
 
     Returns
     -------
     dict
-        exponent, ci_low, ci_high, n (runs), n_thicknesses, and per thickness its runs and mean
-        area ('by_thickness': {h: (n, mean area)}); NaN where fewer than two thicknesses or three
-        runs have a cell.
+        exponent, ci_low, ci_high, n (seeds with a slope), n_runs, n_thicknesses, slopes (per
+        seed), and per thickness its runs and mean area ('by_thickness': {h: (n, mean area)});
+        NaN where no seed has a cell at two thicknesses (the interval also with one seed).
     """
-    h, a, by = [], [], {}
-    for thickness, areas in sorted(areas_by_thickness.items()):
-        v = np.asarray(areas, float).ravel()
-        v = v[np.isfinite(v) & (v > 0)]
-        by[float(thickness)] = (int(v.size), float(np.mean(v)) if v.size else np.nan)
-        h.extend([float(thickness)] * v.size)
-        a.extend(v.tolist())
-    n, levels = len(a), len(set(h))
-    out = dict(exponent=np.nan, ci_low=np.nan, ci_high=np.nan, n=n, n_thicknesses=levels, by_thickness=by)
-    if levels < 2 or n < 3:
-        return out
-    fit = stats.linregress(np.log(h), np.log(a))
-    half = stats.t.ppf(1 - alpha / 2, n - 2) * fit.stderr
-    out.update(exponent=float(fit.slope), ci_low=float(fit.slope - half), ci_high=float(fit.slope + half))
+    items = sorted((float(h), np.asarray(a, float).ravel()) for h, a in areas_by_thickness.items())
+    if len({a.size for _, a in items}) > 1:
+        raise ValueError("area_exponent: the per-thickness areas must be aligned by seed (the same length), got "
+                         + ", ".join(f"h = {h:g}: {a.size}" for h, a in items))
+    by, slopes = {}, []
+    for h, a in items:
+        v = a[np.isfinite(a) & (a > 0)]
+        by[h] = (int(v.size), float(np.mean(v)) if v.size else np.nan)
+    if items:
+        h = np.log([t for t, _ in items])
+        grid = np.array([a for _, a in items])  # (thickness, seed)
+        for col in grid.T:
+            ok = np.isfinite(col) & (col > 0)
+            if ok.sum() >= 2 and np.ptp(h[ok]) > 0:
+                slopes.append(float(np.polyfit(h[ok], np.log(col[ok]), 1)[0]))
+    out = dict(exponent=np.nan, ci_low=np.nan, ci_high=np.nan, n=len(slopes), n_runs=sum(n for n, _ in by.values()),
+               n_thicknesses=sum(1 for n, _ in by.values() if n), slopes=slopes, by_thickness=by)
+    if slopes:
+        ci = mean_confidence_interval(np.asarray(slopes), confidence=1 - alpha)
+        out.update(exponent=float(ci["mean"]), ci_low=float(ci["ci_low"]), ci_high=float(ci["ci_high"]))
     return out
+
+
+def plate_bound_exponent(fit: dict, plate_area: float) -> float:
+    """The largest exponent a plate of ``plate_area`` [m^2] can show over the series of ``fit``
+    (area_exponent): the thinnest plate's mean cell area grown to the whole plate at the thickest,
+    ln(plate_area / A(h_min)) / ln(h_max / h_min); NaN without two thicknesses with a cell."""
+    levels = sorted((h, a) for h, (n, a) in fit["by_thickness"].items() if n and np.isfinite(a) and a > 0)
+    if len(levels) < 2 or not plate_area > 0:
+        return float("nan")
+    (h0, a0), (h1, _) = levels[0], levels[-1]
+    return float(np.log(plate_area / a0) / np.log(h1 / h0))
 
 
 def series_points(ds, scene: dict) -> list:

@@ -4,6 +4,7 @@ log_job(snakemake)  # the job's output and errors go to its log (results/logs/),
 
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from dlsm.analysis.present.experiments_figure import experiments_figure
@@ -24,7 +25,7 @@ for path in snakemake.input.control:
 datasets = {Path(p).stem: load_run(p) for p in snakemake.input.thickness}
 scenes = {name: study_scene(spec) for name, spec in snakemake.params.scenes.items()}
 points = thickness_series_points([dict(e, control=None) for e in snakemake.params.thickness_series], datasets, scenes)
-thickness = {h: flat(ds, s["c9_area"])[ran(ds)] for h, ds, _, _ in points if ds is not None}
+thickness = {h: np.where(ran(ds), flat(ds, s["c9_area"]), np.nan) for h, ds, _, _ in points if ds is not None}
 experiments_figure({"histories": histories, "metric": s["c10_metric"], "fraction": s["c10_fraction"],
                     "runs": per_run(histories, s["c10_metric"], s["c10_fraction"], s["c11_level"]),
                     "thickness": thickness, "fit": area_exponent(thickness, s["alpha"]) if thickness else {},

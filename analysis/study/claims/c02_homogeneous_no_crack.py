@@ -63,13 +63,14 @@ def decide(rows, inp) -> dict:
     scenes = _scenes(inp, ratio)
     if not scenes:
         return rows.no_data("C2", "no run at random ratio 0")
-    parts, total, cracked, worst = [], 0, 0, 0.0
+    parts, total, cracked, worst, scenes_cracked = [], 0, 0, 0.0, 0
     scenes = [sc for sc in scenes if sc[1].size]  # a control study none of whose runs ran says nothing
     if not scenes:
         return rows.no_data("C2", "no r = 0 run finished")
     for name, nb0, cmp in scenes:
         total += nb0.size
         cracked += int((nb0 > 0).sum())
+        scenes_cracked += int((nb0 > 0).any())
         worst = max(worst, float(nb0.max()) if nb0.size else 0.0)
         text = (f"{name}: r = 0 runs with a broken spring {int((nb0 > 0).sum())} of {nb0.size}, broken springs "
                 f"per run {ci_text(mean_confidence_interval(nb0))}")
@@ -81,8 +82,10 @@ def decide(rows, inp) -> dict:
     return rows.row("C2", cracked == 0, "; ".join(parts), total,
                     test="every r = 0 run of every scene: no broken spring",
                     null="none (a rule on every run; one cracking run refutes)",
-                    effect="share of r = 0 runs with a broken spring", estimate=cracked / total,
-                    n_broken_max=worst, n_control_runs_cracked=cracked, n_scenes=len(scenes))
+                    n=len(scenes), effect="share of scenes whose r = 0 runs break a spring (the scene is the "
+                    "unit: the bar's seeds and the plates' single controls are not pooled)",
+                    estimate=scenes_cracked / len(scenes), n_broken_max=worst, n_control_runs_cracked=cracked,
+                    n_scenes=len(scenes), n_scenes_cracked=scenes_cracked)
 
 
 CLAIM = Claim("C2", "fig09", "claim", SETTINGS, statement, decide, registered="2026-12-17", rule_sha="31538a0d3480")

@@ -5,7 +5,7 @@ import numpy as np
 
 from dlsm.analysis.study.claims.claim import Claim, Setting
 from dlsm.analysis.study.claims.data import g, grid, param_values, per_param_text
-from dlsm.analysis.study.statistics import paired_trend_test
+from dlsm.analysis.study.statistics import combined_verdict, directional_verdict, paired_trend_test
 
 SETTINGS = {"c3_count": Setting("net_n_segments", metric=True),       # crack count: segments between nodes (CIAS)
             "c3_length": Setting("net_total_length_m", metric=True)}  # its ratio to the count: mean segment length
@@ -14,7 +14,8 @@ SETTINGS = {"c3_count": Setting("net_n_segments", metric=True),       # crack co
 def statement(s: dict) -> str:
     return ("More heterogeneity gives more, smaller cracks. Rule: over the bar runs with r > 0, paired "
             f"by seed, Page's trend test finds {s['c3_count']} rising with r and the mean crack-segment length "
-            f"({s['c3_length']} / {s['c3_count']}) falling with r, each with p < {s['alpha']:g}.")
+            f"({s['c3_length']} / {s['c3_count']}) falling with r, each with p < {s['alpha']:g}; it does not hold "
+            "when either test the other way finds the opposite trend, and is undecided otherwise.")
 
 
 def decide(rows, inp) -> dict:
@@ -34,20 +35,22 @@ def decide(rows, inp) -> dict:
     more = paired_trend_test(count, increasing=True)
     smaller = paired_trend_test(size, increasing=False)
     n_runs = int(np.isfinite(count).sum())
-    if not np.isfinite(more["p"]):
-        return rows.row("C3", None, f"no data: trend undefined ({more['n_blocks']} complete seeds over "
-                        f"{more['n_levels']} levels r > 0, or a constant {count_var})", n_runs)
+    if more["n_blocks"] < 2 or more["n_levels"] < 3:
+        return rows.row("C3", None, f"no data: {more['n_blocks']} complete seeds over {more['n_levels']} levels "
+                        "r > 0 (need 2 and 3)", n_runs)
     a = s["alpha"]
-    if more["p"] >= a:
-        holds = False
-    else:  # undecided when the size trend is undefined (no seed with a segment at every level)
-        holds = bool(smaller["p"] < a) if np.isfinite(smaller["p"]) else None
-    text = (f"{count_var} vs r: Page L = {g(more['page_l'])}, p = {g(more['p'], 2)} (n = {more['n_blocks']} seeds "
-            f"x {more['n_levels']} levels), per-seed Spearman rho mean {g(more['rho_mean'])} (95 % CI "
-            f"{g(more['rho_ci_low'])} to {g(more['rho_ci_high'])}); mean crack-segment length ({length_var} / "
-            f"{count_var}) vs r: p(falling) = {g(smaller['p'], 2)} (n = {smaller['n_blocks']} seeds), rho mean "
-            f"{g(smaller['rho_mean'])} (95 % CI {g(smaller['rho_ci_low'])} to {g(smaller['rho_ci_high'])}); "
-            f"mean {count_var} per run (95 % CI) by r: {per_param_text(bar, count_var, 100, '%')}")
+    # The size trend is undefined (None) where no seed has a segment at every level.
+    holds = combined_verdict([directional_verdict(more["p"], more["p_falling"], a),
+                              directional_verdict(smaller["p"], smaller["p_falling"], a)])
+    text = ("" if holds is not None else "undecided: neither trend test the other way rejects, or a trend is "
+            "undefined (a constant count, or no seed with a segment at every level); ")
+    text += (f"{count_var} vs r: Page L = {g(more['page_l'])}, p = {g(more['p'], 2)} (n = {more['n_blocks']} seeds "
+             f"x {more['n_levels']} levels; falling: p = {g(more['p_falling'], 2)}), per-seed Spearman rho mean "
+             f"{g(more['rho_mean'])} (95 % bootstrap CI {g(more['rho_ci_low'])} to {g(more['rho_ci_high'])}); mean "
+             f"crack-segment length ({length_var} / {count_var}) vs r: p(falling) = {g(smaller['p'], 2)}, p(rising) "
+             f"= {g(smaller['p_falling'], 2)} (n = {smaller['n_blocks']} seeds), rho mean {g(smaller['rho_mean'])} "
+             f"(95 % bootstrap CI {g(smaller['rho_ci_low'])} to {g(smaller['rho_ci_high'])}); "
+             f"mean {count_var} per run (95 % CI) by r: {per_param_text(bar, count_var, 100, '%')}")
     row = rows.row("C3", holds, text, n_runs, test="Page's L trend test, seeds as blocks, levels r > 0 "
                    "(count rising; mean segment length falling)", null="no trend with r within seeds",
                    n=more["n_blocks"], effect=f"per-seed Spearman rho of {count_var} with r",
@@ -59,4 +62,4 @@ def decide(rows, inp) -> dict:
     return row
 
 
-CLAIM = Claim("C3", "fig09", "claim", SETTINGS, statement, decide, registered="2026-12-17", rule_sha="f372eb5c639f")
+CLAIM = Claim("C3", "fig09", "claim", SETTINGS, statement, decide, registered="2026-12-24", rule_sha="339480268cda")

@@ -10,8 +10,8 @@ from __future__ import annotations
 import numpy as np
 
 from dlsm.analysis.study.claims.claim import Claim, Setting
-from dlsm.analysis.study.claims.data import g, grid, param_values
-from dlsm.analysis.study.statistics import one_sample_greater
+from dlsm.analysis.study.claims.data import g, grid, param_values, undecided_prefix
+from dlsm.analysis.study.statistics import directional_verdict, one_sample_greater
 
 UNIFORM_MEAN_OFFSET = 0.5  # mean of |x - L/2| / (L/2) for x uniform over the bar
 SETTINGS = {"c4_margin": Setting(0.15, 0.0, 0.5)}  # how much nearer the middle than uniform is still "not at it"
@@ -21,9 +21,9 @@ def statement(s: dict) -> str:
     bound = UNIFORM_MEAN_OFFSET - s["c4_margin"]
     return ("The first crack of the bar is not at its middle. Rule: the first crack's offset from the middle "
             "(0 = middle, 1 = an end), averaged per seed over r > 0, against uniform initiation along the bar "
-            f"(mean offset {UNIFORM_MEAN_OFFSET:g}): holds when its {1 - s['alpha']:.0%} interval lies above "
-            f"{UNIFORM_MEAN_OFFSET:g} - {s['c4_margin']:g} = {bound:g} (one-sided t test, p < {s['alpha']:g}), "
-            "does not hold when it lies below (the first crack prefers the middle), undecided otherwise.")
+            f"(mean offset {UNIFORM_MEAN_OFFSET:g}): holds when a one-sided t test over seeds finds the mean above "
+            f"{UNIFORM_MEAN_OFFSET:g} - {s['c4_margin']:g} = {bound:g} (p < {s['alpha']:g}), does not hold when the "
+            "same test the other way finds it below (the first crack prefers the middle), undecided otherwise.")
 
 
 def decide(rows, inp) -> dict:
@@ -40,30 +40,21 @@ def decide(rows, inp) -> dict:
     st = one_sample_greater(per_seed, bound)
     if st["n"] < 2:
         return rows.row("C4", None, f"no data: {st['n']} seeds with a crack (need 2)", n_runs)
-    p, a = st["p"], rows.s["alpha"]
-    if not np.isfinite(p):
-        holds = None
-    elif p < a:
-        holds = True
-    elif st["ci_high"] < bound:  # the whole interval nearer the middle than the bound
-        holds = False
-    else:
-        holds = None
-    text = (f"first_crack_offset_from_middle per seed (mean over r > 0): mean {g(st['mean'])} (95 % CI "
+    p = st["p"]
+    holds = directional_verdict(p, st["p_less"], rows.s["alpha"])
+    text = undecided_prefix(holds, st, bound) + (f"first_crack_offset_from_middle per seed (mean over r > 0): mean {g(st['mean'])} (95 % CI "
             f"{g(st['ci_low'])} to {g(st['ci_high'])}, n = {st['n']} seeds, {n_runs} runs) against uniform "
-            f"initiation ({UNIFORM_MEAN_OFFSET:g}) less the margin: {g(bound)}; one-sided t test: p = {g(p, 2)}; runs "
-            f"range {g(np.nanmin(off))} to {g(np.nanmax(off))}")
-    if holds is None and np.isfinite(p):
-        text = f"undecided: the interval reaches both sides of {g(bound)}; " + text
+            f"initiation ({UNIFORM_MEAN_OFFSET:g}) less the margin: {g(bound)}; one-sided t tests: above p = {g(p, 2)}, "
+            f"below p = {g(st['p_less'], 2)}; runs range {g(np.nanmin(off))} to {g(np.nanmax(off))}")
     row = rows.row("C4", holds, text, n_runs,
-                   test=f"one-sided one-sample t test of the per-seed mean offset against {g(bound)}",
+                   test=f"one-sided one-sample t tests (both ways) of the per-seed mean offset against {g(bound)}",
                    null=f"mean offset <= {g(bound)} (nearer the middle than uniform initiation by more than "
                         f"{rows.s['c4_margin']:g})", n=st["n"],
                    effect="mean first-crack offset from the middle", estimate=st["mean"],
                    ci=(st["ci_low"], st["ci_high"]), p=p, offset_mean=st["mean"], offset_ci_low=st["ci_low"],
                    offset_ci_high=st["ci_high"])
-    row["undecided"] = holds is None and np.isfinite(p)
+    row["undecided"] = holds is None
     return row
 
 
-CLAIM = Claim("C4", "fig09", "claim", SETTINGS, statement, decide, registered="2026-12-23", rule_sha="4bd9cbd73bdc")
+CLAIM = Claim("C4", "fig09", "claim", SETTINGS, statement, decide, registered="2026-12-24", rule_sha="0ffd035a26d6")

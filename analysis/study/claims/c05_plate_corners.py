@@ -6,10 +6,10 @@ from pathlib import Path
 
 import numpy as np
 
-from dlsm.analysis.study.claims.claim import Claim, Setting
+from dlsm.analysis.study.claims.claim import Claim, Setting, deciding_part
 from dlsm.analysis.study.claims.data import ci_text, flat, flat_paths, g, ran, t_shares
-from dlsm.analysis.study.statistics import (binomial_detectable_share, binomial_test, mean_confidence_interval,
-                                            one_sample_greater)
+from dlsm.analysis.study.statistics import (binomial_detectable_share, binomial_test, combined_verdict,
+                                            directional_verdict, mean_confidence_interval, one_sample_greater)
 from dlsm.dataset import load_run
 
 from dlsm.analysis.study.claims.c12_t_junctions import RANDOM_T_SHARE
@@ -24,7 +24,8 @@ def statement(s: dict) -> str:
             "initiation over the plate gives (exact binomial test against the corner area share), and the "
             f"mean per-plate share of T junctions among the degree-3 junctions exceeds {s['c5_t_share']:.4g}, the "
             "share three randomly oriented branches give (plates are the unit: one-sided t test over plates), "
-            f"each with p < {s['alpha']:g}.")
+            f"each with p < {s['alpha']:g}. It does not hold when either test the other way finds the share below "
+            "its null, and is undecided otherwise.")
 
 
 def plate_plan(plate) -> tuple[float, float] | None:
@@ -106,22 +107,29 @@ def decide(rows, inp) -> dict:
             ct = c["T"] / (c["T"] + c["Y"]) if c["T"] + c["Y"] > 0 else np.nan
             text += (f"; r = 0 control: first crack near a corner in {c['near']} of {c['started']} runs, T {int(c['T'])}, "
                      f"Y {int(c['Y'])}, X {int(c['X'])} (T share {g(ct)})")
-    if t + y == 0:  # no junction to type: undecided, unless the corner test has already failed
-        failed = bool(np.isfinite(corner["p"]) and corner["p"] >= s["alpha"])
-        return rows.row("C5", False if failed else None, "no degree-3 junctions; " + text, nums["runs"],
-                        corner_share=corner["share"], p_corner=corner["p"])
     a = s["alpha"]
-    decided = np.isfinite(corner["p"]) and np.isfinite(tee["p"])
-    holds = bool(corner["p"] < a and tee["p"] < a) if decided else None
-    return rows.row("C5", holds, text, nums["runs"], test="exact binomial test (one-sided) of first cracks near a "
-                    "corner against the corner area share; one-sided t test over plates of the T share against "
-                    "c5_t_share",
-                    null=f"initiation uniform over the plate (p0 = {g(p0)}); mean per-plate T share <= "
-                         f"{s['c5_t_share']:.4g} (random branch directions)",
-                    n=nums["started"], effect="share of first cracks near a corner", estimate=corner["share"],
-                    ci=(corner["ci_low"], corner["ci_high"]), p=max(corner["p"], tee["p"]),
-                    corner_share=corner["share"], p_corner=corner["p"], t_share=tee["mean"], p_t_share=tee["p"],
-                    corner_area_share=p0)
+    v_corner = directional_verdict(corner["p"], corner["p_less"], a)
+    v_tee = directional_verdict(tee["p"], tee["p_less"], a)  # None without degree-3 junctions
+    if t + y == 0:
+        text = "no degree-3 junctions; " + text
+    holds = combined_verdict([v_corner, v_tee])
+    part = deciding_part([
+        {"verdict": v_corner, "effect": "share of first cracks near a corner", "estimate": corner["share"],
+         "ci": (corner["ci_low"], corner["ci_high"]), "p": corner["p"], "n": nums["started"]},
+        {"verdict": v_tee, "effect": "mean per-plate T share", "estimate": tee["mean"],
+         "ci": (tee["ci_low"], tee["ci_high"]), "p": tee["p"], "n": tee["n"]}])
+    if holds is None:
+        text = "undecided: " + ("neither test the other way rejects; " if t + y else "no junctions to type; ") + text
+    row = rows.row("C5", holds, text, nums["runs"], test="exact binomial test (one-sided, both ways) of first "
+                   "cracks near a corner against the corner area share; one-sided t tests over plates (both ways) "
+                   "of the T share against c5_t_share; the effect and p shown are those of the test that decides",
+                   null=f"initiation uniform over the plate (p0 = {g(p0)}); mean per-plate T share <= "
+                        f"{s['c5_t_share']:.4g} (random branch directions)",
+                   n=part["n"], effect=part["effect"], estimate=part["estimate"], ci=part["ci"], p=part["p"],
+                   corner_share=corner["share"], p_corner=corner["p"], t_share=tee["mean"], p_t_share=tee["p"],
+                   corner_area_share=p0)
+    row["undecided"] = holds is None
+    return row
 
 
 def detectable_difference(values, alpha: float, power: float = 0.8) -> float:
@@ -137,4 +145,4 @@ def detectable_difference(values, alpha: float, power: float = 0.8) -> float:
     return float((stats.t.ppf(1 - alpha, df) + stats.t.ppf(power, df)) * v.std(ddof=1) / np.sqrt(v.size))
 
 
-CLAIM = Claim("C5", "fig10", "claim", SETTINGS, statement, decide, registered="2026-12-24", rule_sha="ff0b052d1784")
+CLAIM = Claim("C5", "fig10", "claim", SETTINGS, statement, decide, registered="2026-12-24", rule_sha="4cbc8045066c")

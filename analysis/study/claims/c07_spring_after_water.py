@@ -25,8 +25,9 @@ def statement(s: dict) -> str:
 
 def _runs(datasets, in_scope: bool):
     """(frac_spring_after_water, n_spring_failures_intact_water) of the runs with spring failures,
-    the number of runs, and of spring failures, in or out of C7's scope."""
-    frac, intact, n_fail, n_runs = [], [], 0, 0
+    the number of runs, of spring failures, and of runs with spring failures but no order measured
+    (a dataset without the variables), in or out of C7's scope."""
+    frac, intact, n_fail, n_runs, n_untested = [], [], 0, 0, 0
     for ds in datasets:
         scope = flat(ds, "paper_air_entry")
         ok = ran(ds) & ((scope != 0) if in_scope else (scope == 0))  # NaN (no scene attrs): in scope
@@ -37,23 +38,29 @@ def _runs(datasets, in_scope: bool):
         intact.append(i[tested])
         sp = flat(ds, "n_spring_failures")[ok]
         n_fail += int(sp[np.isfinite(sp) & (sp > 0)].sum())
+        n_untested += int((np.isfinite(sp) & (sp > 0) & ~tested).sum())
     cat = (lambda xs: np.concatenate(xs) if xs else np.zeros(0))
-    return cat(frac), cat(intact), n_runs, n_fail
+    return cat(frac), cat(intact), n_runs, n_fail, n_untested
 
 
 def decide(rows, inp) -> dict:
     """Over every run in scope of every dataset: no spring failure with its water bond still intact."""
     named = [inp.free, inp.bar, inp.plate, inp.sizes, *(inp.controls or {}).values(), *inp.all_datasets]
     datasets = list({id(ds): ds for ds in named if ds is not None}.values())
-    frac, intact, n_runs, n_fail = _runs(datasets, True)
-    o_frac, o_intact, o_runs, _ = _runs(datasets, False)
+    frac, intact, n_runs, n_fail, untested = _runs(datasets, True)
+    o_frac, o_intact, o_runs, _, _ = _runs(datasets, False)
+    if untested:
+        outside = f"; {untested} runs in scope broke springs but carry no frac_spring_after_water (not tested)"
+    else:
+        outside = ""
     o_bad = (o_frac < 1) | (o_intact > 0)
-    outside = (f"; outside the scope ({o_runs} runs with air entry drawn or off): {o_frac.size} with spring "
+    outside += (f"; outside the scope ({o_runs} runs with air entry drawn or off): {o_frac.size} with spring "
                f"failures, {int(o_bad.sum())} with a spring broken while its water bond was intact "
                f"({int(o_intact[o_intact > 0].sum())} springs)") if o_runs else ""
     if frac.size == 0:
-        return rows.row("C7", None, f"no data: no spring failed in the {n_runs} runs in scope given" + outside,
-                        n_runs)
+        why = (f"no run with the order measured among the {n_runs} runs in scope" if untested
+               else f"no spring failed in the {n_runs} runs in scope given")
+        return rows.row("C7", None, f"no data: {why}" + outside, n_runs)
     bad = (frac < 1) | (intact > 0)
     text = (f"consistency check ({WHY}); in scope ({SCOPE}): {frac.size} of {n_runs} runs have spring "
             f"failures ({n_fail} in total); runs with a spring broken while its water bond was intact: "

@@ -35,7 +35,7 @@ def decide(rows, inp) -> dict:
     said = statement_with(tolerance)
     if not convergence or tolerance is None:
         return rows.no_data("C8", "no convergence study", statement=said)
-    parts, changes, verdicts = [], [], []
+    parts, changes, verdicts, seeds, runs = [], [], [], [], 0
     for scene, laws in convergence.items():
         law, paper = laws.get("law", {}), laws.get("paper", {})
         items = []
@@ -56,6 +56,8 @@ def decide(rows, inp) -> dict:
             changes.append(c)
             verdicts.append(r["within"])
         n_seeds = int(min((int(r["n"].min()) for r in law.values()), default=0))
+        seeds.append(n_seeds)
+        runs += int(max((int(np.sum(r["n"])) for r in law.values()), default=0))
         parts.append(f"{scene} (n = {n_seeds} seeds per spacing): change between the two finest spacings: "
                      + "; ".join(items))
     finite = [abs(c) for c in changes if np.isfinite(c)]
@@ -64,11 +66,12 @@ def decide(rows, inp) -> dict:
     text = "; ".join(parts)
     if holds is None and verdicts:
         text = "undecided: some intervals are wider than the tolerance (more seeds needed); " + text
-    row = rows.row("C8", holds, text, len(verdicts), statement=said,
+    row = rows.row("C8", holds, text, runs, statement=said,
                    test="equivalence: the 95 % t interval of each metric's relative change between the two "
                    "finest spacings, paired by seed, against +-tolerance (refuted by Bonferroni intervals)",
                    null="the change exceeds the tolerance",
-                   n=len(verdicts), effect="largest relative change", estimate=worst, change_max=worst,
+                   n=min(seeds, default=0), effect="largest relative change (n: seeds per spacing, the pairs of "
+                   "each interval)", estimate=worst, change_max=worst, n_intervals=len(verdicts),
                    n_outside=int(sum(v is False for v in verdicts)),
                    n_undecided=int(sum(v is None for v in verdicts)))
     row["undecided"] = holds is None and bool(verdicts)

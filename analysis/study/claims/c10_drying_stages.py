@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from dlsm.analysis.measure.crack_history import HISTORY_METRICS
-from dlsm.analysis.study.claims.claim import Claim, Setting
+from dlsm.analysis.study.claims.claim import Claim, Setting, deciding_part
 from dlsm.analysis.study.claims.data import ci_text, g, sign_text, stage_results
 from dlsm.analysis.study.drying_stages import min_sign_runs
 from dlsm.analysis.study.statistics import mean_confidence_interval
@@ -20,7 +20,8 @@ def statement(s: dict) -> str:
             "its final value) is faster in water content than its initial stage (from the first spring "
             "failure) and than its final stage (to the end of the drying); a run that reaches "
             f"{1 - s['c10_fraction']:g} only after the drying ended has no final stage. Over the runs, more "
-            f"than half show each (exact sign tests, one-sided, each p < {s['alpha']:g}).")
+            f"than half show each (exact sign tests, one-sided, each p < {s['alpha']:g}); it does not hold when "
+            "either sign test the other way finds fewer than half, and is undecided otherwise.")
 
 
 def decide(rows, inp) -> dict:
@@ -45,15 +46,18 @@ def decide(rows, inp) -> dict:
             + f"; log10 ratio main/initial {ci_text(tests['initial_log10_ratio'])}, main/final "
             f"{ci_text(tests['final_log10_ratio'])}; runs reaching {1 - s['c10_fraction']:g} only after the drying "
             f"ended (no final stage): {tests['n_after_drying']} of {tests['n_cracked']}")
+    part = deciding_part([{"verdict": tests[f"holds_{k}"], "t": t, "p": t["p"],
+                           "effect": f"share of runs whose main stage is faster than their {k} stage"}
+                          for k, t in (("initial", ini), ("final", fin))])
     row = rows.row("C10", tests["holds_stages"], text, tests["n_cracked"],
-                   test="exact sign tests (one-sided) over runs: main-stage rate above the initial and the final "
-                        "stage's (intersection of the two)",
+                   test="exact sign tests (one-sided, both ways) over runs: main-stage rate above the initial and "
+                        "the final stage's (both needed; the effect and p shown are those of the test that decides)",
                    null="the main stage is no faster than the initial or the final stage (share of runs <= 0.5)",
-                   effect="share of runs whose main stage is faster than their final stage", estimate=fin["share"],
-                   ci=(fin["ci_low"], fin["ci_high"]), p=max(ini["p"], fin["p"]), share_initial=ini["share"],
+                   effect=part["effect"], estimate=part["t"]["share"],
+                   ci=(part["t"]["ci_low"], part["t"]["ci_high"]), p=part["p"], share_initial=ini["share"],
                    p_initial=ini["p"], p_final=fin["p"], n_after_drying=tests["n_after_drying"])
     row["undecided"] = tests["holds_stages"] is None
     return row
 
 
-CLAIM = Claim("C10", "experiments", "claim", SETTINGS, statement, decide, registered="2026-12-17", rule_sha="51d2c99707ae")
+CLAIM = Claim("C10", "experiments", "claim", SETTINGS, statement, decide, registered="2026-12-24", rule_sha="ca99a1d6b534")

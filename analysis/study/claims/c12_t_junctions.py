@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 
 from dlsm.analysis.study.claims.claim import Claim, Setting
-from dlsm.analysis.study.claims.data import ci_text, flat, g, packing_groups, ran, t_shares
-from dlsm.analysis.study.statistics import mean_confidence_interval, one_sample_greater
+from dlsm.analysis.study.claims.data import ci_text, flat, g, packing_groups, ran, t_shares, undecided_prefix
+from dlsm.analysis.study.statistics import directional_verdict, mean_confidence_interval, one_sample_greater
 
 from dlsm.analysis.measure.crack_network import DEFAULTS as NETWORK_DEFAULTS
 from dlsm.analysis.measure.junction_null import random_branch_t_share
@@ -20,7 +20,8 @@ def statement(s: dict) -> str:
             "et al. 2010: dominated by 90-degree joints). Rule: over the runs of the stages study, the mean "
             f"per-run share of T junctions among the degree-3 junctions exceeds {s['c12_t_share']:.4g}, the share "
             "three randomly oriented branches give under the same T rule (junction_null; runs are the unit, "
-            f"one-sided t test, p < {s['alpha']:g}); the regular and irregular packings of the junction control "
+            f"one-sided t test, p < {s['alpha']:g}); it does not hold when the same test the other way finds the "
+            "mean below, and is undecided otherwise; the regular and irregular packings of the junction control "
             "study are set beside (the triangular lattice's own angles are 60 and 120 degrees).")
 
 
@@ -39,17 +40,15 @@ def decide(rows, inp) -> dict:
         parts = [f"{kind} packing {ci_text(mean_confidence_interval(t_shares(control, m)))}"
                  for kind, m in packing_groups(control).items()]
         text += "; junction control (per-run T share): " + ", ".join(parts)
-    if np.isfinite(test["p"]):
-        holds = bool(test["p"] < s["alpha"])
-    elif test["n"] >= 2:  # every run has the same share: no spread to test, the share decides
-        holds = bool(test["mean"] > s["c12_t_share"])
-        text += " (every run has the same share)"
-    else:
-        holds = None
-    return rows.row("C12", holds, text, test["n"], test="one-sided one-sample t test over runs",
-                    null=f"mean per-run T share <= {s['c12_t_share']:.4g} (random branch directions)",
-                    effect="mean per-run T share",
-                    estimate=test["mean"], ci=(test["ci_low"], test["ci_high"]), p=test["p"])
+    holds = directional_verdict(test["p"], test["p_less"], s["alpha"])
+    text = undecided_prefix(holds, test, s["c12_t_share"]) + text
+    row = rows.row("C12", holds, text, test["n"], test="one-sided one-sample t tests over runs, both ways",
+                   null=f"mean per-run T share <= {s['c12_t_share']:.4g} (random branch directions; holds when "
+                        "rejected), or >= it (does not hold when rejected)",
+                   effect="mean per-run T share",
+                   estimate=test["mean"], ci=(test["ci_low"], test["ci_high"]), p=test["p"])
+    row["undecided"] = holds is None
+    return row
 
 
-CLAIM = Claim("C12", "experiments", "claim", SETTINGS, statement, decide, registered="2026-12-24", rule_sha="a745c774ffcf")
+CLAIM = Claim("C12", "experiments", "claim", SETTINGS, statement, decide, registered="2026-12-24", rule_sha="8d71b8a9d28f")

@@ -5,8 +5,8 @@ import numpy as np
 
 from dlsm.analysis.measure.sequential_division import NULL_SHARE
 from dlsm.analysis.study.claims.claim import Claim
-from dlsm.analysis.study.claims.data import ci_text, flat, g, ran
-from dlsm.analysis.study.statistics import one_sample_greater
+from dlsm.analysis.study.claims.data import ci_text, flat, g, ran, undecided_prefix
+from dlsm.analysis.study.statistics import directional_verdict, one_sample_greater
 
 
 def statement(s: dict) -> str:
@@ -14,7 +14,8 @@ def statement(s: dict) -> str:
             "Couder 2005). Rule: at the T junctions of each run of the stages study, the stem (the branch off the "
             "near-straight pair) is the youngest of the three branches (median failure step of the springs along "
             f"it) more often than the {NULL_SHARE:.3g} of three branches in random order: the mean per-run share "
-            f"exceeds {NULL_SHARE:.3g} (one-sided t test over runs, p < {s['alpha']:g}); the T shares of early and "
+            f"exceeds {NULL_SHARE:.3g} (one-sided t test over runs, p < {s['alpha']:g}); it does not hold when the "
+            "same test the other way finds the share below, and is undecided otherwise; the T shares of early and "
             "late junctions are set beside.")
 
 
@@ -32,11 +33,15 @@ def decide(rows, inp) -> dict:
     text = (f"stem youngest at T junctions, per run {ci_text(test)} ({n_t} aged T junctions over the runs); "
             f"one-sided t test against {NULL_SHARE:.3g}: p = {g(test['p'], 2)}; T share of early junctions "
             f"{g(early)}, of late {g(late)}")
-    holds = bool(test["p"] < rows.s["alpha"]) if np.isfinite(test["p"]) else None
-    return rows.row("C14", holds, text, test["n"], test="one-sided one-sample t test over runs",
-                    null=f"mean per-run share of T junctions whose stem is youngest <= {NULL_SHARE:.3g}",
-                    effect="mean per-run share of stems that are the youngest branch",
-                    estimate=test["mean"], ci=(test["ci_low"], test["ci_high"]), p=test["p"])
+    holds = directional_verdict(test["p"], test["p_less"], rows.s["alpha"])
+    text = undecided_prefix(holds, test, NULL_SHARE) + text + f"; the other way: p = {g(test['p_less'], 2)}"
+    row = rows.row("C14", holds, text, test["n"], test="one-sided one-sample t tests over runs, both ways",
+                   null=f"mean per-run share of T junctions whose stem is youngest <= {NULL_SHARE:.3g} (holds "
+                        f"when rejected); >= {NULL_SHARE:.3g} (does not hold when rejected)",
+                   effect="mean per-run share of stems that are the youngest branch",
+                   estimate=test["mean"], ci=(test["ci_low"], test["ci_high"]), p=test["p"])
+    row["undecided"] = holds is None
+    return row
 
 
-CLAIM = Claim("C14", "experiments", "claim", {}, statement, decide, registered="2026-12-24", rule_sha="347faedda8ac")
+CLAIM = Claim("C14", "experiments", "claim", {}, statement, decide, registered="2026-12-24", rule_sha="1be582ada100")

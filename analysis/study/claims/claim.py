@@ -88,6 +88,18 @@ def rule_hash(claim: Claim) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:12]
 
 
+def deciding_part(parts: list[dict]) -> dict:
+    """Of the parts of a compound rule (each a dict with ``verdict`` and the columns it would show:
+    effect, estimate, ci, p), the one that decides the whole: the first that fails, else the first
+    undecided, else (all hold) the one with the largest p; so that a row's effect and p are those
+    of the test behind its verdict."""
+    for want in (False, None):
+        for part in parts:
+            if part["verdict"] is want:
+                return part
+    return max(parts, key=lambda part: part["p"] if np.isfinite(part["p"]) else -1.0)
+
+
 class Rows:
     """Builds the rows of one evaluation, for settings ``s`` (every setting filled in)."""
 

@@ -106,6 +106,16 @@ def stage_results(s: dict, table) -> tuple[list[dict], dict] | None:
     return runs, stage_tests(runs, s["alpha"])
 
 
+def undecided_prefix(holds, test: dict, null: float) -> str:
+    """'undecided: ...; ' for a directional claim that neither test decided (the interval holds the
+    null, or the runs have no spread to test), '' otherwise."""
+    if holds is not None:
+        return ""
+    if not np.isfinite(test.get("p", np.nan)):
+        return f"undecided: no test possible ({test['n']} runs, no spread); "
+    return f"undecided: neither one-sided test rejects {g(null)}; "
+
+
 def sign_text(name: str, t: dict) -> str:
     """'<name> in k of n runs (share, 95 % CI, sign test p)'."""
     return (f"{name} in {t['k']} of {t['n']} runs (share {g(t['share'])}, 95 % CI {g(t['ci_low'])} to "

@@ -28,10 +28,14 @@ def verdict_text(row: dict) -> str:
 
 def replication_text(row: dict, fresh: dict | None) -> str:
     """The verdict of a claim decided again on fresh seeds, and whether it replicates the first:
-    'replicates: holds (estimate 0.81, n = 10)', 'does not replicate: ...', or '' without one."""
-    if not fresh or str(fresh.get("measured", "")).startswith("no data"):
-        return ""  # its studies have no twin on fresh seeds
-    same = "replicates" if fresh.get("holds") == row.get("holds") else "does not replicate"
+    'replicates: holds (estimate 0.81, n = 10)', 'does not replicate: ...', 'undecided on both:
+    ...', or '' without one (no twin, or a claim not testable here: nothing to replicate)."""
+    if not fresh or str(fresh.get("measured", "")).startswith("no data") or row.get("kind") == "not testable here":
+        return ""  # its studies have no twin on fresh seeds, or there is no verdict to replicate
+    if fresh.get("holds") is None and row.get("holds") is None:
+        same = "undecided on both"
+    else:
+        same = "replicates" if fresh.get("holds") == row.get("holds") else "does not replicate"
     est = fresh.get("estimate")
     est_text = f"estimate {est:.3g}, " if isinstance(est, (int, float)) and np.isfinite(est) else ""
     return f"{same}: {verdict_text(fresh)} ({est_text}n = {fresh.get('n', fresh.get('n_runs', ''))})"

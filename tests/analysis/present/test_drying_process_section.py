@@ -44,9 +44,9 @@ def test_thickness_exponent_per_ingredient_from_a_sweep_and_a_table():
     text = "\n".join(drying_process_lines(block, {"p": study([0.9, 0.9]), "ts": swept, "tt": table},
                                           {"ts": scene, "tt": scene}))
     rows = [line for line in text.splitlines() if line.startswith("| paper mode") and "| ts |" in line]
-    assert rows and "| 12 | 2 [" in rows[0] and "spacing proportional to thickness" in rows[0]
+    assert rows and "| 3 | 2 [" in rows[0] and "spacing proportional to thickness" in rows[0]  # n: seeds
     both = next(line for line in text.splitlines() if "| tt |" in line)
-    assert "| 12 | 1.3" in both and "Ma, Lowensohn & Burton 2019" in both and "spacing" not in both
+    assert "| 3 | 1.3" in both and "Ma, Lowensohn & Burton 2019" in both and "spacing" not in both
     # the ingredient without a series is named, with what a series cost (here none has wall times)
     assert "C9 is not decided for air-entry distribution alone" in text and "core-seconds" not in text
     timed = table.assign(wall_time_s=(("case", "seed"), np.full((4, 3), 10.0)))
@@ -70,7 +70,7 @@ def test_c10_and_c14_are_decided_per_ingredient():
             coords={"case": [0], "seed": np.arange(1, n + 1)})
         return ds
 
-    lines = claim_verdicts({"p": stems([0.3, 0.35, 0.32, 0.31]), "b": stems([0.7, 0.8, 0.75, 0.72])}, {},
+    lines = claim_verdicts({"p": stems([0.1, 0.15, 0.12, 0.11]), "b": stems([0.7, 0.8, 0.75, 0.72])}, {},
                            {"paper": "p", "both": "b"})
     text = "\n".join(lines)
     assert "paper mode (uniform drying, two-valued air entry) (p), C14: does not hold." in text
@@ -96,7 +96,7 @@ def test_fourier_numbers_diffusion_length_base_and_the_3d_goal_are_stated():
     text = "\n".join(drying_process_lines(block, {"p": study([0.9, 0.9]), "b": study([0.3, 0.3]), "tt": table},
                                           {"b": scene2d, "tt": scene3d}))
     # 1e-8 x 1e5 / 0.004^2 = 62.5; 1e-8 x 4e5 / 0.008^2 = 62.5: one value
-    assert "| tt | 6 |" in text and "| 62.5 |" in text.split("| tt |")[1].splitlines()[0]
+    assert "| tt | 3 |" in text and "| 62.5 |" in text.split("| tt |")[1].splitlines()[0]
     assert "| b | 1e-08 | 1e+05 | 62.5 | 31.6 | 300 x 200 |" in text  # sqrt(1e-8 x 1e5) = 31.6 mm
     assert "springs of 2e+06 Pa/m per unit plan area (strength 500 Pa)" in text
     assert "In the 3D thickness series, field and distribution (tt) meets the goal: mean avalanche share 0.1" in text

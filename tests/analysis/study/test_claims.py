@@ -6,6 +6,7 @@ import csv
 from pathlib import Path
 
 import numpy as np
+import xarray as xr
 import pytest
 
 from scipy import stats
@@ -93,7 +94,8 @@ def test_c2_follows_rule():
     broken = crafted("random_ratio", [0.0, 0.1], 3, graph_n_broken_bonds=[[0, 4, 0], [5, 6, 7]])
     assert evaluate_claims(None, intact, None, None)[1]["holds"] is True
     row = evaluate_claims(None, broken, None, None)[1]
-    assert row["holds"] is False and row["n_control_runs_cracked"] == 1 and row["estimate"] == pytest.approx(1 / 3)
+    # one of the bar's three r = 0 runs cracks: the scene (the unit of the estimate) cracks
+    assert row["holds"] is False and row["n_control_runs_cracked"] == 1 and row["estimate"] == 1.0
     no_zero = crafted("random_ratio", [0.1, 0.3], 3, graph_n_broken_bonds=np.zeros(6))
     assert evaluate_claims(None, no_zero, None, None)[1]["holds"] is None
 
@@ -107,10 +109,10 @@ def test_c2_is_decided_per_scene_with_the_plate_controls():
     sizes_r0 = crafted("spacing", [0.002, 0.001], 2, graph_n_broken_bonds=[[0, 0], [0, 3]],
                        net_n_segments=[[0, 0], [0, 1]])
     ok = evaluate_claims(None, bar, plate, sizes, controls={"fig10": plate_r0})[1]
-    assert ok["holds"] is True and ok["n_scenes"] == 2 and ok["n"] == 5
+    assert ok["holds"] is True and ok["n_scenes"] == 2 and ok["n"] == 2 and ok["n_runs"] == 5
     assert "3D plate" in ok["measured"] and "against 35 at r = 10 %" in ok["measured"]
     row = evaluate_claims(None, bar, plate, sizes, controls={"fig10": plate_r0, "fig11": sizes_r0})[1]
-    assert row["holds"] is False and row["n_scenes"] == 4 and row["n"] == 9
+    assert row["holds"] is False and row["n_scenes"] == 4 and row["n"] == 4 and row["n_runs"] == 9
     assert "2D plate d = 1 mm: r = 0 runs with a broken spring 1 of 2" in row["measured"]
 
 
@@ -145,7 +147,8 @@ def test_c3_ignores_the_damage_fragments():
     flat = crafted("random_ratio", r, 3, graph_n_cracks=rise, crack_length_mean_m=1.0 / rise,
                    net_n_segments=np.full(rise.shape, 4.0), net_total_length_m=np.full(rise.shape, 0.1))
     row = evaluate_claims(None, flat, None, None)[2]
-    assert row["holds"] is None and row["measured"].startswith("no data")  # a constant crack count
+    assert row["holds"] is None and row["undecided"]  # a constant crack count: no trend to test
+    assert row["measured"].startswith("undecided") and "a constant count" in row["measured"]
     old = crafted("random_ratio", r, 3, graph_n_cracks=rise, crack_length_mean_m=1.0 / rise)
     assert evaluate_claims(None, old, None, None)[2]["holds"] is None  # no crack network: undecided
 
@@ -172,8 +175,9 @@ def _plates(t, y, near=(0.05, 0.1, 0.2, 0.6)):
 
 def test_c5_follows_rule():
     """Three of four first cracks near a corner (p0 = pi/32) and, per plate, more T junctions than
-    random branch directions give (5/12): holds; a T share of 0.3 is below that null, and first
-    cracks where random initiation puts them fail too."""
+    random branch directions give (5/12): holds; a T share of 0.3 is below that null: does not hold;
+    first cracks where random initiation puts them are undecided (with four plates no count of
+    corner starts can show a share below p0 = 0.098: 0 of 4 has p = 0.66)."""
     right = _plates([98, 99, 97, 100], [2, 1, 2, 1])
     row = evaluate_claims(None, None, right, None)[4]
     assert row["holds"] is True and row["corner_area_share"] == pytest.approx(np.pi / 32)
@@ -182,7 +186,8 @@ def test_c5_follows_rule():
     assert "detected with 80 % power" in row["measured"]
     assert evaluate_claims(None, None, _plates([3, 4, 2, 3], [7, 6, 8, 7]), None)[4]["holds"] is False
     far = _plates([98, 99, 97, 100], [2, 1, 2, 1], near=(0.05, 0.5, 0.6, 0.7))
-    assert evaluate_claims(None, None, far, None)[4]["holds"] is False
+    row = evaluate_claims(None, None, far, None)[4]
+    assert row["holds"] is None and row["undecided"] and row["effect"] == "share of first cracks near a corner"
 
 
 def test_corner_area_share_is_the_uniform_chance_of_starting_near_a_corner():
@@ -313,19 +318,48 @@ def _series(exponent, spread, seeds=6, thicknesses=(0.004, 0.012), seed=3):
     return out
 
 
-def test_area_exponent_is_the_least_squares_slope_of_the_logs():
+def test_area_exponent_takes_seeds_as_the_unit():
+    """The mean over seeds of each seed's least-squares slope of ln(area) on ln(h), with the t
+    interval over seeds (not over runs: a seed repeats at every thickness)."""
     from dlsm.analysis.study.thickness import area_exponent
 
     rng = np.random.default_rng(1)
-    h = np.repeat([0.004, 0.008, 0.012], 5)
-    a = 2e-3 * h ** 1.5 * np.exp(0.1 * rng.standard_normal(h.size))
-    fit = area_exponent({t: a[h == t] for t in (0.004, 0.008, 0.012)})
-    ref = stats.linregress(np.log(h), np.log(a))
-    assert fit["exponent"] == pytest.approx(ref.slope)
-    half = stats.t.ppf(0.975, h.size - 2) * ref.stderr
-    assert (fit["ci_low"], fit["ci_high"]) == pytest.approx((ref.slope - half, ref.slope + half))
-    assert np.isnan(area_exponent({0.004: a[:5]})["exponent"])  # one thickness: no slope
+    hs, seeds = np.array([0.004, 0.008, 0.012]), 5
+    a = 2e-3 * hs[:, None] ** 1.5 * np.exp(0.1 * rng.standard_normal((hs.size, seeds)))  # (thickness, seed)
+    a[2, 4] = np.nan  # seed 5 has no cell at 12 mm: its slope uses the two others
+    fit = area_exponent({h: a[i] for i, h in enumerate(hs)})
+    slopes = [stats.linregress(np.log(hs[np.isfinite(a[:, k])]), np.log(a[np.isfinite(a[:, k]), k])).slope
+              for k in range(seeds)]
+    assert fit["slopes"] == pytest.approx(slopes) and fit["exponent"] == pytest.approx(np.mean(slopes))
+    half = stats.t.ppf(0.975, seeds - 1) * np.std(slopes, ddof=1) / np.sqrt(seeds)
+    assert (fit["ci_low"], fit["ci_high"]) == pytest.approx((np.mean(slopes) - half, np.mean(slopes) + half))
+    assert fit["n"] == seeds and fit["n_runs"] == 14 and fit["ci_low"] < 1.5 < fit["ci_high"]
+    assert np.isnan(area_exponent({0.004: a[0]})["exponent"])  # one thickness: no slope
+    with pytest.raises(ValueError, match="aligned by seed"):
+        area_exponent({0.004: a[0], 0.008: a[1, :3]})
 
+
+def test_c9_is_undecided_where_the_plate_caps_the_exponent(tmp_path):
+    """A plate only a few cells across cannot show a steep exponent: an interval that excludes 4/3
+    but reaches the plate's largest exponent is undecided, and the row says so."""
+    from dlsm.analysis.study.thickness import plate_bound_exponent
+
+    fit = {"by_thickness": {0.004: (4, 1.71e-3), 0.016: (4, 3e-3)}}
+    assert plate_bound_exponent(fit, 0.01) == pytest.approx(np.log(0.01 / 1.71e-3) / np.log(4.0))
+    assert np.isnan(plate_bound_exponent({"by_thickness": {0.004: (4, 1e-3)}}, 0.01))
+
+    def with_plan(series, side):
+        run = tmp_path / f"run_{side}.nc"
+        xr.Dataset(attrs={"domain_length": side, "domain_width": side}).to_netcdf(run)
+        for _, ds, _, _ in series:
+            ds["run_path"] = (("case", "seed"), np.full(ds["graph_n_broken_bonds"].shape, str(run)))
+        return series
+
+    # b = 0.9 +- 0.05 from cells of 1e-3 m^2 at 4 mm: a 40 x 40 mm plate (1.6e-3 m^2) caps the
+    # exponent at about 0.43, which the interval reaches; a 1 m plate does not cap it.
+    capped = c9(with_plan(_series(0.9, 0.05), 0.04))
+    assert capped["holds"] is None and "largest exponent the plate can show" in capped["measured"]
+    assert c9(with_plan(_series(0.9, 0.05), 1.0))["holds"] is False
 
 def c9(series, **settings):
     return evaluate_claims(None, None, None, None, thickness_series=series, settings=settings)[8]
@@ -333,7 +367,7 @@ def c9(series, **settings):
 
 def test_c9_holds_for_the_published_exponent_and_not_for_area_proportional_to_h_squared():
     row = c9(_series(4 / 3, 0.05))
-    assert row["claim"] == "C9" and row["holds"] is True and row["n"] == 12
+    assert row["claim"] == "C9" and row["holds"] is True and row["n"] == 6 and row["n_runs"] == 12
     assert row["ci_low"] < 4 / 3 < row["ci_high"]
     assert "differ in particle spacing" in row["measured"]
     assert c9(_series(2.0, 0.05))["holds"] is False

@@ -40,13 +40,14 @@ def test_c8_holds_for_a_settling_law_and_reports_paper_mode_beside():
     assert res["bar"]["paper"]["net_density_per_m"]["change_finest"] == pytest.approx(0.5)
     row = evaluate_claims(None, None, None, None, convergence=res, convergence_tolerance=0.10)[7]
     assert row["claim"] == "C8" and row["holds"] is True and row["estimate"] == pytest.approx(0.05)
-    assert "net_density_per_m +5 % (95 % CI 4.75 to 5.25 %: within; paper mode 50 %" in row["measured"]
+    assert "net_density_per_m +5 % (95 % CI 5 to 5 %: within; paper mode 50 %" in row["measured"]
     assert "10 %" in row["statement"]
-    # Paired by seed (each seed's factor is the same at every d) the 95 % interval of the change is
-    # 4.75 % to 5.25 %, where unpaired (Welch) it would be 0.4 % to 9.7 %: within 10 %, wholly
-    # above 2 % (does not hold).
+    # Paired by seed, each seed's factor (the same at every d) cancels in the ratio: the
+    # delta-method interval of the change is 5 % exactly, where unpaired (Welch) it would be 0.4 %
+    # to 9.7 %, and the paired differences alone (which keep the factor) 4.75 % to 5.25 %: within
+    # 10 %, wholly above 2 % (does not hold).
     r = res["bar"]["law"]["net_density_per_m"]
-    assert (r["change_ci_low"], r["change_ci_high"]) == pytest.approx((0.0475, 0.0525), abs=5e-4)
+    assert (r["change_ci_low"], r["change_ci_high"]) == pytest.approx((0.05, 0.05), abs=1e-12)
     strict = convergence(datasets, scenes, ["net_density_per_m"], 0.02)
     row = evaluate_claims(None, None, None, None, convergence=strict, convergence_tolerance=0.02)[7]
     assert row["holds"] is False and row["n_outside"] == 1
@@ -176,3 +177,19 @@ def test_a_control_without_any_crack_says_so_instead_of_n_a():
     lines = convergence_lines(res, 0.10)
     assert "- bar, the law with air entry off: no crack at any spacing (6 runs)" in lines
     assert "air entry off: no crack" in draw_convergence_figure(res, 0.10).axes[0].get_title()
+
+
+def test_the_ratio_interval_covers_the_true_change_at_its_level():
+    """The delta-method interval of mean(other) / mean(finest) - 1 over 8 seeds covers the true
+    change in about 95 % of 4,000 draws (the finest values scatter by 30 %, the other is 1.2 times
+    them with its own 10 % scatter)."""
+    from dlsm.analysis.study.statistics import paired_relative_change_interval
+
+    rng = np.random.default_rng(7)
+    hits = 0
+    for _ in range(4000):
+        a = 40.0 * (1 + 0.3 * rng.standard_normal(8))
+        b = 1.2 * a * (1 + 0.1 * rng.standard_normal(8))
+        r = paired_relative_change_interval(a, b)
+        hits += r["ci_low"] <= 0.2 <= r["ci_high"]
+    assert 0.93 <= hits / 4000 <= 0.97

@@ -74,11 +74,13 @@ def test_intersections_before_length_is_not_testable_here_but_its_rule_can_go_ei
 
 
 def test_c12_t_share_and_its_threshold_turns_the_verdict():
-    """Against the random-branch null (0.9375): a T share of 0.74 does not hold, of 0.98 holds; a
-    threshold set in the config turns the verdict."""
+    """Against the random-branch null (5/12): a T share of 0.26 does not hold, of 0.74 holds; a
+    threshold set in the config turns the verdict, and one the interval holds leaves it undecided."""
     stages = _junctions_dataset([30, 28, 33, 31, 29, 35], [10, 12, 9, 11, 13, 8])  # T share about 0.74
-    assert _rows(stages=stages)["C12"]["holds"] is False
-    assert _rows(stages=stages, settings={"c12_t_share": 0.5})["C12"]["holds"] is True
+    assert _rows(stages=stages)["C12"]["holds"] is True
+    assert _rows(stages=stages, settings={"c12_t_share": 0.9})["C12"]["holds"] is False
+    undecided = _rows(stages=stages, settings={"c12_t_share": 0.74})["C12"]
+    assert undecided["holds"] is None and undecided["measured"].startswith("undecided")
     straight = _junctions_dataset([98, 97, 99, 98, 96, 99], [2, 2, 1, 2, 3, 1])
     assert _rows(stages=straight)["C12"]["holds"] is True
     y_heavy = _junctions_dataset([10, 12, 9, 11, 13, 8], [30, 28, 33, 31, 29, 35])
@@ -108,10 +110,10 @@ def test_bad_settings_are_refused():
 
 
 def test_c12_when_every_run_is_all_t():
-    """No spread, so no t test: the common share decides."""
+    """No spread, so no t test: undecided, and the row says why (the rule asks for a test)."""
     all_t = _junctions_dataset([10, 12, 9, 11], [0, 0, 0, 0])
     r = _rows(stages=all_t)["C12"]
-    assert r["holds"] is True and "the same share" in r["measured"]
+    assert r["holds"] is None and r["undecided"] and "no spread" in r["measured"]
 
 
 def test_c10_with_few_runs_is_undecided():
@@ -132,6 +134,8 @@ def test_sequential_division_holds_only_above_a_third():
     """C14 against the null of three branches in random order (1/3), runs as the unit."""
     assert _rows(stages=_stems_dataset([0.7, 0.8, 0.65, 0.75, 0.72]))["C14"]["holds"] is True
     near_null = _rows(stages=_stems_dataset([0.3, 0.4, 0.35, 0.28, 0.36]))["C14"]
-    assert near_null["holds"] is False and near_null["n"] == 5
+    assert near_null["holds"] is None and near_null["n"] == 5  # its interval holds 1/3: undecided
     assert "T share of early junctions 0.6, of late 0.7" in near_null["measured"]
+    below = _rows(stages=_stems_dataset([0.1, 0.2, 0.15, 0.12, 0.18]))["C14"]
+    assert below["holds"] is False  # the test the other way rejects
     assert _rows()["C14"]["holds"] is None

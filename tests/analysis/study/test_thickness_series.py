@@ -34,7 +34,7 @@ def test_c9_recovers_the_exponent_of_a_swept_series():
     assert [p[0] for p in points] == H and all(p[3] is not None for p in points)
     c9 = {r["claim"]: r for r in evaluate_claims(None, None, None, None, thickness_series=points)}["C9"]
     assert c9["estimate"] == pytest.approx(4.0 / 3.0, abs=0.05)
-    assert c9["holds"] is True and c9["n"] == 12
+    assert c9["holds"] is True and c9["n"] == 3 and c9["n_runs"] == 12
     assert "differ in particle spacing" not in c9["measured"]  # one spacing: no confound
     c2 = {r["claim"]: r for r in evaluate_claims(None, None, None, None, thickness_series=points)}["C2"]
     assert c2["n"] == 4 and "h = 16 mm, d = 2 mm" in c2["measured"] and c2["holds"] is True
