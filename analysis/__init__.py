@@ -25,7 +25,7 @@ from dlsm.analysis.measure.top_layer import TopLayer, top_layer
 
 #: Statistics over runs, re-exported on first use (PEP 562) so that measuring a run does not load
 #: the study layer's statistics (what a measuring job depends on: dlsm.workflow.code_version).
-_STATISTICS = ("mann_whitney", "mean_confidence_interval", "trend_test")
+_STATISTICS = ("mann_whitney", "mean_confidence_interval", "paired_trend_test")
 
 
 def __getattr__(name):
@@ -55,5 +55,5 @@ __all__ = [
     "mean_confidence_interval",
     "spring_after_water",
     "top_layer",
-    "trend_test",
+    "paired_trend_test",
 ]

@@ -241,7 +241,7 @@ studies:
     sweep:
       solver.damping_ratio: [0.25, 0.5, 1.0, 2.0]
 
-  # Convergence (mesh objectivity, claim C8): the bar and a 100 mm plate at d = 4, 2 and 1 mm, in
+  # Convergence (mesh objectivity, claim C8): the bar and a 100 mm plate at five d, 4 to 1 mm, in
   # the fracture-energy law with a physical heterogeneity length (softening, G_f = 1 J/m^2,
   # weak bonds from a random field with a 10 mm correlation length) and in paper mode (brittle
   # springs, bond-scale white noise), same seeds. G_f = 1 J/m^2 is an assumption (no measurement

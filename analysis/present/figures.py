@@ -28,7 +28,8 @@ from dlsm.analysis.measure.run_metrics import run_bonds, run_domain, run_events,
 from dlsm.analysis.measure.top_layer import top_layer
 from dlsm.analysis.present.figure_io import save_figure
 from dlsm.analysis.study.aggregate import listed_runs, study_param_dim
-from dlsm.analysis.study.statistics import mean_confidence_interval, trend_test
+from dlsm.analysis.study.statistics import mean_confidence_interval
+from dlsm.analysis.study.sweep_trend import trend as seed_trend
 from dlsm.dataset import load_run
 from dlsm.soil_calibration import GS
 
@@ -142,7 +143,8 @@ def draw_seed_trend(ax, ds: xr.Dataset, metric: str, scale: float, xlabel: str, 
     Returns
     -------
     dict
-        :func:`trend_test` of the metric against the parameter (over the selected values).
+        :func:`dlsm.analysis.study.sweep_trend.trend` of the metric along the parameter (over the
+        selected values): Page's test with seeds as blocks, as the sweep reuses its seeds.
     """
     dim = study_param_dim(ds)
     da = ds[metric].transpose(dim, "seed")
@@ -154,11 +156,11 @@ def draw_seed_trend(ax, ds: xr.Dataset, metric: str, scale: float, xlabel: str, 
     ax.errorbar(x * scale, st["mean"], yerr=err, fmt="s-", color="C0", capsize=3,
                 label=f"mean, 95 % CI ({int(st['n'].max(initial=0))} seeds)")
     keep = np.ones(x.size, bool) if where is None else np.asarray(where(x), bool)
-    trend = trend_test(np.repeat(x[keep], y.shape[1]), y[keep].ravel())
+    trend = seed_trend(ds.isel({dim: np.flatnonzero(keep)}), metric)
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
-    ax.legend(fontsize=7, title=f"Spearman rho = {trend['spearman_rho']:.2f}, p = {trend['spearman_p']:.2g}",
-              title_fontsize=7)
+    ax.legend(fontsize=7, title=f"Page's trend test, seeds as blocks: p = {trend['p']:.2g}\n"
+              f"per-seed Spearman rho {trend['rho']:.2f} (n = {trend['n_seeds']} seeds)", title_fontsize=7)
     return trend
 
 
@@ -318,7 +320,8 @@ def fig09(run_paths_by_ratio: dict, dataset_path, out_stem, network_settings: di
 
     Maps (with the crack network) are ordered by increasing r > 0, then r = 0 last (the paper's
     panels a-e); the last panel shows the crack count net_n_segments (crack segments between
-    nodes, CIAS) over seeds (dots), mean and 95 % CI, and the Spearman test over r > 0.
+    nodes, CIAS) over seeds (dots), mean and 95 % CI, and Page's trend test over r > 0 (seeds as
+    blocks).
 
     Parameters
     ----------

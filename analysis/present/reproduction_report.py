@@ -44,7 +44,7 @@ DIFFERENCES = [
     "assumed, as the parameter table states.",
     "The random ratio selects weak water bonds (air entry at kappa sigma_s*); the paper does not say "
     "how much lower their threshold is.",
-    "The 2D plan view stands in for thin layers (Fig 9 bar, Fig 11 plate), as DESIGN section 4 plans.",
+    "The 2D plan view stands in for thin layers (Fig 9 bar, Fig 11 plate; docs/model.md, \"The paper's scenes\").",
     "Particle size (C6): with the paper's brittle rule a spring breaks at a fixed strain, so the energy a "
     "crack dissipates scales with d and the spacing is the lattice resolution; a trend with d then measures "
     "mesh dependence, not the finer pores the paper invokes (no pore-size law is modelled). C6 is reported "

@@ -2,8 +2,9 @@
 
 Per swept value, each seed's run (grey dots) and the mean over seeds with its 95 % percentile
 bootstrap interval (seeded; none with fewer than MIN_SEEDS_FOR_INTERVAL seeds), which stays within
-the range of the runs, so a count's interval never goes below zero. The Spearman trend over runs
-is printed only with at least MIN_LEVELS swept values and MIN_RUNS runs; otherwise the panel says
+the range of the runs, so a count's interval never goes below zero. The trend (Page's test with
+seeds as blocks, as the sweep reuses its seeds at every value, and the per-seed Spearman rho) is
+printed only with at least MIN_LEVELS swept values and MIN_RUNS runs; otherwise the panel says
 "too few runs". The crack count and density are the crack network's (net_n_segments,
 net_density_per_m: dlsm.analysis.crack_network); broken springs (graph_n_broken_bonds) are damage.
 """
@@ -17,7 +18,8 @@ from matplotlib.figure import Figure
 from dlsm import scene_schema
 from dlsm.analysis.present.figure_io import save_figure
 from dlsm.analysis.study.aggregate import study_param_dim
-from dlsm.analysis.study.statistics import bootstrap_mean_interval, trend_test
+from dlsm.analysis.study.statistics import bootstrap_mean_interval
+from dlsm.analysis.study.sweep_trend import trend as seed_trend
 from dlsm.dataset import load_run
 
 PANELS = [("net_n_segments", "crack segments [1] (net_n_segments)"),
@@ -26,10 +28,10 @@ PANELS = [("net_n_segments", "crack segments [1] (net_n_segments)"),
 MIN_SEEDS_FOR_INTERVAL = 3
 MIN_LEVELS, MIN_RUNS = 3, 6
 CAPTION = ("Crack statistics against the swept value: each seed's run (grey), the mean over seeds with its 95 % "
-           f"percentile bootstrap interval (none with fewer than {MIN_SEEDS_FOR_INTERVAL} seeds), and the Spearman "
-           f"trend over runs where there are at least {MIN_LEVELS} swept values and {MIN_RUNS} runs. With few seeds "
-           "the percentile interval is close to the range of the runs, and the Spearman test counts every run as "
-           "independent, so with few swept values its p-value says little about a trend across values.")
+           f"percentile bootstrap interval (none with fewer than {MIN_SEEDS_FOR_INTERVAL} seeds), and the trend "
+           f"where there are at least {MIN_LEVELS} swept values and {MIN_RUNS} runs: Page's test with seeds as blocks "
+           "(two-sided p; the sweep reuses its seeds at every value) and the mean per-seed Spearman rho. With few "
+           "seeds the percentile interval is close to the range of the runs, and Page's test has little power.")
 
 
 def sweep_figure(dataset_path, out_stem) -> list[Path]:
@@ -66,8 +68,8 @@ def draw_sweep_figure(dataset_path) -> Figure:
         runs = np.isfinite(vals)
         n_runs, n_levels = int(runs.sum()), int(runs.any(axis=1).sum())
         if n_levels >= MIN_LEVELS and n_runs >= MIN_RUNS:
-            t = trend_test(x.repeat(vals.shape[1]), vals.ravel())
-            trend = f"Spearman rho = {t['spearman_rho']:.2f}, p = {t['spearman_p']:.2g} (n = {n_runs})"
+            t = seed_trend(ds, var)  # seeds as blocks: the sweep reuses its seeds at every value
+            trend = f"Page p = {t['p']:.2g}, per-seed rho {t['rho']:.2f} (n = {t['n_seeds']} seeds)"
         else:
             trend = f"trend: too few runs ({n_runs} runs, {n_levels} values)"
         ax.set_title(f"{label}\n{trend}", fontsize=9)

@@ -53,43 +53,6 @@ def mean_confidence_interval(values, axis: int = -1, confidence: float = 0.95) -
     return {"mean": mean, "std": std, "n": n.astype(np.int64), "ci_low": mean - half, "ci_high": mean + half}
 
 
-def trend_test(parameter, metric) -> dict:
-    """Spearman rank correlation of a metric with a parameter over all runs.
-
-    Parameters
-    ----------
-    parameter : array_like, shape (R,)
-        Parameter value of each run.
-    metric : array_like, shape (R,)
-        Metric of each run; pairs with a NaN are dropped.
-
-    Returns
-    -------
-    dict
-        ``n`` (pairs used), ``spearman_rho``, ``spearman_p`` (two-sided). NaN for fewer than 3
-        pairs or constant input.
-    """
-    x = np.asarray(parameter, dtype=np.float64).ravel()
-    y = np.asarray(metric, dtype=np.float64).ravel()
-    if x.shape != y.shape:
-        raise ValueError(f"metric: expected {x.size} entries like parameter, got {y.size}")
-    ok = np.isfinite(x) & np.isfinite(y)
-    x, y = x[ok], y[ok]
-    out = {
-        "n": int(x.size),
-        "spearman_rho": np.nan,
-        "spearman_p": np.nan,
-    }
-    if x.size < 3 or np.ptp(x) == 0 or np.ptp(y) == 0:
-        return out
-    rho, p_rho = stats.spearmanr(x, y)
-    out.update(
-        spearman_rho=float(rho),
-        spearman_p=float(p_rho),
-    )
-    return out
-
-
 def mann_whitney(a, b, alternative: str = "greater") -> dict:
     """One-sided Mann-Whitney U test that group ``a`` tends to exceed ``b``.
 

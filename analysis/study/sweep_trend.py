@@ -1,6 +1,6 @@
 """The trend of a crack metric along a study's one swept parameter, seeds as blocks: Page's L
 test both ways (two-sided p: twice the smaller one-sided p), the per-seed Spearman rho with its
-95 % t interval as the effect size, and the relative change between the extreme levels."""
+95 % bootstrap interval as the effect size, and the relative change between the extreme levels."""
 from __future__ import annotations
 
 import numpy as np

@@ -35,7 +35,7 @@ def test_each_panel_draws_the_seeds_and_their_mean(tmp_path):
         for (lo, hi), row in zip(([seg[0][1], seg[1][1]] for seg in low_high), ds[var].values):
             assert row.min() - 1e-12 <= lo <= hi <= row.max() + 1e-12
         # 3 values x 3 seeds = 9 runs: enough for the trend; the swept key with its unit
-        assert ax.get_title().startswith(f"{label}\nSpearman rho = ")
+        assert ax.get_title().startswith(f"{label}\nPage p = ")  # seeds as blocks
         assert ax.get_xlabel() == "heterogeneity.kappa [1]"  # kappa is dimensionless
     assert fig.texts[0].get_text() == "Sweep 'kappa': heterogeneity.kappa"
     # The crack count and density are the crack network's, not the damage fragments'.

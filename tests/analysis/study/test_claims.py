@@ -246,7 +246,7 @@ def test_c6_is_reported_as_not_testable_with_its_trend():
     row = evaluate_claims(None, None, None, finer)[5]
     assert row["holds"] is None and row["kind"] == "not testable here"
     assert row["trend_present"] == 1 and row["rho_density"] < 0 and row["p_density"] < 0.05
-    assert "net_density_per_m" in row["statement"] and "net_density_per_m vs spacing" in row["measured"]
+    assert "net_density_per_m" in row["statement"] and "net_density_per_m falling with spacing" in row["measured"]
     assert row["measured"].startswith("not testable here (") and "the trend is present" in row["measured"]
     assert evaluate_claims(None, None, None, coarser)[5]["trend_present"] == 0
     # Damage that grows as d shrinks (graph_*) with a crack density that does not: no trend.

@@ -7,7 +7,6 @@ from scipy import stats
 from dlsm.analysis import (
     mann_whitney,
     mean_confidence_interval,
-    trend_test,
 )
 
 SAMPLE = np.array([2.0, 4.0, 4.0, 5.0, 7.0, 9.0])
@@ -36,19 +35,29 @@ def test_nan_are_ignored_and_single_samples_give_nan_intervals():
     assert np.isnan(r["std"][1]) and np.isnan(r["ci_low"][1]) and np.isnan(r["ci_high"][1])
 
 
-def test_spearman_of_a_monotone_sequence_is_one():
-    x = np.arange(10.0)
-    up = trend_test(x, np.exp(x))
-    assert up["spearman_rho"] == pytest.approx(1.0)
-    assert up["spearman_p"] < 1e-6
-    down = trend_test(x, -(x**3))
-    assert down["spearman_rho"] == pytest.approx(-1.0)
+def test_page_trend_both_ways_and_its_bounded_rho_interval():
+    """Rising within every seed: Page's test rejects "no trend" for a rise and not for a fall; the
+    per-seed rho's bootstrap interval stays within [-1, 1] (a t interval of rhos near 1 would not)."""
+    from dlsm.analysis.study.statistics import paired_trend_test
+
+    rng = np.random.default_rng(2)
+    blocks = np.arange(5.0)[None, :] + 0.3 * rng.standard_normal((6, 5))  # (seeds, levels)
+    up = paired_trend_test(blocks, increasing=True)
+    assert up["p"] < 1e-3 and up["p_falling"] > 0.99
+    down = paired_trend_test(blocks, increasing=False)
+    assert down["p"] == pytest.approx(up["p_falling"]) and down["p_falling"] == pytest.approx(up["p"])
+    assert -1.0 <= up["rho_ci_low"] <= up["rho_mean"] <= up["rho_ci_high"] <= 1.0
 
 
-def test_trend_test_without_variation_is_nan():
-    r = trend_test([1, 2, 3, 4], [5, 5, 5, 5])
-    assert np.isnan(r["spearman_rho"])
-    assert np.isnan(trend_test([1, 2], [1, 2])["spearman_p"])
+def test_directional_verdict_needs_a_rejection_either_way():
+    from dlsm.analysis.study.statistics import directional_verdict, one_sample_greater
+
+    assert directional_verdict(0.01, 0.99, 0.05) is True
+    assert directional_verdict(0.99, 0.01, 0.05) is False
+    assert directional_verdict(0.3, 0.7, 0.05) is None  # failing to reject is not evidence against
+    assert directional_verdict(np.nan, np.nan, 0.05) is None
+    t = one_sample_greater([0.30, 0.35, 0.32, 0.31], 1 / 3)
+    assert t["p"] + t["p_less"] == pytest.approx(1.0)  # the two one-sided t tests of one sample
 
 
 def test_one_sided_mann_whitney():
