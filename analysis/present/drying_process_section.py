@@ -99,7 +99,7 @@ def thickness_lines(variants: dict, datasets: dict, scenes: dict) -> list[str]:
     if not rows:
         return []
     lines = (["", "Thickness series (3D plates, the mean cell area against the thickness h, A ~ h^b fitted as "
-              "claim C9 fits it, 95 % t interval over runs; published: b = 4/3, Ma, Lowensohn and Burton 2019, "
+              "claim C9 fits it: a slope per seed, 95 % t interval over seeds; published: b = 4/3, Ma, Lowensohn and Burton 2019, "
               "and b = 2 for a spacing proportional to h, Groisman and Kaplan 1994; b = 1 for an area "
               "proportional to h), with each series' avalanche share over all its runs (mean [95 % bootstrap "
               "interval]) and its Fourier numbers Fo = D T / h^2 (Fo >> 1: the water content is nearly uniform "

@@ -132,6 +132,10 @@ def stage_tests(runs: list[dict], alpha: float = 0.05) -> dict:
     for key in ("initial", "final"):
         k = sum(1 for r in cracked if r[f"{key}_ratio"] > 1)  # NaN and 0 count as not faster
         res[key] = binomial_test(k, len(cracked), 0.5)
+        # ... but only a measured ratio counts against the claim (a run without that stage says nothing)
+        finite = [r[f"{key}_ratio"] for r in cracked if np.isfinite(r[f"{key}_ratio"])]
+        if finite:
+            res[key]["p_less"] = binomial_test(sum(1 for v in finite if v > 1), len(finite), 0.5)["p_less"]
         logs = np.log10([r[f"{key}_ratio"] for r in cracked if np.isfinite(r[f"{key}_ratio"]) and r[f"{key}_ratio"] > 0])
         res[f"{key}_log10_ratio"] = mean_confidence_interval(np.asarray(logs, float))
     pairs = [r for r in runs if np.isfinite(r.get("junctions", np.nan)) and np.isfinite(r.get("length", np.nan))]

@@ -103,16 +103,18 @@ def paired_trend_test(blocks, increasing: bool = True) -> dict:
     dict
         ``n_blocks`` (complete rows used), ``n_levels``, ``page_l``, ``p`` (one-sided, H0: no
         trend), ``rho_mean``, ``rho_ci_low``, ``rho_ci_high`` (per-block Spearman rho of the
-        metric against the level, its mean and 95 % t interval: the effect size; constant
+        metric against the level, its mean and 95 % interval: the effect size; constant
         rows give no rho). NaN where fewer than 2 complete rows or 3 levels.
-        ``p_falling`` is Page's test the other way (the trend opposite to ``increasing``).
+        ``p_opposite`` is Page's test the other way (the trend opposite to ``increasing``).
+        The rho interval is a percentile bootstrap over seeds (within [-1, 1]); a single value
+        when every seed has the same rho.
     """
     b = np.asarray(blocks, dtype=np.float64)
     if b.ndim != 2:
         raise ValueError(f"blocks: expected a 2-D array (blocks, levels), got shape {b.shape}")
     b = b[np.isfinite(b).all(axis=1)]
     out = {"n_blocks": int(b.shape[0]), "n_levels": int(b.shape[1]), "page_l": np.nan, "p": np.nan,
-           "p_falling": np.nan, "rho_mean": np.nan, "rho_ci_low": np.nan, "rho_ci_high": np.nan}
+           "p_opposite": np.nan, "rho_mean": np.nan, "rho_ci_low": np.nan, "rho_ci_high": np.nan}
     if b.shape[0] < 2 or b.shape[1] < 3:
         return out
     levels = np.arange(b.shape[1], dtype=np.float64)
@@ -120,6 +122,8 @@ def paired_trend_test(blocks, increasing: bool = True) -> dict:
     # A bootstrap interval of the mean stays within [-1, 1] (a t interval of a bounded, discrete
     # statistic does not).
     mean, lo, hi = bootstrap_mean_interval(rhos, min_n=2)
+    if len(rhos) >= 2 and np.ptp(rhos) == 0:
+        lo = hi = mean
     out.update(rho_mean=mean, rho_ci_low=lo, rho_ci_high=hi)
     if not np.ptp(b):  # every value equal: no ranks to test
         return out
@@ -129,7 +133,7 @@ def paired_trend_test(blocks, increasing: bool = True) -> dict:
     method = "asymptotic" if ties else "auto"
     res = stats.page_trend_test(b if increasing else b[:, ::-1], method=method)
     other = stats.page_trend_test(b[:, ::-1] if increasing else b, method=method)
-    out.update(page_l=float(res.statistic), p=float(res.pvalue), p_falling=float(other.pvalue))
+    out.update(page_l=float(res.statistic), p=float(res.pvalue), p_opposite=float(other.pvalue))
     return out
 
 
@@ -195,6 +199,12 @@ def one_sample_greater(values, threshold: float) -> dict:
         out["p"] = float(stats.ttest_1samp(v, threshold, alternative="greater").pvalue)
         out["p_less"] = float(stats.ttest_1samp(v, threshold, alternative="less").pvalue)
     return out
+
+
+def deciding_p(holds, p_greater: float, p_less: float) -> float:
+    """The p-value behind a directional verdict: the test the other way where it made the claim
+    fail, else the test in the claim's direction."""
+    return p_less if holds is False else p_greater
 
 
 def directional_verdict(p_greater: float, p_less: float, alpha: float):
@@ -288,8 +298,9 @@ def equivalence_verdict(ci_low: float, ci_high: float, tolerance: float):
 
 
 def combined_verdict(verdicts):
-    """Verdicts of equivalence_verdict taken together: False when any is False, True when all are
-    True (and there is one), None otherwise."""
+    """Verdicts (equivalence_verdict, directional_verdict) taken together, as a rule of several
+    tests reads them: False when any is False, True when all are True (and there is one), None
+    otherwise."""
     verdicts = list(verdicts)
     if False in verdicts:
         return False

@@ -3,9 +3,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from dlsm.analysis.study.claims.claim import Claim, Setting
+from dlsm.analysis.study.claims.claim import Claim, Setting, deciding_part
 from dlsm.analysis.study.claims.data import g, grid, param_values, per_param_text
-from dlsm.analysis.study.statistics import combined_verdict, directional_verdict, paired_trend_test
+from dlsm.analysis.study.statistics import combined_verdict, deciding_p, directional_verdict, paired_trend_test
 
 SETTINGS = {"c3_count": Setting("net_n_segments", metric=True),       # crack count: segments between nodes (CIAS)
             "c3_length": Setting("net_total_length_m", metric=True)}  # its ratio to the count: mean segment length
@@ -40,22 +40,25 @@ def decide(rows, inp) -> dict:
                         "r > 0 (need 2 and 3)", n_runs)
     a = s["alpha"]
     # The size trend is undefined (None) where no seed has a segment at every level.
-    holds = combined_verdict([directional_verdict(more["p"], more["p_falling"], a),
-                              directional_verdict(smaller["p"], smaller["p_falling"], a)])
+    verdicts = [directional_verdict(t["p"], t["p_opposite"], a) for t in (more, smaller)]
+    holds = combined_verdict(verdicts)
+    part = deciding_part([{"verdict": v, "t": t, "p": deciding_p(v, t["p"], t["p_opposite"]), "effect": effect}
+                          for v, t, effect in zip(verdicts, (more, smaller), (
+                              f"per-seed Spearman rho of {count_var} with r",
+                              f"per-seed Spearman rho of the mean crack-segment length with r"))])
     text = ("" if holds is not None else "undecided: neither trend test the other way rejects, or a trend is "
             "undefined (a constant count, or no seed with a segment at every level); ")
     text += (f"{count_var} vs r: Page L = {g(more['page_l'])}, p = {g(more['p'], 2)} (n = {more['n_blocks']} seeds "
-             f"x {more['n_levels']} levels; falling: p = {g(more['p_falling'], 2)}), per-seed Spearman rho mean "
+             f"x {more['n_levels']} levels; falling: p = {g(more['p_opposite'], 2)}), per-seed Spearman rho mean "
              f"{g(more['rho_mean'])} (95 % bootstrap CI {g(more['rho_ci_low'])} to {g(more['rho_ci_high'])}); mean "
              f"crack-segment length ({length_var} / {count_var}) vs r: p(falling) = {g(smaller['p'], 2)}, p(rising) "
-             f"= {g(smaller['p_falling'], 2)} (n = {smaller['n_blocks']} seeds), rho mean {g(smaller['rho_mean'])} "
+             f"= {g(smaller['p_opposite'], 2)} (n = {smaller['n_blocks']} seeds), rho mean {g(smaller['rho_mean'])} "
              f"(95 % bootstrap CI {g(smaller['rho_ci_low'])} to {g(smaller['rho_ci_high'])}); "
              f"mean {count_var} per run (95 % CI) by r: {per_param_text(bar, count_var, 100, '%')}")
     row = rows.row("C3", holds, text, n_runs, test="Page's L trend test, seeds as blocks, levels r > 0 "
                    "(count rising; mean segment length falling)", null="no trend with r within seeds",
-                   n=more["n_blocks"], effect=f"per-seed Spearman rho of {count_var} with r",
-                   estimate=more["rho_mean"], ci=(more["rho_ci_low"], more["rho_ci_high"]),
-                   p=max(more["p"], smaller["p"]) if np.isfinite(smaller["p"]) else more["p"],
+                   n=part["t"]["n_blocks"], effect=part["effect"], estimate=part["t"]["rho_mean"],
+                   ci=(part["t"]["rho_ci_low"], part["t"]["rho_ci_high"]), p=part["p"],
                    p_cracks=more["p"], p_crack_length=smaller["p"], rho_cracks=more["rho_mean"],
                    rho_crack_length=smaller["rho_mean"])
     row["undecided"] = holds is None

@@ -11,7 +11,7 @@ import numpy as np
 
 from dlsm.analysis.study.claims.claim import Claim, Setting
 from dlsm.analysis.study.claims.data import g, grid, param_values, undecided_prefix
-from dlsm.analysis.study.statistics import directional_verdict, one_sample_greater
+from dlsm.analysis.study.statistics import deciding_p, directional_verdict, one_sample_greater
 
 UNIFORM_MEAN_OFFSET = 0.5  # mean of |x - L/2| / (L/2) for x uniform over the bar
 SETTINGS = {"c4_margin": Setting(0.15, 0.0, 0.5)}  # how much nearer the middle than uniform is still "not at it"
@@ -51,7 +51,7 @@ def decide(rows, inp) -> dict:
                    null=f"mean offset <= {g(bound)} (nearer the middle than uniform initiation by more than "
                         f"{rows.s['c4_margin']:g})", n=st["n"],
                    effect="mean first-crack offset from the middle", estimate=st["mean"],
-                   ci=(st["ci_low"], st["ci_high"]), p=p, offset_mean=st["mean"], offset_ci_low=st["ci_low"],
+                   ci=(st["ci_low"], st["ci_high"]), p=deciding_p(holds, p, st["p_less"]), offset_mean=st["mean"], offset_ci_low=st["ci_low"],
                    offset_ci_high=st["ci_high"])
     row["undecided"] = holds is None
     return row

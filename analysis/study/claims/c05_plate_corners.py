@@ -8,7 +8,7 @@ import numpy as np
 
 from dlsm.analysis.study.claims.claim import Claim, Setting, deciding_part
 from dlsm.analysis.study.claims.data import ci_text, flat, flat_paths, g, ran, t_shares
-from dlsm.analysis.study.statistics import (binomial_detectable_share, binomial_test, combined_verdict,
+from dlsm.analysis.study.statistics import (binomial_detectable_share, binomial_test, combined_verdict, deciding_p,
                                             directional_verdict, mean_confidence_interval, one_sample_greater)
 from dlsm.dataset import load_run
 
@@ -110,16 +110,21 @@ def decide(rows, inp) -> dict:
     a = s["alpha"]
     v_corner = directional_verdict(corner["p"], corner["p_less"], a)
     v_tee = directional_verdict(tee["p"], tee["p_less"], a)  # None without degree-3 junctions
-    if t + y == 0:
-        text = "no degree-3 junctions; " + text
     holds = combined_verdict([v_corner, v_tee])
     part = deciding_part([
         {"verdict": v_corner, "effect": "share of first cracks near a corner", "estimate": corner["share"],
-         "ci": (corner["ci_low"], corner["ci_high"]), "p": corner["p"], "n": nums["started"]},
+         "ci": (corner["ci_low"], corner["ci_high"]), "p": deciding_p(v_corner, corner["p"], corner["p_less"]),
+         "n": nums["started"]},
         {"verdict": v_tee, "effect": "mean per-plate T share", "estimate": tee["mean"],
-         "ci": (tee["ci_low"], tee["ci_high"]), "p": tee["p"], "n": tee["n"]}])
+         "ci": (tee["ci_low"], tee["ci_high"]), "p": deciding_p(v_tee, tee["p"], tee["p_less"]), "n": tee["n"]}])
     if holds is None:
-        text = "undecided: " + ("neither test the other way rejects; " if t + y else "no junctions to type; ") + text
+        if t + y == 0:
+            why = "no degree-3 junctions to type"
+        elif not np.isfinite(tee["p"]):
+            why = f"the T-share test is undefined ({tee['n']} plates with junctions, or no spread)"
+        else:
+            why = "neither test the other way rejects"
+        text = f"undecided: {why}; " + text
     row = rows.row("C5", holds, text, nums["runs"], test="exact binomial test (one-sided, both ways) of first "
                    "cracks near a corner against the corner area share; one-sided t tests over plates (both ways) "
                    "of the T share against c5_t_share; the effect and p shown are those of the test that decides",

@@ -16,7 +16,8 @@ def statement_with(tolerance) -> str:
     return ("The crack statistics converge as the lattice is refined (mesh objectivity: a property this model's "
             "fracture-energy law must have, not a claim of the paper). Rule: in every scene of the convergence "
             "study, the 95 % interval of the relative change of every metric in the fracture-energy law between "
-            f"the two finest spacings, paired by seed, lies within +-{tol}; it does not hold when one metric's "
+            f"the two finest spacings, paired by seed (the ratio of the means, its delta-method t interval), lies "
+            f"within +-{tol}; it does not hold when one metric's "
             "Bonferroni interval (1 - 0.05 / the number of intervals) lies wholly outside; undecided otherwise, "
             "with the seeds with which it would decide with 80 % power if the observed change and spread held. "
             "Paper mode is reported beside.")
@@ -78,4 +79,4 @@ def decide(rows, inp) -> dict:
     return row
 
 
-CLAIM = Claim("C8", "convergence", "claim", SETTINGS, statement, decide, registered="2026-12-24", rule_sha="d4e4a1fc81e7")
+CLAIM = Claim("C8", "convergence", "claim", SETTINGS, statement, decide, registered="2026-12-24", rule_sha="87833e3d6add")

@@ -26,7 +26,8 @@ def statement(s: dict) -> str:
             f"the {1 - a:.0%} t interval of its mean over seeds (the seeds repeat at every thickness, so a seed is "
             f"the unit); the claim holds when the interval contains {s['c9_exponent']:.3g} and excludes {alts}, "
             f"does not hold when it excludes {s['c9_exponent']:.3g} and lies below the largest exponent the plate "
-            "can show (the thinnest plate's cell area grown to the whole plate at the thickest), and is undecided "
+            "can show (the thinnest plate's cell area grown to the whole plate at the thickest; where the plate's "
+            "size is known from its run files), and is undecided "
             "otherwise (the exponents cannot be told apart at this n, and the row gives the seeds an interval "
             "narrow enough would need; or the plate's size may cap the exponent).")
 
@@ -53,7 +54,7 @@ def decide(rows, inp) -> dict:
     plan = plate_plan(series[0][1])
     bound = plate_bound_exponent(fit, plan[0] * plan[1]) if plan is not None else np.nan
     inside = [v for v in ALTERNATIVES if lo <= v <= hi]
-    capped = np.isfinite(bound) and not hi < bound
+    capped = bool(np.isfinite(bound) and np.isfinite(hi) and hi >= bound)
     if not np.isfinite(hi):
         holds = None  # one seed: no interval
     elif not lo <= ref <= hi:
@@ -93,4 +94,4 @@ def decide(rows, inp) -> dict:
     return row
 
 
-CLAIM = Claim("C9", "experiments", "claim", SETTINGS, statement, decide, registered="2026-12-24", rule_sha="ad8a814ae858")
+CLAIM = Claim("C9", "experiments", "claim", SETTINGS, statement, decide, registered="2026-12-24", rule_sha="2813a0953e56")

@@ -7,7 +7,7 @@ from dlsm.analysis.measure.crack_history import HISTORY_METRICS
 from dlsm.analysis.study.claims.claim import Claim, Setting, deciding_part
 from dlsm.analysis.study.claims.data import ci_text, g, sign_text, stage_results
 from dlsm.analysis.study.drying_stages import min_sign_runs
-from dlsm.analysis.study.statistics import mean_confidence_interval
+from dlsm.analysis.study.statistics import deciding_p, mean_confidence_interval
 
 SETTINGS = {"c10_metric": Setting("cif", metric=True, choices=tuple(HISTORY_METRICS)),  # the history C10 reads
             "c10_fraction": Setting(0.1, 0.0, 0.5)}  # stage bounds: the metric at 10 % and 90 % of its final value
@@ -46,7 +46,7 @@ def decide(rows, inp) -> dict:
             + f"; log10 ratio main/initial {ci_text(tests['initial_log10_ratio'])}, main/final "
             f"{ci_text(tests['final_log10_ratio'])}; runs reaching {1 - s['c10_fraction']:g} only after the drying "
             f"ended (no final stage): {tests['n_after_drying']} of {tests['n_cracked']}")
-    part = deciding_part([{"verdict": tests[f"holds_{k}"], "t": t, "p": t["p"],
+    part = deciding_part([{"verdict": tests[f"holds_{k}"], "t": t, "p": deciding_p(tests[f"holds_{k}"], t["p"], t["p_less"]),
                            "effect": f"share of runs whose main stage is faster than their {k} stage"}
                           for k, t in (("initial", ini), ("final", fin))])
     row = rows.row("C10", tests["holds_stages"], text, tests["n_cracked"],

@@ -5,7 +5,7 @@ import numpy as np
 
 from dlsm.analysis.study.claims.claim import Claim, Setting
 from dlsm.analysis.study.claims.data import ci_text, flat, g, packing_groups, ran, t_shares, undecided_prefix
-from dlsm.analysis.study.statistics import directional_verdict, mean_confidence_interval, one_sample_greater
+from dlsm.analysis.study.statistics import deciding_p, directional_verdict, mean_confidence_interval, one_sample_greater
 
 from dlsm.analysis.measure.crack_network import DEFAULTS as NETWORK_DEFAULTS
 from dlsm.analysis.measure.junction_null import random_branch_t_share
@@ -46,7 +46,8 @@ def decide(rows, inp) -> dict:
                    null=f"mean per-run T share <= {s['c12_t_share']:.4g} (random branch directions; holds when "
                         "rejected), or >= it (does not hold when rejected)",
                    effect="mean per-run T share",
-                   estimate=test["mean"], ci=(test["ci_low"], test["ci_high"]), p=test["p"])
+                   estimate=test["mean"], ci=(test["ci_low"], test["ci_high"]),
+                   p=deciding_p(holds, test["p"], test["p_less"]))
     row["undecided"] = holds is None
     return row
 

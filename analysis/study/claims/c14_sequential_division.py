@@ -6,7 +6,7 @@ import numpy as np
 from dlsm.analysis.measure.sequential_division import NULL_SHARE
 from dlsm.analysis.study.claims.claim import Claim
 from dlsm.analysis.study.claims.data import ci_text, flat, g, ran, undecided_prefix
-from dlsm.analysis.study.statistics import directional_verdict, one_sample_greater
+from dlsm.analysis.study.statistics import deciding_p, directional_verdict, one_sample_greater
 
 
 def statement(s: dict) -> str:
@@ -39,7 +39,8 @@ def decide(rows, inp) -> dict:
                    null=f"mean per-run share of T junctions whose stem is youngest <= {NULL_SHARE:.3g} (holds "
                         f"when rejected); >= {NULL_SHARE:.3g} (does not hold when rejected)",
                    effect="mean per-run share of stems that are the youngest branch",
-                   estimate=test["mean"], ci=(test["ci_low"], test["ci_high"]), p=test["p"])
+                   estimate=test["mean"], ci=(test["ci_low"], test["ci_high"]),
+                   p=deciding_p(holds, test["p"], test["p_less"]))
     row["undecided"] = holds is None
     return row
 

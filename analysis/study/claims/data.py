@@ -112,7 +112,8 @@ def undecided_prefix(holds, test: dict, null: float) -> str:
     if holds is not None:
         return ""
     if not np.isfinite(test.get("p", np.nan)):
-        return f"undecided: no test possible ({test['n']} runs, no spread); "
+        why = "too few" if test["n"] < 2 else "no spread"
+        return f"undecided: no test possible (n = {test['n']}, {why}); "
     return f"undecided: neither one-sided test rejects {g(null)}; "
 
 

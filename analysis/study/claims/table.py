@@ -32,8 +32,12 @@ def replication_text(row: dict, fresh: dict | None) -> str:
     ...', or '' without one (no twin, or a claim not testable here: nothing to replicate)."""
     if not fresh or str(fresh.get("measured", "")).startswith("no data") or row.get("kind") == "not testable here":
         return ""  # its studies have no twin on fresh seeds, or there is no verdict to replicate
+    if row.get("holds") is None and str(row.get("measured", "")).startswith("no data"):
+        return ""  # nothing decided on the first seeds to replicate
     if fresh.get("holds") is None and row.get("holds") is None:
         same = "undecided on both"
+    elif row.get("holds") is None:
+        same = "first undecided"
     else:
         same = "replicates" if fresh.get("holds") == row.get("holds") else "does not replicate"
     est = fresh.get("estimate")

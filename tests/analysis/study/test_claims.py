@@ -404,3 +404,23 @@ def test_c9_reference_exponent_is_the_one_on_record_in_config_experiments():
         rows = {r["id"]: r for r in csv.DictReader(fh)}
     assert float(rows["ma2019_cell_area"]["exponent"]) == pytest.approx(DEFAULTS["c9_exponent"], abs=1e-4)
     assert "claim C9" in rows["ma2019_cell_area"]["used_by"]
+
+
+def test_replication_text_says_what_each_seed_set_decided():
+    from dlsm.analysis.study.claims.table import replication_text
+
+    row = {"holds": True, "kind": "claim", "measured": "x"}
+    assert replication_text(row, {"holds": True, "estimate": 0.8, "n": 6}).startswith("replicates: holds")
+    assert replication_text(row, {"holds": False, "n": 6}).startswith("does not replicate: does not hold")
+    undecided = {"holds": None, "undecided": True, "kind": "claim", "measured": "undecided: ..."}
+    assert replication_text(undecided, {"holds": None, "undecided": True, "n": 6}).startswith("undecided on both")
+    assert replication_text(undecided, {"holds": True, "n": 6}).startswith("first undecided: holds")
+    assert replication_text({"holds": None, "kind": "not testable here", "measured": "x"}, {"holds": None}) == ""
+    assert replication_text({"holds": None, "kind": "claim", "measured": "no data: x"}, {"holds": True}) == ""
+
+
+def test_a_row_that_does_not_hold_shows_the_p_of_the_test_that_failed_it():
+    """C4's first cracks at the middle: the test the other way rejects, and its p is the row's."""
+    near = crafted("random_ratio", [0.1, 0.3], 4, first_crack_offset_from_middle=[[0.05, 0.1, 0.08, 0.12]] * 2)
+    row = evaluate_claims(None, near, None, None)[3]
+    assert row["holds"] is False and row["p_value"] < 0.05

@@ -43,9 +43,9 @@ def test_page_trend_both_ways_and_its_bounded_rho_interval():
     rng = np.random.default_rng(2)
     blocks = np.arange(5.0)[None, :] + 0.3 * rng.standard_normal((6, 5))  # (seeds, levels)
     up = paired_trend_test(blocks, increasing=True)
-    assert up["p"] < 1e-3 and up["p_falling"] > 0.99
+    assert up["p"] < 1e-3 and up["p_opposite"] > 0.99
     down = paired_trend_test(blocks, increasing=False)
-    assert down["p"] == pytest.approx(up["p_falling"]) and down["p_falling"] == pytest.approx(up["p"])
+    assert down["p"] == pytest.approx(up["p_opposite"]) and down["p_opposite"] == pytest.approx(up["p"])
     assert -1.0 <= up["rho_ci_low"] <= up["rho_mean"] <= up["rho_ci_high"] <= 1.0
 
 
