@@ -202,6 +202,10 @@ def build_report(out_md: Path, figures: dict[str, list[Path]], claims: list[dict
                   "`replication:`), with its estimate; 'replicates' when the two verdicts agree."] + [""]
     lines += ["The rules that changed after their data, with their earlier form and verdicts, are listed in "
               "docs/claims.md ('Rules changed after their data')."] + [""]
+    if "verdict_changes" in notes:
+        lines += ["### Verdicts since the committed report", "",
+                  "Against the paper/claims.csv committed at the commit this report was made from (the report "
+                  "before this one):", ""] + list(notes["verdict_changes"]) + [""]
     lines += ["## Where this reproduction differs from the paper", ""]
     lines += [f"- {d}" for d in notes.get("differences", [])] + [""]
     lines += ["## Run statistics", ""] + _run_statistics(datasets) + [""]

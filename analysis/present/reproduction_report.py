@@ -16,9 +16,10 @@ import pandas as pd
 import yaml
 
 from dlsm import _core
+from dlsm.analysis.present.claims_history import verdict_changes
 from dlsm.analysis.present.report import CAPTIONS, build_report, crack_metrics_note
 from dlsm.analysis.present.sweep_figure import CAPTION as SWEEP_CAPTION
-from dlsm.analysis.study.claims import evaluate_claims, write_claims_csv
+from dlsm.analysis.study.claims import evaluate_claims, verdict_text, write_claims_csv
 from dlsm.analysis.study.thickness import thickness_series_points
 from dlsm.atomic import write_text_atomic
 from dlsm.dataset import load_run
@@ -183,8 +184,13 @@ def write_claims(rows: list[dict], csv_path, rows_path) -> None:
     write_text_atomic(rows_path, json.dumps(rows, indent=1, default=lambda v: v.item() if hasattr(v, "item") else str(v)))
 
 
+#: make_report without a committed claims table to compare with.
+NOT_COMPARED = object()
+
+
 def make_report(report_path, claims_path, dataset_paths, calibration_path, figure_paths, section_paths,
-                paper: dict, scenes: dict, sweeps: dict, parameter_sources_path) -> Path:
+                paper: dict, scenes: dict, sweeps: dict, parameter_sources_path,
+                previous_claims=NOT_COMPARED) -> Path:
     """The report: the figures, the claims (``claims_path``: the rows write_claims wrote), the
     sections in the order given (``section_paths``: files of dlsm.analysis.present.sections, each
     with its heading) and the parameter table.
@@ -192,7 +198,9 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
     dataset_paths: the study datasets, each named by its study (run statistics, commits);
     calibration_path: the calibration YAML; figure_paths: the PNG of every figure, in report order
     (its PDF beside it); paper: figure id -> study; scenes: study -> its scene; sweeps: study ->
-    its ``sweep`` ({dotted key: values}); parameter_sources_path: YAML of the parameters' sources.
+    its ``sweep`` ({dotted key: values}); parameter_sources_path: YAML of the parameters' sources;
+    previous_claims: the committed claims table to list the changed verdicts against
+    (claims_history.committed_claims; None: none found), or left out for no comparison.
     """
     datasets = {Path(p).stem: load_run(p) for p in dataset_paths}
     claims = json.loads(Path(claims_path).read_text())
@@ -206,5 +214,7 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
     notes = {"differences": differences(calibration), "captions": captions,
              "crack_metrics": crack_metrics_note(),
              "sections": [Path(p).read_text().rstrip("\n").split("\n") for p in section_paths]}
+    if previous_claims is not NOT_COMPARED:
+        notes["verdict_changes"] = verdict_changes(previous_claims, claims, verdict_text)
     rows = parameter_rows(calibration, parameter_sources_path, scenes, sweeps)
     return build_report(Path(report_path), figures, claims, rows, datasets, notes)
