@@ -54,9 +54,9 @@ DIFFERENCES = [
     "Plates (C5): decided on the first crack's position against random initiation and on the crack "
     "network's junction types (T share); 3D plates use 0.2 d jitter because 0.05 d leaves cracks along the "
     "cubic lattice's face diagonals. On these 3D plates cells, junctions and density move by 10-20 % over "
-    "the crack network's closing and bridging lengths, but the T share falls from about 0.7 to 0.4 when the "
-    "closing length reaches 10 mm (docs/crack-metrics.md, 'On real runs'), so the T-junction part of C5 "
-    "depends on that setting.",
+    "the crack network's closing and bridging lengths, but the T share fell from about 0.7 to 0.4 when the "
+    "closing length reached 10 mm (docs/crack-metrics.md, 'On real runs'; measured with the earlier T rule, "
+    "which also counted narrow fans), so the T-junction part of C5 depends on that setting.",
     "The bar's packing is jittered by 0.05 d only: with 0.1 d or more, the disorder of the packing alone "
     "stretches some bonds past air entry before the end of drying, so r = 0 would crack. The plates reach "
     "air entry at r = 0 whatever their jitter (section 'Air-entry margin of each crack scene (C2)').",
