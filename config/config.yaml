@@ -136,6 +136,36 @@ studies:
       - {geometry.thickness: 0.008, drying.field.duration: 252000.0}
       - {geometry.thickness: 0.012, drying.field.duration: 378000.0}
       - {geometry.thickness: 0.016, drying.field.duration: 504000.0}
+  # The same series for each ingredient alone and for the full model (the drying-process issue's
+  # item 7): the field alone (two-valued air entry), the air-entry distribution alone (uniform
+  # drying), and field, distribution and the softening law; seeds and durations as above.
+  thickness_field:
+    scene: config/scenes/plate_3d.yaml
+    seeds: 4
+    set: {geometry.length: 0.1, geometry.width: 0.1, geometry.spacing: 0.002,
+          drying.field.diffusivity: 9.0e-8, drying.field.evaporation_rate: 2.3e-8, drying.field.crack_faces: true}
+    table:
+      - {geometry.thickness: 0.004, drying.field.duration: 126000.0}
+      - {geometry.thickness: 0.008, drying.field.duration: 252000.0}
+      - {geometry.thickness: 0.012, drying.field.duration: 378000.0}
+      - {geometry.thickness: 0.016, drying.field.duration: 504000.0}
+  thickness_distribution:
+    scene: config/scenes/plate_3d.yaml
+    seeds: 4
+    set: {geometry.length: 0.1, geometry.width: 0.1, geometry.spacing: 0.002, heterogeneity.air_entry: van_genuchten, heterogeneity.correlation_length: 0.01}
+    sweep:
+      geometry.thickness: [0.004, 0.008, 0.012, 0.016]
+  thickness_both_soft:
+    scene: config/scenes/plate_3d.yaml
+    seeds: 4
+    set: {geometry.length: 0.1, geometry.width: 0.1, geometry.spacing: 0.002, heterogeneity.air_entry: van_genuchten, heterogeneity.correlation_length: 0.01,
+          drying.field.diffusivity: 9.0e-8, drying.field.evaporation_rate: 2.3e-8, drying.field.crack_faces: true,
+          material.failure_law: softening, material.fracture_energy: 1.0}
+    table:
+      - {geometry.thickness: 0.004, drying.field.duration: 126000.0}
+      - {geometry.thickness: 0.008, drying.field.duration: 252000.0}
+      - {geometry.thickness: 0.012, drying.field.duration: 378000.0}
+      - {geometry.thickness: 0.016, drying.field.duration: 504000.0}
   thickness_r0:
     scene: config/scenes/plate_3d.yaml
     seeds: 1
@@ -388,7 +418,8 @@ drying_process:
              both: process_both, both_softening: process_both_soft}
   metrics: [avalanche_share, avalanche_share_window, seq_stem_youngest_share, seq_T_share_early, seq_T_share_late,
             net_n_segments, net_n_cells, net_cif]
-  thickness: {paper: thickness, both: thickness_process}
+  thickness: {paper: thickness, field: thickness_field, distribution: thickness_distribution,
+              both: thickness_process, both_softening: thickness_both_soft}
   goal: 0.2
 
 # The quasi-static check: crack statistics of `study` (swept in damping at the slowest drying)
