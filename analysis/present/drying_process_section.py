@@ -67,26 +67,30 @@ def fourier_range(ds, scene: dict) -> str:
 
 
 def thickness_lines(variants: dict, datasets: dict, scenes: dict) -> list[str]:
-    """The thickness exponent b of the mean cell area (A ~ h^b, as C9 fits it) per ingredient's
-    thickness series, against the published exponents, with the series' avalanche share and
-    Fourier numbers, and how its base transfers shear."""
-    from dlsm.analysis.study.claims.data import flat, ran
-    from dlsm.analysis.study.thickness import REFERENCE_EXPONENTS, area_exponent, series_points
+    """The thickness exponent b of the mean cell area (A ~ h^b) per ingredient's thickness series
+    and C9's verdict on it (the registered rule, as the claims decide the paper-mode series),
+    against the published exponents, with the series' avalanche share and Fourier numbers, and
+    how its base transfers shear."""
+    from dlsm.analysis.study.claims import CLAIMS, ClaimInputs, evaluate, verdict_text
+    from dlsm.analysis.study.thickness import REFERENCE_EXPONENTS, series_points
 
+    c9 = next(c for c in CLAIMS if c.id == "C9")
     rows, bases, few = [], set(), []
     for label, study in variants.items():
         if datasets.get(study) is None or study not in scenes:
             continue
-        points = series_points(datasets[study], scenes[study])
-        fit = area_exponent({h: np.where(ran(ds), flat(ds, "net_mean_cell_area_m2"), np.nan) for h, ds in points})
-        inside = [name.split(" (")[0] for name, b in REFERENCE_EXPONENTS.items()
-                  if np.isfinite(fit["ci_low"]) and fit["ci_low"] <= b <= fit["ci_high"]]
+        spacing = float(scenes[study]["geometry"]["spacing"])
+        points = tuple((h, ds, spacing, None) for h, ds in series_points(datasets[study], scenes[study]))
+        row = evaluate(ClaimInputs(thickness_series=points), claims=[c9])[0]
+        b, lo, hi = (float(row.get(k, np.nan)) for k in ("estimate", "ci_low", "ci_high"))
+        inside = [name.split(" (")[0] for name, v in REFERENCE_EXPONENTS.items()
+                  if np.isfinite(lo) and lo <= v <= hi]
         share = (np.asarray(datasets[study]["avalanche_share"].values, float).ravel()
                  if "avalanche_share" in datasets[study] else [])
-        rows.append([VARIANT_TEXT.get(label, label), study, str(fit["n"]),
-                     "n/a" if not np.isfinite(fit["exponent"]) else
-                     f"{fit['exponent']:.3g} [{fit['ci_low']:.3g}, {fit['ci_high']:.3g}]",
-                     ", ".join(inside) or "none", _interval(share), fourier_range(datasets[study], scenes[study])])
+        rows.append([VARIANT_TEXT.get(label, label), study, str(row.get("n", "")),
+                     "n/a" if not np.isfinite(b) else f"{b:.3g} [{lo:.3g}, {hi:.3g}]",
+                     ", ".join(inside) or "none", verdict_text(row), _interval(share),
+                     fourier_range(datasets[study], scenes[study])])
         g = scenes[study].get("geometry") or {}
         if g.get("length") and g.get("width") and "net_mean_cell_area_m2" in datasets[study]:
             cell = float(np.nanmax(np.asarray(datasets[study]["net_mean_cell_area_m2"].values, float)))
@@ -98,14 +102,15 @@ def thickness_lines(variants: dict, datasets: dict, scenes: dict) -> list[str]:
             bases.add((float(base["stiffness"]), float(base.get("strength", np.nan))))
     if not rows:
         return []
-    lines = (["", "Thickness series (3D plates, the mean cell area against the thickness h, A ~ h^b fitted as "
-              "claim C9 fits it: a slope per seed, 95 % t interval over seeds; published: b = 4/3, Ma, Lowensohn and Burton 2019, "
+    lines = (["", "Thickness series (3D plates, the mean cell area against the thickness h, A ~ h^b fitted and "
+              "decided as claim C9 is: a slope per seed, 95 % t interval over seeds, its registered rule with the "
+              "plate's largest exponent; published: b = 4/3, Ma, Lowensohn and Burton 2019, "
               "and b = 2 for a spacing proportional to h, Groisman and Kaplan 1994; b = 1 for an area "
               "proportional to h), with each series' avalanche share over all its runs (mean [95 % bootstrap "
               "interval]) and its Fourier numbers Fo = D T / h^2 (Fo >> 1: the water content is nearly uniform "
               "through the depth by the end of the drying):", ""]
              + markdown_table(["ingredients", "study", "n seeds", "b [95 % CI]",
-                               "reference exponents inside the interval", "avalanche share", "Fo"], rows))
+                               "reference exponents inside the interval", "C9", "avalanche share", "Fo"], rows))
     if few:
         lines += ["", "Cells as large as the plate: " + "; ".join(few) + ". A plate that holds about one cell bounds "
                   "the cell area by its own size, so that series' exponent measures the plate, not the layer; "

@@ -30,7 +30,9 @@ def test_full_model_above_the_goal_misses_it_and_missing_studies_are_said():
 
 def test_thickness_exponent_per_ingredient_from_a_sweep_and_a_table():
     """A ~ h^2 exactly in the swept study and ~ h^(4/3) in the table study (thickness a
-    coordinate along case): the exponents come out, each with the published value it brackets."""
+    coordinate along case): the exponents come out, each with the published value it brackets,
+    and C9's rule decides each series: h^2 excludes 4/3 (does not hold: no plate size caps it
+    here), h^(4/3) holds."""
     h = np.array([0.004, 0.008, 0.012, 0.016])
     noise = np.array([[1.0, 1.02, 0.98], [1.01, 0.99, 1.0], [0.97, 1.03, 1.0], [1.0, 1.0, 1.02]])
     swept = xr.Dataset({"net_mean_cell_area_m2": (("thickness", "seed"), (h**2)[:, None] * noise),
@@ -39,14 +41,16 @@ def test_thickness_exponent_per_ingredient_from_a_sweep_and_a_table():
     table = xr.Dataset({"net_mean_cell_area_m2": (("case", "seed"), (h ** (4 / 3))[:, None] * noise),
                         "graph_n_broken_bonds": (("case", "seed"), np.ones((4, 3)))},
                        coords={"case": np.arange(4), "thickness": ("case", h), "seed": [1, 2, 3]})
-    scene = {"geometry": {"thickness": 0.004}}
+    scene = {"geometry": {"thickness": 0.004, "spacing": 0.002}}
     block = {**BLOCK, "thickness": {"paper": "ts", "both": "tt"}}
     text = "\n".join(drying_process_lines(block, {"p": study([0.9, 0.9]), "ts": swept, "tt": table},
                                           {"ts": scene, "tt": scene}))
     rows = [line for line in text.splitlines() if line.startswith("| paper mode") and "| ts |" in line]
     assert rows and "| 3 | 2 [" in rows[0] and "spacing proportional to thickness" in rows[0]  # n: seeds
+    assert rows[0].split(" | ")[5] == "does not hold"
     both = next(line for line in text.splitlines() if "| tt |" in line)
     assert "| 3 | 1.3" in both and "Ma, Lowensohn & Burton 2019" in both and "spacing" not in both
+    assert both.split(" | ")[5] == "holds"
     # the ingredient without a series is named, with what a series cost (here none has wall times)
     assert "C9 is not decided for air-entry distribution alone" in text and "core-seconds" not in text
     timed = table.assign(wall_time_s=(("case", "seed"), np.full((4, 3), 10.0)))
@@ -88,7 +92,7 @@ def test_fourier_numbers_diffusion_length_base_and_the_3d_goal_are_stated():
                        coords={"case": [0, 1], "thickness": ("case", h), "duration": ("case", [1e5, 4e5]),
                                "seed": [1, 2, 3]})
     field = {"diffusivity": 1e-8, "duration": 1e5}
-    scene3d = {"geometry": {"thickness": 0.004, "length": 0.05, "width": 0.05}, "drying": {"field": field},
+    scene3d = {"geometry": {"thickness": 0.004, "spacing": 0.002, "length": 0.05, "width": 0.05}, "drying": {"field": field},
                "restraint": {"base": {"stiffness": 2e6, "strength": 500.0}}}
     scene2d = {"geometry": {"thickness": 0.004, "length": 0.3, "width": 0.2}, "drying": {"field": field}}
     block = {"variants": {"paper": "p", "both": "b"}, "metrics": ["avalanche_share"], "goal": 0.2,
