@@ -66,11 +66,11 @@ def fourier_range(ds, scene: dict) -> str:
     return f"{fo.min():.3g}" if np.ptp(fo) == 0 else f"{fo.min():.3g}-{fo.max():.3g}"
 
 
-def thickness_lines(variants: dict, datasets: dict, scenes: dict) -> list[str]:
+def thickness_lines(variants: dict, datasets: dict, scenes: dict, settings: dict | None = None) -> list[str]:
     """The thickness exponent b of the mean cell area (A ~ h^b) per ingredient's thickness series
     and C9's verdict on it (the registered rule, as the claims decide the paper-mode series),
     against the published exponents, with the series' avalanche share and Fourier numbers, and
-    how its base transfers shear."""
+    how its base transfers shear. ``settings``: the workflow config's claims settings."""
     from dlsm.analysis.study.claims import CLAIMS, ClaimInputs, evaluate, verdict_text
     from dlsm.analysis.study.thickness import REFERENCE_EXPONENTS, series_points
 
@@ -81,7 +81,7 @@ def thickness_lines(variants: dict, datasets: dict, scenes: dict) -> list[str]:
             continue
         spacing = float(scenes[study]["geometry"]["spacing"])
         points = tuple((h, ds, spacing, None) for h, ds in series_points(datasets[study], scenes[study]))
-        row = evaluate(ClaimInputs(thickness_series=points), claims=[c9])[0]
+        row = evaluate(ClaimInputs(thickness_series=points), settings, claims=[c9])[0]
         b, lo, hi = (float(row.get(k, np.nan)) for k in ("estimate", "ci_low", "ci_high"))
         inside = [name.split(" (")[0] for name, v in REFERENCE_EXPONENTS.items()
                   if np.isfinite(lo) and lo <= v <= hi]
@@ -159,9 +159,10 @@ def field_lines(variants: dict, datasets: dict, scenes: dict) -> list[str]:
                              rows))
 
 
-def claim_verdicts(datasets: dict, tables: dict, variants: dict) -> list[str]:
+def claim_verdicts(datasets: dict, tables: dict, variants: dict, settings: dict | None = None) -> list[str]:
     """C10 (stages, from each study's stages table) and C14 (sequential division) decided on each
-    ingredient's study with the registered rules, one line each."""
+    ingredient's study with the registered rules and the workflow config's claims ``settings``,
+    one line each."""
     import pandas as pd
 
     from dlsm.analysis.study.claims import CLAIMS, ClaimInputs, evaluate
@@ -172,7 +173,8 @@ def claim_verdicts(datasets: dict, tables: dict, variants: dict) -> list[str]:
         if study not in datasets:
             continue
         table = pd.read_csv(tables[study]) if study in tables else None
-        rows = evaluate(ClaimInputs(stages=datasets[study], stages_table=table), claims=[by_id["C10"], by_id["C14"]])
+        rows = evaluate(ClaimInputs(stages=datasets[study], stages_table=table), settings,
+                        claims=[by_id["C10"], by_id["C14"]])
         for r in rows:
             verdict = {True: "holds", False: "does not hold", None: "undecided"}[r["holds"]]
             lines.append(f"- {VARIANT_TEXT.get(label, label)} ({study}), {r['claim']}: {verdict}. {r['measured']}")
@@ -182,10 +184,12 @@ def claim_verdicts(datasets: dict, tables: dict, variants: dict) -> list[str]:
             "ingredient's runs with their registered rules:", ""] + lines
 
 
-def drying_process_lines(block: dict, datasets: dict, scenes: dict | None = None, tables: dict | None = None) -> list[str]:
+def drying_process_lines(block: dict, datasets: dict, scenes: dict | None = None, tables: dict | None = None,
+                         claim_settings: dict | None = None) -> list[str]:
     """Lines of Markdown: the table of variants and the goal's verdict. ``block``: the config's
     ``drying_process:`` (variants {label: study}, metrics, goal, and optionally thickness {label:
-    thickness-series study}); ``datasets``: {study: Dataset}; ``scenes``: {study: scene}."""
+    thickness-series study}); ``datasets``: {study: Dataset}; ``scenes``: {study: scene};
+    ``claim_settings``: the workflow config's ``claims:`` (C9, C10 and C14 are decided with them)."""
     metrics = list(block["metrics"])
     rows, shares = [], {}  # label -> the runs' avalanche shares
     for label, study in block["variants"].items():
@@ -207,8 +211,8 @@ def drying_process_lines(block: dict, datasets: dict, scenes: dict | None = None
              "with the full model.", ""]
     lines += markdown_table(["ingredients", "study", "n"] + [f"`{m}`" for m in metrics], rows)
     lines += field_lines(block["variants"], datasets, scenes or {})
-    lines += claim_verdicts(datasets, tables or {}, block["variants"])
-    lines += thickness_lines(block.get("thickness") or {}, datasets, scenes or {})
+    lines += claim_verdicts(datasets, tables or {}, block["variants"], claim_settings)
+    lines += thickness_lines(block.get("thickness") or {}, datasets, scenes or {}, claim_settings)
     lines += unrun_series_lines(block["variants"], block.get("thickness") or {}, datasets)
     full = next((k for k in ("both_softening", "both") if k in shares), None)
     if full is not None:

@@ -30,12 +30,14 @@ from dlsm.atomic import write_text_atomic
 class SectionInputs:
     """What a generic section reads: its config ``block`` (None when absent), the ``datasets``
     of the studies it names ({study: Dataset}; every study's for ``cost``), further input
-    ``files`` and the studies' ``scenes`` ({study: scene})."""
+    ``files``, the studies' ``scenes`` ({study: scene}) and the workflow config's ``claims``
+    settings (a section that decides claims uses them, as the claims table does)."""
 
     block: object = None
     datasets: dict = field(default_factory=dict)
     files: tuple = ()
     scenes: dict = field(default_factory=dict)
+    claims: dict = field(default_factory=dict)
 
 
 #: A study's name inside a section block's JSON schema: the workflow checks that it names a defined
@@ -155,7 +157,7 @@ def drying_process(inputs: SectionInputs) -> list[str]:
     from dlsm.analysis.present.drying_process_section import drying_process_lines
 
     tables = {p.stem: p for p in _files(inputs, ".csv")}  # results/stages/<study>.csv
-    return drying_process_lines(inputs.block, inputs.datasets, inputs.scenes, tables)
+    return drying_process_lines(inputs.block, inputs.datasets, inputs.scenes, tables, inputs.claims)
 
 
 @generic_section("cost", "Cost against the number of particles", studies="all", block="speed_error")

@@ -15,6 +15,7 @@ rule report_section:
         code=RESULTS_CODE,
         block=lambda wc: config.get(SECTIONS[wc.section].block),
         scenes=lambda wc: {s: config["studies"][s] for s in section_studies(wc.section)},
+        claims=config.get("claims") or {},
     log:
         f"{RESULTS}/logs/section/{{section}}.log",
     script:

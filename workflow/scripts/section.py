@@ -14,5 +14,6 @@ inputs = SectionInputs(
     datasets={Path(p).stem: load_run(p) for p in snakemake.input.datasets},
     files=tuple(snakemake.input.files),
     scenes={s: study_scene(spec) for s, spec in snakemake.params.scenes.items()},
+    claims=dict(snakemake.params.claims),
 )
 write_generic_section(snakemake.output[0], name, inputs)
