@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import copy
 
+import numpy as np
+
 SOIL = {"E": 1.0e5, "density": 1936.0}
 DRYING = {"law": "exponential", "eps_v_final": 0.145, "a": "exact", "w0": 0.319, "w_final": 0.22}
 
@@ -48,3 +50,16 @@ def drying(scene, random_ratio=0.0, kappa=0.8, air_entry_stress=4.65e3, tensile_
     s["heterogeneity"] = {"random_ratio": random_ratio, "kappa": kappa}
     s["solver"].update(steps=steps, relax_steps=relax_steps)
     return s
+
+
+def energy_at_integer_step(model, steps):
+    """Advance ``steps`` and return (kinetic, total) energy at the last integer step: the
+    leapfrog's v_n = (v_{n-1/2} + v_{n+1/2}) / 2 paired with x_n (pairing x_n with v_{n-1/2}
+    alone adds an error of order omega dt to the kinetic energy)."""
+    model.advance(steps - 1)
+    v_before = np.stack([np.array(model.velocity(c)) for c in range(model.dim)])
+    pe = model.elastic_energy()
+    model.advance(1)
+    v_after = np.stack([np.array(model.velocity(c)) for c in range(model.dim)])
+    ke = 0.5 * model.particle_mass * (0.25 * (v_before + v_after) ** 2).sum()
+    return ke, ke + pe

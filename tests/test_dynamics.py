@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import dlsm
-from scenes import elastic_2d, elastic_3d
+from scenes import elastic_2d, elastic_3d, energy_at_integer_step
 
 
 def energy_history(scene, steps, every, amplitude=1e-5, seed=2):
@@ -13,16 +13,7 @@ def energy_history(scene, steps, every, amplitude=1e-5, seed=2):
     rng = np.random.default_rng(seed)
     for c in range(m.dim):
         m.position(c)[:] += amplitude * rng.standard_normal(m.n_particles)
-    rows = []
-    for _ in range(steps // every):
-        m.advance(every - 1)
-        v_before = np.stack([np.array(m.velocity(c)) for c in range(m.dim)])
-        pe = m.elastic_energy()
-        m.advance(1)
-        v_after = np.stack([np.array(m.velocity(c)) for c in range(m.dim)])
-        ke = 0.5 * m.particle_mass * (0.25 * (v_before + v_after) ** 2).sum()
-        rows.append((ke, ke + pe))
-    return np.array(rows)
+    return np.array([energy_at_integer_step(m, every) for _ in range(steps // every)])
 
 
 @pytest.mark.parametrize("make", [lambda s: elastic_3d(n=6, nu=0.25, jitter=0.2, damping_ratio=0.0, dt_safety=s),

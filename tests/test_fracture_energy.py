@@ -100,19 +100,8 @@ def test_brittle_is_the_default_and_dissipates_nothing():
         build(scene)
 
 
-def test_dissipated_energy_is_a_run_series():
-    from dlsm.dataset import SERIES
-    from dlsm.simulation import run
-
-    assert SERIES[-1][0] == "dissipated_energy"
-    sim = build(bar(0.002) | {"solver": {"steps": 5}, "output": {"samples": 2, "frames": 1}})
-    rows = run(sim)["series"]
-    assert len(rows[0]) == len(SERIES) and rows[-1][-1] == sim.model.dissipated_energy()
-
-
-def test_softening_runs_bitwise_the_same_for_any_thread_count():
-    """A drying, restrained bar that cracks with the softening law: the same bits (positions,
-    bond histories, dissipated energy) for 1 and 2 threads, like the brittle law."""
+def drying_cracking_bar():
+    """A drying bar restrained at its ends that cracks with the softening law in 3,000 steps."""
     scene = bar(0.002, length=0.06, width=0.02)
     scene["material"].update(air_entry_stress=5072.4)
     scene["drying"] = {"law": "exponential", "eps_v_final": 0.145, "w0": 0.3187, "w_final": 0.22}
@@ -120,6 +109,29 @@ def test_softening_runs_bitwise_the_same_for_any_thread_count():
     scene["restraint"] = {"base": {"region": "ends", "stiffness": 1e9, "strength": 1e6}}
     scene["solver"] = {"steps": 3000, "damping_ratio": 0.5}
     scene["seed"] = 3
+    return scene
+
+
+def test_dissipated_energy_is_a_run_series_that_never_falls():
+    """The run's dissipated-energy series ends at the model's total, which is above zero on a bar
+    that cracks, and never falls: a softening spring's dissipation is irreversible."""
+    from dlsm.dataset import SERIES
+    from dlsm.simulation import run
+
+    assert SERIES[-1][0] == "dissipated_energy"
+    sim = build(drying_cracking_bar() | {"output": {"samples": 30, "frames": 1}})
+    rows = run(sim)["series"]
+    energy = np.array([r[-1] for r in rows])
+    assert len(rows[0]) == len(SERIES)
+    assert energy[-1] > 0 and energy[-1] == sim.model.dissipated_energy()
+    assert np.all(np.diff(energy) >= 0)
+    assert energy[0] < energy[-1]
+
+
+def test_softening_runs_bitwise_the_same_for_any_thread_count():
+    """A drying, restrained bar that cracks with the softening law: the same bits (positions,
+    bond histories, dissipated energy) for 1 and 2 threads, like the brittle law."""
+    scene = drying_cracking_bar()
     out = []
     for threads in (1, 2):
         sim = build(scene, threads=threads)

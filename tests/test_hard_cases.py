@@ -4,17 +4,22 @@ import numpy as np
 import pytest
 
 import dlsm
-from scenes import drying, elastic_2d, elastic_3d
+from scenes import drying, elastic_2d, elastic_3d, energy_at_integer_step
 
 
 def test_time_step_at_and_above_the_stability_limit():
     sim = dlsm.build(elastic_2d(jitter=0.2))
     limit = sim.model.stable_dt()
-    ok = dlsm.build(elastic_2d(jitter=0.2, dt=0.999 * limit)).model  # at the limit: accepted
+    # At the limit: accepted, and bounded without damping. At omega_max dt = 1.98 the leapfrog's
+    # shadow energy of the top mode is about 1 / (1 - (omega dt / 2)^2) = 45 times its own, so
+    # the total oscillates far above its start (3.6-8.2 times, measured 2026-12-24) but does not
+    # grow; a mode past the limit would grow geometrically, by orders of magnitude in 2,000 steps.
+    ok = dlsm.build(elastic_2d(jitter=0.2, dt=0.999 * limit, damping_ratio=0.0)).model
     rng = np.random.default_rng(0)
     ok.position(0)[:] += 1e-6 * rng.standard_normal(ok.n_particles)
-    ok.advance(2000)  # and bounded: no runaway
-    assert np.isfinite(ok.kinetic_energy())
+    e0 = ok.elastic_energy()
+    energy = np.array([energy_at_integer_step(ok, 100)[1] for _ in range(20)]) / e0
+    assert energy.max() < 50
     with pytest.raises(ValueError, match="above the stability limit"):
         dlsm.build(elastic_2d(jitter=0.2, dt=1.01 * limit))
 
@@ -45,11 +50,13 @@ def test_nu_at_the_limits_runs_stably_for_long(nu):
     m = dlsm.build(s).model
     rng = np.random.default_rng(1)
     m.position(0)[:] += 1e-6 * rng.standard_normal(m.n_particles)
-    energy = []
-    for _ in range(10):
-        m.advance(5000)
-        energy.append(m.kinetic_energy() + m.elastic_energy())
-    assert max(energy) < 1.3 * np.mean(energy[:2])  # bounded: no growth over 50,000 steps
+    e0 = m.elastic_energy()  # at rest
+    energy = np.array([energy_at_integer_step(m, 1000)[1] for _ in range(50)]) / e0
+    # Central differences conserve a shadow energy within O((omega dt)^2) of the true one, so
+    # the total oscillates about a constant: bounded, and no drift between the halves of
+    # 50,000 steps (measured 2026-12-24: 8-11 % above the start, drift 0.09 %).
+    assert energy.max() < 1.3 and energy.min() > 0.7
+    assert abs(energy[25:].mean() - energy[:25].mean()) < 1e-2
 
 
 def test_shattered_lattice_of_loose_particles():
@@ -60,8 +67,7 @@ def test_shattered_lattice_of_loose_particles():
     s["restraint"] = {"base": {"region": "all", "stiffness": 5e7, "strength": 1e9}}
     sim = dlsm.build(s)
     sim.model.advance(5000)
-    broken = sim.model.count_broken_springs()
-    assert broken > 0.9 * sim.model.n_bonds
+    assert sim.model.count_broken_springs() == sim.model.n_bonds
     assert np.isfinite(sim.model.compute_forces()).all()
     assert np.isfinite(sim.displacement).all()
 
@@ -114,7 +120,11 @@ def test_restraint_a_million_times_stiffer_than_the_lattice():
     s = drying(base, random_ratio=0.0, air_entry_stress=1e9, tensile_strength=None, steps=2000)
     s["restraint"] = {"base": {"region": "ends", "stiffness": 1e6 * k_n / area, "strength": 1e12}}
     sim = dlsm.build(s)
-    assert 5e-4 * soft.model.dt < sim.model.dt < 5e-3 * soft.model.dt  # omega_max ~ sqrt(1e6) higher
+    # omega_max^2 lies between the restraint's k_r / m and k_r / m plus the lattice's own
+    # omega_max^2 (Weyl's inequality for a sum of two stiffnesses), 1e-6 of it here, so the
+    # engine's limit 2 / sqrt(1.02 omega_max^2) (its 2 % margin) is that of k_r / m alone.
+    omega2_restraint = 1e6 * k_n / sim.model.particle_mass
+    assert sim.model.stable_dt() == pytest.approx(2 / np.sqrt(1.02 * omega2_restraint), rel=1e-5)
     sim.model.advance(3000)
     u = np.abs(sim.displacement).max(axis=1)
     x = np.asarray(sim.model.reference_position(0))
@@ -128,12 +138,14 @@ def test_a_million_steps_undamped_energy_stays_bounded():
                               damping_ratio=0.0)).model
     rng = np.random.default_rng(4)
     m.position(0)[:] += 1e-6 * rng.standard_normal(m.n_particles)
-    energy = []
-    for _ in range(10):
-        m.advance(100_000)
-        energy.append(m.kinetic_energy() + m.elastic_energy())
+    e0 = m.elastic_energy()  # at rest
+    energy = np.array([energy_at_integer_step(m, 10_000)[1] for _ in range(100)]) / e0
     assert m.step == 1_000_000
-    assert max(energy) < 1.3 * energy[0] and min(energy) > 0.7 * energy[0]
+    # Bounded about a constant shadow energy, and no secular drift between the first and the
+    # last half million steps (measured 2026-12-24 for seeds 4-6: 2-16 % above the start,
+    # drift 0.03-0.3 %).
+    assert energy.max() < 1.3 and energy.min() > 0.7
+    assert abs(energy[50:].mean() - energy[:50].mean()) < 1e-2
 
 
 def test_a_million_steps_damped_comes_to_rest():
@@ -157,4 +169,6 @@ def test_violent_cracking_stays_stable(steps):
     ds = dlsm.run_scene(s)
     assert ds.n_broken.values[-1] > 0.1 * ds.sizes["bond"]
     assert np.isfinite(ds.displacement.values).all()
-    assert ds.kinetic_energy.values[-1] < ds.kinetic_energy.values.max()  # calming down
+    # Calming down: the relaxation leaves under 1 % of the peak kinetic energy (measured
+    # 2026-12-24: 1.2e-3 after 300 relaxation steps, 3.8e-6 after 600).
+    assert ds.kinetic_energy.values[-1] < 1e-2 * ds.kinetic_energy.values.max()

@@ -130,6 +130,13 @@ def test_scene_build_uses_the_patch_test_springs():
     k = _core.calibrate(E, 0.2, sim.lattice.alpha(), _core.Formulation.plane_stress)
     assert sim.k_n > 1.05 * k.k_n  # stiffer than eqs 1-2 to give the continuum's E
     assert sim.model.parameters.k_n == sim.k_n
+    # ... and they do: the springs were calibrated on a sample of the same packing, and on the
+    # scene's own lattice they give E and nu within the transfer bounds above, where those of
+    # eqs 1-2 miss E by more than 5 %.
+    own = moduli(stiffness_tensor(sim.lattice, sim.k_n, sim.k_s), "plane_stress")
+    assert own.E == pytest.approx(E, rel=0.02) and own.nu == pytest.approx(0.2, abs=0.01)
+    assumed = moduli(stiffness_tensor(sim.lattice, k.k_n, k.k_s), "plane_stress")
+    assert abs(assumed.E / E - 1) > 0.05
 
 
 @pytest.mark.parametrize("change,match", [

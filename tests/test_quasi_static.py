@@ -100,7 +100,7 @@ def test_bad_durations_are_refused(bad):
 
 def test_probes_converge_to_analytic_truths():
     """Accuracy probes: wave speed closer to sqrt(E/rho) on a finer lattice; free shrinkage
-    closer to eps_s(t) with slower drying; modulus error of a regular lattice only from the
+    closer to eps_s(t) with slower drying, as 1 / tau; modulus error of a regular lattice only from the
     free-edge alpha bias, smaller for a wider strip."""
     def bar(nx, ny, d=1e-3):
         return drying(elastic_2d(nx=nx, ny=ny, d=d, nu=0.0), steps=1)
@@ -113,7 +113,9 @@ def test_probes_converge_to_analytic_truths():
         s = bar(30, 6)
         s["solver"]["tau_periods"] = tau
         (fast if tau == 1.0 else slow).append(accuracy.free_shrinkage_error(s))
-    assert slow[0] < fast[0]
+    # The lag of a damped body behind a slow load is proportional to the loading rate, so the
+    # free-shrinkage error falls as 1 / tau: 8 times slower drying, 8 times smaller error.
+    assert fast[0] / slow[0] == pytest.approx(8.0, rel=0.15)
     assert slow[0] < 0.05
     narrow = accuracy.modulus_error(bar(30, 8))
     wide = accuracy.modulus_error(bar(30, 24))

@@ -40,8 +40,12 @@ TEST(Calibration, ErrorNamesParameterValueAndRange) {
 
 TEST(Drying, ExponentFromEquation14) {
   // eps_v^f = 0.145 at w_f = 22 %: a = -ln(1 - 0.145/3) = 0.04954; the paper prints 0.0483.
-  EXPECT_NEAR(exponent_from_volumetric_strain(0.145), 0.049541, 1e-6);
-  EXPECT_NEAR(0.145 / 3.0, 0.0483, 1e-4);
+  const double a = exponent_from_volumetric_strain(0.145);
+  EXPECT_NEAR(a, 0.049541, 1e-6);
+  // Eq 14 read back: the linear shrinkage 1 - exp(-a) is eps_v^f / 3 (the 0.0483 the paper
+  // prints is that linear strain, not the exponent, which is 2.6 % larger).
+  EXPECT_NEAR(-std::expm1(-a), 0.145 / 3.0, 1e-15);
+  EXPECT_GT(a / (0.145 / 3.0) - 1.0, 0.02);
 }
 
 TEST(Drying, SchedulesReachTheFinalStrainAndWaterContent) {

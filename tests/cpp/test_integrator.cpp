@@ -12,9 +12,9 @@ using namespace dlsm;
 
 namespace {
 /// A drying, cracking model with every particle restrained (slip capacity 0.5 N).
-Model drying_model(const Lattice& L, double nu) {
+Model drying_model(const Lattice& L, double nu, bool shear = true) {
   const auto k = calibrate(1e5, nu, L.alpha(), L.dim == 3 ? Formulation::ThreeD : Formulation::PlaneStress);
-  ModelParameters p = testing_::elastic(k.k_n, k.k_s, 1936.0);
+  ModelParameters p = testing_::elastic(k.k_n, shear ? k.k_s : 0.0, 1936.0);
   p.damping = 10.0;
   p.water_bonds = true;
   p.air_entry_strain = 0.04;
@@ -62,6 +62,14 @@ TEST(Integrator, ColinearNeighbourhoodGivesNoNaN) {
   auto m = drying_model(L, 0.2);
   m.advance(50);
   for (double v : m.position(0)) EXPECT_TRUE(std::isfinite(v));
+  // A singular A_i gives a zero local strain, so the shear springs exert no force: the row moves
+  // as it does without them (k_s = 0).
+  auto central = drying_model(L, 0.2, /*shear=*/false);
+  central.advance(50);
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t i = 0; i < L.n_particles(); ++i)
+      EXPECT_NEAR(m.position(c)[i], central.position(c)[i], 1e-15) << "axis " << c << " particle " << i;
+  EXPECT_GT(std::abs(m.position(0)[L.n_particles() - 1] - L.x0[0][L.n_particles() - 1]), 1e-9);
 }
 
 TEST(Integrator, BitwiseIdenticalForOneAndTwoThreads) {

@@ -73,4 +73,10 @@ def test_a_lattice_locked_to_both_of_its_direction_sets_shows_in_the_higher_harm
     hexagonal = orientation([line(a, start=(0.01 * k, 0.0)) for k, a in enumerate((0, 30, 60, 90, 120, 150) * 4)])
     assert hexagonal["anisotropy_6"] == pytest.approx(0.0, abs=1e-9)
     assert hexagonal["anisotropy_12"] == pytest.approx(1.0, abs=1e-9)
-    assert hexagonal["anisotropy_12_null975"] >= hexagonal["anisotropy_12_null95"]
+    # The null against theory: for n independent uniformly turned branches of equal weight the
+    # amplitude R of any harmonic has n R^2 ~ Exp(1) for large n (Rayleigh), so its upper
+    # q-quantile is sqrt(ln(1 / (1 - q)) / n); 24 branches here, 400 draws (a few % of Monte
+    # Carlo error on each quantile).
+    for k in (6, 12):
+        assert hexagonal[f"anisotropy_{k}_null95"] == pytest.approx(np.sqrt(np.log(20) / 24), rel=0.15)
+        assert hexagonal[f"anisotropy_{k}_null975"] == pytest.approx(np.sqrt(np.log(40) / 24), rel=0.15)

@@ -87,10 +87,15 @@ def test_c12_t_share_and_its_threshold_turns_the_verdict():
     assert _rows(stages=y_heavy)["C12"]["holds"] is False
 
 
-def test_a_stage_fraction_changes_the_stage_bounds():
-    base = _rows(stages_table=_table(sigmoid))["C10"]
-    wide = _rows(stages_table=_table(sigmoid), settings={"c10_fraction": 0.3})["C10"]
-    assert base["measured"] != wide["measured"]
+def test_a_stage_fraction_sets_the_stage_bounds_of_the_logistic():
+    """The logistic of `sigmoid` reaches a fraction f of its final value at
+    w = w_c + 0.004 ln((1 - f) / f), with w_c = 0.26 + 0.001 seed (mean 0.2635 over seeds 1-6):
+    the bounds the row reports (to 3 digits) for f = 0.1 (the default) and f = 0.3."""
+    for settings, f in ((None, 0.1), ({"c10_fraction": 0.3}, 0.3)):
+        measured = _rows(stages_table=_table(sigmoid), settings=settings)["C10"]["measured"]
+        lo, hi = (0.2635 + 0.004 * np.log((1 - g) / g) for g in (f, 1 - f))
+        assert f"{f:g} of the final value at w mean {lo:.3g} " in measured
+        assert f"; {1 - f:g} at w mean {hi:.3g} " in measured
 
 
 def test_c13_is_not_testable_and_every_row_has_the_csv_fields():

@@ -56,8 +56,16 @@ def test_directional_verdict_needs_a_rejection_either_way():
     assert directional_verdict(0.99, 0.01, 0.05) is False
     assert directional_verdict(0.3, 0.7, 0.05) is None  # failing to reject is not evidence against
     assert directional_verdict(np.nan, np.nan, 0.05) is None
-    t = one_sample_greater([0.30, 0.35, 0.32, 0.31], 1 / 3)
-    assert t["p"] + t["p_less"] == pytest.approx(1.0)  # the two one-sided t tests of one sample
+    values = np.array([0.30, 0.35, 0.32, 0.31])
+    t = one_sample_greater(values, 1 / 3)
+    # By hand: t = (mean - 1/3) / (s / sqrt(n)) with n - 1 = 3 degrees of freedom.
+    from scipy.stats import t as student
+    n, mean, s = 4, values.mean(), values.std(ddof=1)
+    t_stat = (mean - 1 / 3) / (s / np.sqrt(n))
+    assert t["p"] == pytest.approx(student.sf(t_stat, n - 1), rel=1e-12)
+    assert t["p_less"] == pytest.approx(student.cdf(t_stat, n - 1), rel=1e-12)
+    half = student.ppf(0.975, n - 1) * s / np.sqrt(n)
+    assert (t["ci_low"], t["ci_high"]) == pytest.approx((mean - half, mean + half), rel=1e-12)
 
 
 def test_one_sided_mann_whitney():
