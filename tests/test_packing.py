@@ -103,7 +103,18 @@ def test_eqs_1_2_overestimate_the_irregular_packing_and_the_patch_test_corrects_
     sample = irregular_lattice(30 * d, 30 * d, d, H, seed=11)
     k = _core.calibrate(E, nu, sample.alpha(), _core.Formulation.plane_stress)
     assumed = moduli(stiffness_tensor(sample, k.k_n, k.k_s), "plane_stress")
-    # Measured (2026-12-17): E 0.89 E and nu 0.25 -> 0.21; disorder softens the packing.
+    # Why disorder softens it (minimum potential energy): relaxing the inner particles can only
+    # lower the energy of a boundary strain, so C_affine - C_relaxed is positive semidefinite,
+    # C_affine = U^T K U / V with every particle moved by the homogeneous strain.
+    patch = patch_sample(sample)
+    K = k.k_n * patch.K_n + k.k_s * patch.K_s
+    strains = (np.array([[1, 0], [0, 0]]), np.array([[0, 0], [0, 1]]), np.array([[0, 0.5], [0.5, 0]]))
+    U = np.stack([(patch.x @ eps.T).reshape(-1) for eps in strains], axis=1)
+    affine = U.T @ (K @ U) / sample.volume
+    relaxed = relaxed_stiffness(patch, k.k_n, k.k_s)
+    gap = np.linalg.eigvalsh(affine - 0.5 * (relaxed + relaxed.T))
+    assert gap.min() > -1e-9 * np.abs(affine).max() and gap.max() > 1e-3 * np.abs(affine).max()
+    # Regression bounds (measured 2026-12-17): E 0.89 E and nu 0.25 -> 0.21.
     assert assumed.E < 0.95 * E and assumed.nu < 0.23
     k_n, k_s, central = calibrated_springs(sample, E, nu, "plane_stress")
     assert k_s > 0 and central.nu > nu
