@@ -94,28 +94,43 @@ def test_workflow_lints_clean_but_for_software_environments():
     assert kinds == {"* Specify a conda environment or container for each rule.:"}, kinds
 
 
+def ci_overrides(out):
+    return ["--config", f"results={out}/results", f"figures={out}/figures", f"report={out}/report.md"]
+
+
 @pytest.fixture(scope="module")
 def ci_run(tmp_path_factory):
-    """The CI workflow, every job submitted through workflow/profiles/local-cluster."""
+    """The CI workflow on 2 local cores (the cluster executor: the next test)."""
     out = tmp_path_factory.mktemp("ci")
-    overrides = ["--config", f"results={out}/results", f"figures={out}/figures", f"report={out}/report.md"]
-    (out / "tmp").mkdir()
-    res = run_snakemake("--profile", "workflow/profiles/local-cluster", "--configfile", "config/ci.yaml",
-                        *overrides, tmpdir=out / "tmp")
+    overrides = ci_overrides(out)
+    res = run_snakemake("--cores", "2", "--configfile", "config/ci.yaml", *overrides)
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-5000:]
     return out, overrides, res
 
 
-def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
-    out, _, res = ci_run
-    # Every job went through the submit script: one exit-code file per submission, all zero; the
-    # profile bundles six simulations per submission (group jobs), the other jobs go one by one.
-    codes = [p.read_text().strip() for p in (out / "tmp" / "dlsm-local-cluster").glob("*.rc")]
-    n_jobs = int(re.findall(r"(\d+) of (\d+) steps", res.stderr)[-1][1])
+def test_a_study_runs_through_a_cluster_executor(tmp_path):
+    """One study of the CI workflow (the kappa sweep: 6 simulations, its calibration, analysis
+    and figure), every job submitted through workflow/profiles/local-cluster: one exit-code file
+    per submission, all zero; the profile bundles six simulations per submission (a group job),
+    the other jobs go one by one. (The whole reduced workflow through a real SLURM: make
+    test-slurm.)"""
+    (tmp_path / "tmp").mkdir()
+    target = tmp_path / "figures" / "sweep_kappa.png"
+    res = run_snakemake(str(target), "--profile", "workflow/profiles/local-cluster", "--configfile",
+                        "config/ci.yaml", *ci_overrides(tmp_path), tmpdir=tmp_path / "tmp", timeout=600)
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-5000:]
+    codes = [p.read_text().strip() for p in (tmp_path / "tmp" / "dlsm-local-cluster").glob("*.rc")]
     n_groups = len(re.findall(r"Submitted group job", res.stderr))
     n_single = len(re.findall(r"Submitted job \d+", res.stderr))
-    assert n_groups >= 5 and n_jobs > 50 and set(codes) == {"0"}
+    assert n_groups >= 1 and n_single >= 2 and set(codes) == {"0"}
     assert len(codes) == n_groups + n_single
+    assert target.stat().st_size > 1000 and len(list((tmp_path / "results" / "runs" / "kappa").glob("*.nc"))) == 6
+
+
+def test_ci_workflow_makes_every_figure_and_the_report(ci_run):
+    out, _, res = ci_run
+    n_jobs = int(re.findall(r"(\d+) of (\d+) steps", res.stderr)[-1][1])
+    assert n_jobs > 50
     for fig in ("fig03", "fig08", "fig09", "fig10", "fig11", "sweep_kappa", "convergence", "orientation",
                 "particle_size", "boundary_conditions", "experiments"):
         for ext in ("pdf", "png"):
