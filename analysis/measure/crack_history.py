@@ -6,7 +6,8 @@ A run stores its displacement at ``output.frames`` steps of the drying clock
 crack network (dlsm.analysis.measure.crack_network) is measured on them with the frame's
 openings, exactly as the final state is (a 3D run on its top layer). The water content of a frame
 is that of the sample at the same engine step (the sample and frame schedules coincide when
-``output.frames = output.samples + 1``), else interpolated between samples.
+``output.frames = output.samples + 1``), else interpolated between samples: the body's mean water
+content (with a moisture field, not the drying clock's w).
 """
 from __future__ import annotations
 
@@ -79,9 +80,16 @@ def crack_history(ds: xr.Dataset, settings: dict | None = None) -> dict:
         d = net.as_dict()
         for k in HISTORY_METRICS:
             out[k][f] = float(d[k])
-    first = ds.event_w.values[ds.event_kind.values == 2]
-    return {"step": steps, "w": w, "in_drying": in_drying, **out,
-            "w_first_crack": float(first[0]) if first.size else float("nan")}
+    # The first spring failure's water content on the frames' scale, the body's mean water
+    # content. Under uniform drying that is the drying clock's w, which the event holds exactly
+    # (event_w); with a moisture field the clock's w is not the body's, so it is read from the
+    # run's w series (the body's mean) at the event's step.
+    spring = ds.event_kind.values == 2
+    w_first = float("nan")
+    if spring.any():
+        w_first = float(np.interp(ds.event_step.values[spring][0], ds["step"].values, ds["w"].values)) \
+            if "water_content" in ds else float(ds.event_w.values[spring][0])
+    return {"step": steps, "w": w, "in_drying": in_drying, **out, "w_first_crack": w_first}
 
 
 #: Columns of the drying-stages table (paper/drying_stages.csv): one row per run and frame.

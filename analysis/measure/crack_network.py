@@ -154,8 +154,9 @@ def bond_openings(x0, displacement, bonds) -> np.ndarray:
 
 def facet_geometry(x0, bonds):
     """The Voronoi facet between the two particles of every bond (2D): its two end points
-    (M, 2, 2) [m] and its length (M,) [m]. Where the facet is unbounded or absent (at the edge of
-    the body), the bond's perpendicular bisector, as long as the median facet."""
+    (M, 2, 2) [m] and its length (M,) [m]. Where the facet is unbounded (at the edge of the body)
+    or absent, the bond's perpendicular bisector, as long as the median facet; an absent facet
+    has length 0 (its surface belongs to the bond that crosses it)."""
     x0 = np.asarray(x0, float)[:, :2]
     vor = Voronoi(x0)
     n = len(x0)
@@ -186,6 +187,10 @@ def facet_geometry(x0, bonds):
     out[bad, 0] = mid - 1.5 * med * perp
     out[bad, 1] = mid + 1.5 * med * perp
     length[bad] = med
+    # A bond with no facet at all (its particles are not Voronoi neighbours: the diagonal of a
+    # square of the 3D top layer that crosses the other diagonal's facet) is drawn, but adds no
+    # crack area: the surface it crosses is the other diagonal's facet. (None in the 2D lattices.)
+    length[~hit] = 0.0
     return out, length
 
 

@@ -44,7 +44,7 @@ def decide(rows, inp) -> dict:
         err, broken, eps_v = _free_run_checks(runs)
     elif free is not None and "shrinkage_error_max" in free:
         ok = ran(free)
-        err, broken, eps_v = flat(free, "shrinkage_error_max")[ok], flat(free, "graph_n_broken_bonds")[ok], []
+        err, broken, eps_v = flat(free, "shrinkage_error_max")[ok], flat(free, "n_broken_final")[ok], []
     else:
         return rows.no_data("C1", "no free-drying runs")
     if err.size == 0 or not np.isfinite(err).all():

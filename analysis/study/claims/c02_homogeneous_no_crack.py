@@ -13,7 +13,8 @@ SETTINGS = {"c2_control_ratio": Setting(0.10, 0.0, 1.0)}  # the r > 0 level each
 def statement(s: dict) -> str:
     return ("A homogeneous soil (random ratio r = 0) does not crack. Rule: in every crack scene (the "
             "bar, each 2D plate spacing, the 3D plate) every r = 0 run has no broken spring "
-            "(graph_n_broken_bonds == 0); one cracking run refutes it.")
+            "(n_broken_final == 0: every spring of the body, below a 3D plate's top layer too); one "
+            "cracking run refutes it.")
 
 
 def _scenes(inp, ratio: float) -> list[tuple[str, np.ndarray, dict]]:
@@ -29,18 +30,24 @@ def _scenes(inp, ratio: float) -> list[tuple[str, np.ndarray, dict]]:
     out = []
     compare = ("net_n_segments", "net_density_per_m")
 
+    def broken(ds, mask):
+        """The r = 0 runs' broken springs, the whole body's (n_broken_final; the bond graph's
+        graph_n_broken_bonds counts a 3D plate's top layer only); runs without it are left out."""
+        nb = flat(ds, "n_broken_final")[mask]
+        return nb[np.isfinite(nb)]
+
     def pair(ds0, mask0, ds1, mask1):
         return {m: (flat(ds0, m)[mask0], flat(ds1, m)[mask1]) for m in compare}
 
     if bar is not None:
         r, ok = param_flat(bar), ran(bar)
         if (ok & (r == 0)).any():
-            out.append(("bar", flat(bar, "graph_n_broken_bonds")[ok & (r == 0)],
+            out.append(("bar", broken(bar, ok & (r == 0)),
                         pair(bar, ok & (r == 0), bar, ok & np.isclose(r, ratio))))
 
     def plate_scene(name, study, ctrl):
         c_ok = ran(ctrl)
-        return (name, flat(ctrl, "graph_n_broken_bonds")[c_ok],
+        return (name, broken(ctrl, c_ok),
                 pair(ctrl, c_ok, study, ran(study)) if study is not None else {})
 
     if controls.get("fig10") is not None:
@@ -52,7 +59,7 @@ def _scenes(inp, ratio: float) -> list[tuple[str, np.ndarray, dict]]:
         for d in np.unique(d0[ok0]):
             m0 = ok0 & (d0 == d)
             cmp = pair(ctrl, m0, sizes, ran(sizes) & np.isclose(d1, d)) if sizes is not None else {}
-            out.append((f"2D plate d = {d * 1e3:g} mm", flat(ctrl, "graph_n_broken_bonds")[m0], cmp))
+            out.append((f"2D plate d = {d * 1e3:g} mm", broken(ctrl, m0), cmp))
     out += [plate_scene(name, study, ctrl) for name, study, ctrl in extra]
     return out
 
@@ -88,4 +95,4 @@ def decide(rows, inp) -> dict:
                     n_scenes=len(scenes), n_scenes_cracked=scenes_cracked)
 
 
-CLAIM = Claim("C2", "fig09", "claim", SETTINGS, statement, decide, registered="2026-12-17", rule_sha="31538a0d3480")
+CLAIM = Claim("C2", "fig09", "claim", SETTINGS, statement, decide, registered="2026-12-25", rule_sha="ee6f0fbe1531")

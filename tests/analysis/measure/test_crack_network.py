@@ -180,3 +180,23 @@ def test_skan_on_the_exact_drawing_agrees(pattern):
     assert ref_length == pytest.approx(pat.total_length, rel=0.08)
     assert net.total_length_m == pytest.approx(ref_length, rel=0.08)
 
+
+
+def test_a_straight_crack_through_the_3d_top_layer_opens_by_its_gap():
+    """The top layer of the 3D lattice is a square lattice with both diagonals, only one of which
+    per square has a Voronoi facet. A straight crack across it, one side moved rigidly by a gap
+    g: crack area g x its length, so CIF = g / L and the mean width g (within 5 %), as on the 2D
+    lattice; a facetless diagonal counted with a facet would add about 60 %."""
+    from .lattices import broken_by_lines, cubic_lattice
+
+    d, n, gap = 0.002, 30, 3e-4
+    x, bonds, _ = cubic_lattice(n, n, 1, d)
+    x = x[:, :2] + np.random.default_rng(3).uniform(-0.05 * d, 0.05 * d, (len(x), 2))
+    lx = ly = n * d
+    broken = broken_by_lines(x, bonds, [((lx / 2, -d), (lx / 2, ly + d))])
+    u = np.zeros_like(x)
+    u[x[:, 0] > lx / 2, 0] = gap
+    net = crack_network(x, bonds, broken, bond_openings(x, u, bonds), (lx, ly), displacement=u)
+    assert net.n_segments == 1 and net.total_length_m == pytest.approx(ly, rel=0.1)
+    assert net.cif == pytest.approx(gap * ly / (lx * ly), rel=0.05)
+    assert net.mean_width_m * net.total_length_m == pytest.approx(gap * ly, rel=0.05)

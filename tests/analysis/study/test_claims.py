@@ -90,23 +90,33 @@ def test_c1_free_runs_hold_restrained_runs_do_not(data, claims):
 
 
 def test_c2_follows_rule():
-    intact = crafted("random_ratio", [0.0, 0.1], 3, graph_n_broken_bonds=[[0, 0, 0], [5, 6, 7]])
-    broken = crafted("random_ratio", [0.0, 0.1], 3, graph_n_broken_bonds=[[0, 4, 0], [5, 6, 7]])
+    intact = crafted("random_ratio", [0.0, 0.1], 3, graph_n_broken_bonds=[[0, 0, 0], [5, 6, 7]], n_broken_final=[[0, 0, 0], [5, 6, 7]])
+    broken = crafted("random_ratio", [0.0, 0.1], 3, graph_n_broken_bonds=[[0, 4, 0], [5, 6, 7]], n_broken_final=[[0, 4, 0], [5, 6, 7]])
     assert evaluate_claims(None, intact, None, None)[1]["holds"] is True
     row = evaluate_claims(None, broken, None, None)[1]
     # one of the bar's three r = 0 runs cracks: the scene (the unit of the estimate) cracks
     assert row["holds"] is False and row["n_control_runs_cracked"] == 1 and row["estimate"] == 1.0
-    no_zero = crafted("random_ratio", [0.1, 0.3], 3, graph_n_broken_bonds=np.zeros(6))
+    no_zero = crafted("random_ratio", [0.1, 0.3], 3, graph_n_broken_bonds=np.zeros(6), n_broken_final=np.zeros(6))
     assert evaluate_claims(None, no_zero, None, None)[1]["holds"] is None
+
+
+def test_c2_counts_springs_broken_below_a_3d_plates_top_layer():
+    """The bond graph of a 3D run is its top layer; a control that cracks only below it still
+    cracks (n_broken_final counts every spring of the body)."""
+    bar = crafted("random_ratio", [0.0, 0.1], 3, graph_n_broken_bonds=[[0, 0, 0], [5, 6, 7]], n_broken_final=[[0, 0, 0], [5, 6, 7]])
+    plate = crafted("case", [0], 2, net_n_segments=[[30, 40]])
+    below = crafted("case", [0], 2, graph_n_broken_bonds=[[0, 0]], n_broken_final=[[0, 5]], net_n_segments=[[0, 0]])
+    row = evaluate_claims(None, bar, plate, None, controls={"fig10": below})[1]
+    assert row["holds"] is False and row["n_control_runs_cracked"] == 1
 
 
 def test_c2_is_decided_per_scene_with_the_plate_controls():
     """An intact bar does not save C2 when a plate's r = 0 control cracks; each scene is named."""
-    bar = crafted("random_ratio", [0.0, 0.1], 3, graph_n_broken_bonds=[[0, 0, 0], [5, 6, 7]])
+    bar = crafted("random_ratio", [0.0, 0.1], 3, graph_n_broken_bonds=[[0, 0, 0], [5, 6, 7]], n_broken_final=[[0, 0, 0], [5, 6, 7]])
     plate = crafted("case", [0], 2, net_n_segments=[[30, 40]])
-    plate_r0 = crafted("case", [0], 2, graph_n_broken_bonds=[[0, 0]], net_n_segments=[[0, 0]])
+    plate_r0 = crafted("case", [0], 2, graph_n_broken_bonds=[[0, 0]], n_broken_final=[[0, 0]], net_n_segments=[[0, 0]])
     sizes = crafted("spacing", [0.002, 0.001], 2, net_n_segments=[[10, 12], [20, 22]])
-    sizes_r0 = crafted("spacing", [0.002, 0.001], 2, graph_n_broken_bonds=[[0, 0], [0, 3]],
+    sizes_r0 = crafted("spacing", [0.002, 0.001], 2, graph_n_broken_bonds=[[0, 0], [0, 3]], n_broken_final=[[0, 0], [0, 3]],
                        net_n_segments=[[0, 0], [0, 1]])
     ok = evaluate_claims(None, bar, plate, sizes, controls={"fig10": plate_r0})[1]
     assert ok["holds"] is True and ok["n_scenes"] == 2 and ok["n"] == 2 and ok["n_runs"] == 5
@@ -385,7 +395,7 @@ def test_c9_is_undecided_when_the_interval_cannot_tell_the_exponents_apart():
 
 def test_the_thickness_series_control_joins_c2():
     series = _series(4 / 3, 0.05)
-    control = crafted("case", [0], 2, graph_n_broken_bonds=[[0, 2]], net_n_segments=[[0, 1]])
+    control = crafted("case", [0], 2, graph_n_broken_bonds=[[0, 2]], n_broken_final=[[0, 2]], net_n_segments=[[0, 1]])
     series[1] = series[1][:3] + (control,)
     row = evaluate_claims(None, None, None, None, thickness_series=series)[1]
     assert row["holds"] is False and "3D plate h = 12 mm, d = 3 mm: r = 0 runs with a broken spring 1 of 2" in row["measured"]

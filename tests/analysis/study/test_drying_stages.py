@@ -35,6 +35,24 @@ def test_last_frame_is_the_final_network_and_no_crack_before_the_first_failure(p
     assert not h["in_drying"][-1] and h["in_drying"][0]
 
 
+FIELD = {"drying.field.diffusivity": 9.0e-8, "drying.field.evaporation_rate": 2.3e-8,
+         "drying.field.duration": 126000.0}
+
+
+def test_with_a_moisture_field_the_first_crack_is_on_the_frames_water_content_scale(tmp_path):
+    """With a moisture field the drying clock's w is not the body's mean water content, which
+    the frames hold; the first crack's w is the body's: it lies between the w of the last frame
+    without a broken spring and the first with one (the clock's, event_w, lies outside)."""
+    ds = load_run(run(tmp_path / "field.nc", **FIELD, **{"solver.steps": 3000, "output.samples": 30,
+                                                         "output.frames": 31}))
+    h = crack_history(ds)
+    cracked = np.flatnonzero(h["n_broken"] > 0)
+    assert 0 < cracked[0] < len(h["w"]) - 1
+    assert h["w"][cracked[0]] <= h["w_first_crack"] <= h["w"][cracked[0] - 1]
+    clock = ds.event_w.values[ds.event_kind.values == 2][0]
+    assert not h["w"][cracked[0]] <= clock <= h["w"][cracked[0] - 1]
+
+
 def test_a_run_without_frames_is_refused(plate_run):
     with pytest.raises(ValueError, match="output.frames"):
         crack_history(plate_run.drop_vars(["frame_displacement", "frame_step"]))

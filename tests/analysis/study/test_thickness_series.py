@@ -28,7 +28,7 @@ def test_a_swept_study_gives_one_point_per_thickness():
 
 def test_c9_recovers_the_exponent_of_a_swept_series():
     ds = _series(b=4.0 / 3.0)
-    control = crafted("thickness", H, 1, graph_n_broken_bonds=np.zeros((4, 1)))
+    control = crafted("thickness", H, 1, graph_n_broken_bonds=np.zeros((4, 1)), n_broken_final=np.zeros((4, 1)))
     points = thickness_series_points([{"study": "t", "control": "t0"}], {"t": ds, "t0": control},
                                      {"t": SCENE, "t0": SCENE})
     assert [p[0] for p in points] == H and all(p[3] is not None for p in points)
@@ -42,7 +42,7 @@ def test_c9_recovers_the_exponent_of_a_swept_series():
 
 def test_scene_controls_join_c2():
     study = crafted("case", [0], 2, net_n_segments=[[5.0, 6.0]])
-    cracked = crafted("case", [0], 2, graph_n_broken_bonds=[[0.0, 12.0]])
+    cracked = crafted("case", [0], 2, graph_n_broken_bonds=[[0.0, 12.0]], n_broken_final=[[0.0, 12.0]])
     c2 = {r["claim"]: r for r in evaluate_claims(None, None, None, None,
                                                  scene_controls=[("3D plate h = 12 mm, d = 3 mm", study, cracked)])}["C2"]
     assert c2["holds"] is False and "3D plate h = 12 mm, d = 3 mm: r = 0 runs with a broken spring 1 of 2" in c2["measured"]
