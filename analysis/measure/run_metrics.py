@@ -95,27 +95,40 @@ def run_arrays(ds: xr.Dataset) -> dict:
     }
 
 
-def run_network(ds: xr.Dataset, settings: dict | None = None):
-    """The crack network (crack_network) of a run's final state: a 3D run on its top (drying)
-    surface, in plan, in the deformed configuration. Figures draw it; network_metrics reports it."""
+def run_plan(ds: xr.Dataset) -> dict:
+    """What the crack network of a run is measured on, in plan: a 2D run's particles and bonds, a
+    3D run's top (drying) surface (top_layer). Keys x0, bonds, broken, u (final displacement),
+    spring_fail_step (of those bonds)."""
     a = run_arrays(ds)
+    x0, bonds, broken, fail = a["x0"], a["bonds"], a["broken"], a["spring_fail_step"]
     u = ds.displacement.values
-    x0, bonds, broken = a["x0"], a["bonds"], a["broken"]
     if x0.shape[1] == 3:
         top = top_layer(x0, bonds, broken, a["d"])
         x0, bonds, broken = top.positions, top.bonds, top.broken
-        u = u[top.particle_index, :2]
-    return crack_network(x0, bonds, broken, bond_openings(x0, u, bonds), a["domain"], displacement=u,
-                         **(settings or {}))
+        u, fail = u[top.particle_index, :2], fail[top.bond_index]
+    return {"x0": x0, "bonds": bonds, "broken": broken, "u": u, "spring_fail_step": fail}
+
+
+def run_network(ds: xr.Dataset, settings: dict | None = None):
+    """The crack network (crack_network) of a run's final state: a 3D run on its top (drying)
+    surface, in plan, in the deformed configuration. Figures draw it; network_metrics reports it."""
+    return _plan_network(run_plan(ds), run_domain(ds), settings)
+
+
+def _plan_network(p: dict, domain, settings):
+    return crack_network(p["x0"], p["bonds"], p["broken"], bond_openings(p["x0"], p["u"], p["bonds"]),
+                         domain, displacement=p["u"], **(settings or {}))
 
 
 def network_metrics(ds: xr.Dataset, settings: dict | None = None) -> dict:
     """The crack network of a run as ``net_*`` metrics (units in
-    crack_network.NETWORK_METRIC_UNITS)."""
-    net = run_network(ds, settings)
+    crack_network.NETWORK_METRIC_UNITS); the branches' ages (sequential division) from the springs
+    of the same plan as the network (a 3D run's top layer)."""
+    p = run_plan(ds)
+    net = _plan_network(p, run_domain(ds), settings)
     out = {f"net_{k}": v for k, v in net.as_dict().items()}
     out.update(orientation_metrics(net.branch_paths_m))
-    out.update(sequential_division(net, ds.x0.values, run_bonds(ds), ds.spring_fail_step.values))
+    out.update(sequential_division(net, p["x0"], p["bonds"], p["spring_fail_step"]))
     return out
 
 

@@ -31,3 +31,27 @@ def test_branch_ages_are_the_median_failure_step_in_each_sector():
     ages = branch_ages(np.zeros(2), np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0]]), mid,
                        np.array([10.0, 30.0, 7.0, 99.0]), 0.001, 0.01)
     assert ages[0] == 20.0 and ages[1] == 7.0 and np.isnan(ages[2])  # the last spring is beyond 10 mm
+
+
+def test_a_3d_runs_branch_ages_are_those_of_its_top_layer(tmp_path):
+    """The crack network of a 3D run is its top layer's, and so are its branches' ages: failure
+    steps of the springs below it change nothing (before, every spring projected on the plan
+    did: the late T share of this plate changed from 0.5 to NaN)."""
+    from dlsm.analysis.measure.run_metrics import network_metrics, run_bonds
+    from dlsm.analysis.measure.top_layer import top_layer
+    from dlsm.dataset import load_run
+
+    from ..runs import MOULD, THREE_D, run
+
+    ds = load_run(run(tmp_path / "plate.nc", seed=1, **THREE_D, **MOULD,
+                      **{"geometry.length": 0.06, "geometry.width": 0.06}))
+    top = top_layer(ds.x0.values, run_bonds(ds), ds.bond_broken.values.astype(bool), float(ds.attrs["spacing"]))
+    below = np.setdiff1d(np.arange(ds.sizes["bond"]), top.bond_index)
+    steps = ds.spring_fail_step.values.copy()
+    assert (steps[below] >= 0).any() and (steps[top.bond_index] >= 0).any()
+    steps[below] = np.where(steps[below] >= 0, 10**9, -1)
+    moved = ds.assign(spring_fail_step=(("bond",), steps))
+    a, b = network_metrics(ds), network_metrics(moved)
+    seq = [k for k in a if k.startswith("seq_")]
+    assert a["seq_n_T"] > 0
+    assert all(a[k] == b[k] or (np.isnan(a[k]) and np.isnan(b[k])) for k in seq)
