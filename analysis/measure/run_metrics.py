@@ -139,7 +139,8 @@ def run_summary(ds: xr.Dataset) -> str:
     parts = [f"{broken:,} broken springs"]
     if broken:
         net = network_metrics(ds)
-        parts += [f"{int(net['net_n_segments'])} crack segments", f"{int(net['net_n_cells'])} cells",
+        n_seg, n_cells = int(net["net_n_segments"]), int(net["net_n_cells"])
+        parts += [f"{n_seg} crack segment{'' if n_seg == 1 else 's'}", f"{n_cells} cell{'' if n_cells == 1 else 's'}",
                   f"CIF {net['net_cif']:.3g}"]
     parts.append(f"{float(ds.attrs['wall_time_s']):.1f} s for {int(ds.attrs['total_steps']):,} steps "
                  f"on {int(ds.attrs['threads'])} thread{'s' if int(ds.attrs['threads']) != 1 else ''}")

@@ -60,8 +60,13 @@ def junction_types(net: CrackNetwork) -> np.ndarray:
 def network_title(net: CrackNetwork, sep: str = " ") -> str:
     """The crack-network numbers of a map's title: segments, cells, T/Y/X junctions, density
     (``sep`` between the counts and the junctions, e.g. a line break in narrow panels)."""
-    return (f"{net.n_segments} crack segments, {net.n_cells} cells,{sep}T/Y/X {net.n_T}/{net.n_Y}/{net.n_X}, "
-            f"{net.density_per_m:.0f} 1/m")
+    return (f"{counted(net.n_segments, 'crack segment')}, {counted(net.n_cells, 'cell')},{sep}"
+            f"T/Y/X {net.n_T}/{net.n_Y}/{net.n_X}, {net.density_per_m:.0f} 1/m")
+
+
+def counted(n: int, noun: str) -> str:
+    """'1 cell', '3 cells'."""
+    return f"{n} {noun}{'' if n == 1 else 's'}"
 
 
 def draw_network(ax, net: CrackNetwork, legend: bool = True) -> None:

@@ -29,8 +29,8 @@ def draw_run_figure(run_path) -> Figure:
     draw_plan(plan, ds, mark_first_crack=True, network=net)
     handles, labels = plan.get_legend_handles_labels()
     if handles:  # what the marks mean: broken springs, the first crack, junctions by kind
-        plan.legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14),
-                    ncol=min(len(handles), 5), frameon=False)
+        fig.legend(handles, labels, fontsize=7, loc="lower left", bbox_to_anchor=(0.02, 0.0),
+                   ncol=min(len(handles), 5), frameon=False)  # below the map's axis label
     plan.set_xlabel("x [mm]")
     plan.set_ylabel("y [mm]")
     plan.set_title(f"{ds.attrs.get('scene.name', Path(run_path).stem)}: {broken} broken springs"
@@ -50,6 +50,6 @@ def draw_run_figure(run_path) -> Figure:
         twin.set_ylabel("broken springs", color="C3")
     series.legend(fontsize=7)
     series.set_title("drying series", fontsize=9)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.1 if handles else 0, 1, 1))
     return fig
 

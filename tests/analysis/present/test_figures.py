@@ -68,7 +68,8 @@ def _check_network_map(ax, path, ds):
     for var in ("n_segments", "n_cells", "density_per_m"):
         assert getattr(net, var) == pytest.approx(_dataset_value(ds, path, f"net_{var}"))
     assert network_title(net) in ax.get_title().replace(",\n", ", ")
-    assert f"{net.n_segments} crack segments, {net.n_cells} cells" in ax.get_title()
+    title = ax.get_title().replace(",\n", ", ")
+    assert f"{net.n_segments} crack segment{'s' * (net.n_segments != 1)}, {net.n_cells} cell{'s' * (net.n_cells != 1)}," in title
     broken = int(network_metrics(run)["net_n_broken_bonds"])
     assert _broken_segments(ax) == broken and ax.get_title().endswith(f"{broken} broken springs (damage)")
     return net
