@@ -197,7 +197,8 @@ def drying_process_lines(block: dict, datasets: dict, scenes: dict | None = None
         if ds is None:
             continue
         values = {m: np.asarray(ds[m].values, float).ravel() for m in metrics if m in ds}
-        n = len(next(iter(values.values()))) if values else 0
+        # n: the runs with every metric of the row (a run without one is left out of its interval)
+        n = int(np.all([np.isfinite(v) for v in values.values()], axis=0).sum()) if values else 0
         rows.append([VARIANT_TEXT.get(label, label), study, str(n)] + [_interval(values.get(m, [])) for m in metrics])
         if "avalanche_share" in values:
             shares[label] = values["avalanche_share"]

@@ -281,7 +281,7 @@ def draw_fig08(run_path, exaggeration: float = 5.0) -> Figure:
     ratios = [max((hi[j] - lo[j] + 2 * pad) / (hi[0] - lo[0] + 2 * pad), 0.06) for j, _ in views] * 2
     fig = Figure(figsize=(8.0, 0.9 + 6.0 * sum(ratios) + 0.5 * len(ratios)), layout="constrained")
     axes = fig.subplots(len(ratios), 1, gridspec_kw={"height_ratios": ratios}, sharex=True)
-    umax = float(np.abs(frames).max()) * MM or 1.0
+    umax = float(np.linalg.norm(frames, axis=-1).max()) * MM or 1.0  # the scale of the norm it colours
     for row, (k, letter) in enumerate(((0, "a"), (last, "b"))):
         x = (x0 + exaggeration * frames[k]) * MM
         mag = np.linalg.norm(frames[k], axis=1) * MM

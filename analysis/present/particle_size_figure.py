@@ -26,7 +26,7 @@ def draw_particle_size_figure(result: dict) -> Figure:
             t = result[mode][metric]
             err = np.nan_to_num(np.vstack([t["mean"] - t["ci_low"], t["ci_high"] - t["mean"]]))
             ax.errorbar(t["levels"] * MM, t["mean"], yerr=err, fmt=fmt, color=color, capsize=3,
-                        mfc="none" if mode == "paper" else color, label=f"{label} (p = {t['p']:.2g})")
+                        mfc="none" if mode == "paper" else color, label=f"{label} (p = {t['p']:.2g}, unadjusted)")
         ax.set_xscale("log")
         ax.set(xlabel="length (mm)", title=metric)
         ax.legend(fontsize=7)

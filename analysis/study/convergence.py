@@ -197,7 +197,8 @@ def read_convergence_json(path) -> dict:
 
 def write_convergence_table(result: dict, path) -> Path:
     """The convergence numbers as CSV (scene, law, metric, spacing_m, mean, ci_low, ci_high, n,
-    change_finest, change_ci_low, change_ci_high, within_tolerance, coarsest_within_m), written
+    change, change_ci_low, change_ci_high, within_tolerance, coarsest_within_m; change: the paired
+    relative change from the finest to the second finest spacing, signed, as its interval), written
     atomically."""
     from dlsm.atomic import write_csv_atomic
 
@@ -207,10 +208,10 @@ def write_convergence_table(result: dict, path) -> Path:
             for m, r in per.items():
                 for k, d in enumerate(r["spacing"]):
                     rows.append([scene, law, m, f"{d:g}", f"{r['mean'][k]:.6g}", f"{r['ci_low'][k]:.6g}",
-                                 f"{r['ci_high'][k]:.6g}", int(r["n"][k]), f"{r['change_finest']:.4g}",
+                                 f"{r['ci_high'][k]:.6g}", int(r["n"][k]), f"{r['change_signed']:.4g}",
                                  f"{r['change_ci_low']:.4g}", f"{r['change_ci_high']:.4g}",
                                  "undecided" if r["within"] is None else r["within"],
                                  f"{r['coarsest_within']:g}"])
     return write_csv_atomic(path, ["scene", "law", "metric", "spacing_m", "mean", "ci_low", "ci_high", "n",
-                                   "change_finest", "change_ci_low", "change_ci_high", "within_tolerance",
+                                   "change", "change_ci_low", "change_ci_high", "within_tolerance",
                                    "coarsest_within_m"], rows)

@@ -30,7 +30,8 @@ import xarray as xr
 from dlsm.analysis.measure.crack_orientation import LATTICE_HARMONICS
 
 from dlsm.analysis.study.aggregate import study_param_dim
-from dlsm.analysis.study.statistics import binomial_test, mann_whitney, mean_confidence_interval
+from dlsm.analysis.study.statistics import (binomial_test, bootstrap_mean_interval, mann_whitney,
+                                            mean_confidence_interval)
 
 HIST_PREFIX = "orient_hist_"
 
@@ -58,6 +59,15 @@ class OrientationGroup:
     def n(self) -> int:
         return int(np.isfinite(self.score).sum())
 
+
+
+def _amplitude_interval(values) -> dict:
+    """Mean and 95 % percentile-bootstrap interval of harmonic amplitudes over runs: an amplitude
+    lies in [0, 1], and the bootstrap's interval stays within the values' range (a t interval
+    of small amplitudes reaches below zero)."""
+    v = np.asarray(values, dtype=float)
+    mean, low, high = bootstrap_mean_interval(v, min_n=2)
+    return {"mean": mean, "ci_low": low, "ci_high": high, "n": int(np.isfinite(v).sum())}
 
 def _label(point) -> str:
     parts = []
@@ -101,7 +111,7 @@ def orientation_study(datasets: dict, scenes: dict, studies: list[str], packing_
         above = int(np.sum(score[finite] > 1.0))
         g.summary = {"n": int(finite.sum()), "n_above": above,
                      "binomial": binomial_test(above, int(finite.sum()), 0.05),
-                     "amplitude": {k: mean_confidence_interval(g.amplitudes[k]) for k in g.harmonics},
+                     "amplitude": {k: _amplitude_interval(g.amplitudes[k]) for k in g.harmonics},
                      "null975": {k: float(np.nanmean(g.null975[k])) for k in g.harmonics}}
     comparison = None
     if packing_study:

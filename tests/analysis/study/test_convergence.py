@@ -193,3 +193,18 @@ def test_the_ratio_interval_covers_the_true_change_at_its_level():
         r = paired_relative_change_interval(a, b)
         hits += r["ci_low"] <= 0.2 <= r["ci_high"]
     assert 0.93 <= hits / 4000 <= 0.97
+
+
+def test_the_table_gives_the_signed_change_inside_its_interval(tmp_path):
+    """A statistic that falls from the finest to the second finest spacing: the CSV's change is
+    negative, as its paired interval, and lies inside it."""
+    import csv
+
+    from dlsm.analysis.study.convergence import write_convergence_table
+
+    falls = crafted("spacing", D, 3, net_density_per_m=np.outer([0.7, 0.9, 1.0], [0.98, 1.0, 1.03]) * 40.0)
+    result = convergence({"law": falls, "paper": falls}, {"bar": {"law": "law", "paper": "paper"}},
+                         ["net_density_per_m"], 0.1)
+    rows = list(csv.DictReader(write_convergence_table(result, tmp_path / "c.csv").read_text().splitlines()))
+    change, lo, hi = (float(rows[0][k]) for k in ("change", "change_ci_low", "change_ci_high"))
+    assert change == pytest.approx(-0.1, abs=0.01) and lo <= change <= hi < 0

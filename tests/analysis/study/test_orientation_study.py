@@ -82,3 +82,11 @@ def test_a_study_without_orientation_metrics_or_packings_is_named():
         orientation_study({"sizes": ds}, {"sizes": SCENE_2D}, ["sizes"], None)
     with pytest.raises(ValueError, match="must have a regular and an irregular packing"):
         orientation_study({"sizes": dataset({"regular": [0.3]})}, {"sizes": SCENE_2D}, ["sizes"], "sizes")
+
+
+def test_an_amplitudes_interval_stays_within_zero_and_one():
+    """Small amplitudes of a few runs: a t interval would reach below zero, the bootstrap's does not."""
+    ds = dataset({"regular": [0.01, 0.2, 0.02, 0.01, 0.03], "irregular": [0.05, 0.1, 0.08, 0.12, 0.06]})
+    res = orientation_study({"packing": ds}, {"packing": SCENE_2D}, ["packing"], "packing")
+    a = res["comparison"]["regular"].summary["amplitude"][6]
+    assert 0.0 <= a["ci_low"] < a["mean"] < a["ci_high"] <= 1.0 and a["n"] == 5
