@@ -190,3 +190,101 @@ def test_avalanche_shares_on_crafted_events():
     shares = avalanche_shares(spread, kind, w0, wf)
     assert shares["avalanche_share"] == 0.1 and shares["avalanche_share_window"] == 0.2
     assert np.isnan(avalanche_shares(spread[10:], kind[10:], w0, wf)["avalanche_share"])
+
+
+def test_a_3d_layers_in_plane_drying_does_not_depend_on_its_layer_count():
+    """Water leaves through the sides of a 3D plate only (base and top sealed): the problem has no
+    z dependence, so every column of particles dries alike whatever the number of layers, and the
+    layers of one column alike. (With the face diagonals conducting, a plate of two layers had
+    1.09 D in plane and one of four 0.89 D.)"""
+    from scenes import DRYING, elastic_3d
+
+    def column_water(layers):
+        scene = elastic_3d(n=8, d=2e-3, nu=0.25)
+        scene["geometry"]["thickness"] = layers * 2e-3
+        scene["material"].update(air_entry_stress=1e9, tensile_strength=1e9)
+        scene["drying"] = {**DRYING, "field": {**FIELD, "exposed": "sides", "updates": 20}}
+        scene["solver"].update(steps=400)
+        sim = build(scene)
+        sim.model.advance(200)
+        x0 = np.asarray(sim.lattice.x0).reshape(-1, 3)
+        w = np.asarray(sim.model.water_content())
+        key = np.lexsort((x0[:, 1], x0[:, 0]))  # columns in (x, y) order, layers within
+        by_column = w[key].reshape(-1, layers)  # equal (x, y) -> one row (no jitter)
+        return by_column, x0
+
+    two, _ = column_water(2)
+    four, _ = column_water(4)
+    assert np.ptp(two) > 1e-4  # the sides have dried ahead of the middle
+    np.testing.assert_allclose(two, two[:, :1].repeat(2, axis=1), rtol=1e-12)
+    np.testing.assert_allclose(four[:, 0], two[:, 0], rtol=1e-9)
+
+
+def _torn_apart(scene):
+    """The scene's body torn in two at x = L/2 (the far half moved rigidly along x, every step
+    until every spring across has failed): (model, reference positions, bonds across)."""
+    sim = build(scene)
+    m = sim.model
+    x0 = np.asarray(sim.lattice.x0).reshape(m.n_particles, -1)
+    bi, bj = np.asarray(m.bond_i), np.asarray(m.bond_j)
+    xc = 0.5 * sim.lattice.extent[0]
+    across = np.flatnonzero((np.minimum(x0[bi, 0], x0[bj, 0]) < xc) & (np.maximum(x0[bi, 0], x0[bj, 0]) > xc))
+    far = x0[:, 0] > xc
+    before = np.asarray(m.exposed_area()).copy()
+    for s in range(60):
+        for c in range(m.dim):
+            m.position(c)[:] = x0[:, c] + (c == 0) * far * 0.1 * sim.lattice.spacing * min(s + 1, 40) / 40
+            m.velocity(c)[:] = 0.0
+        m.advance(1)
+    assert ((np.asarray(m.bond_state)[across] & 1) == 0).all()
+    return m, x0, across, np.asarray(m.exposed_area()) - before
+
+
+def _tearable(scene):
+    scene["material"].update(air_entry_stress=1e9, tensile_strength=50.0)
+    scene["drying"] = {**DRYING_LAW, "field": {**FIELD, "crack_faces": True}}
+    scene["solver"].update(steps=400)
+    return scene
+
+
+DRYING_LAW = {"law": "exponential", "eps_v_final": 0.145, "a": "exact", "w0": 0.319, "w_final": 0.22}
+
+
+def test_a_crack_through_a_3d_body_exposes_its_two_faces_once():
+    """A plane crack normal to x through a cubic lattice cuts, per column of particles, one axial
+    bond and four face diagonals; the cubes of the finite volumes meet across the axial bond
+    only, so the crack exposes exactly its two faces, 2 W H (before 2026-12-25: about 3.4 times)."""
+    from scenes import elastic_3d
+
+    scene = _tearable(elastic_3d(n=6, d=2e-3, nu=0.25))
+    m, x0, across, opened = _torn_apart(scene)
+    w, h = 6 * 2e-3, 6 * 2e-3
+    assert opened.sum() == pytest.approx(2 * w * h, rel=1e-12)
+
+
+def test_a_crack_through_the_plan_view_exposes_the_voronoi_facets_it_cuts():
+    """On the hexagonal plan view a cut bond opens the Voronoi facet between its particles at each
+    end (a crack is the union of those facets, zigzag included): the opened area is twice the
+    facets' length (scipy's tessellation of the reference positions) times the layer depth, and
+    between once and 4/3 of the straight section's two faces."""
+    from scipy.spatial import Voronoi
+
+    from scenes import elastic_2d
+
+    scene = _tearable(elastic_2d(nx=10, ny=10, d=2e-3, nu=0.25, formulation="plane_strain"))
+    m, x0, across, opened = _torn_apart(scene)
+    vor = Voronoi(x0[:, :2])
+    ridges = {tuple(sorted(p)): v for p, v in zip(vor.ridge_points.tolist(), vor.ridge_vertices)}
+    bi, bj = np.asarray(m.bond_i), np.asarray(m.bond_j)
+    facets, at_edge = 0.0, 0
+    for b in across:
+        v = ridges[(int(min(bi[b], bj[b])), int(max(bi[b], bj[b])))]
+        if -1 in v:  # unbounded at the body's edge: the lattice's own facet, d / sqrt(3)
+            at_edge += 1
+        else:
+            facets += np.linalg.norm(vor.vertices[v[0]] - vor.vertices[v[1]])
+    h, d = scene["geometry"]["thickness"], 2e-3
+    length = opened.sum() / (2 * h)  # the crack's length through the plan, from its two faces
+    assert length == pytest.approx(facets + at_edge * d / np.sqrt(3), rel=1e-9)
+    width = np.ptp(x0[:, 1]) + d * np.sqrt(3) / 2  # the rows' span plus half a row at each edge
+    assert 1.0 <= length / width <= 4 / 3

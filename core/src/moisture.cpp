@@ -33,7 +33,8 @@ void MoistureParameters::validate() const {
 
 MoistureField::MoistureField(const MoistureParameters& p, int dim, const BondNetwork& bonds,
                              std::vector<double> volume, std::vector<double> exposed_area,
-                             double w0, double w_final)
+                             double w0, double w_final, const std::vector<std::uint8_t>* conducts,
+                             double second_moment)
     : p_(p), volume_(std::move(volume)), area_(std::move(exposed_area)), w0_(w0), wf_(w_final),
       solver_(std::make_unique<Solver>()) {
   p_.validate();
@@ -46,25 +47,35 @@ MoistureField::MoistureField(const MoistureParameters& p, int dim, const BondNet
   // S = sum of l0^2 over a fully bonded particle's bonds (the mean over the particles with the
   // most bonds): an isotropic lattice has sum_j l l^T = (S / dim) I there, so
   // sum_j c_ij (w_j - w_i) = V D lap(w) to second order with c_ij = dim D (V_i + V_j) / S.
-  // One S for all: at a surface the missing bonds carry no flux (sealed), as a finite volume's.
-  std::vector<double> S(n, 0.0);
-  std::vector<int> count(n, 0);
-  for (std::size_t b = 0; b < bonds.size(); ++b) {
-    const double l2 = bonds.l0[b] * bonds.l0[b];
-    S[bonds.i[b]] += l2; S[bonds.j[b]] += l2;
-    ++count[bonds.i[b]]; ++count[bonds.j[b]];
-  }
-  const int most = n ? *std::max_element(count.begin(), count.end()) : 0;
-  if (most == 0) throw InvalidParameter("moisture field: the lattice has no bonds");
-  double s_sum = 0.0;
-  int s_n = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (count[i] == most) { s_sum += S[i]; ++s_n; }
-  const double s_ref = s_sum / s_n;
-  bi_ = bonds.i;
-  bj_ = bonds.j;
-  conductance_.resize(bonds.size());
+  // One S for all: at a surface the missing bonds carry no flux (sealed), as a finite volume's,
+  // as long as no bond that remains at a sealed plane face carries flux along it that a
+  // removed one would have shared (the caller's choice of conducting bonds: the 3D lattice's
+  // axial bonds, not its face diagonals).
+  if (conducts && conducts->size() != bonds.size())
+    throw_invalid("moisture field: conducts entries", conducts->size(), "one per bond");
   for (std::size_t b = 0; b < bonds.size(); ++b)
+    if (!conducts || (*conducts)[b]) { bi_.push_back(bonds.i[b]); bj_.push_back(bonds.j[b]); }
+  double s_ref = second_moment;
+  if (!(s_ref > 0.0)) {
+    std::vector<double> S(n, 0.0);
+    std::vector<int> count(n, 0);
+    for (std::size_t b = 0; b < bonds.size(); ++b) {
+      if (conducts && !(*conducts)[b]) continue;
+      const double l2 = bonds.l0[b] * bonds.l0[b];
+      S[bonds.i[b]] += l2; S[bonds.j[b]] += l2;
+      ++count[bonds.i[b]]; ++count[bonds.j[b]];
+    }
+    const int most = n ? *std::max_element(count.begin(), count.end()) : 0;
+    if (most == 0) throw InvalidParameter("moisture field: the lattice has no bonds");
+    double s_sum = 0.0;
+    int s_n = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (count[i] == most) { s_sum += S[i]; ++s_n; }
+    s_ref = s_sum / s_n;
+  }
+  if (bi_.empty()) throw InvalidParameter("moisture field: no bond conducts moisture");
+  conductance_.resize(bi_.size());
+  for (std::size_t b = 0; b < bi_.size(); ++b)
     conductance_[b] = dim * p_.diffusivity * (volume_[bi_[b]] + volume_[bj_[b]]) / s_ref;
   w_.assign(n, w0);
 }

@@ -15,13 +15,32 @@ void shrinkage_of(const DryingSchedule& d, const std::vector<double>& w, std::ve
   for (std::size_t i = 0; i < w.size(); ++i)
     (*eps)[i] = d.shrinkage_strain(d.tau * (d.w0 - w[i]) / (d.w0 - d.w_final));
 }
+
+/// Whether the bond from i to j of a 3D lattice of spacing d is axial (one reference component
+/// above d / 2; a face diagonal has two): within a jitter of 0.25 d.
+bool axial_bond(const std::vector<double> (&x0)[3], std::int32_t i, std::int32_t j, double d) {
+  int along = 0;
+  for (int c = 0; c < 3; ++c) along += std::abs(x0[c][j] - x0[c][i]) > 0.5 * d;
+  return along == 1;
+}
 }  // namespace
 
 void Model::set_moisture(const MoistureParameters& p, const std::vector<double>& volume,
                          const std::vector<double>& exposed_area) {
   if (!laws_.water) throw InvalidParameter("Model.set_moisture: the moisture field needs water bonds");
   if (step_ != 0) throw_invalid("Model.set_moisture: step", step_, "0 (before the first step)");
-  moisture_.emplace(p, laws_.dim, bonds_, volume, exposed_area, p_.drying.w0, p_.drying.w_final);
+  if (laws_.dim == 3) {
+    // The cubic lattice's axial bonds carry the moisture, as the faces of cubic finite volumes
+    // (conductance D d, S = 6 d^2): with its face diagonals too, a layer at a sealed face (top,
+    // base) lost the in-plane flux of its missing diagonals (0.8 D there), and a plate of two
+    // layers, with no fully bonded particle, took S from 13-bond particles (1.43 D).
+    std::vector<std::uint8_t> axial(bonds_.size(), 0);
+    for (std::size_t b = 0; b < bonds_.size(); ++b) axial[b] = axial_bond(x0_, bonds_.i[b], bonds_.j[b], spacing_);
+    moisture_.emplace(p, laws_.dim, bonds_, volume, exposed_area, p_.drying.w0, p_.drying.w_final, &axial,
+                      6.0 * spacing_ * spacing_);
+  } else {
+    moisture_.emplace(p, laws_.dim, bonds_, volume, exposed_area, p_.drying.w0, p_.drying.w_final);
+  }
   moisture_k_ = 0;
   w_prev_ = moisture_->water();
   moisture_->step(p.duration / p.updates);
@@ -68,15 +87,21 @@ void Model::advance_moisture() {
 }
 
 void Model::expose_crack_faces(std::size_t first_new_event) {
-  // A failed spring opens a crack face at each end: area V_i / l0 (d^2 on a cubic lattice; in
-  // the plan view, whose V_i holds the layer depth h, the face d h through the depth).
+  // A failed spring opens, at each end, the Voronoi facet between its particles: a crack is the
+  // union of the facets of its cut bonds, zigzag included. On the hexagonal plan view (V_i =
+  // sqrt(3) / 2 d^2 h) the facet is d h / sqrt(3) = (2 / 3) V_i / l0; on the cubic lattice an
+  // axial bond's is d^2 = V_i / l0, and a face diagonal has none (the cubes meet at an edge), so
+  // a plane crack exposes its two faces once. (Before 2026-12-25 every cut bond exposed
+  // V_i / l0: 1.5-2 times the faces in 2D, about 3.4-3.8 times in 3D.)
   const std::vector<double>& vol = moisture_->volume();
   for (std::size_t e = first_new_event; e < events_.size(); ++e) {
     if (events_[e].kind != EventKind::spring_failure) continue;
-    const std::int32_t b = events_[e].bond;
+    const std::int32_t b = events_[e].bond, i = bonds_.i[b], j = bonds_.j[b];
+    const double share = laws_.dim == 2 ? 2.0 / 3.0 : axial_bond(x0_, i, j, spacing_) ? 1.0 : 0.0;
+    if (share == 0.0) continue;
     const double l0 = bonds_.l0[b];
-    moisture_->expose(bonds_.i[b], vol[bonds_.i[b]] / l0);
-    moisture_->expose(bonds_.j[b], vol[bonds_.j[b]] / l0);
+    moisture_->expose(i, share * vol[i] / l0);
+    moisture_->expose(j, share * vol[j] / l0);
   }
 }
 

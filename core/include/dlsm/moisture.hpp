@@ -35,9 +35,13 @@ struct MoistureParameters {
 /// chain), r = rho_w / rho_d, A_i the exposed area.
 class MoistureField {
  public:
+  /// ``conducts``: which bonds carry moisture (nullptr: all); ``second_moment``: S, the sum of
+  /// l0^2 over a fully bonded particle's conducting bonds (0: the mean over the particles with
+  /// the most of them), which sets the conductances c_ij = dim D (V_i + V_j) / S.
   MoistureField(const MoistureParameters& p, int dim, const BondNetwork& bonds,
                 std::vector<double> volume, std::vector<double> exposed_area, double w0,
-                double w_final);
+                double w_final, const std::vector<std::uint8_t>* conducts = nullptr,
+                double second_moment = 0.0);
   MoistureField(const MoistureField& other);
   MoistureField& operator=(const MoistureField&) = delete;
   ~MoistureField();
