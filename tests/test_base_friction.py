@@ -80,3 +80,23 @@ def test_friction_needs_the_notched_floor():
     scene = notched_bar({"stiffness": 2e6})
     with pytest.raises(SceneError, match="restraint.base.friction.strength is missing"):
         dlsm.build(copy.deepcopy(scene))
+
+
+@pytest.mark.parametrize("model", ["2d", "3d"])
+def test_each_mould_wall_holds_its_own_area(model):
+    """The wall springs of a side sum to the wall's stiffness per area times the side's length x
+    depth (within the corners' shares), along the hexagonal rows and across them alike (before
+    2026-12-25 every particle took d h, so the sides across the rows held 2 / sqrt(3) of theirs)."""
+    from dlsm.scene import validate_scene
+    from scenes import elastic_3d
+
+    scene = elastic_2d(nx=20, ny=24) if model == "2d" else elastic_3d(n=10)
+    scene["restraint"] = {"walls": {"stiffness": 1.0e9, "strength": 1.0e6}}
+    lat = dlsm.build(scene).lattice
+    parts, stiff, _, _ = restraint_arrays(validate_scene(scene), lat)
+    x = lat.x0[parts, :2]
+    lx, ly = lat.extent[:2]
+    depth = lat.thickness if model == "2d" else lat.extent[2]
+    d = lat.spacing
+    for on, length in ((x[:, 0] < d, ly), (x[:, 1] < d, lx)):
+        assert stiff[on].sum() == pytest.approx(1.0e9 * length * depth, rel=2.0 / on.sum())

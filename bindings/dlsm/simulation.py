@@ -90,12 +90,23 @@ def restraint_arrays(scene: dict, lat: _core.Lattice):
     on_wall = np.zeros(len(x0), bool)
     if walls:  # mould walls take the particles along the four sides (they win over the base)
         xy = x0[:, :2]
-        on_wall = (xy[:, 0] < d) | (xy[:, 0] > ext[0] - d) | (xy[:, 1] < d) | (xy[:, 1] > ext[1] - d)
+        sides = [(xy[:, 0] < d, ext[1]), (xy[:, 0] > ext[0] - d, ext[1]),
+                 (xy[:, 1] < d, ext[0]), (xy[:, 1] > ext[1] - d, ext[0])]  # (particles, wall length)
+        depth = lat.thickness if dim == 2 else ext[2]
+        # Each wall's contact area (length x depth) shared among the particles on it: d h each
+        # along the hexagonal rows, but sqrt(3) / 2 d h across them (one particle per row);
+        # a corner particle takes the mean of its two walls' shares.
+        share_sum, walls_of = np.zeros(len(x0)), np.zeros(len(x0))
+        for on, length in sides:
+            if on.any():
+                share_sum[on] += length * depth / on.sum()
+                walls_of[on] += 1
+        on_wall = walls_of > 0
         idx = np.flatnonzero(on_wall)
-        face_area = d * h  # wall contact area of a particle
+        face_area = share_sum[idx] / walls_of[idx]  # wall contact area of each particle
         parts.append(idx)
-        stiff.append(np.full(len(idx), walls["stiffness"] * face_area))
-        cap.append(np.full(len(idx), walls["strength"] * face_area))
+        stiff.append(walls["stiffness"] * face_area)
+        cap.append(walls["strength"] * face_area)
         mask.append(np.full(len(idx), 0b011 if dim == 2 else 0b111, np.uint8))
     base = scene["restraint"].get("base")
     if base and base["region"] != "none":
