@@ -192,6 +192,10 @@ def test_what_a_change_feeds():
     assert ps.feeds("workflow/rules/report.smk") == ps.feeds("analysis/present/report.py") == ps.FEEDS[3]
     assert ps.feeds("analysis/measure/crack_network.py") == ps.feeds("workflow/scripts/analyze_study.py") == ps.FEEDS[2]
     assert ps.feeds("analysis/study/statistics.py") == ps.FEEDS[3]  # the claims' statistics: runs kept
+    # what no simulation runs: the demo scene (no study uses it), the simplifications study's
+    # module (its rule is after the simulations)
+    assert ps.feeds("config/scenes/demo.yaml") != ps.FEEDS[0]
+    assert ps.feeds("bindings/dlsm/studies/simplifications.py") == ps.FEEDS[3]
 
 
 def test_run_progress_counts_the_planned_runs_head_reuses(tmp_path):
@@ -208,3 +212,23 @@ def test_run_progress_counts_the_planned_runs_head_reuses(tmp_path):
     # the config's plan: every study with its twins, as many runs as the workflow's simulate jobs
     plan = ps.planned_runs(ROOT)
     assert "bar" in plan and "bar_fresh" in plan and all(f.endswith(".nc") for f in plan["bar"])
+
+
+def test_make_paper_refuses_a_tree_whose_runs_would_be_stamped_dirty(tmp_path, monkeypatch, capsys):
+    """An uncommitted edit outside what the results depend on (here the README) does not make the
+    results' code differ, but every run made from that tree is stamped -dirty and never reused:
+    make paper's gate refuses it too; a committed tree passes."""
+    repo = tmp_path / "repo"
+    repo.mkdir()
+    git = lambda *a: subprocess.run(["git", *a], cwd=repo, check=True, capture_output=True)  # noqa: E731
+    git("init", "-q")
+    (repo / "core").mkdir()
+    (repo / "core" / "a.cpp").write_text("int a;\n")
+    (repo / "README.md").write_text("x\n")
+    git("add", ".")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "-m", "c")
+    monkeypatch.chdir(repo)
+    assert ps.main(["--check-clean"]) == 0
+    (repo / "README.md").write_text("y\n")
+    assert ps.main(["--check-clean"]) == 1
+    assert "tracked files outside paper/" in capsys.readouterr().err

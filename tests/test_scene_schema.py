@@ -293,3 +293,24 @@ def test_a_new_report_section_is_its_registration_and_its_config_block(monkeypat
         lambda inputs: [])  # a block the workflow config itself defines
     with pytest.raises(SceneError, match="the block.s. claims belong to the workflow config"):
         check_config(cfg, ROOT)
+
+
+def test_a_replication_must_name_defined_studies_and_give_them_fresh_seeds():
+    """The twins' seeds must be seeds the study never ran, and the replicated studies must exist."""
+    cfg = copy.deepcopy(FULL)
+    cfg["replication"] = {"seed_offset": 5, "studies": ["bar"]}  # bar runs seeds 1..10
+    with pytest.raises(SceneError, match=r"replication.seed_offset = 5 gives study 'bar' twin seeds it already runs"):
+        check_config(cfg, ROOT)
+    cfg["replication"] = {"seed_offset": 1000, "studies": ["bar", "plat"]}
+    with pytest.raises(SceneError, match=r"study 'plat' is not defined \(did you mean 'plate'\?\)"):
+        check_config(cfg, ROOT)
+
+
+def test_only_studies_keeps_a_thickness_series_without_its_control():
+    """A thickness series whose optional r = 0 control is not among only_studies still runs and is
+    still decided (C9); only the control goes."""
+    cfg = copy.deepcopy(FULL)
+    cfg["only_studies"] = ["thickness"]
+    check_config(cfg, ROOT)
+    assert resolved_config(cfg)["thickness_series"] == [
+        {k: v for k, v in e.items() if k != "control"} for e in FULL["thickness_series"] if e["study"] == "thickness"]

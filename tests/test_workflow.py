@@ -86,6 +86,19 @@ def run_snakemake(*args, cwd=ROOT, timeout=900, tmpdir=None):
                           timeout=timeout)
 
 
+def test_the_claims_read_the_studies_own_datasets_not_their_fresh_twins(tmp_path):
+    """The claims are decided on each study's own seeds; its twin on fresh seeds feeds only the
+    replication (rule claims_fresh), so no verdict counts a run twice over."""
+    out = tmp_path
+    res = run_snakemake("-n", "--forceall", str(out / "claims.csv"), "--configfile", "config/ci.yaml", "--config",
+                        f"results={out}/results", f"figures={out}/figures", f"report={out}/report.md", timeout=300)
+    assert res.returncode == 0, res.stderr[-3000:]
+    plan = res.stdout + res.stderr
+    block = plan.split("rule claims:")[1].split("\n\n")[0]
+    inputs = block.split("input:")[1].split("\n")[0]
+    assert "datasets/bar.nc" in inputs and "_fresh.nc" not in inputs
+
+
 def test_workflow_lints_clean_but_for_software_environments():
     """The only lint left is 'specify a conda environment or container' (README: the rules run in
     the project's virtual environment, installed by `make`)."""

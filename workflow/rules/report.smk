@@ -25,7 +25,8 @@ rule report_section:
 rule claims:
     """Claims C1-C14 (dlsm.analysis.study.claims): claims.csv, and every row as JSON for the report."""
     input:
-        datasets=[f"{RESULTS}/datasets/{s}.nc" for s in config["studies"]],
+        # the studies' own datasets, not their fresh-seed twins (rule claims_fresh decides on those)
+        datasets=[f"{RESULTS}/datasets/{s}.nc" for s in config["studies"] if s not in FRESH_TWINS.values()],
         drying_stages=stage_tables(),
         fresh=[f"{RESULTS}/claims_fresh.json"] if FRESH_TWINS else [],  # rule claims_fresh
         convergence=[CONVERGENCE_RESULT] if (config.get("convergence") or {}).get("scenes") else [],

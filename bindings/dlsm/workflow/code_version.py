@@ -43,7 +43,10 @@ SIMULATION_PATHS = ("core", "bindings", "CMakeLists.txt", "pyproject.toml", "con
 #: plans and lists studies (their effect on a run is its overrides, a tracked param), and this file.
 NOT_SIMULATION = (*NOT_RESULTS, "bindings/dlsm/workflow/config.py", "bindings/dlsm/workflow/cases.py",
                   "bindings/dlsm/workflow/listing.py", "bindings/dlsm/workflow/study.py",
-                  "bindings/dlsm/workflow/code_version.py")
+                  "bindings/dlsm/workflow/code_version.py",
+                  # the demo scene no study runs, and the simplifications study's own module (its
+                  # rule carries RESULTS_CODE)
+                  "config/scenes/demo.yaml", "bindings/dlsm/studies/simplifications.py")
 
 #: What measuring a run depends on (its crack metrics, its study's dataset, its crack network at
 #: every frame: rules analyze_<study> and study_stages): the simulation's code, which reads the

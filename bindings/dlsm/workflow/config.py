@@ -147,10 +147,29 @@ def check_config(config: dict, root: str | Path = ".") -> None:
         uses.append(knob)
         if isinstance(ref, dict):
             uses.append(ref.get("study"))
+    replication = config.get("replication") or {}
+    uses += list(replication.get("studies") or [])
     for name in only + uses:
         if name not in studies:
             raise SceneError(f"workflow config: study {name!r} is not defined{suggestion(name, studies)}")
     jsonschema.validate(config, config_schema(root))
+    _check_fresh_seeds(config)
+
+
+def _check_fresh_seeds(config: dict) -> None:
+    """Refuse a replication whose twins would run a seed their study already runs (the claims
+    are checked again on seeds never used before)."""
+    from dlsm.workflow.study import seeds_of
+
+    rep = config.get("replication") or {}
+    offset = int(rep.get("seed_offset", 0))
+    for name in rep.get("studies") or []:
+        own = set(seeds_of(config["studies"][name]))
+        reused = sorted(own & {s + offset for s in own})
+        if offset and reused:
+            raise SceneError(f"workflow config: replication.seed_offset = {offset} gives study {name!r} twin "
+                             f"seeds it already runs ({', '.join(map(str, reused[:5]))}): allowed a seed_offset "
+                             f"at least {max(own) - min(own) + 1} for its seeds {min(own)}..{max(own)}")
 
 
 def _sub_schema(schema: dict, key):
@@ -224,8 +243,10 @@ def only_active(config: dict) -> dict:
     size = config.get("particle_size") or {}
     out["particle_size"] = size if size and ok(size.get("paper"), size.get("law")) else None
     out["boundary_conditions"] = [e for e in config.get("boundary_conditions") or [] if ok(e.get("study"))] or None
-    for key in ("thickness_series", "scene_controls"):
-        out[key] = [e for e in config.get(key) or [] if ok(e.get("study"), e.get("control"))]
+    # a thickness series entry stays with its study, its optional control only if that is active
+    out["thickness_series"] = [e if ok(e.get("control")) else {k: v for k, v in e.items() if k != "control"}
+                               for e in config.get("thickness_series") or [] if ok(e.get("study"))]
+    out["scene_controls"] = [e for e in config.get("scene_controls") or [] if ok(e.get("study"), e.get("control"))]
     exp = config.get("experiments") or {}
     out["experiments"] = ({k: v for k, v in exp.items() if ok(v)} if exp and ok(exp.get("stages")) else None)
     out["extra"] = [s for s in config.get("extra") or [] if ok(s)]

@@ -306,11 +306,18 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     root = Path(_git("rev-parse", "--show-toplevel", cwd=Path.cwd()))
     if a.check_clean:
+        from dlsm.provenance import WORKFLOW_OUTPUTS, commit_of
+
         head, clean = tree_state(root)
-        if not clean:
-            print(f"make paper: uncommitted changes under {', '.join(RESULT_PATHS)} at {head[:10]}; commit them "
-                  "(paper/ is one make paper of one commit), or run with ALLOW_DIRTY=1 to make a paper/ "
-                  "that provenance.json and make paper-status mark as not clean", file=sys.stderr)
+        # Any other tracked change stamps every run file "-dirty" (dlsm.provenance.commit_of),
+        # which no later make paper reuses: refused as well, so a docs edit cannot cost the runs.
+        stamped_dirty = (commit_of(root) or "").endswith("-dirty")
+        if not clean or stamped_dirty:
+            where = ", ".join(RESULT_PATHS) if not clean else f"tracked files outside {', '.join(WORKFLOW_OUTPUTS)}/"
+            print(f"make paper: uncommitted changes under {where} at {head[:10]}; commit them "
+                  "(paper/ is one make paper of one commit; a run made from a changed tree is marked -dirty "
+                  "and never reused), or run with ALLOW_DIRTY=1 to make a paper/ that provenance.json and "
+                  "make paper-status mark as not clean", file=sys.stderr)
             return 1
         print(head)
         return 0
