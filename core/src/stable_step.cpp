@@ -8,9 +8,10 @@
 namespace dlsm {
 
 double Model::omega_max_squared(int iterations) const {
-  // Power iteration on v -> M^-1 K v, with K v = -(f(x0 + h v) - f(x0)) / h evaluated by the
-  // engine's own force laws (normal, shear, restraint springs) at the reference state, h small
-  // enough that the geometric nonlinearity is below round-off.
+  // Power iteration on v -> M^-1 K v, with K v = -f(x0 + h v) / h evaluated by the engine's own
+  // force laws (normal, shear, restraint springs), h small enough that the geometric
+  // nonlinearity is below round-off. It takes f(x0) = 0: true at the reference state, where the
+  // Model calls it (its constructor: no anchor has slipped, no bond is broken), not mid-run.
   const std::size_t n = n_particles();
   std::vector<double> v[3], xs[3], f[3];
   SeededStream rng(12345);
