@@ -165,7 +165,7 @@ def claim_verdicts(datasets: dict, tables: dict, variants: dict, settings: dict 
     one line each."""
     import pandas as pd
 
-    from dlsm.analysis.study.claims import CLAIMS, ClaimInputs, evaluate
+    from dlsm.analysis.study.claims import CLAIMS, ClaimInputs, evaluate, verdict_text
 
     by_id = {c.id: c for c in CLAIMS}
     lines = []
@@ -175,9 +175,10 @@ def claim_verdicts(datasets: dict, tables: dict, variants: dict, settings: dict 
         table = pd.read_csv(tables[study]) if study in tables else None
         rows = evaluate(ClaimInputs(stages=datasets[study], stages_table=table), settings,
                         claims=[by_id["C10"], by_id["C14"]])
-        for r in rows:
-            verdict = {True: "holds", False: "does not hold", None: "undecided"}[r["holds"]]
-            lines.append(f"- {VARIANT_TEXT.get(label, label)} ({study}), {r['claim']}: {verdict}. {r['measured']}")
+        for r in rows:  # the claims table's wording: "no data" where nothing was decided
+            verdict, measured = verdict_text(r), r["measured"]
+            said = measured if verdict == "no data" and measured.startswith(verdict) else f"{verdict}. {measured}"
+            lines.append(f"- {VARIANT_TEXT.get(label, label)} ({study}), {r['claim']}: {said}")
     if not lines:
         return []
     return ["", "Claims C10 (three stages of cracking) and C14 (sequential division) decided on each "

@@ -79,7 +79,7 @@ def test_c10_and_c14_are_decided_per_ingredient():
     text = "\n".join(lines)
     assert "paper mode (uniform drying, two-valued air entry) (p), C14: does not hold." in text
     assert "field and distribution (b), C14: holds." in text
-    assert "(p), C10: undecided. no data" in text
+    assert "(p), C10: no data: " in text  # nothing decided: the claims table's "no data", not "undecided"
     # the workflow config's claims settings decide here as in the claims table: at a level of
     # 1e-9 four runs cannot reject, so the same shares are undecided
     strict = "\n".join(claim_verdicts({"b": stems([0.7, 0.8, 0.75, 0.72])}, {}, {"both": "b"}, {"alpha": 1e-9}))
