@@ -168,8 +168,9 @@ def _check_fresh_seeds(config: dict) -> None:
         reused = sorted(own & {s + offset for s in own})
         if offset and reused:
             raise SceneError(f"workflow config: replication.seed_offset = {offset} gives study {name!r} twin "
-                             f"seeds it already runs ({', '.join(map(str, reused[:5]))}): allowed a seed_offset "
-                             f"at least {max(own) - min(own) + 1} for its seeds {min(own)}..{max(own)}")
+                             f"seeds it already runs ({', '.join(map(str, reused[:5]))}): allowed a seed_offset whose "
+                             f"twin seeds miss all of its seeds {min(own)}..{max(own)} (any of at least "
+                             f"{max(own) - min(own) + 1} does)")
 
 
 def _sub_schema(schema: dict, key):
