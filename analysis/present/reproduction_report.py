@@ -190,7 +190,7 @@ NOT_COMPARED = object()
 
 def make_report(report_path, claims_path, dataset_paths, calibration_path, figure_paths, section_paths,
                 paper: dict, scenes: dict, sweeps: dict, parameter_sources_path,
-                previous_claims=NOT_COMPARED) -> Path:
+                previous_claims=NOT_COMPARED, changelog_since: list[str] | None = None) -> Path:
     """The report: the figures, the claims (``claims_path``: the rows write_claims wrote), the
     sections in the order given (``section_paths``: files of dlsm.analysis.present.sections, each
     with its heading) and the parameter table.
@@ -200,7 +200,9 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
     (its PDF beside it); paper: figure id -> study; scenes: study -> its scene; sweeps: study ->
     its ``sweep`` ({dotted key: values}); parameter_sources_path: YAML of the parameters' sources;
     previous_claims: the committed claims table to list the changed verdicts against
-    (claims_history.committed_claims; None: none found), or left out for no comparison.
+    (claims_history.committed_claims; None: none found), or left out for no comparison;
+    changelog_since: the CHANGELOG entries added since that report (claims_history.
+    changelog_since_report), quoted beside each changed verdict they name.
     """
     datasets = {Path(p).stem: load_run(p) for p in dataset_paths}
     claims = json.loads(Path(claims_path).read_text())
@@ -215,6 +217,6 @@ def make_report(report_path, claims_path, dataset_paths, calibration_path, figur
              "crack_metrics": crack_metrics_note(),
              "sections": [Path(p).read_text().rstrip("\n").split("\n") for p in section_paths]}
     if previous_claims is not NOT_COMPARED:
-        notes["verdict_changes"] = verdict_changes(previous_claims, claims, verdict_text)
+        notes["verdict_changes"] = verdict_changes(previous_claims, claims, verdict_text, changelog_since)
     rows = parameter_rows(calibration, parameter_sources_path, scenes, sweeps)
     return build_report(Path(report_path), figures, claims, rows, datasets, notes)

@@ -4,7 +4,7 @@ log_job(snakemake)  # the job's output and errors go to its log (results/logs/),
 
 from pathlib import Path
 
-from dlsm.analysis.present.claims_history import committed_claims
+from dlsm.analysis.present.claims_history import changelog_since_report, committed_claims
 from dlsm.analysis.present.reproduction_report import make_report
 from dlsm.workflow.steps import study_scene
 
@@ -24,4 +24,6 @@ make_report(
     parameter_sources_path=Path("config/parameter_sources.yaml"),
     # the claims of the report before this one: paper/claims.csv as committed at HEAD
     previous_claims=committed_claims(Path.cwd(), str(Path(snakemake.output.report).parent / "claims.csv")),
+    # why, where the CHANGELOG says: its entries since the commit that report was made at
+    changelog_since=changelog_since_report(Path.cwd(), str(Path(snakemake.output.report).parent / "provenance.json")),
 )

@@ -1,7 +1,9 @@
 """The report's list of verdicts changed since the committed claims table."""
 import subprocess
 
-from dlsm.analysis.present.claims_history import committed_claims, verdict_changes
+import json
+
+from dlsm.analysis.present.claims_history import changelog_since_report, committed_claims, verdict_changes
 
 
 def _row(claim, holds, registered="2026-12-24", test="t", null="n"):
@@ -32,3 +34,29 @@ def test_the_committed_table_is_read_from_head(tmp_path):
     assert committed_claims(tmp_path) == [{"claim": "C1", "holds": "holds"}]
     assert committed_claims(tmp_path, "paper/other.csv") is None
     assert committed_claims(tmp_path / "nowhere") is None
+
+
+def test_a_changed_verdict_quotes_the_changelog_entries_that_name_it():
+    before = [_row("C1", "holds"), _row("C10", "holds")]
+    now = [_row("C1", "undecided"), _row("C10", "does not hold")]
+    entries = ["C10's initial stage now starts at the body's mean water content.", "The walls' area is shared."]
+    c1, c10 = verdict_changes(before, now, lambda r: r["holds"], entries)
+    assert c1.endswith("no CHANGELOG entry since the committed report names this claim.")  # C1 is not C10
+    assert "CHANGELOG since the committed report: \"C10's initial stage" in c10 and "walls" not in c10
+
+
+def test_the_changelog_entries_are_those_added_since_the_committed_report(tmp_path):
+    git = ["git", "-C", str(tmp_path), "-c", "user.name=t", "-c", "user.email=t@t"]
+    subprocess.run(git[:3] + ["init", "-q"], check=True)
+    (tmp_path / "CHANGELOG.md").write_text("# Changelog\n\n- C2 as it was.\n")
+    subprocess.run(git + ["add", "."], check=True)
+    subprocess.run(git + ["commit", "-qm", "report made here"], check=True)
+    made_at = subprocess.run(git + ["rev-parse", "HEAD"], capture_output=True, text=True, check=True).stdout.strip()
+    assert changelog_since_report(tmp_path) == []  # no provenance committed yet
+    (tmp_path / "paper").mkdir()
+    (tmp_path / "paper" / "provenance.json").write_text(json.dumps({"commit": made_at}))
+    (tmp_path / "CHANGELOG.md").write_text("# Changelog\n\n- C2 counts every spring,\n  the whole body.\n"
+                                           "- C7 excludes the twins.\n- C2 as it was.\n")
+    subprocess.run(git + ["add", "."], check=True)
+    subprocess.run(git + ["commit", "-qm", "later"], check=True)
+    assert changelog_since_report(tmp_path) == ["C2 counts every spring, the whole body.", "C7 excludes the twins."]
