@@ -209,6 +209,9 @@ def test_run_progress_counts_the_planned_runs_head_reuses(tmp_path):
     _run_file(results / "runs" / "bar" / "unplanned.nc", head, wall=5.0)
     planned = {"bar": ["a.nc", "b.nc", "c.nc"], "plate": ["d.nc"]}
     assert ps.run_progress(ROOT, results, planned) == {"done": 1, "planned": 4, "seconds": 2.0}
+    # the rest at the committed seconds per planned run: bar 30 s over 3 runs, 2 missing; plate unknown
+    assert ps.run_progress(ROOT, results, planned, {"bar": 30.0}) == {
+        "done": 1, "planned": 4, "seconds": 2.0, "left": 20.0, "left_unknown": 1}
     # the config's plan: every study with its twins, as many runs as the workflow's simulate jobs
     plan = ps.planned_runs(ROOT)
     assert "bar" in plan and "bar_fresh" in plan and all(f.endswith(".nc") for f in plan["bar"])

@@ -242,26 +242,39 @@ def planned_runs(root: Path) -> dict[str, list[str]]:
     return {name: [f"{c.id}.nc" for c in expand_study(name, spec)] for name, spec in cfg["studies"].items()}
 
 
-def run_progress(root: Path, results: Path, planned: dict[str, list[str]]) -> dict:
+def run_progress(root: Path, results: Path, planned: dict[str, list[str]],
+                 committed_seconds: dict | None = None) -> dict:
     """How far the simulations of ``make paper`` are: of the ``planned`` runs, how many are on
     disk made by code HEAD reuses (:func:`run_commit_reusable`), and their summed wall time [s]
-    (one core each); a long run that was stopped resumes from these."""
+    (one core each); a long run that was stopped resumes from these. With ``committed_seconds``
+    (the committed paper's ``simulation_seconds`` per study), ``left`` estimates the rest: each
+    missing run at its study's committed seconds per planned run, and ``left_unknown`` counts the
+    missing runs of studies without a committed time."""
     head = _git("rev-parse", "HEAD", cwd=root)
     reusable: dict[str, bool] = {}
-    done, seconds = 0, 0.0
+    done, seconds, left, unknown = 0, 0.0, 0.0, 0
     for study, files in planned.items():
+        missing = 0
         for name in files:
             run = results / "runs" / study / name
-            if not run.exists():
-                continue
-            attrs = _run_attrs(run)
+            attrs = _run_attrs(run) if run.exists() else {}
             commit = str(attrs.get("git_commit", "unknown"))
-            if commit not in reusable:
+            if attrs and commit not in reusable:
                 reusable[commit] = run_commit_reusable(root, commit, head)
-            if reusable[commit]:
+            if attrs and reusable[commit]:
                 done += 1
                 seconds += float(attrs.get("wall_time_s", 0.0))
-    return {"done": done, "planned": sum(len(f) for f in planned.values()), "seconds": seconds}
+            else:
+                missing += 1
+        if committed_seconds is not None and missing:
+            if study in committed_seconds:
+                left += missing * float(committed_seconds[study]) / len(files)
+            else:
+                unknown += missing
+    out = {"done": done, "planned": sum(len(f) for f in planned.values()), "seconds": seconds}
+    if committed_seconds is not None:
+        out.update(left=left, left_unknown=unknown)
+    return out
 
 
 def missing_outputs(paper: Path, claim_ids, section_titles) -> list[str]:
@@ -336,9 +349,16 @@ def main(argv=None) -> int:
         current = False
         lines += ["paper/ lacks what the code defines:"] + [f"  {m}" for m in lacking]
     if not current:
-        runs = run_progress(root, Path(a.results), planned_runs(root))
+        prov_path = Path(a.paper) / PROVENANCE
+        committed = json.loads(prov_path.read_text()).get("simulation_seconds") if prov_path.exists() else None
+        runs = run_progress(root, Path(a.results), planned_runs(root), committed)
         lines.append(f"runs for make paper at HEAD: {runs['done']} of {runs['planned']} on disk under {a.results}/runs "
                      f"({runs['seconds']:,.0f} core-seconds of simulation; make paper resumes from them)")
+        if committed is not None:
+            unknown = f", and {runs['left_unknown']} runs of studies it has no time for" if runs["left_unknown"] else ""
+            lines.append(f"  the rest: about {runs['left']:,.0f} core-seconds of simulation at the committed paper's "
+                         f"seconds per run of each study{unknown} (its runs were made two jobs at a time, some "
+                         "beside other work; the drying-process studies' stage tables add about as much again as their runs)")
     print("\n".join(lines))
     return 0 if current else 1
 
