@@ -19,7 +19,8 @@ from dlsm import _core
 from dlsm.analysis.present.claims_history import verdict_changes
 from dlsm.analysis.present.report import CAPTIONS, build_report, crack_metrics_note
 from dlsm.analysis.present.sweep_figure import CAPTION as SWEEP_CAPTION
-from dlsm.analysis.study.claims import evaluate_claims, verdict_text, write_claims_csv
+from dlsm.analysis.study.claims import check_claim_settings, evaluate_claims, verdict_text, write_claims_csv
+from dlsm.analysis.study.pipeline_null import study_t_null
 from dlsm.analysis.study.thickness import thickness_series_points
 from dlsm.atomic import write_text_atomic
 from dlsm.dataset import load_run
@@ -153,7 +154,8 @@ def _scene_label(scene: dict) -> str:
 def claim_rows(dataset_paths, paper: dict, scenes: dict, controls: dict | None = None,
                claim_settings: dict | None = None, convergence: dict | None = None,
                convergence_tolerance: float | None = None, thickness_series=(),
-               scene_controls=(), experiments: dict | None = None, drying_stages_table=None) -> list[dict]:
+               scene_controls=(), experiments: dict | None = None, drying_stages_table=None,
+               network_settings: dict | None = None) -> list[dict]:
     """Every claim's row (dlsm.analysis.study.claims) from the workflow's outputs.
 
     dataset_paths: the study datasets, each named by its study (the file's stem); paper: figure id
@@ -161,10 +163,16 @@ def claim_rows(dataset_paths, paper: dict, scenes: dict, controls: dict | None =
     (``controls``, ``claims``, ``thickness_series``, ``scene_controls``, ``experiments``), the
     convergence study's result as the rule ``convergence`` computed it
     (dlsm.analysis.study.convergence.read_convergence_json) with its tolerance, and the
-    drying-stages table (C10-C12).
+    drying-stages table (C10-C12); network_settings: the config's ``crack_network``, with which
+    the T-share null of C5 and C12 is measured on the plate's and the stages study's lattices
+    (dlsm.analysis.study.pipeline_null).
     """
     datasets = {Path(p).stem: load_run(p) for p in dataset_paths}
     exp = experiments or {}
+    patterns = check_claim_settings(claim_settings or {})["t_null_patterns"]
+    t_nulls = {key: study_t_null(ds, patterns, network_settings) for key, ds in
+               (("plate", datasets.get(paper.get("fig10"))), ("stages", datasets.get(exp.get("stages"))))
+               if ds is not None}
     return evaluate_claims(
         datasets.get(paper.get("fig03")), datasets.get(paper.get("fig09")), datasets.get(paper.get("fig10")),
         datasets.get(paper.get("fig11")),
@@ -175,7 +183,8 @@ def claim_rows(dataset_paths, paper: dict, scenes: dict, controls: dict | None =
         scene_controls=[(_scene_label(scenes[e["study"]]), datasets.get(e["study"]), datasets.get(e["control"]))
                         for e in scene_controls or []],
         stages_table=pd.read_csv(drying_stages_table) if exp and drying_stages_table else None,
-        stages=datasets.get(exp.get("stages")), stages_control=datasets.get(exp.get("junction_control")))
+        stages=datasets.get(exp.get("stages")), stages_control=datasets.get(exp.get("junction_control")),
+        t_nulls={k: v for k, v in t_nulls.items() if v is not None})
 
 
 def write_claims(rows: list[dict], csv_path, rows_path) -> None:

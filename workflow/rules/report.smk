@@ -44,6 +44,7 @@ rule claims:
         scene_controls=config.get("scene_controls") or [],
         experiments=config.get("experiments") or {},
         studies=config["studies"],
+        crack_network=config.get("crack_network") or {},
     log:
         f"{RESULTS}/logs/claims.log",
     script:
@@ -73,6 +74,7 @@ rule claims_fresh:
         scene_controls=with_fresh_studies(config.get("scene_controls") or [], FRESH_TWINS),
         experiments=with_fresh_studies(config.get("experiments") or {}, FRESH_TWINS),
         studies=config["studies"],
+        crack_network=config.get("crack_network") or {},
     log:
         f"{RESULTS}/logs/claims_fresh.log",
     script:

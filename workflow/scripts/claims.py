@@ -25,6 +25,7 @@ rows = claim_rows(
     scene_controls=[dict(e) for e in snakemake.params.scene_controls],
     experiments=dict(snakemake.params.experiments),
     drying_stages_table=snakemake.input.drying_stages[0] if snakemake.input.drying_stages else None,
+    network_settings=dict(snakemake.params.crack_network),  # the T-share null measured as the runs are
 )
 fresh = getattr(snakemake.input, "fresh", [])
 if fresh:  # the same claims decided on fresh seeds (rule claims_fresh): each row's replication verdict

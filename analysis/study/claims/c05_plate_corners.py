@@ -7,25 +7,30 @@ from pathlib import Path
 import numpy as np
 
 from dlsm.analysis.study.claims.claim import Claim, Setting, deciding_part
-from dlsm.analysis.study.claims.data import ci_text, flat, flat_paths, g, ran, t_shares
+from dlsm.analysis.study.claims.data import (ci_text, flat, flat_paths, g, null_text, ran, t_share_null,
+                                             t_share_test, t_shares)
 from dlsm.analysis.study.statistics import (binomial_detectable_share, binomial_test, combined_verdict, deciding_p,
-                                            directional_verdict, mean_confidence_interval, one_sample_greater)
+                                            directional_verdict, mean_confidence_interval)
 from dlsm.dataset import load_run
 
-from dlsm.analysis.study.claims.c12_t_junctions import RANDOM_T_SHARE
+from dlsm.analysis.study.claims.c12_t_junctions import RANDOM_T_SHARE, T_NULL_PATTERNS
 
 SETTINGS = {"c5_corner_distance": Setting(0.25, 0.0, 1.0 / math.sqrt(2.0)),  # "near": / half the diagonal
-            "c5_t_share": Setting(RANDOM_T_SHARE, 0.0, 1.0)}  # per-run T share to exceed: the random-branch null
+            "c5_t_share": Setting(RANDOM_T_SHARE, 0.0, 1.0),  # the exact-angle null, without run files
+            "t_null_patterns": T_NULL_PATTERNS}
 
 
 def statement(s: dict) -> str:
     return ("Plate cracks start near a corner and meet at about right angles. Rule: the first crack "
             f"lies within {s['c5_corner_distance']:g} half diagonals of a corner more often than random "
             "initiation over the plate gives (exact binomial test against the corner area share), and the "
-            f"mean per-plate share of T junctions among the degree-3 junctions exceeds {s['c5_t_share']:.4g}, the "
-            "share three randomly oriented branches give (plates are the unit: one-sided t test over plates), "
-            f"each with p < {s['alpha']:g}. It does not hold when either test the other way finds the share below "
-            "its null, and is undecided otherwise.")
+            "mean per-plate share of T junctions among the degree-3 junctions exceeds the upper bound of the "
+            "exact 95 % interval of the share the crack-network pipeline reports for junctions of three "
+            "uniformly random branch directions drawn on the plate's own top layer (branches as long as its "
+            f"mean crack segment, {s['t_null_patterns']:g} drawings; the exact-angle share {s['c5_t_share']:.4g} "
+            "only where no run file is at hand; plates are the unit: one-sided t test over plates), each with "
+            f"p < {s['alpha']:g}. It does not hold when either test the other way finds the share below its null "
+            "(the corner area share; the T null's lower bound), and is undecided otherwise.")
 
 
 def plate_plan(plate) -> tuple[float, float] | None:
@@ -86,7 +91,8 @@ def decide(rows, inp) -> dict:
     p0 = corner_area_share(s["c5_corner_distance"], plan)
     corner = binomial_test(nums["near"], nums["started"], p0)
     t, y = int(nums["T"]), int(nums["Y"])
-    tee = one_sample_greater(t_shares(plate), s["c5_t_share"])
+    null = t_share_null((inp.t_nulls or {}).get("plate"), s["c5_t_share"])
+    tee = t_share_test(t_shares(plate), null)
     power = detectable_difference(t_shares(plate), s["alpha"])
     shape = "plan from the run files" if plan is not None else "a square plan assumed"
     seen = binomial_detectable_share(nums["started"], p0, s["alpha"])
@@ -98,9 +104,9 @@ def decide(rows, inp) -> dict:
             f"{reach}); "
             f"corner distance / half diagonal {ci_text(mean_confidence_interval(nums['dist']))}; crack-network "
             f"junctions over the runs: T {t}, Y {y}, X {int(nums['X'])}; T share of degree-3 junctions per plate "
-            f"{ci_text(tee)}, one-sided t test against {s['c5_t_share']:.4g} (random branch directions): p = "
-            f"{g(tee['p'], 2)}; with {tee['n']} plates a difference of {g(power)} in the mean share is detected "
-            "with 80 % power")
+            f"{ci_text(tee)}, one-sided t tests against the null {null_text(null)}: p = {g(tee['p'], 2)} above its "
+            f"upper bound, {g(tee['p_less'], 2)} below its lower bound; with {tee['n']} plates a difference of "
+            f"{g(power)} in the mean share is detected with 80 % power")
     if control is not None:
         c = _plate_numbers(control, s, plan)
         if c is not None:
@@ -127,12 +133,14 @@ def decide(rows, inp) -> dict:
         text = f"undecided: {why}; " + text
     row = rows.row("C5", holds, text, nums["runs"], test="exact binomial test (one-sided, both ways) of first "
                    "cracks near a corner against the corner area share; one-sided t tests over plates (both ways) "
-                   "of the T share against c5_t_share; the effect and p shown are those of the test that decides",
+                   "of the T share against the pipeline's random-branch null; the effect and p shown are those of "
+                   "the test that decides",
                    null=f"initiation uniform over the plate (p0 = {g(p0)}); mean per-plate T share <= "
-                        f"{s['c5_t_share']:.4g} (random branch directions)",
+                        f"the upper bound of {null_text(null)}",
                    n=part["n"], effect=part["effect"], estimate=part["estimate"], ci=part["ci"], p=part["p"],
                    corner_share=corner["share"], p_corner=corner["p"], t_share=tee["mean"], p_t_share=tee["p"],
-                   corner_area_share=p0)
+                   corner_area_share=p0, t_null=null["share"], t_null_low=null["ci_low"],
+                   t_null_high=null["ci_high"])
     row["undecided"] = holds is None
     return row
 
@@ -150,4 +158,4 @@ def detectable_difference(values, alpha: float, power: float = 0.8) -> float:
     return float((stats.t.ppf(1 - alpha, df) + stats.t.ppf(power, df)) * v.std(ddof=1) / np.sqrt(v.size))
 
 
-CLAIM = Claim("C5", "fig10", "claim", SETTINGS, statement, decide, registered="2026-12-24", rule_sha="4cbc8045066c")
+CLAIM = Claim("C5", "fig10", "claim", SETTINGS, statement, decide, registered="2026-12-25", rule_sha="23fa3343343a")

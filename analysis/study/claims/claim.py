@@ -43,7 +43,11 @@ class ClaimInputs:
     control dataset or None) of the plates of one thickness series (C9; a control joins C2);
     scene_controls: (scene name, study dataset, control dataset) of further crack scenes (C2);
     stages_table: paper/drying_stages.csv as a DataFrame (C10, C11); stages, stages_control: the
-    stages study's dataset and the junction control study's (C12).
+    stages study's dataset and the junction control study's (C12); t_nulls: {"plate": ...,
+    "stages": ...}, the T share the crack-network pipeline measures for junctions of random branch
+    directions on the Fig 10 plate's and the stages study's lattices
+    (dlsm.analysis.study.pipeline_null.study_t_null; C5, C12; missing: the settings' exact-angle
+    null).
     """
 
     free: object = None
@@ -60,6 +64,7 @@ class ClaimInputs:
     stages_table: object = None
     stages: object = None
     stages_control: object = None
+    t_nulls: dict = field(default_factory=dict)
 
 
 @dataclass(frozen=True)

@@ -87,6 +87,34 @@ def t_shares(ds: xr.Dataset, mask=None) -> np.ndarray:
         return np.where(t + y > 0, t / (t + y), np.nan)
 
 
+def t_share_null(measured: dict | None, fallback: float) -> dict:
+    """The null a T-share test is against: the pipeline's measured share for random branch
+    directions (dlsm.analysis.study.pipeline_null.study_t_null) with its interval, or, where it
+    could not be measured (no run files: crafted data), the setting ``fallback`` as a point."""
+    if measured is not None and np.isfinite(measured.get("share", np.nan)):
+        return {**measured, "measured": True}
+    return {"share": float(fallback), "ci_low": float(fallback), "ci_high": float(fallback), "measured": False}
+
+
+def t_share_test(shares, null: dict) -> dict:
+    """One-sided t tests over runs of the per-run T shares against a null with an interval
+    (t_share_null): ``p`` of the mean above its upper bound (holds when rejected), ``p_less`` of
+    the mean below its lower bound (does not hold when rejected); mean, ci and n of the shares."""
+    from dlsm.analysis.study.statistics import one_sample_greater
+
+    above, below = one_sample_greater(shares, null["ci_high"]), one_sample_greater(shares, null["ci_low"])
+    return {**above, "p_less": below["p_less"]}
+
+
+def null_text(null: dict) -> str:
+    """How a T-share null reads in a row's measured text and its null column."""
+    if not null["measured"]:
+        return f"{g(null['share'], 4)} (random branch directions, exact angles)"
+    return (f"{g(null['share'])} [{g(null['ci_low'])}, {g(null['ci_high'])}], the pipeline's T share for "
+            f"{null['stars']} stars of three random branch directions of {g(null['branch_m'] * 1e3)} mm on the "
+            f"study's lattice (T {null['T']}, Y {null['Y']})")
+
+
 def packing_groups(ds: xr.Dataset) -> dict:
     """{packing kind: run mask} of the junction control study (swept in packing.kind by a table)."""
     if "kind" in ds.coords:

@@ -1,0 +1,92 @@
+"""The T-share null measured through the crack-network pipeline (C5, C12), against stars whose
+angles are known, and the claims decided against it."""
+import numpy as np
+import pytest
+import xarray as xr
+
+from dlsm import _core
+from dlsm.analysis.measure.crack_network import crack_network
+from dlsm.analysis.measure.junction_null import random_branch_t_share
+from dlsm.analysis.study.claims import evaluate_claims
+from dlsm.analysis.study.pipeline_null import OPENING_M, draw_star, pipeline_t_share, star_centres, study_t_null
+
+D = 0.003
+
+
+@pytest.fixture(scope="module")
+def plate():
+    lat = _core.hexagonal_lattice(0.12, 0.12, D, 0.004)
+    _core.jitter(lat, 0.05, 1)
+    return np.asarray(lat.x0)[:, :2].copy(), np.asarray(lat.bonds).astype(np.int64), tuple(np.asarray(lat.extent)[:2])
+
+
+@pytest.mark.parametrize("directions, kind", [((0.0, 90.0, 180.0), "T"), ((10.0, 100.0, 190.0), "T"),
+                                              ((90.0, 210.0, 330.0), "Y"), ((30.0, 150.0, 270.0), "Y")])
+def test_a_star_of_known_angles_is_measured_as_its_kind(plate, directions, kind):
+    """A T (a straight pair and a stem at 90 degrees) and a Y (120 degrees each) drawn on the
+    jittered hexagonal lattice, in and off its directions: one degree-3 node of that kind, near
+    the centre, with three ends."""
+    x0, bonds, dom = plate
+    centre = np.array([0.06, 0.06])
+    cut = draw_star(x0, bonds, centre, directions, 0.03)
+    net = crack_network(x0, bonds, cut, np.where(cut, OPENING_M, 0.0), dom)
+    assert (net.n_T, net.n_Y) == ((1, 0) if kind == "T" else (0, 1))
+    assert net.n_ends == 3 and np.linalg.norm(net.junction_positions_m[0] - centre) < 2 * D
+
+
+def test_the_stars_keep_apart_and_inside_the_plan():
+    c = star_centres((0.3, 0.2), D, 0.02, 0.008)
+    pitch = 2 * 0.02 + 0.008 + 4 * D
+    assert len(c) == 5 * 3 and np.all(c - 0.02 > 0) and np.all(c[:, 0] + 0.02 < 0.3) and np.all(c[:, 1] + 0.02 < 0.2)
+    assert np.allclose(np.diff(np.unique(c[:, 0])), pitch)
+    assert len(star_centres((0.04, 0.04), D, 0.02, 0.008)) == 0  # no room for a star
+
+
+def test_the_measured_null_is_a_binomial_share_of_the_stars(plate):
+    x0, bonds, dom = plate
+    a = pipeline_t_share(x0, bonds, dom, D, 0.02, patterns=3, seed=5)
+    assert a == pipeline_t_share(x0, bonds, dom, D, 0.02, patterns=3, seed=5)  # seeded
+    assert a["stars"] == 3 * len(star_centres(dom, D, 0.02, 0.008)) > 0
+    assert 0 < a["T"] + a["Y"] <= a["stars"] + 2
+    assert a["ci_low"] <= a["share"] == a["T"] / (a["T"] + a["Y"]) <= a["ci_high"]
+    assert np.isnan(pipeline_t_share(x0, bonds, (0.04, 0.04), D, 0.02, patterns=3)["share"])
+
+
+def _stages(t, y):
+    t, y = np.asarray(t, float)[None, :], np.asarray(y, float)[None, :]
+    n = t.shape[1]
+    return xr.Dataset({"net_n_T": (("case", "seed"), t), "net_n_Y": (("case", "seed"), y),
+                       "graph_n_broken_bonds": (("case", "seed"), np.full((1, n), 100.0))},
+                      coords={"case": [0], "seed": np.arange(1, n + 1)})
+
+
+def test_c12_is_decided_against_the_measured_null_and_its_interval():
+    """T shares of about 0.74: above the exact-angle 5/12 they hold; against a measured null of
+    0.88 [0.85, 0.91] they do not hold; against 0.70 [0.62, 0.78], whose interval holds them,
+    they are undecided; the row names the null it used."""
+    stages = _stages([30, 28, 33, 31, 29, 35], [10, 12, 9, 11, 13, 8])
+
+    def c12(null):
+        rows = evaluate_claims(stages=stages, t_nulls={"stages": null} if null else {})
+        return next(r for r in rows if r["claim"] == "C12")
+
+    def null(share, lo, hi):
+        return {"share": share, "ci_low": lo, "ci_high": hi, "stars": 500, "T": 1, "Y": 1, "branch_m": 0.018}
+
+    exact = c12(None)
+    assert exact["holds"] is True and exact["t_null"] == pytest.approx(random_branch_t_share(150.0))
+    assert c12(null(0.88, 0.85, 0.91))["holds"] is False
+    mid = c12(null(0.70, 0.62, 0.78))
+    assert mid["holds"] is None and "the pipeline's T share for 500 stars" in mid["measured"]
+    assert c12(null(0.50, 0.45, 0.55))["holds"] is True
+
+
+def test_the_null_of_a_study_is_measured_on_its_own_runs(data):
+    """On the fixtures' plate study (real runs): branches as long as its mean crack segment, the
+    lattice of its first run file."""
+    ds = data.datasets["plate"]
+    out = study_t_null(ds, patterns=1)
+    length, segments = ds["net_total_length_m"].values.ravel(), ds["net_n_segments"].values.ravel()
+    ok = segments > 0
+    assert out["branch_m"] == pytest.approx(np.mean(length[ok] / segments[ok]))
+    assert out["patterns"] == 1 and out["stars"] >= 0
