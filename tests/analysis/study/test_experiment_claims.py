@@ -7,6 +7,7 @@ import xarray as xr
 
 from dlsm.analysis.study.claims import CSV_COLUMNS, evaluate_claims
 from dlsm.analysis.measure.crack_history import TABLE_COLUMNS
+from dlsm.analysis.measure.junction_null import random_branch_t_share
 from dlsm.errors import SceneError
 
 W = np.linspace(0.32, 0.22, 41)
@@ -85,6 +86,26 @@ def test_c12_t_share_and_its_threshold_turns_the_verdict():
     assert _rows(stages=straight)["C12"]["holds"] is True
     y_heavy = _junctions_dataset([10, 12, 9, 11, 13, 8], [30, 28, 33, 31, 29, 35])
     assert _rows(stages=y_heavy)["C12"]["holds"] is False
+
+
+def test_c12_is_decided_against_the_measured_null_and_its_interval():
+    """T shares of about 0.74: above the exact-angle 5/12 they hold; against a measured null of
+    0.88 [0.85, 0.91] they do not hold; against 0.70 [0.62, 0.78], whose interval holds them,
+    they are undecided; the row names the null it used."""
+    stages = _junctions_dataset([30, 28, 33, 31, 29, 35], [10, 12, 9, 11, 13, 8])
+
+    def c12(null):
+        return _rows(stages=stages, t_nulls={"stages": null} if null else {})["C12"]
+
+    def null(share, lo, hi):
+        return {"share": share, "ci_low": lo, "ci_high": hi, "stars": 500, "T": 1, "Y": 1, "branch_m": 0.018}
+
+    exact = c12(None)
+    assert exact["holds"] is True and exact["t_null"] == pytest.approx(random_branch_t_share(150.0))
+    assert c12(null(0.88, 0.85, 0.91))["holds"] is False
+    mid = c12(null(0.70, 0.62, 0.78))
+    assert mid["holds"] is None and "the pipeline's T share for 500 stars" in mid["measured"]
+    assert c12(null(0.50, 0.45, 0.55))["holds"] is True
 
 
 def test_a_stage_fraction_sets_the_stage_bounds_of_the_logistic():

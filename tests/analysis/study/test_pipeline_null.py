@@ -2,12 +2,9 @@
 angles are known, and the claims decided against it."""
 import numpy as np
 import pytest
-import xarray as xr
 
 from dlsm import _core
 from dlsm.analysis.measure.crack_network import crack_network
-from dlsm.analysis.measure.junction_null import random_branch_t_share
-from dlsm.analysis.study.claims import evaluate_claims
 from dlsm.analysis.study.pipeline_null import OPENING_M, draw_star, pipeline_t_share, star_centres, study_t_null
 
 D = 0.003
@@ -50,35 +47,6 @@ def test_the_measured_null_is_a_binomial_share_of_the_stars(plate):
     assert 0 < a["T"] + a["Y"] <= a["stars"] + 2
     assert a["ci_low"] <= a["share"] == a["T"] / (a["T"] + a["Y"]) <= a["ci_high"]
     assert np.isnan(pipeline_t_share(x0, bonds, (0.04, 0.04), D, 0.02, patterns=3)["share"])
-
-
-def _stages(t, y):
-    t, y = np.asarray(t, float)[None, :], np.asarray(y, float)[None, :]
-    n = t.shape[1]
-    return xr.Dataset({"net_n_T": (("case", "seed"), t), "net_n_Y": (("case", "seed"), y),
-                       "graph_n_broken_bonds": (("case", "seed"), np.full((1, n), 100.0))},
-                      coords={"case": [0], "seed": np.arange(1, n + 1)})
-
-
-def test_c12_is_decided_against_the_measured_null_and_its_interval():
-    """T shares of about 0.74: above the exact-angle 5/12 they hold; against a measured null of
-    0.88 [0.85, 0.91] they do not hold; against 0.70 [0.62, 0.78], whose interval holds them,
-    they are undecided; the row names the null it used."""
-    stages = _stages([30, 28, 33, 31, 29, 35], [10, 12, 9, 11, 13, 8])
-
-    def c12(null):
-        rows = evaluate_claims(stages=stages, t_nulls={"stages": null} if null else {})
-        return next(r for r in rows if r["claim"] == "C12")
-
-    def null(share, lo, hi):
-        return {"share": share, "ci_low": lo, "ci_high": hi, "stars": 500, "T": 1, "Y": 1, "branch_m": 0.018}
-
-    exact = c12(None)
-    assert exact["holds"] is True and exact["t_null"] == pytest.approx(random_branch_t_share(150.0))
-    assert c12(null(0.88, 0.85, 0.91))["holds"] is False
-    mid = c12(null(0.70, 0.62, 0.78))
-    assert mid["holds"] is None and "the pipeline's T share for 500 stars" in mid["measured"]
-    assert c12(null(0.50, 0.45, 0.55))["holds"] is True
 
 
 def test_the_null_of_a_study_is_measured_on_its_own_runs(data):
