@@ -156,9 +156,13 @@ def _stems_dataset(shares):
     return ds
 
 
-def test_sequential_division_holds_only_above_a_third():
-    """C14 against the null of three branches in random order (1/3), runs as the unit."""
+def test_sequential_division_holds_above_a_half_and_fails_below_a_third():
+    """C14 against no order of formation, runs as the unit: above 1/2 (the straight pair one crack
+    of one age) it holds, below 1/3 (three exchangeable ages) it does not, between them (here 0.41,
+    above a third but not a half) it is undecided."""
     assert _rows(stages=_stems_dataset([0.7, 0.8, 0.65, 0.75, 0.72]))["C14"]["holds"] is True
+    between = _rows(stages=_stems_dataset([0.40, 0.42, 0.41, 0.43, 0.39]))["C14"]
+    assert between["holds"] is None and "above 0.5 p = " in between["measured"]
     near_null = _rows(stages=_stems_dataset([0.3, 0.4, 0.35, 0.28, 0.36]))["C14"]
     assert near_null["holds"] is None and near_null["n"] == 5  # its interval holds 1/3: undecided
     assert "T share of early junctions 0.6, of late 0.7" in near_null["measured"]
