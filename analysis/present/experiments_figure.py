@@ -26,7 +26,8 @@ def draw_experiments_figure(data: dict) -> Figure:
     """``data``: ``histories`` (seed -> (history, clock steps); drying_stages.read_histories),
     ``runs`` (drying_stages.per_run), ``fraction`` (C10's), ``thickness`` (h [m] -> per-seed mean cell
     areas [m^2]) and ``fit`` (thickness.area_exponent of it), ``t_shares`` (label -> per-run T
-    shares), ``t_share_threshold`` (C12's). Missing parts leave their panel with a note."""
+    shares), ``t_null`` (C12's null: ``t_null`` and, measured through the pipeline, its interval
+    ``t_null_low``, ``t_null_high``). Missing parts leave their panel with a note."""
     fig = Figure(figsize=(13.5, 3.4), layout="constrained")
     ax = fig.subplots(1, 4)
     hist, runs, f = data.get("histories") or {}, data.get("runs") or [], data.get("fraction", 0.1)
@@ -82,10 +83,16 @@ def draw_experiments_figure(data: dict) -> Figure:
         ax[3].plot(np.full(v.size, i) + np.linspace(-0.1, 0.1, v.size), v, "o", mfc="none")
         if v.size:
             ax[3].plot([i - 0.25, i + 0.25], [v.mean()] * 2, "k-")
-    ax[3].axhline(data.get("t_share_threshold", 0.5), color="C3", ls="--", lw=0.8, label="random branch directions (C12 null)")
+    null = data.get("t_null") or {}
+    if "t_null" in null:
+        ax[3].axhline(null["t_null"], color="C3", ls="--", lw=0.8, label="random branch directions (C12 null)")
+        if np.isfinite(null.get("t_null_low", np.nan)) and null["t_null_low"] < null["t_null_high"]:
+            ax[3].axhspan(null["t_null_low"], null["t_null_high"], color="C3", alpha=0.12, lw=0,
+                          label="its 95 % interval, measured through the pipeline")
     ax[3].set_xticks(range(len(shares)), list(shares), fontsize=7)
     ax[3].set(ylim=(0, 1), ylabel="T share of degree-3 junctions", title="(d) junction types (C12)")
-    ax[3].legend(fontsize=7)
+    if "t_null" in null:
+        ax[3].legend(fontsize=7)
     for a, empty in ((ax[0], not hist), (ax[1], not hist), (ax[2], not thick), (ax[3], not shares)):
         if empty:
             a.text(0.5, 0.5, "no data", ha="center", va="center", transform=a.transAxes)

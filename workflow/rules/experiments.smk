@@ -48,6 +48,7 @@ rule experiments_figure:
         if config["experiments"].get("junction_control")
         else [],
         thickness=lambda wc: [dataset_of(s) for s in thickness_series_studies()],
+        claims=f"{RESULTS}/claims.json",  # rule claims: C12's null as it measured it
     output:
         figure=multiext(f"{FIGS}/experiments", ".pdf", ".png"),
     params:

@@ -2,6 +2,7 @@ from dlsm.workflow.job_log import log_job
 
 log_job(snakemake)  # the job's output and errors go to its log (results/logs/), first
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -26,8 +27,10 @@ datasets = {Path(p).stem: load_run(p) for p in snakemake.input.thickness}
 scenes = {name: study_scene(spec) for name, spec in snakemake.params.scenes.items()}
 points = thickness_series_points([dict(e, control=None) for e in snakemake.params.thickness_series], datasets, scenes)
 thickness = {h: np.where(ran(ds), flat(ds, s["c9_area"]), np.nan) for h, ds, _, _ in points if ds is not None}
+c12 = next((r for r in json.loads(Path(snakemake.input.claims).read_text()) if r["claim"] == "C12"), {})
+c12 = {k: c12[k] for k in ("t_null", "t_null_low", "t_null_high") if k in c12} or {"t_null": s["c12_t_share"]}
 experiments_figure({"histories": histories, "metric": s["c10_metric"], "fraction": s["c10_fraction"],
                     "runs": per_run(histories, s["c10_metric"], s["c10_fraction"], s["c11_level"]),
                     "thickness": thickness, "fit": area_exponent(thickness, s["alpha"]) if thickness else {},
-                    "t_shares": shares, "t_share_threshold": s["c12_t_share"]},
+                    "t_shares": shares, "t_null": c12},
                    Path(snakemake.output.figure[0]).with_suffix(""))

@@ -265,6 +265,11 @@ def test_experiments_figure_draws_its_four_panels_and_says_where_data_are_missin
     assert len(a.lines) == 3 and len(b.lines) == 2  # one run, two stage bounds; junctions and length
     assert c.get_xscale() == "log" and any("fit b =" in t.get_text() for t in c.get_legend().get_texts())
     assert len(d.get_xticklabels()) == 1
+    nulled = draw_experiments_figure({**data, "t_null": {"t_null": 0.6, "t_null_low": 0.55, "t_null_high": 0.65}})
+    d = nulled.axes[3]
+    assert any(list(line.get_ydata()) == [0.6, 0.6] for line in d.lines)  # C12's null, measured ...
+    band = d.patches[0]
+    assert (band.get_y(), band.get_y() + band.get_height()) == pytest.approx((0.55, 0.65))  # ... with its band
     empty = draw_experiments_figure({})
     assert sum(t.get_text() == "no data" for ax in empty.axes for t in ax.texts) == 4
     paths = experiments_figure(data, tmp_path / "experiments")
