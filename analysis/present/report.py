@@ -42,7 +42,9 @@ CAPTIONS = {
                    "Tang et al. 2011); (b) junction count and network length, normalised, against the drying "
                    "clock (C11); (c) mean cell area against layer thickness at one particle spacing, log-log, with "
                    "the fitted and the published exponents (C9); (d) per-run T share of the degree-3 junctions "
-                   "(C12, Goehring et al. 2010), with the regular and irregular packings beside.",
+                   "(C12, Goehring et al. 2010), with the regular and irregular packings beside, and C12's null: the "
+                   "T share the pipeline reports for junctions of random branch directions on the study's lattice, "
+                   "with its 95 % interval.",
 }
 
 
