@@ -28,26 +28,31 @@ def committed_claims(root: Path, rel: str = "paper/claims.csv") -> list[dict] | 
 
 
 def changelog_since_report(root: Path, provenance_rel: str = "paper/provenance.json",
-                           changelog_rel: str = "CHANGELOG.md") -> list[str]:
+                           changelog_rel: str = "CHANGELOG.md") -> list[str] | None:
     """The CHANGELOG entries (its "- " items, each joined into one line) added between the commit
-    the committed report was made at (``commit`` of ``provenance_rel`` at HEAD) and HEAD; empty
-    when git, the record or the file is missing."""
+    the committed report was made at (``commit`` of ``provenance_rel`` at HEAD) and HEAD (an
+    entry whose first line is new; a reworded old one counts as new); None when git, the record,
+    that commit or the file is missing (nothing compared)."""
     def git(*args):
         return subprocess.run(["git", "-C", str(root), *args], capture_output=True, text=True, check=True).stdout
     try:
         made_at = json.loads(git("show", f"HEAD:{provenance_rel}"))["commit"]
         diff = git("diff", "-U0", made_at, "HEAD", "--", changelog_rel)
     except (OSError, subprocess.CalledProcessError, ValueError, KeyError):
-        return []
+        return None
     entries: list[str] = []
+    open_entry = False  # the last added line began an entry, and its continuation follows
     for line in diff.splitlines():
-        if not line.startswith("+") or line.startswith("+++"):
-            continue
         text = line[1:]
-        if text.startswith("- "):
+        if not line.startswith("+") or line.startswith("+++"):
+            open_entry = False  # a hunk header or a removed line ends the entry
+        elif text.startswith("- "):
             entries.append(text[2:].strip())
-        elif text.startswith("  ") and entries:  # a continuation line of the entry above
+            open_entry = True
+        elif text.startswith("  ") and open_entry:  # a continuation line of the entry above
             entries[-1] += " " + text.strip()
+        else:
+            open_entry = False
     return entries
 
 
@@ -86,7 +91,8 @@ def verdict_changes(previous: list[dict] | None, rows: list[dict], verdict,
                "the same rule on other numbers (the runs or their measurement changed)")
         named = _entries_naming(row["claim"], changelog or [])
         since = ("; CHANGELOG since the committed report: " + " / ".join(f'"{e}"' for e in named) if named else
-                 "; no CHANGELOG entry since the committed report names this claim")
+                 "; no CHANGELOG entry since the committed report names this claim" if changelog is not None else
+                 "; the CHANGELOG was not compared (no git history of the committed report)")
         out.append(f"- {row['claim']}: {old['holds']} -> {now}: {why}; now: {row.get('effect_text') or ''} "
                    f"(n = {row.get('n', '')}){since}.")
     return out or ["No verdict changed."]

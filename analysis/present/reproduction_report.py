@@ -155,7 +155,7 @@ def claim_rows(dataset_paths, paper: dict, scenes: dict, controls: dict | None =
                claim_settings: dict | None = None, convergence: dict | None = None,
                convergence_tolerance: float | None = None, thickness_series=(),
                scene_controls=(), experiments: dict | None = None, drying_stages_table=None,
-               network_settings: dict | None = None) -> list[dict]:
+               network_settings: dict | None = None, null_seed: int = 1) -> list[dict]:
     """Every claim's row (dlsm.analysis.study.claims) from the workflow's outputs.
 
     dataset_paths: the study datasets, each named by its study (the file's stem); paper: figure id
@@ -165,12 +165,13 @@ def claim_rows(dataset_paths, paper: dict, scenes: dict, controls: dict | None =
     (dlsm.analysis.study.convergence.read_convergence_json) with its tolerance, and the
     drying-stages table (C10-C12); network_settings: the config's ``crack_network``, with which
     the T-share null of C5 and C12 is measured on the plate's and the stages study's lattices
-    (dlsm.analysis.study.pipeline_null).
+    (dlsm.analysis.study.pipeline_null), its drawings seeded by ``null_seed`` (another for the
+    fresh-seed twins, so their null is drawn anew too).
     """
     datasets = {Path(p).stem: load_run(p) for p in dataset_paths}
     exp = experiments or {}
-    patterns = check_claim_settings(claim_settings or {})["t_null_patterns"]
-    t_nulls = {key: study_t_null(ds, patterns, network_settings) for key, ds in
+    patterns = int(check_claim_settings(claim_settings or {})["t_null_patterns"])
+    t_nulls = {key: study_t_null(ds, patterns, network_settings, seed=null_seed) for key, ds in
                (("plate", datasets.get(paper.get("fig10"))), ("stages", datasets.get(exp.get("stages"))))
                if ds is not None}
     return evaluate_claims(
@@ -184,7 +185,7 @@ def claim_rows(dataset_paths, paper: dict, scenes: dict, controls: dict | None =
                         for e in scene_controls or []],
         stages_table=pd.read_csv(drying_stages_table) if exp and drying_stages_table else None,
         stages=datasets.get(exp.get("stages")), stages_control=datasets.get(exp.get("junction_control")),
-        t_nulls={k: v for k, v in t_nulls.items() if v is not None})
+        t_nulls=t_nulls)
 
 
 def write_claims(rows: list[dict], csv_path, rows_path) -> None:

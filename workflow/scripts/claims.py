@@ -26,6 +26,7 @@ rows = claim_rows(
     experiments=dict(snakemake.params.experiments),
     drying_stages_table=snakemake.input.drying_stages[0] if snakemake.input.drying_stages else None,
     network_settings=dict(snakemake.params.crack_network),  # the T-share null measured as the runs are
+    null_seed=2 if snakemake.params.convergence_result == "fresh" else 1,  # the twins' null drawn anew
 )
 fresh = getattr(snakemake.input, "fresh", [])
 if fresh:  # the same claims decided on fresh seeds (rule claims_fresh): each row's replication verdict

@@ -62,6 +62,8 @@ def check_claim_settings(settings: dict) -> dict:
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not spec.lo < value < spec.hi:
             raise SceneError(f"workflow config claims: {key} = {value!r} is out of range: allowed {spec.lo:g} < "
                              f"{key} < {spec.hi:g}")
+        if spec.integer and value != int(value):
+            raise SceneError(f"workflow config claims: {key} = {value!r} is invalid: allowed a whole number")
     return out
 
 

@@ -24,13 +24,14 @@ def statement(s: dict) -> str:
     return ("Plate cracks start near a corner and meet at about right angles. Rule: the first crack "
             f"lies within {s['c5_corner_distance']:g} half diagonals of a corner more often than random "
             "initiation over the plate gives (exact binomial test against the corner area share), and the "
-            "mean per-plate share of T junctions among the degree-3 junctions exceeds the upper bound of the "
-            "exact 95 % interval of the share the crack-network pipeline reports for junctions of three "
-            "uniformly random branch directions drawn on the plate's own top layer (branches as long as its "
-            f"mean crack segment, {s['t_null_patterns']:g} drawings; the exact-angle share {s['c5_t_share']:.4g} "
-            "only where no run file is at hand; plates are the unit: one-sided t test over plates), each with "
-            f"p < {s['alpha']:g}. It does not hold when either test the other way finds the share below its null "
-            "(the corner area share; the T null's lower bound), and is undecided otherwise.")
+            "mean per-plate share of T junctions among the degree-3 junctions exceeds the share the "
+            "crack-network pipeline reports for junctions of three uniformly random branch directions drawn on "
+            "the plate's own top layer (branches as long as its mean crack segment, opened by its mean crack "
+            f"width, {s['t_null_patterns']:g} drawings; the exact-angle share {s['c5_t_share']:.4g} only for data "
+            "without run files; not measurable: undecided; plates are the unit: one-sided t test over plates, its "
+            "error combining the plates' spread and the null's sampling error), each with "
+            f"p < {s['alpha']:g}. It does not hold when either test the other way finds the share below its null, "
+            "and is undecided otherwise.")
 
 
 def plate_plan(plate) -> tuple[float, float] | None:
@@ -104,8 +105,8 @@ def decide(rows, inp) -> dict:
             f"{reach}); "
             f"corner distance / half diagonal {ci_text(mean_confidence_interval(nums['dist']))}; crack-network "
             f"junctions over the runs: T {t}, Y {y}, X {int(nums['X'])}; T share of degree-3 junctions per plate "
-            f"{ci_text(tee)}, one-sided t tests against the null {null_text(null)}: p = {g(tee['p'], 2)} above its "
-            f"upper bound, {g(tee['p_less'], 2)} below its lower bound; with {tee['n']} plates a difference of "
+            f"{ci_text(tee)}, one-sided t tests against the null {null_text(null)}, with its sampling error: p = "
+            f"{g(tee['p'], 2)} above, {g(tee['p_less'], 2)} below; with {tee['n']} plates a difference of "
             f"{g(power)} in the mean share is detected with 80 % power")
     if control is not None:
         c = _plate_numbers(control, s, plan)
@@ -126,6 +127,8 @@ def decide(rows, inp) -> dict:
     if holds is None:
         if t + y == 0:
             why = "no degree-3 junctions to type"
+        elif not np.isfinite(null["share"]):
+            why = f"the T share's null could not be measured ({null.get('why', '')})"
         elif not np.isfinite(tee["p"]):
             why = f"the T-share test is undefined ({tee['n']} plates with junctions, or no spread)"
         else:
@@ -136,7 +139,7 @@ def decide(rows, inp) -> dict:
                    "of the T share against the pipeline's random-branch null; the effect and p shown are those of "
                    "the test that decides",
                    null=f"initiation uniform over the plate (p0 = {g(p0)}); mean per-plate T share <= "
-                        f"the upper bound of {null_text(null)}",
+                        f"the null {null_text(null)}",
                    n=part["n"], effect=part["effect"], estimate=part["estimate"], ci=part["ci"], p=part["p"],
                    corner_share=corner["share"], p_corner=corner["p"], t_share=tee["mean"], p_t_share=tee["p"],
                    corner_area_share=p0, t_null=null["share"], t_null_low=null["ci_low"],
@@ -158,4 +161,4 @@ def detectable_difference(values, alpha: float, power: float = 0.8) -> float:
     return float((stats.t.ppf(1 - alpha, df) + stats.t.ppf(power, df)) * v.std(ddof=1) / np.sqrt(v.size))
 
 
-CLAIM = Claim("C5", "fig10", "claim", SETTINGS, statement, decide, registered="2026-12-25", rule_sha="23fa3343343a")
+CLAIM = Claim("C5", "fig10", "claim", SETTINGS, statement, decide, registered="2026-12-25", rule_sha="0449547ae1eb")

@@ -15,7 +15,7 @@ from dlsm.analysis.measure.junction_null import random_branch_t_share
 #: 150 degrees): the null where the pipeline's own cannot be measured (no run files).
 RANDOM_T_SHARE = random_branch_t_share(NETWORK_DEFAULTS["t_angle_deg"])
 #: Drawings of random-direction stars for the pipeline's null (dlsm.analysis.study.pipeline_null; C5, C12).
-T_NULL_PATTERNS = Setting(40, 0, 100000)
+T_NULL_PATTERNS = Setting(40, 0, 100000, integer=True)
 SETTINGS = {"c12_t_share": Setting(RANDOM_T_SHARE, 0.0, 1.0),  # the exact-angle null, without run files
             "t_null_patterns": T_NULL_PATTERNS}
 
@@ -23,13 +23,15 @@ SETTINGS = {"c12_t_share": Setting(RANDOM_T_SHARE, 0.0, 1.0),  # the exact-angle
 def statement(s: dict) -> str:
     return ("The cracks of a first drying meet at about right angles, in T junctions (Goehring "
             "et al. 2010: dominated by 90-degree joints). Rule: over the runs of the stages study, the mean "
-            "per-run share of T junctions among the degree-3 junctions exceeds the share the crack-network "
+            "per-run share of T junctions among the degree-3 junctions exceeds the share p0 the crack-network "
             "pipeline itself reports for junctions of three uniformly random branch directions, drawn on the "
-            "study's own lattice with branches as long as its mean crack segment and measured with the same "
-            f"settings ({s['t_null_patterns']:g} drawings; dlsm.analysis.study.pipeline_null; the exact-angle "
-            f"share {s['c12_t_share']:.4g} only where no run file is at hand): it holds when a one-sided t test over "
-            f"runs finds the mean above the upper bound of that share's exact 95 % interval (p < {s['alpha']:g}), "
-            "does not hold when the test the other way finds it below the lower bound, and is undecided "
+            "study's own lattice with branches as long as its mean crack segment, opened by its mean crack "
+            f"width and measured with the same settings ({s['t_null_patterns']:g} drawings of one star per "
+            "grid point; dlsm.analysis.study.pipeline_null; the exact-angle share "
+            f"{s['c12_t_share']:.4g} only for data without run files; not measurable: undecided): it holds when a "
+            "one-sided t test over runs, its error combining the runs' spread and the null's sampling error "
+            f"(s^2 / n + p0 (1 - p0) / N, N the null's degree-3 nodes), finds the mean above p0 (p < "
+            f"{s['alpha']:g}), does not hold when the test the other way finds it below, and is undecided "
             "otherwise; the regular and irregular packings of the junction control study are set beside (the "
             "triangular lattice's own angles are 60 and 120 degrees).")
 
@@ -45,8 +47,8 @@ def decide(rows, inp) -> dict:
         return rows.no_data("C12", "no degree-3 junctions")
     t, y = (int(np.nansum(flat(stages, f"net_n_{k}")[ran(stages)])) for k in ("T", "Y"))
     text = (f"T share of degree-3 junctions per run {ci_text(test)} (T {t}, Y {y} over the runs); one-sided t "
-            f"tests against the null {null_text(null)}: p = {g(test['p'], 2)} above its upper bound, "
-            f"{g(test['p_less'], 2)} below its lower bound")
+            f"tests against the null {null_text(null)}, with its sampling error: p = {g(test['p'], 2)} above, "
+            f"{g(test['p_less'], 2)} below")
     if control is not None:
         parts = [f"{kind} packing {ci_text(mean_confidence_interval(t_shares(control, m)))}"
                  for kind, m in packing_groups(control).items()]
@@ -54,8 +56,8 @@ def decide(rows, inp) -> dict:
     holds = directional_verdict(test["p"], test["p_less"], s["alpha"])
     text = undecided_prefix(holds, test, null["share"]) + text
     row = rows.row("C12", holds, text, test["n"], test="one-sided one-sample t tests over runs, both ways",
-                   null=f"mean per-run T share <= the upper bound of the null {null_text(null)} (holds when "
-                        "rejected), or >= its lower bound (does not hold when rejected)",
+                   null=f"mean per-run T share <= the null {null_text(null)} (holds when rejected), or >= it "
+                        "(does not hold when rejected)",
                    effect="mean per-run T share",
                    estimate=test["mean"], ci=(test["ci_low"], test["ci_high"]),
                    p=deciding_p(holds, test["p"], test["p_less"]), t_null=null["share"],
@@ -64,4 +66,4 @@ def decide(rows, inp) -> dict:
     return row
 
 
-CLAIM = Claim("C12", "experiments", "claim", SETTINGS, statement, decide, registered="2026-12-25", rule_sha="effc02ec54f2")
+CLAIM = Claim("C12", "experiments", "claim", SETTINGS, statement, decide, registered="2026-12-25", rule_sha="9d64625f6dba")

@@ -44,7 +44,7 @@ def decide(rows, inp) -> dict:
             f"one-sided t tests: above {hi:.3g} p = {g(test['p'], 2)}, below {lo:.3g} p = {g(test['p_less'], 2)}; "
             f"T share of early junctions {g(early)}, of late {g(late)}")
     holds = directional_verdict(test["p"], test["p_less"], rows.s["alpha"])
-    text = undecided_prefix(holds, test, hi) + text
+    text = undecided_prefix(holds, test, f"{hi:.3g} (above) or {lo:.3g} (below)") + text
     row = rows.row("C14", holds, text, test["n"], test="one-sided one-sample t tests over runs, both ways",
                    null=f"mean per-run share of T junctions whose stem is youngest <= {hi:.3g} (holds when rejected); "
                         f">= {lo:.3g} (does not hold when rejected)",

@@ -24,6 +24,7 @@ class Setting:
     hi: float | None = None
     metric: bool = False
     choices: tuple | None = None
+    integer: bool = False  # a whole number (a count)
 
 
 #: The significance level every test of every claim uses.

@@ -89,30 +89,49 @@ def t_shares(ds: xr.Dataset, mask=None) -> np.ndarray:
 
 def t_share_null(measured: dict | None, fallback: float) -> dict:
     """The null a T-share test is against: the pipeline's measured share for random branch
-    directions (dlsm.analysis.study.pipeline_null.study_t_null) with its interval, or, where it
-    could not be measured (no run files: crafted data), the setting ``fallback`` as a point."""
-    if measured is not None and np.isfinite(measured.get("share", np.nan)):
+    directions (dlsm.analysis.study.pipeline_null.study_t_null: a share of NaN with its ``why``
+    where it could not be measured, which leaves the test undecided), or, for data without a
+    measurement at all (``measured`` None: crafted data), the setting ``fallback`` as an exact
+    value (no sampling error)."""
+    if measured is not None:
         return {**measured, "measured": True}
-    return {"share": float(fallback), "ci_low": float(fallback), "ci_high": float(fallback), "measured": False}
+    return {"share": float(fallback), "ci_low": float(fallback), "ci_high": float(fallback), "T": 0, "Y": 0,
+            "measured": False}
 
 
 def t_share_test(shares, null: dict) -> dict:
-    """One-sided t tests over runs of the per-run T shares against a null with an interval
-    (t_share_null): ``p`` of the mean above its upper bound (holds when rejected), ``p_less`` of
-    the mean below its lower bound (does not hold when rejected); mean, ci and n of the shares."""
-    from dlsm.analysis.study.statistics import one_sample_greater
+    """One-sided tests over runs that the mean per-run T share lies above (``p``) or below
+    (``p_less``) the null's share p0, with the null's own sampling error: t = (mean - p0) / sqrt(s^2
+    / n + p0 (1 - p0) / N), N the null's degree-3 nodes (T + Y; none for an exact null), n - 1
+    degrees of freedom; mean, ci and n of the shares. NaN p for fewer than 2 runs, no spread or
+    an unmeasured null."""
+    from scipy import stats
 
-    above, below = one_sample_greater(shares, null["ci_high"]), one_sample_greater(shares, null["ci_low"])
-    return {**above, "p_less": below["p_less"]}
+    from dlsm.analysis.study.statistics import mean_confidence_interval
+
+    v = np.asarray(shares, np.float64).ravel()
+    v = v[np.isfinite(v)]
+    ci = mean_confidence_interval(v)
+    out = {"n": int(v.size), "mean": float(ci["mean"]), "ci_low": float(ci["ci_low"]),
+           "ci_high": float(ci["ci_high"]), "p": np.nan, "p_less": np.nan}
+    p0, nodes = float(null["share"]), int(null.get("T", 0)) + int(null.get("Y", 0))
+    if v.size >= 2 and np.ptp(v) > 0 and np.isfinite(p0):
+        se = np.sqrt(v.var(ddof=1) / v.size + (p0 * (1 - p0) / nodes if nodes else 0.0))
+        t = (out["mean"] - p0) / se
+        out.update(p=float(stats.t.sf(t, v.size - 1)), p_less=float(stats.t.cdf(t, v.size - 1)))
+    return out
 
 
 def null_text(null: dict) -> str:
     """How a T-share null reads in a row's measured text and its null column."""
     if not null["measured"]:
         return f"{g(null['share'], 4)} (random branch directions, exact angles)"
+    if not np.isfinite(null["share"]):
+        return f"not measurable ({null.get('why', '')}), the pipeline's T share for random branch directions"
+    opened = f", open {g(null['width_m'] * 1e3)} mm" if null.get("width_m") else ""
     return (f"{g(null['share'])} [{g(null['ci_low'])}, {g(null['ci_high'])}], the pipeline's T share for "
-            f"{null['stars']} stars of three random branch directions of {g(null['branch_m'] * 1e3)} mm on the "
-            f"study's lattice (T {null['T']}, Y {null['Y']})")
+            f"{null['stars']} stars of three random branch directions of {g(null['branch_m'] * 1e3)} mm{opened} "
+            f"on the study's lattice (T {null['T']}, Y {null['Y']})")
 
 
 def packing_groups(ds: xr.Dataset) -> dict:
@@ -134,15 +153,18 @@ def stage_results(s: dict, table) -> tuple[list[dict], dict] | None:
     return runs, stage_tests(runs, s["alpha"])
 
 
-def undecided_prefix(holds, test: dict, null: float) -> str:
+def undecided_prefix(holds, test: dict, null) -> str:
     """'undecided: ...; ' for a directional claim that neither test decided (the interval holds the
-    null, or the runs have no spread to test), '' otherwise."""
+    null, the runs have no spread to test, or the null is NaN: not measured), '' otherwise;
+    ``null`` a number or the words for it."""
     if holds is not None:
         return ""
+    if not isinstance(null, str) and not np.isfinite(null):
+        return "undecided: the null could not be measured; "
     if not np.isfinite(test.get("p", np.nan)):
         why = "too few" if test["n"] < 2 else "no spread"
         return f"undecided: no test possible (n = {test['n']}, {why}); "
-    return f"undecided: neither one-sided test rejects {g(null)}; "
+    return f"undecided: neither one-sided test rejects {null if isinstance(null, str) else g(null)}; "
 
 
 def sign_text(name: str, t: dict) -> str:

@@ -48,15 +48,16 @@ def test_a_changed_verdict_quotes_the_changelog_entries_that_name_it():
 def test_the_changelog_entries_are_those_added_since_the_committed_report(tmp_path):
     git = ["git", "-C", str(tmp_path), "-c", "user.name=t", "-c", "user.email=t@t"]
     subprocess.run(git[:3] + ["init", "-q"], check=True)
-    (tmp_path / "CHANGELOG.md").write_text("# Changelog\n\n- C2 as it was.\n")
+    (tmp_path / "CHANGELOG.md").write_text("# Changelog\n\n- C2 as it was.\n- C5 old,\n  first.\n")
     subprocess.run(git + ["add", "."], check=True)
     subprocess.run(git + ["commit", "-qm", "report made here"], check=True)
     made_at = subprocess.run(git + ["rev-parse", "HEAD"], capture_output=True, text=True, check=True).stdout.strip()
-    assert changelog_since_report(tmp_path) == []  # no provenance committed yet
+    assert changelog_since_report(tmp_path) is None  # no provenance committed yet: nothing compared
     (tmp_path / "paper").mkdir()
     (tmp_path / "paper" / "provenance.json").write_text(json.dumps({"commit": made_at}))
     (tmp_path / "CHANGELOG.md").write_text("# Changelog\n\n- C2 counts every spring,\n  the whole body.\n"
-                                           "- C7 excludes the twins.\n- C2 as it was.\n")
+                                           "- C7 excludes the twins.\n- C2 as it was.\n- C5 old,\n  second.\n")
     subprocess.run(git + ["add", "."], check=True)
     subprocess.run(git + ["commit", "-qm", "later"], check=True)
+    # the edited continuation of an old entry is neither an entry nor glued onto the new one above
     assert changelog_since_report(tmp_path) == ["C2 counts every spring, the whole body.", "C7 excludes the twins."]

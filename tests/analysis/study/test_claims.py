@@ -234,6 +234,8 @@ def test_claim_settings_are_checked():
     with pytest.raises(SceneError, match="c3_count = 3 is invalid"):
         check_claim_settings({"c3_count": 3})
     assert check_claim_settings({"alpha": 0.01})["alpha"] == 0.01
+    with pytest.raises(SceneError, match="t_null_patterns = 0.5 is invalid: allowed a whole number"):
+        check_claim_settings({"t_null_patterns": 0.5})
 
 
 def test_c5_corner_distance_from_run_files(data, claims):

@@ -88,24 +88,30 @@ def test_c12_t_share_and_its_threshold_turns_the_verdict():
     assert _rows(stages=y_heavy)["C12"]["holds"] is False
 
 
-def test_c12_is_decided_against_the_measured_null_and_its_interval():
-    """T shares of about 0.74: above the exact-angle 5/12 they hold; against a measured null of
-    0.88 [0.85, 0.91] they do not hold; against 0.70 [0.62, 0.78], whose interval holds them,
-    they are undecided; the row names the null it used."""
+def test_c12_is_decided_against_the_measured_null_with_its_sampling_error():
+    """T shares of about 0.75 over 6 runs: above the exact-angle 5/12 they hold; against a measured
+    null of 0.88 (1,000 nodes) they do not hold; against 0.70 they are undecided when the null
+    rests on 100 nodes and hold when it rests on 10,000 (its sampling error enters the test); a
+    null that could not be measured leaves the claim undecided and says why."""
     stages = _junctions_dataset([30, 28, 33, 31, 29, 35], [10, 12, 9, 11, 13, 8])
 
     def c12(null):
         return _rows(stages=stages, t_nulls={"stages": null} if null else {})["C12"]
 
-    def null(share, lo, hi):
-        return {"share": share, "ci_low": lo, "ci_high": hi, "stars": 500, "T": 1, "Y": 1, "branch_m": 0.018}
+    def null(share, nodes):
+        t = round(share * nodes)
+        return {"share": share, "ci_low": share - 0.01, "ci_high": share + 0.01, "stars": nodes, "T": t,
+                "Y": nodes - t, "branch_m": 0.018, "width_m": 0.0014}
 
     exact = c12(None)
     assert exact["holds"] is True and exact["t_null"] == pytest.approx(random_branch_t_share(150.0))
-    assert c12(null(0.88, 0.85, 0.91))["holds"] is False
-    mid = c12(null(0.70, 0.62, 0.78))
-    assert mid["holds"] is None and "the pipeline's T share for 500 stars" in mid["measured"]
-    assert c12(null(0.50, 0.45, 0.55))["holds"] is True
+    assert c12(null(0.88, 1000))["holds"] is False
+    few = c12(null(0.70, 100))
+    assert few["holds"] is None and "the pipeline's T share for 100 stars" in few["measured"]
+    assert c12(null(0.70, 10000))["holds"] is True
+    lost = c12({"share": float("nan"), "ci_low": float("nan"), "ci_high": float("nan"), "stars": 0, "T": 0,
+                "Y": 0, "why": "no run file on disk"})
+    assert lost["holds"] is None and "could not be measured" in lost["measured"] and "no run file" in lost["measured"]
 
 
 def test_a_stage_fraction_sets_the_stage_bounds_of_the_logistic():

@@ -5,7 +5,8 @@ import pytest
 
 from dlsm import _core
 from dlsm.analysis.measure.crack_network import crack_network
-from dlsm.analysis.study.pipeline_null import OPENING_M, draw_star, pipeline_t_share, star_centres, study_t_null
+from dlsm.analysis.study.pipeline_null import (OPENING_M, draw_star, pipeline_t_share, star_centres,
+                                             star_displacement, study_t_null)
 
 D = 0.003
 
@@ -47,6 +48,31 @@ def test_the_measured_null_is_a_binomial_share_of_the_stars(plate):
     assert 0 < a["T"] + a["Y"] <= a["stars"] + 2
     assert a["ci_low"] <= a["share"] == a["T"] / (a["T"] + a["Y"]) <= a["ci_high"]
     assert np.isnan(pipeline_t_share(x0, bonds, (0.04, 0.04), D, 0.02, patterns=3)["share"])
+
+
+def test_the_nulls_construction_is_pinned_with_the_rules_registration(plate):
+    """A consistency check, not a truth: C5's and C12's thresholds come from this construction
+    (pitch, offsets, seed, opening), which their registered statements do not spell out, so a
+    change to it changes these counts and must come with the claims registered anew (their
+    `registered` date and `rule_sha`, docs/claims.md)."""
+    x0, bonds, dom = plate
+    for width in (None, 0.0014):
+        a = pipeline_t_share(x0, bonds, dom, D, 0.02, patterns=6, seed=5, width_m=width)
+        assert (a["stars"], a["T"], a["Y"]) == (12, 7, 2)
+
+
+def test_a_star_opened_by_a_width_is_drawn_that_wide(plate):
+    """star_displacement moves the material on either side of each branch apart by the width: a
+    cut bond across a branch, away from the node and the tip, opens by it."""
+    x0, bonds, _ = plate
+    centre, directions = np.array([0.06, 0.06]), (0.0, 120.0, 240.0)
+    u = star_displacement(x0, centre, directions, 0.03, 0.0014, D)
+    cut = draw_star(x0, bonds, centre, directions, 0.03)
+    jump = np.linalg.norm(u[bonds[:, 1]] - u[bonds[:, 0]], axis=1)
+    mid = 0.5 * (x0[bonds[:, 0]] + x0[bonds[:, 1]]) - centre
+    far = np.linalg.norm(mid, axis=1) > 0.01  # away from the node, where the branches' moves add
+    along = cut & far & (np.linalg.norm(mid, axis=1) < 0.025)
+    assert along.sum() > 20 and np.allclose(jump[along], 0.0014)
 
 
 def test_the_null_of_a_study_is_measured_on_its_own_runs(data):
