@@ -128,7 +128,7 @@ def null_text(null: dict) -> str:
         return f"{g(null['share'], 4)} (random branch directions, exact angles)"
     if not np.isfinite(null["share"]):
         return f"not measurable ({null.get('why', '')}), the pipeline's T share for random branch directions"
-    opened = f", open {g(null['width_m'] * 1e3)} mm" if null.get("width_m") else ""
+    opened = f", open {g(null['width_m'] * 1e3)} mm," if null.get("width_m") else ""
     return (f"{g(null['share'])} [{g(null['ci_low'])}, {g(null['ci_high'])}], the pipeline's T share for "
             f"{null['stars']} stars of three random branch directions of {g(null['branch_m'] * 1e3)} mm{opened} "
             f"on the study's lattice (T {null['T']}, Y {null['Y']})")
