@@ -107,14 +107,12 @@ def t_share_test(shares, null: dict) -> dict:
     an unmeasured null."""
     from scipy import stats
 
-    from dlsm.analysis.study.statistics import mean_confidence_interval
+    from dlsm.analysis.study.statistics import one_sample_greater
 
     v = np.asarray(shares, np.float64).ravel()
     v = v[np.isfinite(v)]
-    ci = mean_confidence_interval(v)
-    out = {"n": int(v.size), "mean": float(ci["mean"]), "ci_low": float(ci["ci_low"]),
-           "ci_high": float(ci["ci_high"]), "p": np.nan, "p_less": np.nan}
     p0, nodes = float(null["share"]), int(null.get("T", 0)) + int(null.get("Y", 0))
+    out = {**one_sample_greater(v, p0 if np.isfinite(p0) else 0.5), "p": np.nan, "p_less": np.nan}
     if v.size >= 2 and np.ptp(v) > 0 and np.isfinite(p0):
         se = np.sqrt(v.var(ddof=1) / v.size + (p0 * (1 - p0) / nodes if nodes else 0.0))
         t = (out["mean"] - p0) / se
