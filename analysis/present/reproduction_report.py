@@ -164,16 +164,17 @@ def claim_rows(dataset_paths, paper: dict, scenes: dict, controls: dict | None =
     convergence study's result as the rule ``convergence`` computed it
     (dlsm.analysis.study.convergence.read_convergence_json) with its tolerance, and the
     drying-stages table (C10-C12); network_settings: the config's ``crack_network``, with which
-    the T-share null of C5 and C12 is measured on the plate's and the stages study's lattices
-    (dlsm.analysis.study.pipeline_null), its drawings seeded by ``null_seed`` (another for the
+    the T-share null of C5 and C12 and C14's bounds are measured on the plate's and the stages
+    study's lattices (dlsm.analysis.study.pipeline_null), its drawings seeded by ``null_seed`` (another for the
     fresh-seed twins, so their null is drawn anew too).
     """
     datasets = {Path(p).stem: load_run(p) for p in dataset_paths}
     exp = experiments or {}
     patterns = int(check_claim_settings(claim_settings or {})["t_null_patterns"])
-    t_nulls = {key: study_t_null(ds, patterns, network_settings, seed=null_seed) for key, ds in
-               (("plate", datasets.get(paper.get("fig10"))), ("stages", datasets.get(exp.get("stages"))))
-               if ds is not None}
+    stages = datasets.get(exp.get("stages"))
+    t_nulls = {key: study_t_null(ds, patterns, network_settings, seed=null_seed, kind=kind) for key, ds, kind in
+               (("plate", datasets.get(paper.get("fig10")), "random"), ("stages", stages, "random"),
+                ("stages_straight_pair", stages, "straight_pair")) if ds is not None}
     return evaluate_claims(
         datasets.get(paper.get("fig03")), datasets.get(paper.get("fig09")), datasets.get(paper.get("fig10")),
         datasets.get(paper.get("fig11")),
@@ -184,7 +185,7 @@ def claim_rows(dataset_paths, paper: dict, scenes: dict, controls: dict | None =
         scene_controls=[(_scene_label(scenes[e["study"]]), datasets.get(e["study"]), datasets.get(e["control"]))
                         for e in scene_controls or []],
         stages_table=pd.read_csv(drying_stages_table) if exp and drying_stages_table else None,
-        stages=datasets.get(exp.get("stages")), stages_control=datasets.get(exp.get("junction_control")),
+        stages=stages, stages_control=datasets.get(exp.get("junction_control")),
         t_nulls=t_nulls)
 
 

@@ -8,7 +8,7 @@ import numpy as np
 
 from dlsm.analysis.study.claims.claim import Claim, Setting, deciding_part
 from dlsm.analysis.study.claims.data import (ci_text, flat, flat_paths, g, null_text, ran, t_share_null,
-                                             t_share_test, t_shares)
+                                             share_test, t_shares)
 from dlsm.analysis.study.statistics import (binomial_detectable_share, binomial_test, combined_verdict, deciding_p,
                                             directional_verdict, mean_confidence_interval)
 from dlsm.dataset import load_run
@@ -93,7 +93,7 @@ def decide(rows, inp) -> dict:
     corner = binomial_test(nums["near"], nums["started"], p0)
     t, y = int(nums["T"]), int(nums["Y"])
     null = t_share_null((inp.t_nulls or {}).get("plate"), s["c5_t_share"])
-    tee = t_share_test(t_shares(plate), null)
+    tee = share_test(t_shares(plate), null)
     power = detectable_difference(t_shares(plate), s["alpha"])
     shape = "plan from the run files" if plan is not None else "a square plan assumed"
     seen = binomial_detectable_share(nums["started"], p0, s["alpha"])

@@ -5,7 +5,7 @@ import numpy as np
 
 from dlsm.analysis.study.claims.claim import Claim, Setting
 from dlsm.analysis.study.claims.data import (ci_text, flat, g, null_text, packing_groups, ran, t_share_null,
-                                             t_share_test, t_shares, undecided_prefix)
+                                             share_test, t_shares, undecided_prefix)
 from dlsm.analysis.study.statistics import deciding_p, directional_verdict, mean_confidence_interval
 
 from dlsm.analysis.measure.crack_network import DEFAULTS as NETWORK_DEFAULTS
@@ -42,7 +42,7 @@ def decide(rows, inp) -> dict:
     if stages is None:
         return rows.no_data("C12", "no stages study")
     null = t_share_null((inp.t_nulls or {}).get("stages"), s["c12_t_share"])
-    test = t_share_test(t_shares(stages), null)
+    test = share_test(t_shares(stages), null)
     if test["n"] == 0:
         return rows.no_data("C12", "no degree-3 junctions")
     t, y = (int(np.nansum(flat(stages, f"net_n_{k}")[ran(stages)])) for k in ("T", "Y"))

@@ -45,10 +45,10 @@ class ClaimInputs:
     scene_controls: (scene name, study dataset, control dataset) of further crack scenes (C2);
     stages_table: paper/drying_stages.csv as a DataFrame (C10, C11); stages, stages_control: the
     stages study's dataset and the junction control study's (C12); t_nulls: {"plate": ...,
-    "stages": ...}, the T share the crack-network pipeline measures for junctions of random branch
-    directions on the Fig 10 plate's and the stages study's lattices
-    (dlsm.analysis.study.pipeline_null.study_t_null; C5, C12; missing: the settings' exact-angle
-    null).
+    "stages": ..., "stages_straight_pair": ...}, what the crack-network pipeline measures for
+    stars of random branch directions on the Fig 10 plate's and the stages study's lattices, and
+    for straight-pair stars on the latter (dlsm.analysis.study.pipeline_null.study_t_null; the T
+    shares for C5 and C12, the aged stems' shares for C14's bounds; missing: the exact nulls).
     """
 
     free: object = None

@@ -99,19 +99,37 @@ def t_share_null(measured: dict | None, fallback: float) -> dict:
             "measured": False}
 
 
-def t_share_test(shares, null: dict) -> dict:
-    """One-sided tests over runs that the mean per-run T share lies above (``p``) or below
+def stem_null(measured: dict | None, fallback: float) -> dict:
+    """One of C14's bounds as a null for :func:`share_test`: the share of T stems the pipeline
+    reports as youngest for aged stars (``measured``, dlsm.analysis.study.pipeline_null.study_t_null's
+    ``stem_*`` fields; NaN with its ``why`` where it could not be measured), or, for data without a
+    measurement (None: crafted data), ``fallback`` as an exact value."""
+    if measured is None:
+        return {"share": float(fallback), "ci_low": float(fallback), "ci_high": float(fallback), "nodes": 0,
+                "measured": False}
+    if "stem_share" not in measured:
+        return {"share": np.nan, "ci_low": np.nan, "ci_high": np.nan, "nodes": 0, "stars": 0,
+                "why": "the stars carry no ages", "measured": True}
+    return {"share": float(measured["stem_share"]), "ci_low": float(measured["stem_ci_low"]),
+            "ci_high": float(measured["stem_ci_high"]), "nodes": int(measured["stem_T"]),
+            "stars": measured.get("stars", 0), "why": measured.get("why", "") or "no aged T node found",
+            "measured": True}
+
+
+def share_test(shares, null: dict) -> dict:
+    """One-sided tests over runs that the mean per-run share lies above (``p``) or below
     (``p_less``) the null's share p0, with the null's own sampling error: t = (mean - p0) / sqrt(s^2
-    / n + p0 (1 - p0) / N), N the null's degree-3 nodes (T + Y; none for an exact null), n - 1
-    degrees of freedom; mean, ci and n of the shares. NaN p for fewer than 2 runs, no spread or
-    an unmeasured null."""
+    / n + p0 (1 - p0) / N), N the null's nodes (``nodes``, else its degree-3 nodes T + Y; none for
+    an exact null), n - 1 degrees of freedom; mean, ci and n of the shares. NaN p for fewer than 2
+    runs, no spread or an unmeasured null."""
     from scipy import stats
 
     from dlsm.analysis.study.statistics import one_sample_greater
 
     v = np.asarray(shares, np.float64).ravel()
     v = v[np.isfinite(v)]
-    p0, nodes = float(null["share"]), int(null.get("T", 0)) + int(null.get("Y", 0))
+    p0 = float(null["share"])
+    nodes = int(null["nodes"]) if "nodes" in null else int(null.get("T", 0)) + int(null.get("Y", 0))
     out = {**one_sample_greater(v, p0 if np.isfinite(p0) else 0.5), "p": np.nan, "p_less": np.nan}
     if v.size >= 2 and np.ptp(v) > 0 and np.isfinite(p0):
         se = np.sqrt(v.var(ddof=1) / v.size + (p0 * (1 - p0) / nodes if nodes else 0.0))

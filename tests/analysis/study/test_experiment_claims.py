@@ -168,10 +168,36 @@ def test_sequential_division_holds_above_a_half_and_fails_below_a_third():
     above a third but not a half) it is undecided."""
     assert _rows(stages=_stems_dataset([0.7, 0.8, 0.65, 0.75, 0.72]))["C14"]["holds"] is True
     between = _rows(stages=_stems_dataset([0.40, 0.42, 0.41, 0.43, 0.39]))["C14"]
-    assert between["holds"] is None and "above 0.5 p = " in between["measured"]
+    assert between["holds"] is None and "above the upper p = " in between["measured"]
+    assert "upper 0.5 (exact branches), lower 0.333 (exact branches)" in between["measured"]
     near_null = _rows(stages=_stems_dataset([0.3, 0.4, 0.35, 0.28, 0.36]))["C14"]
     assert near_null["holds"] is None and near_null["n"] == 5  # its interval holds 1/3: undecided
     assert "T share of early junctions 0.6, of late 0.7" in near_null["measured"]
     below = _rows(stages=_stems_dataset([0.1, 0.2, 0.15, 0.12, 0.18]))["C14"]
     assert below["holds"] is False  # the test the other way rejects
     assert _rows()["C14"]["holds"] is None
+
+
+def test_sequential_division_is_decided_against_the_bounds_the_pipeline_measures():
+    """Per-run shares of about 0.41: between the exact bounds (undecided), but above a measured
+    upper bound of 0.30 when it rests on 5,000 aged nodes (holds) and not when it rests on 20 (the
+    bound's sampling error enters the test); below a measured lower bound of 0.55 (does not hold);
+    a bound that could not be measured leaves the claim undecided and says why."""
+    stages = _stems_dataset([0.40, 0.42, 0.41, 0.43, 0.39])
+
+    def aged(share, nodes, why=""):
+        k = round(share * nodes) if nodes else 0
+        return {"share": 0.6, "ci_low": 0.59, "ci_high": 0.61, "T": 600, "Y": 400, "branch_m": 0.018, "width_m": 0.0014,  # C12
+                "stem_share": share, "stem_ci_low": share - 0.01, "stem_ci_high": share + 0.01, "stem_T": nodes,
+                "stem_youngest": k, "stars": nodes, "why": why}
+
+    def c14(lower, upper):
+        return _rows(stages=stages, t_nulls={"stages": lower, "stages_straight_pair": upper})["C14"]
+
+    held = c14(aged(0.2, 5000), aged(0.30, 5000))
+    assert held["holds"] is True and "upper 0.3 [0.29, 0.31] (5000 aged T nodes of 5000 stars)" in held["measured"]
+    assert c14(aged(0.2, 20), aged(0.30, 20))["holds"] is None
+    assert c14(aged(0.55, 5000), aged(0.7, 5000))["holds"] is False
+    lost = c14(aged(float("nan"), 0, "no run file on disk"), aged(0.5, 5000))
+    assert lost["holds"] is None and "the null could not be measured" in lost["measured"]
+    assert "not measurable (no run file on disk)" in lost["measured"]

@@ -5,8 +5,8 @@ import pytest
 
 from dlsm import _core
 from dlsm.analysis.measure.crack_network import crack_network
-from dlsm.analysis.study.pipeline_null import (OPENING_M, draw_star, pipeline_t_share, star_centres,
-                                             star_displacement, study_t_null)
+from dlsm.analysis.study.pipeline_null import (OPENING_M, draw_star, pipeline_t_share, star_ages, star_centres,
+                                             star_directions, star_displacement, study_t_null)
 
 D = 0.003
 
@@ -84,3 +84,41 @@ def test_the_null_of_a_study_is_measured_on_its_own_runs(data):
     ok = segments > 0
     assert out["branch_m"] == pytest.approx(np.mean(length[ok] / segments[ok]))
     assert out["patterns"] == 1 and out["stars"] >= 0
+
+
+def test_aged_stars_carry_their_bounds_construction(plate):
+    """C14's bounds: a straight-pair star's pair has one age and its stem another, a random star
+    three distinct ages; every star's directions, positions and so the T null are those of the
+    unaged drawing (the ages have a generator of their own); straight-pair stars are measured as
+    T far more often than random ones, and the aged stems counted are T nodes."""
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        a = star_ages(rng, "straight_pair")
+        assert a[0] == a[1] != a[2]
+        assert len(set(star_ages(rng, "random"))) == 3
+        d = star_directions(rng, "straight_pair")
+        assert abs((d[1] - d[0]) % 360.0 - 180.0) < 1e-9
+    x0, bonds, dom = plate
+    straight = pipeline_t_share(x0, bonds, dom, D, 0.02, patterns=6, seed=5, width_m=0.0014, kind="straight_pair")
+    random = pipeline_t_share(x0, bonds, dom, D, 0.02, patterns=6, seed=5, width_m=0.0014)
+    assert straight["share"] > 0.8 > random["share"]
+    for out in (straight, random):
+        assert 0 <= out["stem_youngest"] <= out["stem_T"] <= out["T"]
+    with pytest.raises(ValueError, match="star kind = 'fan' is invalid"):
+        pipeline_t_share(x0, bonds, dom, D, 0.02, patterns=1, kind="fan")
+
+
+def test_a_drawn_t_reads_its_stems_age(plate):
+    """One T drawn by hand (straight pair along x of one age, stem up the y axis of another): the
+    stem is measured youngest when its springs fail last, and not when they fail first."""
+    from dlsm.analysis.measure.sequential_division import sequential_division
+
+    x0, bonds, dom = plate
+    centre = np.array([0.06, 0.06])
+    pair = draw_star(x0, bonds, centre, (0.0, 180.0), 0.03)
+    stem = draw_star(x0, bonds, centre, (90.0,), 0.03) & ~pair
+    net = crack_network(x0, bonds, pair | stem, np.where(pair | stem, OPENING_M, 0.0), dom)
+    for stem_step, youngest in ((2000.0, 1.0), (500.0, 0.0)):
+        steps = np.where(pair, 1000.0, np.where(stem, stem_step, -1.0))
+        out = sequential_division(net, x0, bonds, steps)
+        assert out["seq_n_T"] == 1 and out["seq_stem_youngest_share"] == youngest
