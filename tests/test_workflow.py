@@ -227,9 +227,10 @@ def test_rerun_after_an_interruption_redoes_only_what_is_missing(ci_run):
     plan = dry.stdout + dry.stderr
     stats = dict(re.findall(r"^(\w+)\s+(\d+)$", plan.split("Job stats")[-1], flags=re.M))
     # downstream of the bar's dataset: the claims, the experiments figure (it draws C12's null as
-    # the claims measured it), the one section that reads every dataset (cost) and the report
+    # the claims measured it), the section that reads every dataset (cost), the one that reads the
+    # claims' rows (drying_process: C14's measured bounds) and the report
     assert stats == {"simulate": "1", "analyze_bar": "1", "fig09": "1", "claims": "1", "experiments_figure": "1",
-                     "report_section": "1", "report": "1", "all": "1", "total": "8"}, stats
+                     "report_section": "2", "report": "1", "all": "1", "total": "9"}, stats
     res = run_snakemake("--cores", "2", "--configfile", "config/ci.yaml", *overrides)
     assert res.returncode == 0, res.stderr[-3000:]
     assert all(p.exists() for p in lost)

@@ -159,10 +159,13 @@ def field_lines(variants: dict, datasets: dict, scenes: dict) -> list[str]:
                              rows))
 
 
-def claim_verdicts(datasets: dict, tables: dict, variants: dict, settings: dict | None = None) -> list[str]:
+def claim_verdicts(datasets: dict, tables: dict, variants: dict, settings: dict | None = None,
+                   c14_bounds: dict | None = None) -> list[str]:
     """C10 (stages, from each study's stages table) and C14 (sequential division) decided on each
     ingredient's study with the registered rules and the workflow config's claims ``settings``,
-    one line each."""
+    one line each; C14 against ``c14_bounds`` (claims.c14_sequential_division.bounds_from_row of
+    the claims table's C14: the bounds measured on the stages study's lattice; None or {}: the
+    exact bounds, which each line then names)."""
     import pandas as pd
 
     from dlsm.analysis.study.claims import CLAIMS, ClaimInputs, evaluate, verdict_text
@@ -173,7 +176,7 @@ def claim_verdicts(datasets: dict, tables: dict, variants: dict, settings: dict 
         if study not in datasets:
             continue
         table = pd.read_csv(tables[study]) if study in tables else None
-        rows = evaluate(ClaimInputs(stages=datasets[study], stages_table=table), settings,
+        rows = evaluate(ClaimInputs(stages=datasets[study], stages_table=table, t_nulls=c14_bounds or {}), settings,
                         claims=[by_id["C10"], by_id["C14"]])
         for r in rows:  # the claims table's wording: "no data" where nothing was decided
             verdict, measured = verdict_text(r), r["measured"]
@@ -181,16 +184,19 @@ def claim_verdicts(datasets: dict, tables: dict, variants: dict, settings: dict 
             lines.append(f"- {VARIANT_TEXT.get(label, label)} ({study}), {r['claim']}: {said}")
     if not lines:
         return []
+    bounds = (" C14's bounds are those the claims table measured on the stages study's lattice (its mean crack "
+              "segment and width) for every ingredient." if c14_bounds else "")
     return ["", "Claims C10 (three stages of cracking) and C14 (sequential division) decided on each "
-            "ingredient's runs with their registered rules:", ""] + lines
+            f"ingredient's runs with their registered rules.{bounds}", ""] + lines
 
 
 def drying_process_lines(block: dict, datasets: dict, scenes: dict | None = None, tables: dict | None = None,
-                         claim_settings: dict | None = None) -> list[str]:
+                         claim_settings: dict | None = None, c14_bounds: dict | None = None) -> list[str]:
     """Lines of Markdown: the table of variants and the goal's verdict. ``block``: the config's
     ``drying_process:`` (variants {label: study}, metrics, goal, and optionally thickness {label:
     thickness-series study}); ``datasets``: {study: Dataset}; ``scenes``: {study: scene};
-    ``claim_settings``: the workflow config's ``claims:`` (C9, C10 and C14 are decided with them)."""
+    ``claim_settings``: the workflow config's ``claims:`` (C9, C10 and C14 are decided with them);
+    ``c14_bounds``: C14's measured bounds (claim_verdicts)."""
     metrics = list(block["metrics"])
     rows, shares = [], {}  # label -> the runs' avalanche shares
     for label, study in block["variants"].items():
@@ -213,7 +219,7 @@ def drying_process_lines(block: dict, datasets: dict, scenes: dict | None = None
              "with the full model.", ""]
     lines += markdown_table(["ingredients", "study", "n"] + [f"`{m}`" for m in metrics], rows)
     lines += field_lines(block["variants"], datasets, scenes or {})
-    lines += claim_verdicts(datasets, tables or {}, block["variants"], claim_settings)
+    lines += claim_verdicts(datasets, tables or {}, block["variants"], claim_settings, c14_bounds)
     lines += thickness_lines(block.get("thickness") or {}, datasets, scenes or {}, claim_settings)
     lines += unrun_series_lines(block["variants"], block.get("thickness") or {}, datasets)
     full = next((k for k in ("both_softening", "both") if k in shares), None)

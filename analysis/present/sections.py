@@ -143,7 +143,7 @@ def quasi_static(inputs: SectionInputs) -> list[str]:
 
 
 @generic_section("drying_process", "Drying as a process: which ingredient breaks the avalanche",
-                 reads=("stage_tables",), schema={
+                 reads=("stage_tables", "claims_rows"), schema={
     "type": "object", "additionalProperties": False, "required": ["variants", "metrics", "goal"],
     "description": "each ingredient's study (labels paper, paper_r0, field, distribution, both, "
                    "both_softening), the metrics it tabulates and the goal for the full model's avalanche share, "
@@ -156,8 +156,13 @@ def drying_process(inputs: SectionInputs) -> list[str]:
     """The avalanche share and crack counts of each ingredient (drying_process_section)."""
     from dlsm.analysis.present.drying_process_section import drying_process_lines
 
+    from dlsm.analysis.study.claims.c14_sequential_division import bounds_from_row
+
     tables = {p.stem: p for p in _files(inputs, ".csv")}  # results/stages/<study>.csv
-    return drying_process_lines(inputs.block, inputs.datasets, inputs.scenes, tables, inputs.claims)
+    rows = [r for p in _files(inputs, ".json") for r in json.loads(p.read_text())]  # results/claims.json
+    c14 = next((r for r in rows if r.get("claim") == "C14"), None)
+    return drying_process_lines(inputs.block, inputs.datasets, inputs.scenes, tables, inputs.claims,
+                                bounds_from_row(c14))
 
 
 @generic_section("cost", "Cost against the number of particles", studies="all", block="speed_error")

@@ -105,6 +105,7 @@ SECTION_PRODUCTS = {
     "air_entry_records": lambda: air_entry_files(),
     "calibration": lambda: [f"{RESULTS}/calibration.yaml"],
     "stage_tables": lambda: [f"{RESULTS}/stages/{s}.csv" for s in stage_studies()],
+    "claims_rows": lambda: [f"{RESULTS}/claims.json"],  # the claims rule's rows (C14's measured bounds)
 }
 
 

@@ -76,9 +76,25 @@ def decide(rows, inp) -> dict:
                         "hold when rejected)",
                    effect="mean per-run share of stems that are the youngest branch",
                    estimate=test["mean"], ci=(test["ci_low"], test["ci_high"]),
-                   p=deciding_p(holds, test["p"], test["p_less"]), stem_low=lo["share"], stem_high=hi["share"])
+                   p=deciding_p(holds, test["p"], test["p_less"]),
+                   **{f"stem_{side}{k}": b[key] for side, b in (("low", lo), ("high", hi))
+                      for k, key in (("", "share"), ("_ci_low", "ci_low"), ("_ci_high", "ci_high"), ("_nodes", "nodes"),
+                                                        ("_stars", "stars"))})
+    row["stem_bounds_measured"] = bool(lo["measured"] and hi["measured"])
     row["undecided"] = holds is None
     return row
+
+
+def bounds_from_row(row: dict | None) -> dict:
+    """The bounds a C14 row was decided against, as ClaimInputs.t_nulls entries, so that another
+    table (the drying-process section's per-ingredient C14) decides against the same measured
+    bounds; {} (the exact bounds) for a row without measured ones."""
+    if not row or not row.get("stem_bounds_measured"):
+        return {}
+    return {key: {"stem_share": row[f"stem_{side}"], "stem_ci_low": row[f"stem_{side}_ci_low"],
+                  "stem_ci_high": row[f"stem_{side}_ci_high"], "stem_T": int(row[f"stem_{side}_nodes"]),
+                  "stars": int(row[f"stem_{side}_stars"]), "why": ""}
+            for key, side in (("stages", "low"), ("stages_straight_pair", "high"))}
 
 
 CLAIM = Claim("C14", "experiments", "claim", {"t_null_patterns": T_NULL_PATTERNS}, statement, decide,

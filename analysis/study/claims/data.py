@@ -106,7 +106,7 @@ def stem_null(measured: dict | None, fallback: float) -> dict:
     measurement (None: crafted data), ``fallback`` as an exact value."""
     if measured is None:
         return {"share": float(fallback), "ci_low": float(fallback), "ci_high": float(fallback), "nodes": 0,
-                "measured": False}
+                "stars": 0, "measured": False}
     if "stem_share" not in measured:
         return {"share": np.nan, "ci_low": np.nan, "ci_high": np.nan, "nodes": 0, "stars": 0,
                 "why": "the stars carry no ages", "measured": True}

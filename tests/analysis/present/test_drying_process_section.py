@@ -86,6 +86,30 @@ def test_c10_and_c14_are_decided_per_ingredient():
     assert "field and distribution (b), C14: undecided." in strict
 
 
+def test_c14_per_ingredient_uses_the_claims_tables_measured_bounds(tmp_path):
+    """The section reads the claims rule's rows (results/claims.json) and decides each
+    ingredient's C14 against the bounds its C14 row was measured with: shares of about 0.41 are
+    undecided between the exact 1/3 and 1/2, and hold above a measured upper bound of 0.30."""
+    import json
+
+    from dlsm.analysis.present.sections import SectionInputs, drying_process
+
+    ds = study([0.01, 0.02, 0.015])
+    for k, v in (("seq_stem_youngest_share", [0.40, 0.42, 0.41]), ("seq_n_T", [10] * 3),
+                 ("seq_T_share_early", [0.6] * 3), ("seq_T_share_late", [0.7] * 3)):
+        ds[k] = (ds["avalanche_share"].dims, np.asarray(v, float).reshape(ds["avalanche_share"].shape))
+    block = {"variants": {"paper": "p"}, "metrics": ["avalanche_share"], "goal": 0.2}
+    bounds = {f"stem_{side}{k}": v for side, share in (("low", 0.2), ("high", 0.3)) for k, v in (
+        ("", share), ("_ci_low", share - 0.01), ("_ci_high", share + 0.01), ("_nodes", 5000), ("_stars", 4000))}
+    rows = tmp_path / "claims.json"
+    rows.write_text(json.dumps([{"claim": "C14", "stem_bounds_measured": True, **bounds}]))
+    exact = "\n".join(drying_process(SectionInputs(block=block, datasets={"p": ds})))
+    measured = "\n".join(drying_process(SectionInputs(block=block, datasets={"p": ds}, files=(str(rows),))))
+    assert "(p), C14: undecided." in exact and "upper 0.5 (exact branches)" in exact
+    assert "(p), C14: holds." in measured and "upper 0.3 [0.29, 0.31] (5000 aged T nodes of 4000 stars)" in measured
+    assert "C14's bounds are those the claims table measured" in measured
+
+
 def test_fourier_numbers_diffusion_length_base_and_the_3d_goal_are_stated():
     """Fo = D T / h^2 per point of a table study (thickness and duration along case), the 2D
     variants' diffusion length sqrt(D T), the base springs, and the 3D series against the goal."""

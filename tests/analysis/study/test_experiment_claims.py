@@ -5,7 +5,7 @@ import pandas as pd
 import pytest
 import xarray as xr
 
-from dlsm.analysis.study.claims import CSV_COLUMNS, evaluate_claims
+from dlsm.analysis.study.claims import CLAIMS, CSV_COLUMNS, ClaimInputs, evaluate, evaluate_claims
 from dlsm.analysis.measure.crack_history import TABLE_COLUMNS
 from dlsm.analysis.measure.junction_null import random_branch_t_share
 from dlsm.errors import SceneError
@@ -201,3 +201,22 @@ def test_sequential_division_is_decided_against_the_bounds_the_pipeline_measures
     lost = c14(aged(float("nan"), 0, "no run file on disk"), aged(0.5, 5000))
     assert lost["holds"] is None and "the null could not be measured" in lost["measured"]
     assert "not measurable (no run file on disk)" in lost["measured"]
+
+
+def test_c14s_measured_bounds_travel_with_its_row():
+    """The drying-process section decides C14 per ingredient against the bounds of the claims
+    table's row (bounds_from_row): the same bounds give the same verdict and text; a row decided
+    against the exact bounds passes none on."""
+    from dlsm.analysis.study.claims.c14_sequential_division import bounds_from_row
+
+    stages = _stems_dataset([0.40, 0.42, 0.41, 0.43, 0.39])
+    measured = {key: {"share": 0.6, "ci_low": 0.59, "ci_high": 0.61, "T": 600, "Y": 400, "branch_m": 0.018,
+                      "width_m": 0.0014, "stem_share": share, "stem_ci_low": share - 0.01,
+                      "stem_ci_high": share + 0.01, "stem_T": 5000, "stem_youngest": round(share * 5000),
+                      "stars": 4000, "why": ""}
+                for key, share in (("stages", 0.2), ("stages_straight_pair", 0.3))}
+    first = _rows(stages=stages, t_nulls=measured)["C14"]
+    c14 = [c for c in CLAIMS if c.id == "C14"]
+    again = evaluate(ClaimInputs(stages=stages, t_nulls=bounds_from_row(first)), None, claims=c14)[0]
+    assert first["holds"] is again["holds"] is True and first["measured"] == again["measured"]
+    assert bounds_from_row(_rows(stages=stages)["C14"]) == {} and bounds_from_row(None) == {}
