@@ -46,6 +46,24 @@ def _bound_text(null: dict) -> str:
             f"{null['stars']} stars)")
 
 
+def _unmeasurable(bound: dict, why: str) -> dict:
+    return {**bound, "share": np.nan, "ci_low": np.nan, "ci_high": np.nan, "nodes": 0, "measured": True,
+            "why": why}
+
+
+def _usable(lo: dict, hi: dict) -> tuple[dict, dict]:
+    """The two bounds as the rule may use them: both exact (data without run files) or both
+    measured; one measured beside an exact one, or an upper bound not above the lower, leaves
+    both unmeasurable (the claim undecided) rather than mixing kinds or testing a reversed band."""
+    if lo["measured"] != hi["measured"]:
+        why = "only one of the two bounds was measured"
+        return _unmeasurable(lo, why), _unmeasurable(hi, why)
+    if np.isfinite(lo["share"]) and np.isfinite(hi["share"]) and hi["share"] <= lo["share"]:
+        why = f"the measured upper bound {g(hi['share'])} is not above the lower {g(lo['share'])}"
+        return _unmeasurable(lo, why), _unmeasurable(hi, why)
+    return lo, hi
+
+
 def decide(rows, inp) -> dict:
     stages = inp.stages
     if stages is None:
@@ -53,8 +71,8 @@ def decide(rows, inp) -> dict:
     ok = ran(stages)
     shares = flat(stages, "seq_stem_youngest_share")[ok]
     nulls = inp.t_nulls or {}
-    lo = stem_null(nulls.get("stages"), NO_ORDER[0])
-    hi = stem_null(nulls.get("stages_straight_pair"), NO_ORDER[1])
+    lo, hi = _usable(stem_null(nulls.get("stages"), NO_ORDER[0]),
+                     stem_null(nulls.get("stages_straight_pair"), NO_ORDER[1]))
     above, below = share_test(shares, hi), share_test(shares, lo)
     test = {**above, "p_less": below["p_less"]}
     if test["n"] == 0:
@@ -88,9 +106,14 @@ def decide(rows, inp) -> dict:
 def bounds_from_row(row: dict | None) -> dict:
     """The bounds a C14 row was decided against, as ClaimInputs.t_nulls entries, so that another
     table (the drying-process section's per-ingredient C14) decides against the same measured
-    bounds; {} (the exact bounds) for a row without measured ones."""
-    if not row or not row.get("stem_bounds_measured"):
+    bounds; {} (the exact bounds) without a row (no claims table: crafted data), and bounds that
+    cannot be measured (the claim undecided) for a row without measured ones."""
+    if not row:
         return {}
+    if not row.get("stem_bounds_measured"):
+        lost = {"stem_share": np.nan, "stem_ci_low": np.nan, "stem_ci_high": np.nan, "stem_T": 0, "stars": 0,
+                "why": "the claims table's C14 has no measured bounds"}
+        return {"stages": dict(lost), "stages_straight_pair": dict(lost)}
     return {key: {"stem_share": row[f"stem_{side}"], "stem_ci_low": row[f"stem_{side}_ci_low"],
                   "stem_ci_high": row[f"stem_{side}_ci_high"], "stem_T": int(row[f"stem_{side}_nodes"]),
                   "stars": int(row[f"stem_{side}_stars"]), "why": ""}

@@ -219,4 +219,25 @@ def test_c14s_measured_bounds_travel_with_its_row():
     c14 = [c for c in CLAIMS if c.id == "C14"]
     again = evaluate(ClaimInputs(stages=stages, t_nulls=bounds_from_row(first)), None, claims=c14)[0]
     assert first["holds"] is again["holds"] is True and first["measured"] == again["measured"]
-    assert bounds_from_row(_rows(stages=stages)["C14"]) == {} and bounds_from_row(None) == {}
+    assert bounds_from_row(None) == {}  # no claims table (crafted data): the exact bounds
+    # a claims table whose C14 was not measured: the section's C14 is undecided, not exact
+    unmeasured = evaluate(ClaimInputs(stages=stages, t_nulls=bounds_from_row(_rows(stages=stages)["C14"])), None,
+                          claims=c14)[0]
+    assert unmeasured["holds"] is None and "no measured bounds" in unmeasured["measured"]
+
+
+def test_c14_never_mixes_a_measured_bound_with_an_exact_one_nor_tests_a_reversed_band():
+    """Shares of about 0.15, below the exact 1/3 (does not hold there): with only the lower bound
+    measured, or with a measured upper bound below the lower one, C14 is undecided and says why."""
+    stages = _stems_dataset([0.1, 0.2, 0.15, 0.12, 0.18])
+
+    def aged(share):
+        return {"share": 0.6, "ci_low": 0.59, "ci_high": 0.61, "T": 600, "Y": 400, "branch_m": 0.018,
+                "width_m": 0.0014, "stem_share": share, "stem_ci_low": share - 0.01, "stem_ci_high": share + 0.01,
+                "stem_T": 5000, "stem_youngest": round(share * 5000), "stars": 4000, "why": ""}
+
+    assert _rows(stages=stages)["C14"]["holds"] is False
+    one = _rows(stages=stages, t_nulls={"stages": aged(0.3)})["C14"]
+    assert one["holds"] is None and "only one of the two bounds was measured" in one["measured"]
+    reversed_ = _rows(stages=stages, t_nulls={"stages": aged(0.5), "stages_straight_pair": aged(0.3)})["C14"]
+    assert reversed_["holds"] is None and "is not above the lower" in reversed_["measured"]

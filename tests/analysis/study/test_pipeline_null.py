@@ -54,11 +54,15 @@ def test_the_nulls_construction_is_pinned_with_the_rules_registration(plate):
     """A consistency check, not a truth: C5's and C12's thresholds come from this construction
     (pitch, offsets, seed, opening), which their registered statements do not spell out, so a
     change to it changes these counts and must come with the claims registered anew (their
-    `registered` date and `rule_sha`, docs/claims.md)."""
+    `registered` date and `rule_sha`, docs/claims.md): C5, C12 and, for the aged stars, C14."""
     x0, bonds, dom = plate
     for width in (None, 0.0014):
         a = pipeline_t_share(x0, bonds, dom, D, 0.02, patterns=6, seed=5, width_m=width)
         assert (a["stars"], a["T"], a["Y"]) == (12, 7, 2)
+    # C14's bounds (registered with it): aged T nodes and their stems found youngest, both kinds
+    for kind, counts in (("random", (7, 3)), ("straight_pair", (11, 6))):
+        a = pipeline_t_share(x0, bonds, dom, D, 0.02, patterns=6, seed=5, width_m=0.0014, kind=kind)
+        assert (a["stem_T"], a["stem_youngest"]) == counts, kind
 
 
 def test_a_star_opened_by_a_width_is_drawn_that_wide(plate):
