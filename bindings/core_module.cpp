@@ -205,6 +205,16 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("updates", &MoistureParameters::updates)
       .def_readwrite("crack_faces", &MoistureParameters::crack_faces);
 
+  py::class_<RetentionCurve>(m, "RetentionCurve")
+      .def(py::init<>())
+      .def_readwrite("residual_water", &RetentionCurve::residual_water)
+      .def_readwrite("saturated_water", &RetentionCurve::saturated_water)
+      .def_readwrite("n", &RetentionCurve::n)
+      .def_readwrite("median_strain", &RetentionCurve::median_strain)
+      .def("validate", &RetentionCurve::validate)
+      .def("effective_saturation", &RetentionCurve::effective_saturation, py::arg("w"))
+      .def("suction_strain", &RetentionCurve::suction_strain, py::arg("w"));
+
   py::class_<Model>(m, "Model")
       .def(py::init([](const Lattice& L, const ModelParameters& p, const Restraints& r,
                        py::array_t<std::int32_t> weak) {
@@ -289,6 +299,9 @@ PYBIND11_MODULE(_core, m) {
            py::arg("params"), py::arg("volume"), py::arg("exposed_area"))
       .def("set_air_entry", [](Model& M, py::array_t<double> s) { M.set_air_entry(to_vector<double>(s)); },
            py::arg("strain"))
+      .def("set_suction_curve", &Model::set_suction_curve, py::arg("curve"))
+      .def("particle_suction", [](const Model& M) {
+        const auto& e = M.particle_suction(); return py::array_t<double>(e.size(), e.data()); })
       .def_property_readonly("has_moisture", &Model::has_moisture)
       .def("water_content", [](const Model& M) {
         const auto w = M.water_content(); return py::array_t<double>(w.size(), w.data()); })

@@ -166,6 +166,18 @@ studies:
       - {geometry.thickness: 0.008, drying.field.duration: 252000.0}
       - {geometry.thickness: 0.012, drying.field.duration: 378000.0}
       - {geometry.thickness: 0.016, drying.field.duration: 504000.0}
+  thickness_full:             # the full model: field, distribution, the softening law and the suction of
+    scene: config/scenes/plate_3d.yaml   # the retention curve (heterogeneity.suction, docs/model.md)
+    seeds: 4
+    set: {geometry.length: 0.1, geometry.width: 0.1, geometry.spacing: 0.002, heterogeneity.air_entry: van_genuchten, heterogeneity.correlation_length: 0.01,
+          heterogeneity.suction: retention_curve,
+          drying.field.diffusivity: 9.0e-8, drying.field.evaporation_rate: 2.3e-8, drying.field.crack_faces: true,
+          material.failure_law: softening, material.fracture_energy: 1.0}
+    table:
+      - {geometry.thickness: 0.004, drying.field.duration: 126000.0}
+      - {geometry.thickness: 0.008, drying.field.duration: 252000.0}
+      - {geometry.thickness: 0.012, drying.field.duration: 378000.0}
+      - {geometry.thickness: 0.016, drying.field.duration: 504000.0}
   thickness_r0:
     scene: config/scenes/plate_3d.yaml
     seeds: 1
@@ -209,6 +221,22 @@ studies:
     scene: config/scenes/plate_2d.yaml
     seeds: 6
     set: {geometry.spacing: 0.003, output.samples: 60, output.frames: 61, heterogeneity.air_entry: van_genuchten, heterogeneity.correlation_length: 0.01, drying.field.diffusivity: 9.0e-8,
+          drying.field.evaporation_rate: 2.3e-8, drying.field.duration: 126000.0, drying.field.crack_faces: true,
+          material.failure_law: softening, material.fracture_energy: 1.0}
+  # The retention curve's suction (heterogeneity.suction: retention_curve): the air-entry test reads the
+  # van Genuchten curve's suction at each particle's water content, the curve the distribution is drawn
+  # from (n = 1.37, w_r from the calibrated air entry); alone with the distribution (uniform drying),
+  # and in the full model with the field and the softening law.
+  process_suction:
+    scene: config/scenes/plate_2d.yaml
+    seeds: 6
+    set: {geometry.spacing: 0.003, output.samples: 60, output.frames: 61, heterogeneity.air_entry: van_genuchten, heterogeneity.correlation_length: 0.01,
+          heterogeneity.suction: retention_curve}
+  process_full:
+    scene: config/scenes/plate_2d.yaml
+    seeds: 6
+    set: {geometry.spacing: 0.003, output.samples: 60, output.frames: 61, heterogeneity.air_entry: van_genuchten, heterogeneity.correlation_length: 0.01,
+          heterogeneity.suction: retention_curve, drying.field.diffusivity: 9.0e-8,
           drying.field.evaporation_rate: 2.3e-8, drying.field.duration: 126000.0, drying.field.crack_faces: true,
           material.failure_law: softening, material.fracture_energy: 1.0}
 
@@ -415,11 +443,11 @@ replication:
 drying_process:
   variants: {paper: process_paper, paper_r0: process_r0, field: process_field,
              distribution: process_distribution, distribution_white: process_distribution_white,
-             both: process_both, both_softening: process_both_soft}
+             both: process_both, both_softening: process_both_soft, suction: process_suction, full: process_full}
   metrics: [avalanche_share, avalanche_share_window, seq_stem_youngest_share, seq_T_share_early, seq_T_share_late,
             net_n_segments, net_n_cells, net_cif]
   thickness: {paper: thickness, field: thickness_field, distribution: thickness_distribution,
-              both: thickness_process, both_softening: thickness_both_soft}
+              both: thickness_process, both_softening: thickness_both_soft, full: thickness_full}
   goal: 0.2
 
 # The quasi-static check: crack statistics of `study` (swept in damping at the slowest drying)

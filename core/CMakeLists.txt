@@ -13,6 +13,7 @@ function(dlsm_core_library name native)
     src/strain_inverse.cpp
     src/moisture.cpp
     src/moisture_step.cpp
+    src/retention_curve.cpp
     src/restraint.cpp
     src/gather_plan.cpp
     src/parameters.cpp

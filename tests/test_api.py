@@ -123,6 +123,10 @@ def test_bench_json_has_the_figures():
     # the same plate (one bond count): the field's share is the ratio of the two throughputs less 1
     assert out["field_over_mechanics"] == pytest.approx(
         out["bond_updates_per_s_dlsm_2d_draw"] / out["bond_updates_per_s_dlsm_2d_field"] - 1.0, rel=1e-9)
+    # and the retention curve's suction on top of the field, on the same plate
+    assert out["bond_updates_per_s_dlsm_2d_suction"] > 0
+    assert out["suction_over_field"] == pytest.approx(
+        out["bond_updates_per_s_dlsm_2d_field"] / out["bond_updates_per_s_dlsm_2d_suction"] - 1.0, rel=1e-9)
 
 
 def test_analysis_bench_reports_its_figures():

@@ -28,6 +28,19 @@ def test_same_bits_for_one_and_two_threads():
         assert np.array_equal(a[name].values, b[name].values), name
 
 
+def test_same_bits_for_one_and_two_threads_with_the_drying_process():
+    """The moisture field, the air entry drawn from the retention curve and the curve's suction
+    (the full model's drying; docs/model.md) on the scatter sweep: the same bits on 1 and 2 threads."""
+    s = cracking_scene()
+    s["heterogeneity"].update(air_entry="van_genuchten", suction="retention_curve", residual_water=0.1)
+    s["drying"]["field"] = {"diffusivity": 9e-8, "evaporation_rate": 2.3e-8, "duration": 1.0e5,
+                            "crack_faces": True, "updates": 20}
+    a, b = (dlsm.run_scene(s, threads=t) for t in (1, 2))
+    assert "+suction_curve" in a.attrs["laws"] and a.n_broken.values[-1] > 0
+    for name in ("displacement", "event_step", "event_bond", "event_kind", "elastic_energy", "bond_broken"):
+        assert np.array_equal(a[name].values, b[name].values), name
+
+
 def test_same_bits_between_runs():
     a, b = run(2), run(2)
     assert np.array_equal(a.displacement.values, b.displacement.values)

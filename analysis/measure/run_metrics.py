@@ -32,7 +32,8 @@ RUN_METRIC_UNITS: dict[str, tuple[str, str]] = {
     "avalanche_share_window": ("1", "largest share of the spring failures within 1 % of the drying (w0 - w_final)"),
     "n_spring_failures": ("1", "spring failure events of the run"),
     "seq_n_T": ("1", "T junctions whose three branches have an age (sequential division)"),
-    "seq_stem_youngest_share": ("1", "share of those T junctions whose stem is the youngest branch (null 1/3)"),
+    "seq_stem_youngest_share": ("1", "share of those T junctions whose stem is the youngest branch (C14: nulls "
+                                "measured through the pipeline, docs/claims.md)"),
     "seq_T_share_early": ("1", "T share of the degree-3 junctions older than the run's median junction"),
     "seq_T_share_late": ("1", "T share of the degree-3 junctions younger than the run's median junction"),
 }

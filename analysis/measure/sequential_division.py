@@ -44,8 +44,9 @@ def branch_ages(node_xy, dirs, mid_xy, fail_step, r_in: float, r_out: float) -> 
 def sequential_division(net, x0, bonds, spring_fail_step) -> dict:
     """Per-run metrics of the crack network ``net`` (crack_network.CrackNetwork): ``seq_n_T``
     (T junctions with three aged branches), ``seq_stem_youngest_share`` (share of them whose stem
-    is the youngest branch; null 1/3), ``seq_T_share_early`` and ``seq_T_share_late`` (T share of
-    the aged degree-3 junctions older and younger than the run's median junction age)."""
+    is the youngest branch; 1/3 for exchangeable ages), ``seq_T_share_early`` and
+    ``seq_T_share_late`` (T share of the aged degree-3 junctions older and younger than the run's
+    median junction age)."""
     s = net.settings
     failed = spring_fail_step >= 0
     xy = np.asarray(x0, np.float64)[:, :2]

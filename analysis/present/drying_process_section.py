@@ -1,5 +1,6 @@
 """The report's section on drying as a process: for each ingredient (paper mode, the moisture
-field alone, the air-entry distribution alone, both, both with the softening law) the avalanche
+field alone, the air-entry distribution alone, both, both with the softening law, the retention
+curve's suction with the distribution, and the full model) the avalanche
 share and the crack counts, mean with bootstrap interval and n, against the goal the config fixes."""
 from __future__ import annotations
 
@@ -19,6 +20,8 @@ VARIANT_TEXT = {
     "distribution_white": "air-entry distribution alone, white noise at the bond scale (the control of its correlation)",
     "both": "field and distribution",
     "both_softening": "field, distribution and the softening law",
+    "suction": "retention curve: suction and air entry from one curve (uniform drying)",
+    "full": "full model: field, retention curve (suction and distribution) and the softening law",
 }
 
 
@@ -222,10 +225,10 @@ def drying_process_lines(block: dict, datasets: dict, scenes: dict | None = None
     lines += claim_verdicts(datasets, tables or {}, block["variants"], claim_settings, c14_bounds)
     lines += thickness_lines(block.get("thickness") or {}, datasets, scenes or {}, claim_settings)
     lines += unrun_series_lines(block["variants"], block.get("thickness") or {}, datasets)
-    full = next((k for k in ("both_softening", "both") if k in shares), None)
+    full = next((k for k in ("full", "both_softening", "both") if k in shares), None)
     if full is not None:
         lines += ["", f"The full model ({VARIANT_TEXT[full]}) {_goal_text(shares[full], goal)}."]
-        for label in ("field", "distribution", "distribution_white"):
+        for label in ("field", "distribution", "distribution_white", "suction", "both", "both_softening"):
             if label in shares and "paper" in shares:
                 mean, paper = float(np.nanmean(shares[label])), float(np.nanmean(shares["paper"]))
                 lines.append(f"- {VARIANT_TEXT[label]}: {mean:.3g} against paper mode's {paper:.3g} ({mean - paper:+.3g}).")

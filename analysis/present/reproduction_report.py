@@ -61,9 +61,10 @@ DIFFERENCES = [
     "The bar's packing is jittered by 0.05 d only: with 0.1 d or more, the disorder of the packing alone "
     "stretches some bonds past air entry before the end of drying, so r = 0 would crack. The plates reach "
     "air entry at r = 0 whatever their jitter (section 'Air-entry margin of each crack scene (C2)').",
-    "Drying as a process (section 'Drying as a process', beyond the paper): the water bond's suction "
-    "stays eq 9a (k_n eps_s l0, from each particle's own eps_s) rather than the retention curve's suction; "
-    "the van Genuchten curve sets only the spread of the air-entry values. The diffusivity D = 9e-8 m^2/s "
+    "Drying as a process (section 'Drying as a process', beyond the paper): the water bond's force "
+    "stays eq 9a (k_n eps_s l0, from each particle's own eps_s); the van Genuchten curve sets the spread "
+    "of the air-entry values and, in the retention-curve and full-model rows, the suction that air entry "
+    "reads (w_r from the calibrated air entry, not measured for this silt). The diffusivity D = 9e-8 m^2/s "
     "rests on an assumed permeability of 0.06 cm/day, a hundredth of the silt class mean of Carsel and "
     "Parrish (1988), and the evaporation rate is assumed; a crack does not cut the diffusion, and the base's "
     "shear springs do not grow with the thickness.",

@@ -18,6 +18,7 @@ import yaml
 from . import scene_schema as schema
 from .errors import SceneError, bad
 from .scene_schema import OPTIONAL, REQUIRED, Key, Section
+from .suction_curve import residual_water
 
 
 class _ReadOnly(dict):
@@ -260,6 +261,15 @@ def _cross_rules(s: dict, has_drying: bool) -> None:
             if not dry["w_final"] < dry["w0"]:
                 raise bad("drying.w_final", dry["w_final"], f"[0, {dry['w0']:g}) with drying.field (w0 - w_final "
                           "scales the shrinkage of each particle's water content)")
+    if s["heterogeneity"]["suction"] == "retention_curve":
+        if not has_drying:
+            raise bad("heterogeneity.suction", "retention_curve", "shrinkage without a drying section (the "
+                      "curve is the suction of drying water bonds)")
+        dry = s["drying"]
+        if not dry["w_final"] < dry["w0"]:
+            raise bad("drying.w_final", dry["w_final"], f"[0, {dry['w0']:g}) with heterogeneity.suction = "
+                      "retention_curve (the curve is saturated at w0 and drains over the drying)")
+        residual_water(s)  # refuses a w_r outside [0, w_final), naming the key
     pk = s["packing"]
     if pk["kind"] == "irregular":
         if model != "2d":

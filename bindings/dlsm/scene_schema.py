@@ -155,8 +155,16 @@ SCENE = Section("a scene", {
                          "median sigma_s*; random_ratio and kappa unused; dlsm.air_entry)",
                          default="two_valued", choices=("two_valued", "van_genuchten")),
         "van_genuchten_n": Key("number", "shape n of the retention curve S_e = (1 + (alpha psi)^n)^-(1 - 1/n) "
-                               "(air_entry van_genuchten); 1.37: Carsel and Parrish (1988), silt", default=1.37,
-                               lo=1, hi=10),
+                               "(air_entry van_genuchten, suction retention_curve); 1.37: Carsel and Parrish "
+                               "(1988), silt", default=1.37, lo=1, hi=10),
+        "suction": Key("choice", "the suction strain the air-entry test (eqs 10-12) reads: shrinkage (the paper: "
+                       "eps_s, eq 9a's suction) or retention_curve (the van Genuchten curve's suction at each "
+                       "particle's own water content, median sigma_s* / E; the force stays eq 9a; "
+                       "dlsm.suction_curve)", default="shrinkage", choices=("shrinkage", "retention_curve")),
+        "residual_water": Key("number_or_choice", "w_r of the retention curve, S_e = (w - w_r) / (w0 - w_r) "
+                              "(suction retention_curve): a water content below drying.w_final, or air_entry: "
+                              "the curve's median pore drains at the calibrated bulk air entry, w_r = 2 w_ae - w0",
+                              default="air_entry", lo=0, hi=10, lo_open=False, choices=("air_entry",)),
         "seed": Key("integer", "seed of the weak-bond choice (default: 2 x scene seed + 1)",
                     default=OPTIONAL, lo=0, hi=SEED, lo_open=False),
     }),
@@ -221,6 +229,8 @@ CROSS_RULES = (
     "material.nu is at most 1/3 for plane_stress and at most 1/4 otherwise (k_s >= 0)",
     "with a drying section: material.air_entry_stress is required and drying.w_final <= drying.w0",
     "drying.field needs drying.w_final < drying.w0",
+    "heterogeneity.suction = retention_curve needs a drying section, drying.w_final < drying.w0 and "
+    "heterogeneity.residual_water in [0, drying.w_final)",
     "material.failure_law = softening needs material.tensile_strength and material.fracture_energy "
     "(and geometry.spacing below the snap-back limit the error names); fracture_energy is refused with brittle",
     "restraint.base.notch_spacing and notch_width are required when restraint.base.region is notches",

@@ -14,6 +14,7 @@ from .spring_calibration import SAMPLE_SIZE_D as PATCH_SIZE_D, calibrated_spring
 from .scene import load_scene
 from .air_entry import air_entry_strains
 from .drying_field import set_field
+from .suction_curve import retention_curve
 from .weak_bonds import choose_weak_bonds
 
 FORMULATION = {
@@ -340,6 +341,8 @@ def build(scene_source, threads: int | None = None) -> Simulation:
             model.set_air_entry(air_entry_strains(scene, lat, 2 * int(seed) + 1))
         if scene["drying"].get("field") is not None:
             set_field(scene, lat, model)
+        if scene["heterogeneity"]["suction"] == "retention_curve":
+            model.set_suction_curve(retention_curve(scene))
     if threads or sol.get("threads"):
         model.set_threads(int(threads or sol["threads"]))
     return Simulation(scene, lat, model, alpha, period, p.k_n, p.k_s, weak)

@@ -28,6 +28,7 @@ struct View {
   // Drying as a process (Model::set_moisture, set_air_entry); nullptr in the paper's model:
   const double* particle_eps_s;  ///< each particle's eps_s; a bond's is the mean of its ends'
   const double* air_entry_of;    ///< each bond's own air-entry strain (replaces air_entry, kappa)
+  const double* particle_suction;  ///< each particle's suction strain from a retention curve
   // Softening law only (FailureLaw::softening; never read by the brittle kernels):
   double* u_max;  ///< largest elongation of each bond so far [m]; the stepping sweep raises it
   double soft_start, soft_end;  ///< u* / l0 and u_f / l0 (kept where `fail` is zeroed)
@@ -61,6 +62,14 @@ inline T with_suction(const T& F, double kne, const T& L, const B& on) {
 template <int D>
 inline double bond_shrinkage(const View<D>& w, int o, int q, double eps_s) {
   return w.particle_eps_s ? 0.5 * (w.particle_eps_s[o] + w.particle_eps_s[q]) : eps_s;
+}
+
+/// The suction strain that the air-entry test (eqs 10-12) reads for the bond from o to q: with a
+/// retention curve (Model::set_suction_curve) the mean of its ends', else its shrinkage strain
+/// e (the paper: eq 9a's suction is k_n e l0).
+template <int D>
+inline double bond_suction(const View<D>& w, int o, int q, double e) {
+  return w.particle_suction ? 0.5 * (w.particle_suction[o] + w.particle_suction[q]) : e;
 }
 
 /// Air entry (eqs 10-12): the water bond's effective elongation u_n + eps_s l0 reaches
@@ -198,10 +207,11 @@ inline void shear_direction(const View<D>& w, const double* x0o, const double* e
 }
 
 /// Shear part (adds to fb; us from shear_direction) and failure checks: air entry
-/// u_n + eps_s l0 >= u_w* (eqs 10-12), spring failure u_n >= u* (eq 13; softening law: u_n >= u_f,
-/// and the bond's largest elongation u_max is raised, read by no other bond of the sweep).
+/// u_n + s l0 >= u_w* (eqs 10-12; s the bond's suction strain, bond_suction), spring failure
+/// u_n >= u* (eq 13; softening law: u_n >= u_f, and the bond's largest elongation u_max is
+/// raised, read by no other bond of the sweep).
 template <int D, bool Shear, bool Water, bool Check, bool Soft = false>
-inline void shear_law_at(const View<D>& w, const double* us, int b, double eps_s, double un,
+inline void shear_law_at(const View<D>& w, const double* us, int b, double suction, double un,
                          double* fb, Pending* pend) {
   const double L = w.l0[b];
   const std::uint8_t s = w.state[b];
@@ -215,7 +225,7 @@ inline void shear_law_at(const View<D>& w, const double* us, int b, double eps_s
   if constexpr (Check) {
     // A bond's own air-entry strain, where drawn, enters as a one-valued threshold (x 1.0 exact).
     if (Water && (s & kWaterIntact) &&
-        air_enters(un, L, eps_s, w.air_entry_of ? w.air_entry_of[b] : w.air_entry, w.kappa,
+        air_enters(un, L, suction, w.air_entry_of ? w.air_entry_of[b] : w.air_entry, w.kappa,
                    !w.air_entry_of && (s & kWeak)))
       pend->emplace_back(b, EventKind::water_bond_failure);
     if constexpr (Soft)
@@ -237,7 +247,7 @@ inline void bond_force(const View<D>& w, int o, int q, int b, double eps_s, doub
   if (Shear) shear_direction<D>(w, x0o, eo, q, b, us);
   const double e = bond_shrinkage<D>(w, o, q, eps_s);
   normal_law_at<D, Water, Soft>(w, dx, r, b, e, fb, &un);
-  shear_law_at<D, Shear, Water, Check, Soft>(w, us, b, e, un, fb, pend);
+  shear_law_at<D, Shear, Water, Check, Soft>(w, us, b, bond_suction<D>(w, o, q, e), un, fb, pend);
 }
 
 }  // namespace dlsm::detail_

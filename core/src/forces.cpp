@@ -21,6 +21,7 @@ View<D> Model::view(const std::vector<double>* x, const std::vector<double>& eps
   w.fail = p_.failure_strain; w.spring_failure = laws_.failure;
   w.particle_eps_s = particle_eps_s_.empty() ? nullptr : particle_eps_s_.data();
   w.air_entry_of = bond_air_entry_.empty() ? nullptr : bond_air_entry_.data();
+  w.particle_suction = particle_suction_.empty() ? nullptr : particle_suction_.data();
   w.u_max = const_cast<double*>(u_max_.data());  // written only by the stepping sweep (Check)
   w.soft_start = laws_.softening ? p_.failure_strain : 0.0;
   w.soft_end = laws_.softening ? p_.softening_strain : 0.0;

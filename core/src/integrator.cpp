@@ -117,6 +117,7 @@ void Model::step_kernel(double eps_s) {
 
 void Model::one_step() {
   if (moisture_) advance_moisture();
+  if (suction_curve_ && !moisture_) update_suction();
   const double eps_s = shrinkage_strain();
   if (laws_.shear) strain_op_.compute(x_, bonds_, eps_, threads_);
   dispatch(laws_, [&](auto d, auto shear, auto water, auto check, auto soft) {

@@ -81,7 +81,8 @@ std::size_t Model::bytes() const {
                   (restraint_order_.size() + restraint_block_.size()) * 4 + restraint_lane_.size() +
                   strain_op_.bytes() + events_.size() * sizeof(Event) + gather_.bytes() +
                   (w_prev_.size() + w_next_.size() + eps_prev_.size() + eps_next_.size() +
-                   particle_eps_s_.size() + bond_air_entry_.size()) * 8;
+                   particle_eps_s_.size() + bond_air_entry_.size() + particle_suction_.size() +
+                   suction_prev_.size() + suction_next_.size()) * 8;
   for (const auto& r : rings_) b += r.size() * 8;
   for (int c = 0; c < 3; ++c) b += (x0_[c].size() + x_[c].size() + v_[c].size()) * 8;
   return b;
@@ -95,6 +96,7 @@ std::string Model::laws() const {
   if (restraints_.size()) s += "+restraint";
   if (moisture_) s += "+moisture";
   if (!bond_air_entry_.empty()) s += "+air_entry_draw";
+  if (suction_curve_) s += "+suction_curve";
   return s;
 }
 

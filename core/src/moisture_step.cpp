@@ -23,6 +23,16 @@ bool axial_bond(const std::vector<double> (&x0)[3], std::int32_t i, std::int32_t
   for (int c = 0; c < 3; ++c) along += std::abs(x0[c][j] - x0[c][i]) > 0.5 * d;
   return along == 1;
 }
+/// The retention curve's suction strain of each water content.
+void suction_of(const RetentionCurve& c, const std::vector<double>& w, std::vector<double>* s) {
+  s->resize(w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) (*s)[i] = c.suction_strain(w[i]);
+}
+
+/// a + f (b - a), and +inf where either end is (no water bond holds there: inf - inf is NaN).
+double between(double a, double b, double f) {
+  return std::isinf(a) || std::isinf(b) ? INFINITY : a + f * (b - a);
+}
 }  // namespace
 
 void Model::set_moisture(const MoistureParameters& p, const std::vector<double>& volume,
@@ -48,6 +58,11 @@ void Model::set_moisture(const MoistureParameters& p, const std::vector<double>&
   shrinkage_of(p_.drying, w_prev_, &eps_prev_);
   shrinkage_of(p_.drying, w_next_, &eps_next_);
   particle_eps_s_ = eps_prev_;
+  if (suction_curve_) {
+    suction_of(*suction_curve_, w_prev_, &suction_prev_);
+    suction_of(*suction_curve_, w_next_, &suction_next_);
+    particle_suction_ = suction_prev_;
+  }
   prepare_sweep();
   set_threads(threads_);
 }
@@ -62,6 +77,28 @@ void Model::set_air_entry(const std::vector<double>& strain) {
   set_threads(threads_);
 }
 
+void Model::set_suction_curve(const RetentionCurve& curve) {
+  if (!laws_.water) throw InvalidParameter("Model.set_suction_curve: the suction curve needs water bonds");
+  if (step_ != 0) throw_invalid("Model.set_suction_curve: step", step_, "0 (before the first step)");
+  curve.validate();
+  suction_curve_ = curve;
+  if (moisture_) {
+    suction_of(curve, w_prev_, &suction_prev_);
+    suction_of(curve, w_next_, &suction_next_);
+    particle_suction_ = suction_prev_;
+  } else {
+    update_suction();
+  }
+  prepare_sweep();
+  set_threads(threads_);
+}
+
+void Model::update_suction() {
+  // The whole body dries at once: one suction for all. (With a field, advance_moisture
+  // interpolates each particle's between the solved states, as it does eps_s.)
+  particle_suction_.assign(n_particles(), suction_curve_->suction_strain(p_.drying.water_content(drying_time())));
+}
+
 void Model::advance_moisture() {
   // Clock time per solved state dtu = tau / updates; state k is the field at k dtu.
   const MoistureParameters& mp = moisture_->parameters();
@@ -72,18 +109,23 @@ void Model::advance_moisture() {
     ++moisture_k_;
     w_prev_.swap(w_next_);
     eps_prev_.swap(eps_next_);
+    suction_prev_.swap(suction_next_);
     if (moisture_k_ < mp.updates) {
       moisture_->step(mp.duration / mp.updates);
       w_next_ = moisture_->water();
       shrinkage_of(p_.drying, w_next_, &eps_next_);
+      if (suction_curve_) suction_of(*suction_curve_, w_next_, &suction_next_);
     } else {
       w_next_ = w_prev_;
       eps_next_ = eps_prev_;
+      suction_next_ = suction_prev_;
     }
   }
   const double s = std::min(std::max(t / dtu - static_cast<double>(k), 0.0), 1.0);
   for (std::size_t i = 0; i < particle_eps_s_.size(); ++i)
     particle_eps_s_[i] = eps_prev_[i] + s * (eps_next_[i] - eps_prev_[i]);
+  for (std::size_t i = 0; i < particle_suction_.size(); ++i)
+    particle_suction_[i] = between(suction_prev_[i], suction_next_[i], s);
 }
 
 void Model::expose_crack_faces(std::size_t first_new_event) {

@@ -113,7 +113,8 @@ inline void force_block(const View<D>& wr, const std::int32_t* up, const std::in
         double fb[D], un;
         const double e = bond_shrinkage<D>(w, i, j, eps_s);
         normal_law_at<D, Water, Soft>(w, dxs[k], rs[k], b, e, fb, &un);
-        shear_law_at<D, Shear, Water, Check, Soft>(w, uss[k], b, e, un, fb, pend);
+        shear_law_at<D, Shear, Water, Check, Soft>(w, uss[k], b, bond_suction<D>(w, i, j, e), un, fb,
+                                                   pend);
         for (int c = 0; c < D; ++c) { fi[c] += fb[c]; f[c][j] -= fb[c]; }
       }
     }

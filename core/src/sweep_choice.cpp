@@ -19,7 +19,7 @@ void Model::prepare_sweep() {
   // computes some bonds twice, on two threads, and its lanes know only the brittle law.
   // So does drying as a process (a moisture field or per-bond air entry): the lanes know the
   // clock's one eps_s and the two-valued air entry only.
-  gather_on_ = !laws_.softening && !moisture_ && bond_air_entry_.empty() && GatherPlan::fits(bonds_);
+  gather_on_ = !laws_.softening && !moisture_ && bond_air_entry_.empty() && !suction_curve_ && GatherPlan::fits(bonds_);
   if (gather_on_) gather_ = GatherPlan(bonds_);
   if (gather_on_ && laws_.shear && laws_.dim == 3 &&
       gather_.ring_size(ring_width()) * 8 > kMaxShearRing) {

@@ -6,7 +6,8 @@
 // `cross_cpu_libm_bits` runs it again with glibc's FMA and AVX2 code paths switched off (as on a
 // CPU without them): results must not depend on the C library's choice of code path either.
 // The first line hashes the drying law's transcendental functions over many arguments (eqs 5,
-// 14): the C library's expm1 differs between those paths for about 1 argument in 1,400.
+// 14): the C library's expm1 differs between those paths for about 1 argument in 1,400; the
+// second the retention curve's suction (its powers).
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -14,6 +15,7 @@
 
 #include "cracking_drying.hpp"
 #include "dlsm/drying_schedule.hpp"
+#include "dlsm/retention_curve.hpp"
 
 using namespace dlsm;
 
@@ -74,6 +76,24 @@ std::uint64_t drying_law() {
   return h.h;
 }
 
+/// The retention curve's suction strain (retention_curve.hpp: powers from the portable expm1 and
+/// log1p) at 200,001 water contents for three shapes n.
+std::uint64_t retention_curve() {
+  Hash h;
+  for (double n : {1.09, 1.37, 2.68}) {
+    RetentionCurve c;
+    c.residual_water = 0.1;
+    c.saturated_water = 0.32;
+    c.n = n;
+    c.median_strain = 0.053;
+    for (int k = 0; k <= 200000; ++k) {
+      const double s = c.suction_strain(0.1 + k * 1.1e-6);
+      h.add(&s, sizeof s);
+    }
+  }
+  return h.h;
+}
+
 /// The C library's expm1 and log1p over the arguments of drying_law (--libm-probe): shows that
 /// GLIBC_TUNABLES did switch glibc's code path, so cross_cpu_libm_bits tested something.
 std::uint64_t libm_probe() {
@@ -92,6 +112,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   std::printf("drying_law:  hash %016llx\n", static_cast<unsigned long long>(drying_law()));
+  std::printf("retention_curve:  hash %016llx\n", static_cast<unsigned long long>(retention_curve()));
   const struct {
     const char* name;
     Lattice lattice;

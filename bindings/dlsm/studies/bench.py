@@ -41,15 +41,17 @@ def bench_scene_2d(n_side: int) -> dict:
     return scene
 
 
-def bench_scene_2d_process(n_side: int, field: bool) -> dict:
+def bench_scene_2d_process(n_side: int, field: bool, suction: bool = False) -> dict:
     """The 2D plate of bench_scene_2d with the drying-process ingredients: the air entry drawn
     from the retention curve (the scatter sweep instead of the gather sweep), and with ``field``
     the moisture field too, dried through the top with a solve every 32 steps as in the
     workflow's 2D process plates (6,434 drying steps, 200 solves); no spring fails here, so no
-    crack face is exposed and refactorised."""
+    crack face is exposed and refactorised. With ``suction`` (and the field) the air-entry test
+    reads the retention curve's suction, each particle's from its own water content."""
     scene = bench_scene_2d(n_side)
-    scene["name"] = "bench-dlsm-2d-" + ("field" if field else "draw")
-    scene["heterogeneity"] = {"air_entry": "van_genuchten", "correlation_length": 0.0}
+    scene["name"] = "bench-dlsm-2d-" + ("suction" if suction else "field" if field else "draw")
+    scene["heterogeneity"] = {"air_entry": "van_genuchten", "correlation_length": 0.0,
+                              "suction": "retention_curve" if suction else "shrinkage", "residual_water": 0.1}
     if field:
         scene["solver"]["steps"] = 3200
         scene["drying"]["field"] = {"diffusivity": 9.0e-8, "evaporation_rate": 2.3e-8, "duration": 126000.0,
@@ -88,7 +90,8 @@ def run_bench(n_side: int = 50, steps: int = 100, repeats: int = 5, threads: int
     kept: dict | None = {} if lammps else None  # the central lattice, for LAMMPS only
     scenes = {"central": bench_scene(n_side, water=False), "dlsm": bench_scene(n_side, water=True),
               "dlsm_2d": bench_scene_2d(n_side), "dlsm_2d_draw": bench_scene_2d_process(n_side, field=False),
-              "dlsm_2d_field": bench_scene_2d_process(n_side, field=True)}
+              "dlsm_2d_field": bench_scene_2d_process(n_side, field=True),
+              "dlsm_2d_suction": bench_scene_2d_process(n_side, field=True, suction=True)}
     figs = {name: measure(sc, steps, repeats, threads, kept if name == "central" else None)
             for name, sc in scenes.items()}
     central, full, flat = figs["central"], figs["dlsm"], figs["dlsm_2d"]
@@ -113,6 +116,9 @@ def run_bench(n_side: int = 50, steps: int = 100, repeats: int = 5, threads: int
         "bond_updates_per_s_dlsm_2d_field": figs["dlsm_2d_field"]["bond_updates_per_s"],
         # the field's cost per step over the mechanics' on the same (scatter) sweep
         "field_over_mechanics": figs["dlsm_2d_field"]["seconds_per_step"] / figs["dlsm_2d_draw"]["seconds_per_step"] - 1,
+        # the retention curve's suction on top of the field, per step
+        "bond_updates_per_s_dlsm_2d_suction": figs["dlsm_2d_suction"]["bond_updates_per_s"],
+        "suction_over_field": figs["dlsm_2d_suction"]["seconds_per_step"] / figs["dlsm_2d_field"]["seconds_per_step"] - 1,
         "n_particles_2d": flat["n_particles"],
         "n_bonds_2d": flat["n_bonds"],
         "bytes_per_bond": full["bytes_per_bond"],

@@ -12,6 +12,7 @@
 #include "dlsm/lattice.hpp"
 #include "dlsm/local_strain.hpp"
 #include "dlsm/moisture.hpp"
+#include "dlsm/retention_curve.hpp"
 #include "dlsm/parameters.hpp"
 #include "dlsm/restraint.hpp"
 
@@ -81,6 +82,13 @@ class Model {
   /// Each water bond's own air-entry strain u_w* / l0 (eqs 10-12), in place of the two values
   /// air_entry_strain and kappa x it (the draw is the scene layer's). Before the first step.
   void set_air_entry(const std::vector<double>& strain);
+  /// The water bond's suction from a retention curve (retention_curve.hpp) for the air-entry
+  /// test (eqs 10-12): each particle's suction strain s(w_i) from its water content (the field's,
+  /// or the drying clock's w(t) for all), a bond's the mean of its ends'; the force stays eq 9a.
+  /// Before the first step; the scatter sweep then runs (sweep_choice.cpp).
+  void set_suction_curve(const RetentionCurve& curve);
+  /// Each particle's suction strain now (empty without a retention curve).
+  const std::vector<double>& particle_suction() const { return particle_suction_; }
   bool has_moisture() const { return moisture_.has_value(); }
   const MoistureField* moisture() const { return moisture_ ? &*moisture_ : nullptr; }
   /// Each particle's water content now (the field interpolated as eps_s is), or the drying
@@ -152,6 +160,7 @@ class Model {
   /// Doubles per bond in a gather ring: g = F / r, or with shear the bond force itself.
   int ring_width() const { return laws_.shear ? laws_.dim : 1; }
   // moisture_step.cpp
+  void update_suction();    // particle_suction_ from the drying clock's w (no field)
   void advance_moisture();  // the field to the drying clock, particle_eps_s_ with it
   void expose_crack_faces(std::size_t first_new_event);
   /// eps_s(t) on the drying clock (eqs 5-6), 0 without water bonds.
@@ -188,6 +197,9 @@ class Model {
   std::vector<double> w_prev_, w_next_, eps_prev_, eps_next_, particle_eps_s_;
   std::int64_t moisture_k_ = 0;
   std::vector<double> bond_air_entry_;  // per-bond air-entry strain (set_air_entry), else empty
+  std::optional<RetentionCurve> suction_curve_;  // set_suction_curve
+  std::vector<double> particle_suction_;         // its suction strain per particle, else empty
+  std::vector<double> suction_prev_, suction_next_;  // with a field: at the two solved states
   bool gather_on_ = false;                  // gather sweep (sweep_choice.cpp says where)
   GatherPlan gather_;                       // its plan
   std::vector<std::vector<double>> rings_;  // its bond quantities, one ring per thread
