@@ -140,3 +140,22 @@ def test_derived_residual_water_outside_its_range_is_refused_with_how_it_was_der
                                          r"\(w_ae = -?[0-9.]+, where eps_s reaches material.air_entry_stress / "
                                          r"material.E\) is invalid: allowed \[0, drying.w_final = 0.22\)"):
         validate_scene(scene)
+
+
+def test_curves_powers_are_accurate_against_mpmath_over_the_whole_curve():
+    """The engine's powers are its own (IEEE arithmetic only, the same bits on every machine);
+    against 50-digit mpmath they are within 1e-12 relative from nearly saturated (S_e = 1 - 1e-9)
+    to nearly dry (S_e = 1e-6), for shapes n from 1.05 to 5 (a power x^y = e^(y ln x) carries the
+    rounding of y ln x, about |y ln x| ulp: 1e-13 at n = 1.05, S_e = 1e-6, where psi is 1e114)."""
+    mpmath = pytest.importorskip("mpmath")
+    mpmath.mp.dps = 50
+    rng = np.random.default_rng(11)
+    for n in (1.05, 1.37, 2.0, 5.0):
+        c = _core.RetentionCurve()
+        c.residual_water, c.saturated_water, c.n, c.median_strain = 0.0, 1.0, n, 1.0
+        m = 1 - mpmath.mpf(1) / mpmath.mpf(n)
+        psi = lambda S: (mpmath.mpf(S) ** (-1 / m) - 1) ** (1 / mpmath.mpf(n))  # noqa: E731
+        half = psi(0.5)
+        for S in np.concatenate([1 - np.logspace(-9, -1, 40), rng.uniform(1e-6, 1, 200), np.logspace(-6, -1, 40)]):
+            exact = psi(float(S)) / half
+            assert abs(c.suction_strain(float(S)) / float(exact) - 1) < 1e-12, (n, S)

@@ -25,8 +25,7 @@ bool axial_bond(const std::vector<double> (&x0)[3], std::int32_t i, std::int32_t
 }
 /// The retention curve's suction strain of each water content.
 void suction_of(const RetentionCurve& c, const std::vector<double>& w, std::vector<double>* s) {
-  s->resize(w.size());
-  for (std::size_t i = 0; i < w.size(); ++i) (*s)[i] = c.suction_strain(w[i]);
+  c.suction_strains(w, s);
 }
 
 /// a + f (b - a), and +inf where either end is (no water bond holds there: inf - inf is NaN).

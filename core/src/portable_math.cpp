@@ -4,21 +4,9 @@
 #include <cmath>
 #include <limits>
 
-// The error-free transformations below are exact only in strict IEEE double arithmetic: no fused
-// multiply-add (contraction turned 37 % of the results wrong by up to 23 ulp in a review), no
-// reassociation, no extended precision. The engine is built with -ffp-contract=off; this file
-// also says so itself, and refuses flags that break it.
-#if defined(__clang__)
-#pragma clang fp contract(off)
-#elif defined(__GNUC__)
-#pragma GCC optimize("fp-contract=off")
-#endif
-#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
-#error "portable_math.cpp needs IEEE arithmetic: build without -ffast-math"
-#endif
-#if FLT_EVAL_METHOD != 0
-#error "portable_math.cpp needs double arithmetic in double precision (FLT_EVAL_METHOD 0)"
-#endif
+// The error-free transformations below are exact only in strict IEEE double arithmetic
+// (strict_ieee.hpp).
+#include "strict_ieee.hpp"
 
 namespace dlsm {
 

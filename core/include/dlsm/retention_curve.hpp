@@ -13,6 +13,8 @@
 // is the curve's. The force on the particles stays eq 9a (the shrinkage law, eqs 5 and 14).
 #pragma once
 
+#include <vector>
+
 #include "dlsm/errors.hpp"
 
 namespace dlsm {
@@ -25,9 +27,11 @@ struct RetentionCurve {
   void validate() const;          ///< names each field as RetentionCurve.<field>
   /// S_e(w), clamped to [0, 1].
   double effective_saturation(double w) const;
-  /// s(w) (header comment): 0 at S_e = 1, +inf at S_e = 0. Bitwise the same on every machine
-  /// (powers from the portable expm1 and log1p).
+  /// s(w) (header comment): 0 at S_e = 1, +inf at S_e = 0. The same bits on every machine
+  /// (powers from IEEE arithmetic alone, within a few ulp; retention_curve.cpp).
   double suction_strain(double w) const;
+  /// s of each water content in w, into s (resized).
+  void suction_strains(const std::vector<double>& w, std::vector<double>* s) const;
 };
 
 }  // namespace dlsm
