@@ -9,9 +9,11 @@ Genuchten (1980) curve's suction at each particle's own water content, as a stra
     S_e(w) = (w - w_r) / (w0 - w_r),  m = 1 - 1/n,
 
 the same curve and scale that ``heterogeneity.air_entry: van_genuchten`` draws the bonds' entry
-values from (``dlsm.air_entry``), so an unloaded bond drawn at rank U drains exactly when
-S_e(w) <= 1 - U: the drained share at w is the curve's. The force on the particles stays eq 9a
-(the paper's shrinkage, eqs 5 and 14), so a free sample still ends at eps_V.
+values from (``dlsm.air_entry``), so a bond whose spring is unloaded (u_n = 0, as in a fully
+restrained body) drawn at rank U drains exactly when S_e(w) <= 1 - U: the drained share at w is
+the curve's. The force on the particles stays eq 9a (the paper's shrinkage, eqs 5 and 14). In a
+free body the springs are compressed by eps_s l0 (they balance the water bonds' force), so there
+the test reads s - eps_s >= the entry value, and few bonds drain (docs/model.md).
 
 The curve is saturated at the start (w_s = drying.w0), n is ``heterogeneity.van_genuchten_n``,
 and w_r is ``heterogeneity.residual_water``: a number, or ``air_entry`` (the default), where the

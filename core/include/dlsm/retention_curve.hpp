@@ -9,8 +9,9 @@
 //     S_e(w) = (w - w_r) / (w_s - w_r),  m = 1 - 1/n,
 //
 // so the median pore drains at sigma_s* (a of the curve drops out), and a bond whose entry value
-// was drawn at rank U drains, unloaded, exactly when S_e(w) <= 1 - U: the drained fraction at w
-// is the curve's. The force on the particles stays eq 9a (the shrinkage law, eqs 5 and 14).
+// was drawn at rank U drains, its spring unloaded (u_n = 0), exactly when S_e(w) <= 1 - U: the
+// drained fraction at w is the curve's. The force on the particles stays eq 9a (the shrinkage
+// law, eqs 5 and 14); in a free body the springs are compressed by eps_s l0, so fewer drain.
 #pragma once
 
 #include <vector>
