@@ -159,3 +159,42 @@ def test_curves_powers_are_accurate_against_mpmath_over_the_whole_curve():
         for S in np.concatenate([1 - np.logspace(-9, -1, 40), rng.uniform(1e-6, 1, 200), np.logspace(-6, -1, 40)]):
             exact = psi(float(S)) / half
             assert abs(c.suction_strain(float(S)) / float(exact) - 1) < 1e-12, (n, S)
+
+
+def test_curve_is_never_nan_where_the_suction_passes_the_doubles():
+    """n near 1 on a nearly dry soil: S^(-1/m) passes 1e308 and the suction with it; the curve
+    then gives +inf (every water bond drains), never NaN (a NaN suction would keep a bond wet),
+    and stays increasing up to there, matching mpmath where it is finite."""
+    mpmath = pytest.importorskip("mpmath")
+    mpmath.mp.dps = 50
+    c = _core.RetentionCurve()
+    c.residual_water, c.saturated_water, c.n, c.median_strain = 0.0, 1.0, 1.01, 1.0
+    S = np.logspace(-300, -1, 600)
+    s = np.array([c.suction_strain(float(x)) for x in S])
+    assert not np.isnan(s).any() and np.isinf(s).any()
+    assert np.all(s[:-1] >= s[1:])  # wetter: less suction
+    m, n = 1 - mpmath.mpf(1) / mpmath.mpf("1.01"), mpmath.mpf("1.01")
+    psi = lambda x: (mpmath.mpf(x) ** (-1 / m) - 1) ** (1 / n)  # noqa: E731
+    for x, got in zip(S[::25], s[::25]):
+        exact = psi(float(x)) / psi(0.5)
+        if exact < mpmath.mpf("1e300"):
+            assert abs(got / float(exact) - 1) < 1e-11, x
+        else:
+            assert got > 1e299
+
+
+def test_between_solves_each_particle_reads_the_curve_interpolated():
+    """Mid-way between two solves of the field the suction is interpolated linearly, as eps_s
+    is: it lies within 1 % of the curve at the particle's interpolated water content."""
+    scene = free_plate("retention_curve")
+    scene["drying"]["field"] = {"diffusivity": 1e-9, "evaporation_rate": 2.3e-8, "duration": 3.0e4,
+                                "exposed": "sides", "updates": 20}
+    sim = build(validate_scene(scene))
+    m = sim.model
+    per_solve = sim.drying_steps // 20
+    m.advance(10 * per_solve + per_solve // 2 - 1)
+    w = m.water_content()
+    m.advance(1)  # a step reads the suction of the water content at its start
+    s = m.particle_suction()
+    assert s == pytest.approx(closed_form_suction(w, 0.1, 0.32, 1.37, 0.05), rel=0.01)
+    assert not np.allclose(s, closed_form_suction(w, 0.1, 0.32, 1.37, 0.05), rtol=1e-12, atol=0)

@@ -28,10 +28,6 @@ void suction_of(const RetentionCurve& c, const std::vector<double>& w, std::vect
   c.suction_strains(w, s);
 }
 
-/// a + f (b - a), and +inf where either end is (no water bond holds there: inf - inf is NaN).
-double between(double a, double b, double f) {
-  return std::isinf(a) || std::isinf(b) ? INFINITY : a + f * (b - a);
-}
 }  // namespace
 
 void Model::set_moisture(const MoistureParameters& p, const std::vector<double>& volume,
@@ -123,8 +119,14 @@ void Model::advance_moisture() {
   const double s = std::min(std::max(t / dtu - static_cast<double>(k), 0.0), 1.0);
   for (std::size_t i = 0; i < particle_eps_s_.size(); ++i)
     particle_eps_s_[i] = eps_prev_[i] + s * (eps_next_[i] - eps_prev_[i]);
-  for (std::size_t i = 0; i < particle_suction_.size(); ++i)
-    particle_suction_[i] = between(suction_prev_[i], suction_next_[i], s);
+  for (std::size_t i = 0; i < particle_suction_.size(); ++i) {
+    const double a = suction_prev_[i], b = suction_next_[i];
+    // Where a solved state is at or past w_r (inf), the curve at the interpolated w instead
+    // (inf - inf is NaN, and inf would drain the bond before its water content gets there).
+    particle_suction_[i] = std::isinf(a) || std::isinf(b)
+                               ? suction_curve_->suction_strain(w_prev_[i] + s * (w_next_[i] - w_prev_[i]))
+                               : a + s * (b - a);
+  }
 }
 
 void Model::expose_crack_faces(std::size_t first_new_event) {

@@ -39,9 +39,9 @@ double expm1_small(double r) {
   return r * p;
 }
 
-/// e^x: x = k ln 2 + r, |r| <= ln 2 / 2, e^x = 2^k (1 + expm1_small(r)).
+/// e^x for a finite x: x = k ln 2 + r, |r| <= ln 2 / 2, e^x = 2^k (1 + expm1_small(r)).
 double exp_plain(double x) {
-  if (x > 709.78) return INFINITY;
+  if (x > 709.782712893384) return INFINITY;  // ln DBL_MAX
   if (x < -745.2) return 0.0;
   const double k = std::floor(x * kInvLn2 + 0.5);
   const double r = (x - k * kLn2Hi) - k * kLn2Lo;
@@ -64,11 +64,15 @@ double log_plain(double x) {
   return de * kLn2Hi + (de * kLn2Lo + 2.0 * z * p);
 }
 
-/// psi_a(S) = (S^(-1/m) - 1)^(1/n): a psi at effective saturation S in (0, 1).
+/// psi_a(S) = (S^(-1/m) - 1)^(1/n): a psi at effective saturation S in (0, 1), +inf where it
+/// exceeds the doubles (n near 1 on a nearly dry soil), never NaN.
 double scaled_suction(double S, double n) {
   const double m = 1.0 - 1.0 / n;
-  const double t = expm1_plain(-log_plain(S) / m);  // S^(-1/m) - 1 > 0
-  return exp_plain(log_plain(t) / n);
+  const double u = -log_plain(S) / m;  // ln S^(-1/m) > 0
+  // ln(S^(-1/m) - 1) = u + ln(1 - e^-u): for u > 36, -e^-u to 1e-32 (S^(-1/m) would overflow
+  // the doubles from u = 709.8 on, and its logarithm would be NaN).
+  const double log_t = u > 36.0 ? u - exp_plain(-u) : log_plain(expm1_plain(u));
+  return exp_plain(log_t / n);
 }
 }  // namespace
 

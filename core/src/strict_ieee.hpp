@@ -1,4 +1,4 @@
-// Included first by the files whose arithmetic must be strict IEEE double to give the same bits
+// Included by the files whose arithmetic must be strict IEEE double to give the same bits
 // on every machine (portable_math.cpp, retention_curve.cpp): no fused multiply-add (contraction
 // turned 37 % of the double-double results wrong by up to 23 ulp in a review), no reassociation,
 // no extended precision. The engine is built with -ffp-contract=off; these files also say so

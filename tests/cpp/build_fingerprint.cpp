@@ -76,11 +76,11 @@ std::uint64_t drying_law() {
   return h.h;
 }
 
-/// The retention curve's suction strain (retention_curve.hpp: powers from the portable expm1 and
-/// log1p) at 200,001 water contents for three shapes n.
+/// The retention curve's suction strain (retention_curve.cpp: its own exp and log) at 200,001
+/// water contents for four shapes n, n = 1.01 reaching the branch past S^(-1/m)'s overflow.
 std::uint64_t retention_curve() {
   Hash h;
-  for (double n : {1.09, 1.37, 2.68}) {
+  for (double n : {1.01, 1.09, 1.37, 2.68}) {
     RetentionCurve c;
     c.residual_water = 0.1;
     c.saturated_water = 0.32;

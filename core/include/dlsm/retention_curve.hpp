@@ -28,8 +28,9 @@ struct RetentionCurve {
   void validate() const;          ///< names each field as RetentionCurve.<field>
   /// S_e(w), clamped to [0, 1].
   double effective_saturation(double w) const;
-  /// s(w) (header comment): 0 at S_e = 1, +inf at S_e = 0. The same bits on every machine
-  /// (powers from IEEE arithmetic alone, within a few ulp; retention_curve.cpp).
+  /// s(w) (header comment): 0 at S_e = 1, +inf at S_e = 0 (and where it exceeds the doubles),
+  /// never NaN. The same bits on every machine (powers from IEEE arithmetic alone, within about
+  /// 1e-13 relative for n >= 1.05: a power e^(y ln x) carries the rounding of y ln x).
   double suction_strain(double w) const;
   /// s of each water content in w, into s (resized).
   void suction_strains(const std::vector<double>& w, std::vector<double>* s) const;
