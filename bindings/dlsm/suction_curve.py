@@ -27,6 +27,7 @@ import math
 
 from . import _core
 from .errors import SceneError
+from .soil_calibration import water_content_at
 
 
 def bulk_air_entry_water(scene: dict) -> float:
@@ -35,11 +36,11 @@ def bulk_air_entry_water(scene: dict) -> float:
 
     dry, mat = scene["drying"], scene["material"]
     eps_ae = mat["air_entry_stress"] / mat["E"]
-    if dry["law"] == "exponential":
-        clock = -math.log1p(-eps_ae) / drying_exponent(scene) if eps_ae < 1.0 else math.inf
-    else:
-        clock = 3.0 * eps_ae / dry["eps_v_final"]
-    return dry["w0"] - (dry["w0"] - dry["w_final"]) * clock
+    if dry["law"] == "exponential":  # eq 5 inverted, as the calibration does
+        if eps_ae >= 1.0:
+            return -math.inf
+        return water_content_at(eps_ae, drying_exponent(scene), dry["w0"], dry["w_final"])
+    return dry["w0"] - (dry["w0"] - dry["w_final"]) * 3.0 * eps_ae / dry["eps_v_final"]  # eq 6
 
 
 def residual_water(scene: dict) -> float:

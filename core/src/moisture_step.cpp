@@ -23,10 +23,6 @@ bool axial_bond(const std::vector<double> (&x0)[3], std::int32_t i, std::int32_t
   for (int c = 0; c < 3; ++c) along += std::abs(x0[c][j] - x0[c][i]) > 0.5 * d;
   return along == 1;
 }
-/// The retention curve's suction strain of each water content.
-void suction_of(const RetentionCurve& c, const std::vector<double>& w, std::vector<double>* s) {
-  c.suction_strains(w, s);
-}
 
 }  // namespace
 
@@ -54,8 +50,8 @@ void Model::set_moisture(const MoistureParameters& p, const std::vector<double>&
   shrinkage_of(p_.drying, w_next_, &eps_next_);
   particle_eps_s_ = eps_prev_;
   if (suction_curve_) {
-    suction_of(*suction_curve_, w_prev_, &suction_prev_);
-    suction_of(*suction_curve_, w_next_, &suction_next_);
+    suction_curve_->suction_strains(w_prev_, &suction_prev_);
+    suction_curve_->suction_strains(w_next_, &suction_next_);
     particle_suction_ = suction_prev_;
   }
   prepare_sweep();
@@ -78,8 +74,8 @@ void Model::set_suction_curve(const RetentionCurve& curve) {
   curve.validate();
   suction_curve_ = curve;
   if (moisture_) {
-    suction_of(curve, w_prev_, &suction_prev_);
-    suction_of(curve, w_next_, &suction_next_);
+    curve.suction_strains(w_prev_, &suction_prev_);
+    curve.suction_strains(w_next_, &suction_next_);
     particle_suction_ = suction_prev_;
   } else {
     update_suction();
@@ -109,7 +105,7 @@ void Model::advance_moisture() {
       moisture_->step(mp.duration / mp.updates);
       w_next_ = moisture_->water();
       shrinkage_of(p_.drying, w_next_, &eps_next_);
-      if (suction_curve_) suction_of(*suction_curve_, w_next_, &suction_next_);
+      if (suction_curve_) suction_curve_->suction_strains(w_next_, &suction_next_);
     } else {
       w_next_ = w_prev_;
       eps_next_ = eps_prev_;
