@@ -166,6 +166,13 @@ studies:
       - {geometry.thickness: 0.008, drying.field.duration: 252000.0}
       - {geometry.thickness: 0.012, drying.field.duration: 378000.0}
       - {geometry.thickness: 0.016, drying.field.duration: 504000.0}
+  thickness_suction:          # the distribution with the retention curve's suction, uniform drying:
+    scene: config/scenes/plate_3d.yaml   # the 3D twin of process_suction (C9 for the curve's row)
+    seeds: 4
+    set: {geometry.length: 0.1, geometry.width: 0.1, geometry.spacing: 0.002, heterogeneity.air_entry: van_genuchten, heterogeneity.correlation_length: 0.01,
+          heterogeneity.suction: retention_curve}
+    sweep:
+      geometry.thickness: [0.004, 0.008, 0.012, 0.016]
   thickness_full:             # the full model: field, distribution, the softening law and the suction of
     scene: config/scenes/plate_3d.yaml   # the retention curve (heterogeneity.suction, docs/model.md)
     seeds: 4
@@ -447,7 +454,8 @@ drying_process:
   metrics: [avalanche_share, avalanche_share_window, seq_stem_youngest_share, seq_T_share_early, seq_T_share_late,
             net_n_segments, net_n_cells, net_cif]
   thickness: {paper: thickness, field: thickness_field, distribution: thickness_distribution,
-              both: thickness_process, both_softening: thickness_both_soft, full: thickness_full}
+              both: thickness_process, both_softening: thickness_both_soft, suction: thickness_suction,
+              full: thickness_full}
   goal: 0.2
 
 # The quasi-static check: crack statistics of `study` (swept in damping at the slowest drying)

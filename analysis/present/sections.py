@@ -145,8 +145,8 @@ def quasi_static(inputs: SectionInputs) -> list[str]:
 @generic_section("drying_process", "Drying as a process: which ingredient breaks the avalanche",
                  reads=("stage_tables", "claims_rows"), schema={
     "type": "object", "additionalProperties": False, "required": ["variants", "metrics", "goal"],
-    "description": "each ingredient's study (labels paper, paper_r0, field, distribution, both, "
-                   "both_softening), the metrics it tabulates and the goal for the full model's avalanche share, "
+    "description": "each ingredient's study (labels paper, paper_r0, field, distribution, "
+                   "distribution_white, both, both_softening, suction, full), the metrics it tabulates and the goal for the full model's avalanche share, "
                    "fixed before the runs",
     "properties": {"variants": {"type": "object", "minProperties": 1, "additionalProperties": STUDY},
                    "metrics": {"type": "array", "items": {"type": "string"}, "minItems": 1},
