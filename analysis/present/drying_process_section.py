@@ -50,6 +50,12 @@ def _goal_text(values, goal: float) -> str:
     return text
 
 
+def _distance_to_nearest(lo: float, hi: float, references) -> str:
+    """How far an interval [lo, hi] that holds none of ``references`` ends from the nearest one."""
+    gap, ref = min((r - hi if r > hi else lo - r, r) for r in references)
+    return f"ends {gap:.3g} {'below' if ref > hi else 'above'} the nearest published exponent ({ref:.3g})"
+
+
 def _field_of(scene: dict) -> dict | None:
     """The scene's drying.field section, or None (uniform drying)."""
     return ((scene or {}).get("drying") or {}).get("field") or None
@@ -78,7 +84,7 @@ def thickness_lines(variants: dict, datasets: dict, scenes: dict, settings: dict
     from dlsm.analysis.study.thickness import REFERENCE_EXPONENTS, series_points
 
     c9 = next(c for c in CLAIMS if c.id == "C9")
-    rows, bases, few = [], set(), []
+    rows, bases, few, short = [], set(), [], []
     for label, study in variants.items():
         if datasets.get(study) is None or study not in scenes:
             continue
@@ -90,6 +96,9 @@ def thickness_lines(variants: dict, datasets: dict, scenes: dict, settings: dict
                   if np.isfinite(lo) and lo <= v <= hi]
         share = (np.asarray(datasets[study]["avalanche_share"].values, float).ravel()
                  if "avalanche_share" in datasets[study] else [])
+        if np.isfinite(lo) and not inside:
+            short.append(f"{VARIANT_TEXT.get(label, label)} ({study}): b's interval [{lo:.3g}, {hi:.3g}] "
+                         + _distance_to_nearest(lo, hi, REFERENCE_EXPONENTS.values()))
         rows.append([VARIANT_TEXT.get(label, label), study, str(row.get("n", "")),
                      "n/a" if not np.isfinite(b) else f"{b:.3g} [{lo:.3g}, {hi:.3g}]",
                      ", ".join(inside) or "none", verdict_text(row), _interval(share),
@@ -114,6 +123,10 @@ def thickness_lines(variants: dict, datasets: dict, scenes: dict, settings: dict
               "through the depth by the end of the drying):", ""]
              + markdown_table(["ingredients", "study", "n seeds", "b [95 % CI]",
                                "reference exponents inside the interval", "C9", "avalanche share", "Fo"], rows))
+    if short:
+        lines += ["", "The second goal, a thickness exponent whose 95 % interval holds a published one (1, 4/3 or 2), "
+                  "is missed by:"]
+        lines += [f"- {text}." for text in short]
     if few:
         lines += ["", "Cells as large as the plate: " + "; ".join(few) + ". A plate that holds about one cell bounds "
                   "the cell area by its own size, so that series' exponent measures the plate, not the layer; "

@@ -51,6 +51,16 @@ def test_thickness_exponent_per_ingredient_from_a_sweep_and_a_table():
     both = next(line for line in text.splitlines() if "| tt |" in line)
     assert "| 3 | 1.3" in both and "Ma, Lowensohn & Burton 2019" in both and "spacing" not in both
     assert both.split(" | ")[5] == "holds"
+    # how far a series misses the published exponents: h^2 noise-free brackets 2, so build one
+    # that misses them all (A ~ h^-0.5: its interval ends about 1.5 below the nearest, 1)
+    falling = swept.assign(net_mean_cell_area_m2=(("thickness", "seed"), (h**-0.5)[:, None] * noise))
+    missed = "\n".join(drying_process_lines({**BLOCK, "thickness": {"paper": "ts"}}, {"p": study([0.9, 0.9]),
+                                             "ts": falling}, {"ts": scene}))
+    line = next(line for line in missed.splitlines() if line.startswith("- paper mode") and "b's interval" in line)
+    gap = float(line.split("ends ")[1].split(" ")[0])
+    hi = float(line.split("[")[1].split("]")[0].split(", ")[1])
+    assert "below the nearest published exponent (1)" in line and abs(gap - (1 - hi)) < 2e-3 and 1.3 < gap < 1.7
+    assert "b's interval" not in text  # the two series above each hold a published exponent
     # the ingredient without a series is named, with what a series cost (here none has wall times)
     assert "C9 is not decided for air-entry distribution alone" in text and "core-seconds" not in text
     timed = table.assign(wall_time_s=(("case", "seed"), np.full((4, 3), 10.0)))
