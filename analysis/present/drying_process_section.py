@@ -84,7 +84,7 @@ def thickness_lines(variants: dict, datasets: dict, scenes: dict, settings: dict
     from dlsm.analysis.study.thickness import REFERENCE_EXPONENTS, series_points
 
     c9 = next(c for c in CLAIMS if c.id == "C9")
-    rows, bases, few, short = [], set(), [], []
+    rows, bases, few, short, flat = [], set(), [], [], []
     for label, study in variants.items():
         if datasets.get(study) is None or study not in scenes:
             continue
@@ -99,6 +99,8 @@ def thickness_lines(variants: dict, datasets: dict, scenes: dict, settings: dict
         if np.isfinite(lo) and not inside:
             short.append(f"{VARIANT_TEXT.get(label, label)} ({study}): b's interval [{lo:.3g}, {hi:.3g}] "
                          + _distance_to_nearest(lo, hi, REFERENCE_EXPONENTS.values()))
+        if inside and lo <= 0.0 <= hi:  # the goal met by an interval too wide to tell h^b from no trend
+            flat.append(f"{VARIANT_TEXT.get(label, label)} ({study}): b = {b:.3g} [{lo:.3g}, {hi:.3g}]")
         rows.append([VARIANT_TEXT.get(label, label), study, str(row.get("n", "")),
                      "n/a" if not np.isfinite(b) else f"{b:.3g} [{lo:.3g}, {hi:.3g}]",
                      ", ".join(inside) or "none", verdict_text(row), _interval(share),
@@ -127,6 +129,10 @@ def thickness_lines(variants: dict, datasets: dict, scenes: dict, settings: dict
         lines += ["", "The second goal, a thickness exponent whose 95 % interval holds a published one (1, 4/3 or 2), "
                   "is missed by:"]
         lines += [f"- {text}." for text in short]
+    if flat:
+        lines += ["", "Holding a published exponent, but with an interval that holds b = 0 too (no dependence on "
+                  "the thickness), so these runs cannot tell a published exponent from none: "
+                  + "; ".join(flat) + "."]
     if few:
         lines += ["", "Cells as large as the plate: " + "; ".join(few) + ". A plate that holds about one cell bounds "
                   "the cell area by its own size, so that series' exponent measures the plate, not the layer; "

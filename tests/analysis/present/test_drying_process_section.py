@@ -61,6 +61,12 @@ def test_thickness_exponent_per_ingredient_from_a_sweep_and_a_table():
     hi = float(line.split("[")[1].split("]")[0].split(", ")[1])
     assert "below the nearest published exponent (1)" in line and abs(gap - (1 - hi)) < 2e-3 and 1.3 < gap < 1.7
     assert "b's interval" not in text  # the two series above each hold a published exponent
+    assert "holds b = 0 too" not in text  # ... and neither interval reaches b = 0
+    # a series too noisy to tell h^(4/3) from no trend: per-seed slopes 2.9, -0.3, 1.4 (interval holds 0 and 4/3)
+    wide = swept.assign(net_mean_cell_area_m2=(("thickness", "seed"), h[:, None] ** np.array([2.9, -0.3, 1.4])))
+    vague = "\n".join(drying_process_lines({**BLOCK, "thickness": {"paper": "ts"}}, {"p": study([0.9, 0.9]),
+                                            "ts": wide}, {"ts": scene}))
+    assert "holds b = 0 too" in vague and "(ts): b = 1.33 [" in vague and "b's interval" not in vague
     # the ingredient without a series is named, with what a series cost (here none has wall times)
     assert "C9 is not decided for air-entry distribution alone" in text and "core-seconds" not in text
     timed = table.assign(wall_time_s=(("case", "seed"), np.full((4, 3), 10.0)))
